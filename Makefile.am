@@ -1,0 +1,42 @@
+# trajlab: one non-recursive Makefile. Each area keeps its file lists in a
+# fragment next to its sources; this file ties them together.
+ACLOCAL_AMFLAGS = -I m4
+ARFLAGS = cr
+
+AM_CPPFLAGS = -I$(top_srcdir)/src -I$(top_srcdir)/src/engine -DTL_DATADIR='"$(pkgdatadir)"'
+AM_CFLAGS = $(TL_CFLAGS)
+AM_LDFLAGS = $(TL_LDFLAGS)
+
+bin_PROGRAMS =
+noinst_LIBRARIES =
+check_PROGRAMS =
+noinst_PROGRAMS =
+TESTS =
+EXTRA_DIST =
+CLEANFILES =
+dist_pkgdata_DATA =
+nobase_dist_pkgdata_DATA =
+
+# Every test speaks TAP, so the harness counts each check, not each program.
+LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
+TESTS_ENVIRONMENT = TRAJLAB_DATA='$(abs_top_srcdir)/share'; export TRAJLAB_DATA; \
+	top_srcdir='$(abs_top_srcdir)'; export top_srcdir; \
+	top_builddir='$(abs_top_builddir)'; export top_builddir; \
+	CK_TAP_LOG_FILE_NAME=-; export CK_TAP_LOG_FILE_NAME; \
+	LC_ALL=C.UTF-8; export LC_ALL;
+
+TEST_LIBS = $(CHECK_LIBS)
+TEST_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
+
+include $(srcdir)/src/engine/base.am
+include $(srcdir)/src/engine/core.am
+include $(srcdir)/src/engine/ode.am
+include $(srcdir)/src/engine/problems.am
+include $(srcdir)/src/io/io.am
+include $(srcdir)/src/render/render.am
+include $(srcdir)/src/cli/cli.am
+include $(srcdir)/tests/tests.am
+include $(srcdir)/bench/bench.am
+
+EXTRA_DIST += tools/bootstrap tools/test tests/tap.sh tests/check_tap.h README.md .ci/run doc
+dist_man_MANS = man/trajlab.1

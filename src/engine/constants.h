@@ -1,0 +1,47 @@
+/* trajlab: the book's constants, in SI units, in one place.
+ *
+ * Every constant used by the engine is defined here and nowhere else.
+ * Sources are the lines of Savinov (2007) as read in the seed inventory.
+ */
+#ifndef TL_CONSTANTS_H
+#define TL_CONSTANTS_H
+
+#define TL_PI 3.14159265358979323846
+#define TL_TWO_PI (2.0 * TL_PI)
+#define TL_DEG2RAD (TL_PI / 180.0)
+#define TL_RAD2DEG (180.0 / TL_PI)
+#define TL_HOUR_S 3600.0
+#define TL_DAY_S 86400.0
+
+/* Earth, central field (1.18): mu = fM = 3.986e14 m^3/s^2 (L439). */
+#define TL_MU_EARTH 3.986e14
+/* Mean radius of the spherical Earth, R_З = 6371 km (L435 prints 6371.11;
+ * the labs and Appendix B use 6371e3). */
+#define TL_R_EARTH 6371.0e3
+/* Earth rotation rate omega_e (1.3), L217. */
+#define TL_OMEGA_EARTH 7.292115e-5
+/* Standard gravity g0 (L433). */
+#define TL_G0 9.81
+
+/* WGS-84 ellipsoid (L449-L450): semi-major axis and flattening. */
+#define TL_WGS84_A 6378137.0
+#define TL_WGS84_F (1.0 / 298.257563)
+
+/* Ellipsoid gravity model (1.22), L472, SI units. */
+#define TL_GRAV_MU0 3.9860243e14
+#define TL_GRAV_MU2 (-1.7562911e25)
+#define TL_GRAV_MU4 1.5482768e36
+
+/* Exponential atmosphere (1.64): rho = rho0 exp(-h/h_n), L851. */
+#define TL_RHO0 1.225
+#define TL_ATM_HN 7100.0
+
+/* Moon (L4174-L4176). */
+#define TL_MU_MOON 4902.65e9
+#define TL_R_MOON 1736.7e3
+
+/* Julian date of J2000.0 and days per Julian century (1.14)-(1.15). */
+#define TL_JD_J2000 2451545.0
+#define TL_DAYS_PER_CENTURY 36525.0
+
+#endif

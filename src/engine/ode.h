@@ -1,0 +1,81 @@
+/* trajlab: ODE integration with output sampling and events.
+ *
+ * Two methods behind one interface: CVODE (BDF/Adams with error control
+ * and root finding; the default) and the book's fixed-step classical RK4
+ * (LAB 5 uses dt = 1 s). The caller's sample() is called at t0, at every
+ * multiple of out_step after t0, at each event, and at the end.
+ */
+#ifndef TL_ODE_H
+#define TL_ODE_H
+
+#include <stddef.h>
+
+#include "problem.h"
+#include "status.h"
+
+#define TL_ODE_MAXN 32
+#define TL_ODE_MAXEV 8
+
+/* dy/dt = f(t, y). Returns 0 on success, > 0 for a recoverable failure
+ * (the solver retries with a smaller step), < 0 for a fatal one. */
+typedef int (*tl_rhs_fn)(double t, const double *y, double *ydot, void *user);
+
+/* Event function g(t, y): an event happens where g crosses zero. */
+typedef double (*tl_event_fn)(double t, const double *y, void *user);
+
+typedef struct tl_event {
+    const char *name;  /* "altitude reaches h_k" */
+    tl_event_fn g;
+    int direction;     /* +1: g rising only, -1: falling only, 0: both */
+    int terminal;      /* 1: stop the integration there */
+} tl_event;
+
+/* Called for every output point. event is -1 for a regular sample, or the
+ * index of the event that happened at t. Nonzero return stops the run
+ * with TL_ECANCEL. */
+typedef int (*tl_sample_fn)(double t, const double *y, int event, void *ctx);
+
+typedef enum tl_ode_method { TL_ODE_CVODE = 0, TL_ODE_RK4 } tl_ode_method;
+
+typedef struct tl_ode_opts {
+    tl_ode_method method;
+    double rtol;      /* CVODE relative tolerance (default 1e-10) */
+    double atol;      /* CVODE absolute tolerance, scalar (default 1e-10) */
+    const double *atol_v; /* optional per-component absolute tolerances */
+    double rk4_step;  /* RK4 fixed step, s (default 1) */
+    double out_step;  /* sampling interval; <= 0: sample only t0, events, end */
+    double max_step;  /* CVODE maximum step; 0: no limit */
+    long max_steps;   /* CVODE internal steps between outputs (default 100000) */
+    tl_progress_fn progress; /* optional; called with (t - t0)/(tmax - t0) */
+    void *progress_ctx;
+} tl_ode_opts;
+
+/* Fills opts with the defaults above. */
+void tl_ode_opts_default(tl_ode_opts *opts);
+
+typedef struct tl_ode_problem {
+    size_t n;           /* state dimension, 1..TL_ODE_MAXN */
+    double t0, tmax;    /* integrate from t0 up to tmax (tmax > t0) */
+    const double *y0;
+    tl_rhs_fn rhs;
+    void *user;         /* passed to rhs and the event functions */
+    const tl_event *events;
+    size_t nevents;     /* 0..TL_ODE_MAXEV */
+    tl_sample_fn sample;
+    void *sample_ctx;
+} tl_ode_problem;
+
+typedef struct tl_ode_report {
+    double t_end;            /* where the integration stopped */
+    double y_end[TL_ODE_MAXN];
+    int stop_event;          /* index of the terminal event, -1 if tmax reached */
+    long nsteps;             /* internal steps taken */
+    long nrhs;               /* right-hand-side evaluations */
+} tl_ode_report;
+
+/* Integrates; TL_OK when tmax or a terminal event is reached. Solver
+ * failures return TL_ESOLVER with CVODE's reason in err. */
+tl_status tl_ode_solve(const tl_ode_problem *prob, const tl_ode_opts *opts,
+                       tl_ode_report *rep, tl_error *err);
+
+#endif

@@ -1,0 +1,72 @@
+#include "param.h"
+
+#include <math.h>
+#include <stdio.h> /* snprintf into memory only */
+#include <stdlib.h>
+#include <string.h>
+
+void tl_param_range_text(const tl_param_def *def, char *buf, size_t len)
+{
+    const char *lo = (def->flags & TL_P_MIN_OPEN) ? "<" : "<=";
+    const char *hi = (def->flags & TL_P_MAX_OPEN) ? "<" : "<=";
+    snprintf(buf, len, "%.10g %s %s %s %.10g%s%s", def->min, lo, def->name, hi,
+             def->max, def->unit[0] ? " " : "", def->unit);
+}
+
+tl_status tl_param_check(const tl_param_def *def, double v, tl_error *err)
+{
+    char range[96];
+    int ok = isfinite(v);
+    if (ok)
+        ok = (def->flags & TL_P_MIN_OPEN) ? v > def->min : v >= def->min;
+    if (ok)
+        ok = (def->flags & TL_P_MAX_OPEN) ? v < def->max : v <= def->max;
+    if (ok && (def->flags & TL_P_INTEGER))
+        ok = v == floor(v);
+    if (ok)
+        return TL_OK;
+    tl_param_range_text(def, range, sizeof range);
+    return tl_error_set(err, TL_EINVAL, "%s = %.10g is out of range: allowed %s%s",
+                        def->name, v, range,
+                        (def->flags & TL_P_INTEGER) ? ", a whole number" : "");
+}
+
+tl_status tl_params_to_si(const tl_param_def *defs, size_t n,
+                          const double *shown, double *si, tl_error *err)
+{
+    for (size_t i = 0; i < n; i++) {
+        tl_status st = tl_param_check(&defs[i], shown[i], err);
+        if (st != TL_OK)
+            return st;
+        si[i] = shown[i] * defs[i].scale;
+    }
+    return TL_OK;
+}
+
+int tl_param_find(const tl_param_def *defs, size_t n, const char *name)
+{
+    for (size_t i = 0; i < n; i++)
+        if (strcmp(defs[i].name, name) == 0)
+            return (int)i;
+    return -1;
+}
+
+tl_status tl_parse_number(const char *text, double *out)
+{
+    char buf[64];
+    size_t n = strlen(text);
+    if (n == 0 || n >= sizeof buf)
+        return TL_EINVAL;
+    for (size_t i = 0; i <= n; i++)
+        buf[i] = text[i] == ',' ? '.' : text[i];
+    /* strtod accepts "inf", "nan" and hex; a parameter is a plain decimal */
+    for (size_t i = 0; i < n; i++)
+        if (!strchr("0123456789+-.eE", buf[i]))
+            return TL_EINVAL;
+    char *end = NULL;
+    double v = strtod(buf, &end);
+    if (end == buf || *end != '\0' || !isfinite(v))
+        return TL_EINVAL;
+    *out = v;
+    return TL_OK;
+}

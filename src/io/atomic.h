@@ -1,0 +1,28 @@
+/* trajlab: files written whole or not at all.
+ *
+ * tl_atomic_open() creates a temporary file beside the target; the data
+ * become visible under the target name only at tl_atomic_commit(), by
+ * rename(2), after a successful flush and fsync. tl_atomic_abort()
+ * removes the temporary file. A crash leaves at most a ".tmp" file. */
+#ifndef TL_ATOMIC_H
+#define TL_ATOMIC_H
+
+#include <stdio.h>
+
+typedef struct tl_atomic {
+    FILE *fp;
+    char path[4096];
+    char tmp[4096];
+} tl_atomic;
+
+/* Returns 0 and a writable a->fp, or -1 with errno set. */
+int tl_atomic_open(tl_atomic *a, const char *path);
+/* Flushes, syncs and renames; on any failure removes the temporary file
+ * and returns -1 with errno set. */
+int tl_atomic_commit(tl_atomic *a);
+void tl_atomic_abort(tl_atomic *a);
+
+/* Creates dir and its parents (mode 0777 & umask); 0 on success. */
+int tl_mkdir_p(const char *dir);
+
+#endif
