@@ -2,6 +2,7 @@
 # fragment next to its sources; this file ties them together.
 ACLOCAL_AMFLAGS = -I m4
 ARFLAGS = cr
+AM_DISTCHECK_CONFIGURE_FLAGS = --enable-werror
 
 AM_CPPFLAGS = -I$(top_srcdir)/src -I$(top_srcdir)/src/engine -DTL_DATADIR='"$(pkgdatadir)"'
 AM_CFLAGS = $(TL_CFLAGS)
@@ -11,6 +12,8 @@ bin_PROGRAMS =
 noinst_LIBRARIES =
 check_PROGRAMS =
 noinst_PROGRAMS =
+EXTRA_PROGRAMS =
+BENCHES =
 TESTS =
 EXTRA_DIST =
 CLEANFILES =
@@ -32,11 +35,23 @@ include $(srcdir)/src/engine/base.am
 include $(srcdir)/src/engine/core.am
 include $(srcdir)/src/engine/ode.am
 include $(srcdir)/src/engine/problems.am
+include $(srcdir)/src/engine/problems/ch1.am
+include $(srcdir)/src/engine/problems/ch4.am
 include $(srcdir)/src/io/io.am
+include $(srcdir)/src/app/app.am
 include $(srcdir)/src/render/render.am
+include $(srcdir)/src/ui/ui.am
 include $(srcdir)/src/cli/cli.am
 include $(srcdir)/tests/tests.am
 include $(srcdir)/bench/bench.am
 
 EXTRA_DIST += tools/bootstrap tools/test tests/tap.sh tests/check_tap.h README.md .ci/run doc
 dist_man_MANS = man/trajlab.1
+
+# Data: variant tables and the coastline outline, installed under pkgdatadir.
+variantsdir = $(pkgdatadir)/variants
+dist_variants_DATA = share/variants/groundtrack.csv share/variants/ascent.csv \
+	share/variants/transfer.csv share/variants/navigation.csv \
+	share/variants/navigation_construction.csv share/variants/entry.csv
+mapsdir = $(pkgdatadir)/maps
+dist_maps_DATA = share/maps/ne_110m_land_outlines.txt

@@ -1,1 +1,128 @@
-int main(void){return 0;}
+/* trajlab: entry point and the subcommand table. */
+#include <config.h>
+
+#include <getopt.h>
+#include <locale.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/cli.h"
+
+static int cmd_help(int argc, char **argv);
+
+static const cli_cmd commands[] = {
+    {"list", "[--json]", "list the problems (lab works and computer tasks)", cmd_list},
+    {"variants", "ID [--json]", "list the variants of a problem", cmd_variants},
+    {"show", "ID [--variant N] [--json]", "show a problem's parameters with values and units",
+     cmd_show},
+    {"run", "ID [--variant N] [--set NAME=VALUE]... [--method book|accurate] [--out DIR] "
+            "[--format png|svg|pdf] [--json]",
+     "run a problem; print the summary; write CSV and figures with --out", cmd_run},
+    {"help", "", "show this help", cmd_help},
+};
+
+int cli_fail(int status, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fputs("trajlab: ", stderr);
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+    va_end(ap);
+    return status;
+}
+
+int cli_usage_error(const char *cmd)
+{
+    fprintf(stderr, "Try 'trajlab %s --help' for more information.\n", cmd);
+    return EXIT_USAGE;
+}
+
+static void usage(FILE *f)
+{
+    fprintf(f, "Usage: trajlab [COMMAND [ARGS]...]\n"
+               "Spacecraft trajectory labs of Savinov (2007): computations and figures.\n"
+               "With no command, start the terminal interface.\n\nCommands:\n");
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        fprintf(f, "  %-9s %s\n            %s\n", commands[i].name, commands[i].args,
+                commands[i].summary);
+    fprintf(f, "\nOptions:\n"
+               "  -h, --help     display this help and exit\n"
+               "  -V, --version  output version information and exit\n\n"
+               "Environment:\n"
+               "  TRAJLAB_DATA   directory of the data (variants/, maps/); default %s\n\n"
+               "Exit status: 0 success, 1 the computation cannot be done, "
+               "2 usage error or invalid parameter.\n",
+            TL_DATADIR);
+}
+
+static int cmd_help(int argc, char **argv)
+{
+    (void)argc;
+    (void)argv;
+    usage(stdout);
+    return EXIT_OK;
+}
+
+static int version(void)
+{
+    printf("%s\n"
+           "Copyright (C) 2026 the trajlab authors.\n"
+           "Models and variants: Yu. G. Savinov, Analysis and optimization of spacecraft\n"
+           "trajectories (2007). Coastlines: Natural Earth (public domain).\n",
+           PACKAGE_STRING);
+    return EXIT_OK;
+}
+
+/* A failed write to stdout (a full disk, a closed pipe) must fail the run. */
+static int close_stdout(int status)
+{
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, "trajlab: write error on standard output\n");
+        return status == EXIT_OK ? EXIT_COMPUTE : status;
+    }
+    return status;
+}
+
+static int no_command(void)
+{
+    /* The terminal interface comes with its own issue; until then the
+     * bare command shows what there is and how to run it. */
+    printf("trajlab %s: the terminal interface is not built yet; the batch commands work.\n\n",
+           PACKAGE_VERSION);
+    char *argv[] = {"list", NULL};
+    int st = cmd_list(1, argv);
+    printf("\nExample: trajlab run groundtrack --variant 7 --out trajlab-out\n"
+           "More: trajlab --help\n");
+    return st;
+}
+
+static int dispatch(int argc, char **argv)
+{
+    if (argc < 2)
+        return no_command();
+    const char *a = argv[1];
+    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0)
+        return cmd_help(0, NULL);
+    if (strcmp(a, "--version") == 0 || strcmp(a, "-V") == 0)
+        return version();
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        if (strcmp(a, commands[i].name) == 0)
+            return commands[i].fn(argc - 1, argv + 1);
+    if (a[0] == '-')
+        cli_fail(EXIT_USAGE, "unrecognized option '%s'", a);
+    else
+        cli_fail(EXIT_USAGE, "unknown command '%s'", a);
+    fprintf(stderr, "Try 'trajlab --help' for more information.\n");
+    return EXIT_USAGE;
+}
+
+int main(int argc, char **argv)
+{
+    setlocale(LC_ALL, "");
+    /* numbers are read and written with a decimal point in every locale */
+    setlocale(LC_NUMERIC, "C");
+    return close_stdout(dispatch(argc, argv));
+}

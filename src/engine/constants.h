@@ -44,4 +44,11 @@
 #define TL_JD_J2000 2451545.0
 #define TL_DAYS_PER_CENTURY 36525.0
 
+/* Task 1.4 step 4 (L392): S = S0 + omega_c t; omega_c is not defined in the
+ * text, read as the ratio of sidereal to solar (UT1) time (IAU 1982). */
+#define TL_SIDEREAL_RATIO 1.00273790935
+
+/* Speed of sound a = 20.0463 sqrt(T) m/s, T in K (L502). */
+#define TL_SOUND_K 20.0463
+
 #endif

@@ -21,12 +21,37 @@ typedef enum tl_fig_kind {
 #define TL_FIG_MAX_CURVES 8
 #define TL_FIG_MAX_MARKS 8
 
+/* How a curve is drawn (appended for src/render/; 0 keeps the default). */
+typedef enum tl_curve_style {
+    TL_CURVE_AUTO = 0, /* a line; a step line in TL_FIG_STEP figures */
+    TL_CURVE_LINE,     /* straight segments between points */
+    TL_CURVE_STEP,     /* y held until the next x (post steps) */
+    TL_CURVE_POINTS,   /* markers only */
+    TL_CURVE_DASHED    /* dashed black line: a switching curve, a guide */
+} tl_curve_style;
+
 typedef struct tl_fig_curve {
     const char *series; /* series name in the result */
     const char *x;      /* column names */
     const char *y;
     const char *label;  /* legend text; NULL takes the column label */
     int right_axis;     /* 1: plot against the second y axis */
+    /* Appended for src/render/ (all optional, zero/NULL = unused): */
+    tl_curve_style style;
+    /* Heat map: column of values (coverage in [0, 1]) on a regular x/y
+     * grid; each row is one cell centred at (x, y). The curve is then
+     * drawn as a colour layer under everything else, with a colour bar. */
+    const char *z;
+    /* A conic r = p / (1 + e cos nu) drawn at angle omega + nu in the
+     * plane (TL_FIG_ORBIT), instead of a series: names of summary values
+     * holding p (SI length), e, and omega (rad; NULL = 0). series, x and y
+     * may then be NULL. nu_from / nu_to (summary names, rad) draw an arc
+     * only; NULL draws the whole ellipse (or hyperbola branch). */
+    const char *conic_p;
+    const char *conic_e;
+    const char *conic_omega;
+    const char *conic_nu_from;
+    const char *conic_nu_to;
 } tl_fig_curve;
 
 /* A marked event: a vertical line at x = summary value `summary`, or a
@@ -34,6 +59,14 @@ typedef struct tl_fig_curve {
 typedef struct tl_fig_mark {
     const char *summary; /* name of a summary value holding x, or NULL */
     const char *label;
+    /* Appended for src/render/: with y set, the mark is a labelled point at
+     * (summary, y); with x2 and y2 also set, an arrow (an impulse) from
+     * that point to (x2, y2). All are names of summary values in SI, in
+     * the units of the first curve's x and y columns. */
+    const char *y;
+    const char *x2;
+    const char *y2;
+    size_t curve; /* start marks: which curve's first row (default 0) */
 } tl_fig_mark;
 
 typedef struct tl_figure_def {
@@ -50,6 +83,12 @@ typedef struct tl_figure_def {
     const char *group_by;
     size_t nmarks;
     tl_fig_mark marks[TL_FIG_MAX_MARKS];
+    /* Appended for src/render/ (optional): */
+    const char *threshold;   /* summary value: y of a horizontal threshold
+                                line (n_min of a step plot), left axis */
+    const char *body_radius; /* summary value: radius (SI length) of the
+                                central body disc of an orbit sketch */
+    const char *body_label;  /* text beside the disc, e.g. "Earth" */
 } tl_figure_def;
 
 #endif

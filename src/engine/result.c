@@ -1,5 +1,7 @@
 #include "result.h"
 
+#include <stdarg.h>
+#include <stdio.h> /* vsnprintf into memory only */
 #include <string.h>
 
 void tl_result_init(tl_result *r)
@@ -85,4 +87,14 @@ tl_series *tl_result_series(const tl_result *r, const char *name)
         if (strcmp(r->series[i]->name, name) == 0)
             return r->series[i];
     return NULL;
+}
+
+tl_status tl_result_fail(tl_result *r, tl_status code, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    r->status = code;
+    vsnprintf(r->message, sizeof r->message, fmt, ap);
+    va_end(ap);
+    return code;
 }

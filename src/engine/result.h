@@ -52,6 +52,13 @@ void tl_result_text(tl_result *r, const char *name, const char *label,
 /* Takes ownership of s. TL_ENOMEM (and frees s) if the table is full. */
 tl_status tl_result_add_series(tl_result *r, tl_series *s);
 
+/* Marks the run failed: sets status and message; returns code. */
+tl_status tl_result_fail(tl_result *r, tl_status code, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
 const tl_summary_item *tl_result_find(const tl_result *r, const char *name);
 tl_series *tl_result_series(const tl_result *r, const char *name);
 

@@ -1,0 +1,190 @@
+#include <config.h>
+
+#include "app/app.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "io/atomic.h"
+#include "render/render.h"
+
+#ifndef TL_DATADIR
+#define TL_DATADIR "/usr/local/share/trajlab"
+#endif
+
+const char *tl_datadir(void)
+{
+    const char *d = getenv("TRAJLAB_DATA");
+    return d && *d ? d : TL_DATADIR;
+}
+
+tl_status tl_app_values(const tl_problem *p, const tl_variants *v, size_t n,
+                        double *shown, tl_error *err)
+{
+    if (n == 0) {
+        for (size_t i = 0; i < p->nparams; i++)
+            shown[i] = p->params[i].def;
+        return TL_OK;
+    }
+    const double *row = tl_variant_row(v, n);
+    if (!row) {
+        if (v->count == 0)
+            return tl_error_set(err, TL_EINVAL, "variant = %zu: %s has no variant table",
+                                n, p->id);
+        return tl_error_set(err, TL_EINVAL,
+                            "variant = %zu is out of range: allowed 1 <= variant <= %zu",
+                            n, v->count);
+    }
+    memcpy(shown, row, p->nparams * sizeof *shown);
+    return TL_OK;
+}
+
+tl_status tl_app_set(const tl_problem *p, double *shown, const char *assignment,
+                     tl_error *err)
+{
+    const char *eq = strchr(assignment, '=');
+    char name[64];
+    size_t n = eq ? (size_t)(eq - assignment) : 0;
+    if (!eq || n == 0 || n >= sizeof name)
+        return tl_error_set(err, TL_EINVAL, "--set %s: expected NAME=VALUE", assignment);
+    memcpy(name, assignment, n);
+    name[n] = '\0';
+    int k = tl_param_find(p->params, p->nparams, name);
+    if (k < 0) {
+        char known[512] = "";
+        for (size_t i = 0; i < p->nparams; i++) {
+            size_t used = strlen(known);
+            snprintf(known + used, sizeof known - used, "%s%s", i ? ", " : "",
+                     p->params[i].name);
+        }
+        return tl_error_set(err, TL_EINVAL, "unknown parameter \"%s\" for %s; known: %s",
+                            name, p->id, known);
+    }
+    double v;
+    if (tl_parse_number(eq + 1, &v) != TL_OK) {
+        char range[96];
+        tl_param_range_text(&p->params[k], range, sizeof range);
+        return tl_error_set(err, TL_EINVAL, "%s = \"%s\" is not a number: allowed %s",
+                            name, eq + 1, range);
+    }
+    if (tl_param_check(&p->params[k], v, err) != TL_OK)
+        return TL_EINVAL;
+    shown[k] = v;
+    return TL_OK;
+}
+
+void tl_app_basename(const tl_problem *p, size_t n, char *buf, size_t len)
+{
+    if (n)
+        snprintf(buf, len, "%s-v%zu", p->id, n);
+    else
+        snprintf(buf, len, "%s-custom", p->id);
+}
+
+static void csv_header_cell(FILE *f, const tl_column *c, int first)
+{
+    fprintf(f, "%s%s", first ? "" : ",", c->name);
+    if (c->unit && c->unit[0])
+        fprintf(f, " [%s]", c->unit);
+}
+
+tl_status tl_write_series_csv(const tl_series *s, const char *path, tl_error *err)
+{
+    tl_atomic a;
+    if (tl_atomic_open(&a, path) != 0)
+        return tl_error_set(err, TL_EINFEASIBLE, "%s: %s", path, strerror(errno));
+    for (size_t c = 0; c < s->ncols; c++)
+        csv_header_cell(a.fp, &s->cols[c], c == 0);
+    fputc('\n', a.fp);
+    for (size_t r = 0; r < s->nrows; r++) {
+        for (size_t c = 0; c < s->ncols; c++)
+            fprintf(a.fp, "%s%.10g", c ? "," : "", tl_series_shown(s, r, c));
+        fputc('\n', a.fp);
+    }
+    if (tl_atomic_commit(&a) != 0)
+        return tl_error_set(err, TL_EINFEASIBLE, "%s: %s", path, strerror(errno));
+    return TL_OK;
+}
+
+/* PNG metadata: problem, variant, every parameter, the version. */
+typedef struct meta_buf {
+    tl_meta items[4];
+    char variant[32];
+    char params[2048];
+} meta_buf;
+
+static void build_meta(const tl_problem *p, size_t n, const double *shown, meta_buf *m)
+{
+    size_t used = 0;
+    m->params[0] = '\0';
+    for (size_t i = 0; i < p->nparams && used < sizeof m->params; i++) {
+        const tl_param_def *d = &p->params[i];
+        int w = snprintf(m->params + used, sizeof m->params - used, "%s%s=%.10g%s%s",
+                         i ? "; " : "", d->name, shown[i], d->unit[0] ? " " : "", d->unit);
+        if (w > 0)
+            used += (size_t)w;
+    }
+    snprintf(m->variant, sizeof m->variant, "%zu", n);
+    m->items[0] = (tl_meta){"Software", PACKAGE_STRING};
+    m->items[1] = (tl_meta){"trajlab:problem", p->id};
+    m->items[2] = (tl_meta){"trajlab:variant", n ? m->variant : "custom"};
+    m->items[3] = (tl_meta){"trajlab:parameters", m->params};
+}
+
+static tl_status export_figures(const tl_problem *p, const tl_result *res, size_t n,
+                                const double *shown, const char *dir, const char *base,
+                                const char *format, tl_export_list *out, tl_error *err)
+{
+    tl_render_opts ro;
+    tl_render_opts_default(&ro);
+    if (tl_format_parse(format, &ro.format, err) != TL_OK)
+        return TL_EINVAL;
+    meta_buf meta;
+    build_meta(p, n, shown, &meta);
+    ro.meta = meta.items;
+    ro.nmeta = 4;
+    tl_polylines coast = {0};
+    int have_coast = 0;
+    tl_status st = TL_OK;
+    for (size_t f = 0; f < p->nfigures && st == TL_OK; f++) {
+        if (p->figures[f].kind == TL_FIG_MAP && !have_coast) {
+            char cpath[4096];
+            snprintf(cpath, sizeof cpath, "%s/maps/ne_110m_land_outlines.txt", tl_datadir());
+            if ((st = tl_polylines_load(cpath, &coast, err)) != TL_OK)
+                break;
+            have_coast = 1;
+            ro.coast = &coast;
+        }
+        char *path = out->paths[out->count];
+        snprintf(path, sizeof out->paths[0], "%s/%s-%s.%s", dir, base, p->figures[f].id,
+                 tl_format_ext(ro.format));
+        if ((st = tl_render_file(&p->figures[f], res, &ro, path, err)) == TL_OK)
+            out->count++;
+    }
+    if (have_coast)
+        tl_polylines_free(&coast);
+    return st;
+}
+
+tl_status tl_app_export(const tl_problem *p, const tl_result *res, size_t n,
+                        const double *shown, const char *dir, const char *format,
+                        tl_export_list *out, tl_error *err)
+{
+    char base[128];
+    out->count = 0;
+    if (tl_mkdir_p(dir) != 0)
+        return tl_error_set(err, TL_EINFEASIBLE, "%s: cannot create the directory: %s",
+                            dir, strerror(errno));
+    tl_app_basename(p, n, base, sizeof base);
+    if (res->nseries > 0) {
+        char *path = out->paths[out->count];
+        snprintf(path, sizeof out->paths[0], "%s/%s.csv", dir, base);
+        tl_status st = tl_write_series_csv(res->series[0], path, err);
+        if (st != TL_OK)
+            return st;
+        out->count++;
+    }
+    return export_figures(p, res, n, shown, dir, base, format, out, err);
+}

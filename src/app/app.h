@@ -1,0 +1,43 @@
+/* trajlab: what the CLI and the terminal interface share: finding the
+ * data, building a parameter set from a variant and edits, exporting a
+ * result (CSV and figures) into a directory. */
+#ifndef TL_APP_H
+#define TL_APP_H
+
+#include <stddef.h>
+
+#include "engine/problem.h"
+#include "io/variants.h"
+
+/* The data directory: $TRAJLAB_DATA if set and not empty, else the
+ * installed pkgdatadir. */
+const char *tl_datadir(void);
+
+/* Shown values of variant n (1-based) of the table, or the schema defaults
+ * when n == 0. TL_EINVAL names the valid range of n. */
+tl_status tl_app_values(const tl_problem *p, const tl_variants *v, size_t n,
+                        double *shown, tl_error *err);
+
+/* Applies one "NAME=VALUE" edit (shown units) with full validation. */
+tl_status tl_app_set(const tl_problem *p, double *shown, const char *assignment,
+                     tl_error *err);
+
+/* The base of exported file names: "<id>-v<N>", or "<id>-custom" for n == 0. */
+void tl_app_basename(const tl_problem *p, size_t n, char *buf, size_t len);
+
+typedef struct tl_export_list {
+    size_t count;
+    char paths[16][4096];
+} tl_export_list;
+
+/* Writes dir/<base>.csv (main series, names and units in the header) and
+ * dir/<base>-<figure>.<fmt> for every figure. Each file is written whole
+ * or not at all. format is "png", "svg" or "pdf". */
+tl_status tl_app_export(const tl_problem *p, const tl_result *res, size_t n,
+                        const double *shown, const char *dir, const char *format,
+                        tl_export_list *out, tl_error *err);
+
+/* Writes one series as CSV (shown units) through an atomic file. */
+tl_status tl_write_series_csv(const tl_series *s, const char *path, tl_error *err);
+
+#endif

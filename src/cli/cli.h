@@ -1,0 +1,44 @@
+/* trajlab CLI: one function per subcommand, registered in main.c. */
+#ifndef TL_CLI_H
+#define TL_CLI_H
+
+#include "engine/problem.h"
+#include "io/variants.h"
+
+/* Exit statuses (GNU style). */
+enum { EXIT_OK = 0, EXIT_COMPUTE = 1, EXIT_USAGE = 2 };
+
+typedef struct cli_cmd {
+    const char *name;
+    const char *args;    /* synopsis of the arguments */
+    const char *summary; /* one line for --help */
+    int (*fn)(int argc, char **argv);
+} cli_cmd;
+
+int cmd_list(int argc, char **argv);
+int cmd_variants(int argc, char **argv);
+int cmd_show(int argc, char **argv);
+int cmd_run(int argc, char **argv);
+
+/* Prints "trajlab: message" to stderr and returns status. */
+int cli_fail(int status, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/* The problem called id, or NULL after printing the known ids. */
+const tl_problem *cli_problem(const char *id);
+
+/* Loads the problem's variants; prints the error and returns nonzero on
+ * failure (a damaged file is a usage error: exit 2). */
+int cli_variants(const tl_problem *p, tl_variants *v);
+
+/* Parses a variant number; prints an error and returns -1 if it is not a
+ * positive whole number. */
+long cli_variant_number(const char *text);
+
+/* Reports unknown options and missing arguments the getopt way. */
+int cli_usage_error(const char *cmd);
+
+#endif

@@ -1,0 +1,221 @@
+/* trajlab run: one computation, its summary, and optionally its files. */
+#include <getopt.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "app/app.h"
+#include "cli/cli.h"
+#include "cli/json.h"
+
+#define MAX_SETS 64
+
+typedef struct run_args {
+    const char *id;
+    long variant; /* -1: not given */
+    const char *sets[MAX_SETS];
+    size_t nsets;
+    tl_method method;
+    const char *out;
+    const char *format;
+    int json;
+} run_args;
+
+static int run_help(void)
+{
+    printf("Usage: trajlab run ID [OPTION]...\n"
+           "Run problem ID with the values of a variant and the edits given.\n\n"
+           "  -v, --variant N        take the values of variant N (default 1, if the\n"
+           "                         problem has a variant table)\n"
+           "  -s, --set NAME=VALUE   change one parameter (in the units of 'trajlab show')\n"
+           "  -m, --method METHOD    accurate (default: Newton, CVODE) or book (the\n"
+           "                         book's own iteration or RK4)\n"
+           "  -o, --out DIR          write DIR/ID-vN.csv and the figures there\n"
+           "  -f, --format FMT       figure format: png (default), svg, pdf\n"
+           "  -j, --json             print one JSON object instead of the summary\n"
+           "  -h, --help             display this help and exit\n");
+    return 1;
+}
+
+static int parse_method(const char *s, tl_method *m)
+{
+    if (strcmp(s, "accurate") == 0)
+        *m = TL_METHOD_ACCURATE;
+    else if (strcmp(s, "book") == 0)
+        *m = TL_METHOD_BOOK;
+    else
+        return cli_fail(-1, "--method \"%s\": allowed book, accurate", s);
+    return 0;
+}
+
+static int parse_run_args(int argc, char **argv, run_args *a)
+{
+    static const struct option opts[] = {
+        {"variant", required_argument, NULL, 'v'}, {"set", required_argument, NULL, 's'},
+        {"method", required_argument, NULL, 'm'},  {"out", required_argument, NULL, 'o'},
+        {"format", required_argument, NULL, 'f'},  {"json", no_argument, NULL, 'j'},
+        {"help", no_argument, NULL, 'h'},          {NULL, 0, NULL, 0},
+    };
+    memset(a, 0, sizeof *a);
+    a->variant = -1;
+    a->format = "png";
+    int c;
+    optind = 1;
+    while ((c = getopt_long(argc, argv, "v:s:m:o:f:jh", opts, NULL)) != -1) {
+        switch (c) {
+        case 'v':
+            if ((a->variant = cli_variant_number(optarg)) < 0)
+                return -1;
+            break;
+        case 's':
+            if (a->nsets == MAX_SETS)
+                return cli_fail(-1, "--set: at most %d edits", MAX_SETS);
+            a->sets[a->nsets++] = optarg;
+            break;
+        case 'm':
+            if (parse_method(optarg, &a->method) != 0)
+                return -1;
+            break;
+        case 'o': a->out = optarg; break;
+        case 'f': a->format = optarg; break;
+        case 'j': a->json = 1; break;
+        case 'h': return run_help();
+        default: cli_usage_error("run"); return -1;
+        }
+    }
+    if (strcmp(a->format, "png") && strcmp(a->format, "svg") && strcmp(a->format, "pdf"))
+        return cli_fail(-1, "--format \"%s\": allowed png, svg, pdf", a->format);
+    if (argc - optind != 1) {
+        cli_fail(-1, "run: expected one problem ID");
+        cli_usage_error("run");
+        return -1;
+    }
+    a->id = argv[optind];
+    return 0;
+}
+
+static void print_value(FILE *f, const tl_summary_item *it, int json)
+{
+    if (it->kind == TL_VAL_NUMBER)
+        json ? json_num(f, it->value / it->scale) : (void)fprintf(f, "%.10g", it->value / it->scale);
+    else if (it->kind == TL_VAL_BOOL)
+        fputs(it->value != 0.0 ? (json ? "true" : "yes") : (json ? "false" : "no"), f);
+    else
+        json ? json_str(f, it->text) : (void)fputs(it->text ? it->text : "", f);
+}
+
+static void print_text(const tl_problem *p, long n, const tl_result *res,
+                       const tl_export_list *files)
+{
+    printf("%s, %s%ld: %s\n", p->id, n ? "variant " : "custom values", n ? n : 0, p->title);
+    if (res->status != TL_OK)
+        return;
+    if (res->method)
+        printf("method: %s\n", res->method);
+    for (size_t i = 0; i < res->nsummary; i++) {
+        const tl_summary_item *it = &res->summary[i];
+        printf("  %-44s ", it->label);
+        print_value(stdout, it, 0);
+        printf("%s%s\n", it->kind == TL_VAL_NUMBER && it->unit[0] ? " " : "",
+               it->kind == TL_VAL_NUMBER ? it->unit : "");
+    }
+    for (size_t i = 0; i < files->count; i++)
+        printf("wrote %s\n", files->paths[i]);
+}
+
+static void print_json(const tl_problem *p, long n, const double *shown,
+                       const tl_result *res, const tl_export_list *files)
+{
+    printf("{\"problem\": ");
+    json_str(stdout, p->id);
+    printf(", \"variant\": ");
+    n ? printf("%ld", n) : printf("null");
+    printf(", \"inputs\": {");
+    for (size_t k = 0; k < p->nparams; k++) {
+        printf("%s", k ? ", " : "");
+        json_key(stdout, p->params[k].name);
+        printf("{\"value\": ");
+        json_num(stdout, shown[k]);
+        printf(", \"unit\": ");
+        json_str(stdout, p->params[k].unit);
+        printf("}");
+    }
+    printf("}, \"results\": {");
+    for (size_t i = 0; i < res->nsummary; i++) {
+        const tl_summary_item *it = &res->summary[i];
+        printf("%s", i ? ", " : "");
+        json_key(stdout, it->name);
+        printf("{\"value\": ");
+        print_value(stdout, it, 1);
+        printf(", \"unit\": ");
+        json_str(stdout, it->kind == TL_VAL_NUMBER ? it->unit : "");
+        printf("}");
+    }
+    printf("}, \"status\": ");
+    json_str(stdout, res->status == TL_OK ? "ok" : tl_status_name(res->status));
+    printf(", \"message\": ");
+    json_str(stdout, res->message);
+    printf(", \"method\": ");
+    json_str(stdout, res->method);
+    printf(", \"files\": [");
+    for (size_t i = 0; i < files->count; i++) {
+        printf("%s", i ? ", " : "");
+        json_str(stdout, files->paths[i]);
+    }
+    printf("]}\n");
+}
+
+/* Values from the variant (or defaults), then the edits in order. */
+static int build_values(const tl_problem *p, run_args *a, double *shown)
+{
+    tl_variants v;
+    if (cli_variants(p, &v) != 0)
+        return -1;
+    if (a->variant < 0)
+        a->variant = v.count ? 1 : 0;
+    tl_error err;
+    tl_status st = tl_app_values(p, &v, (size_t)a->variant, shown, &err);
+    tl_variants_free(&v);
+    for (size_t i = 0; st == TL_OK && i < a->nsets; i++)
+        st = tl_app_set(p, shown, a->sets[i], &err);
+    if (st != TL_OK)
+        return cli_fail(-1, "%s", err.msg);
+    return 0;
+}
+
+static int exit_status(tl_status st)
+{
+    if (st == TL_OK)
+        return EXIT_OK;
+    return st == TL_EINVAL ? EXIT_USAGE : EXIT_COMPUTE;
+}
+
+int cmd_run(int argc, char **argv)
+{
+    run_args a;
+    int r = parse_run_args(argc, argv, &a);
+    if (r)
+        return r > 0 ? EXIT_OK : EXIT_USAGE;
+    const tl_problem *p = cli_problem(a.id);
+    double shown[TL_MAX_PARAMS];
+    if (!p || build_values(p, &a, shown) != 0)
+        return EXIT_USAGE;
+    tl_result res;
+    tl_result_init(&res);
+    tl_run_opts opts = {.method = a.method};
+    tl_status st = tl_problem_run(p, shown, &opts, &res);
+    tl_export_list files = {0};
+    if (st == TL_OK && a.out) {
+        tl_error err;
+        st = tl_app_export(p, &res, (size_t)a.variant, shown, a.out, a.format, &files, &err);
+        if (st != TL_OK)
+            tl_result_fail(&res, st, "%s", err.msg);
+    }
+    if (a.json)
+        print_json(p, a.variant, shown, &res, &files);
+    else
+        print_text(p, a.variant, &res, &files);
+    if (st != TL_OK)
+        cli_fail(0, "%s", res.message);
+    tl_result_free(&res);
+    return exit_status(st);
+}

@@ -1,0 +1,219 @@
+/* groundtrack: LAB 2 «Расчет трассы искусственного спутника Земли»,
+ * section 2.4 of the book, 20 variants (share/variants/groundtrack.csv).
+ *
+ * Method (the lab's methodological notes, L1487-L1516):
+ *   1. orbit parameters r_a, r_p (2.20)-(2.21), a (2.24), T (2.47);
+ *   2. for t_k = k dt, dt = 0.01 T, over 3 T:
+ *      E_k from Kepler's equation (2.45)/(2.46) (book: fixed-point
+ *      iteration from E_{k-1} to 1e-3; accurate: Newton to 1e-12),
+ *      eta from (2.42), r from (2.16),
+ *      X, Y, Z from (2.52) with delta = 15 deg * S0[h] + omega_e t - Omega,
+ *      latitude and longitude from (2.54).
+ */
+#include <math.h>
+#include <stdlib.h>
+
+#include "constants.h"
+#include "frames.h"
+#include "kepler.h"
+#include "problem.h"
+
+enum { P_RAAN, P_INCL, P_ARGP, P_P, P_E, P_NU0, P_S0, P_PERIODS, P_STEP, NP };
+
+#define MAX_POINTS 1000000
+
+static const tl_param_def params[NP] = {
+    [P_RAAN] = {"raan", "longitude of the ascending node", "Ω", "deg", TL_DEG2RAD,
+                120, 0, 360, TL_P_KEY, "raan_deg"},
+    [P_INCL] = {"i", "inclination", "i", "deg", TL_DEG2RAD, 28, 0, 180, TL_P_KEY,
+                "incl_deg"},
+    [P_ARGP] = {"argp", "argument of perigee", "ω", "deg", TL_DEG2RAD, 30, 0, 360,
+                TL_P_KEY, "argp_deg"},
+    [P_P] = {"p", "focal parameter", "p", "km", 1e3, 8000, 0, 1e6,
+             TL_P_MIN_OPEN | TL_P_KEY, "p_km"},
+    [P_E] = {"e", "eccentricity", "e", "", 1.0, 0.18, 0, 1, TL_P_MAX_OPEN | TL_P_KEY, "e"},
+    [P_NU0] = {"eta0", "initial true anomaly", "η0", "deg", TL_DEG2RAD, 10, -360, 360,
+               TL_P_KEY, "nu0_deg"},
+    [P_S0] = {"s0", "initial Greenwich sidereal time", "S0", "h", TL_HOUR_S, 21, 0, 24,
+              TL_P_KEY, "s0_h"},
+    [P_PERIODS] = {"periods", "observation interval, in periods", "", "T", 1.0, 3, 0,
+                   100, TL_P_MIN_OPEN, NULL},
+    [P_STEP] = {"step", "time step, as a fraction of the period", "Δt", "T", 1.0, 0.01,
+                0, 1, TL_P_MIN_OPEN, NULL},
+};
+
+static const tl_column track_cols[] = {
+    {"t", "time t", "s", 1.0},
+    {"E", "eccentric anomaly E", "rad", 1.0},
+    {"eta", "true anomaly η", "deg", TL_DEG2RAD},
+    {"r", "radius r", "km", 1e3},
+    {"X", "X", "km", 1e3},
+    {"Y", "Y", "km", 1e3},
+    {"Z", "Z", "km", 1e3},
+    {"lat", "latitude φ", "deg", TL_DEG2RAD},
+    {"lon", "longitude λ", "deg", TL_DEG2RAD},
+    {"rev", "revolution", "", 1.0},
+};
+enum { C_T, C_E, C_ETA, C_R, C_X, C_Y, C_Z, C_LAT, C_LON, C_REV, NC };
+
+/* The orbit and the observation grid, all SI. */
+typedef struct orbit {
+    double raan, incl, argp, p, e, eta0, s0_angle;
+    double rp, ra, a, T, n, E0;
+    double dt;
+    long npoints;
+} orbit;
+
+static void orbit_from_params(const double *si, orbit *o)
+{
+    o->raan = si[P_RAAN];
+    o->incl = si[P_INCL];
+    o->argp = si[P_ARGP];
+    o->p = si[P_P];
+    o->e = si[P_E];
+    o->eta0 = si[P_NU0];
+    /* S0 is given in hours of sidereal time: the angle is 15 deg per hour
+     * (L1412; the book's literal omega_e * S0[s] differs by 0.27 %). */
+    o->s0_angle = si[P_S0] / TL_HOUR_S * 15.0 * TL_DEG2RAD;
+    o->rp = o->p / (1.0 + o->e);                    /* (2.20) */
+    o->ra = o->p / (1.0 - o->e);                    /* (2.21) */
+    o->a = 0.5 * (o->ra + o->rp);                   /* (2.24) */
+    o->T = tl_period(o->a, TL_MU_EARTH);            /* (2.47) */
+    o->n = tl_mean_motion(o->a, TL_MU_EARTH);
+    o->E0 = tl_eccentric_from_true(o->eta0, o->e);  /* (2.42) */
+    o->dt = si[P_STEP] * o->T;
+    o->npoints = (long)floor(si[P_PERIODS] / si[P_STEP] + 1e-9) + 1;
+}
+
+static tl_status check(const double *si, tl_error *err)
+{
+    double pts = floor(si[P_PERIODS] / si[P_STEP] + 1e-9) + 1;
+    if (pts > MAX_POINTS)
+        return tl_error_set(err, TL_EINVAL,
+                            "periods / step = %.0f points: at most %d (raise step or lower periods)",
+                            pts - 1, MAX_POINTS - 1);
+    return TL_OK;
+}
+
+/* (2.52) Earth-fixed coordinates of the satellite at argument of latitude
+ * u and radius r, with delta = S0 angle + omega_e t - Omega. */
+static void earth_fixed(const orbit *o, double r, double u, double t, double xyz[3])
+{
+    double delta = o->s0_angle + TL_OMEGA_EARTH * t - o->raan;
+    double cu = cos(u), su = sin(u), cd = cos(delta), sd = sin(delta);
+    double ci = cos(o->incl), si_ = sin(o->incl);
+    xyz[0] = r * (cu * cd + su * ci * sd);
+    xyz[1] = r * (-cu * sd + su * ci * cd);
+    xyz[2] = r * su * si_;
+}
+
+/* E at time t: the book's iteration (2.46) from E_prev, or Newton on (2.45). */
+static tl_status eccentric_at(const orbit *o, double t, double E_prev, tl_method m,
+                              double *E, tl_error *err)
+{
+    int it = 0;
+    tl_status st;
+    if (m == TL_METHOD_BOOK)
+        st = tl_kepler_book_step(o->n * t, o->e, o->E0, E_prev, 1e-3, E, &it);
+    else
+        st = tl_kepler_solve(o->E0 - o->e * sin(o->E0) + o->n * t, o->e, E_prev,
+                             TL_KEPLER_NEWTON, E, &it);
+    if (st != TL_OK)
+        return tl_error_set(err, st, "Kepler's equation did not converge at t = %.6g s", t);
+    return TL_OK;
+}
+
+static void summarise(const orbit *o, double lat_min, double lat_max, tl_result *res)
+{
+    double shift_west = TL_OMEGA_EARTH * o->T;
+    /* the same shift as an eastward longitude change in (-180, 180] deg */
+    double shift = remainder(-shift_west, TL_TWO_PI);
+    tl_result_number(res, "rp", "perigee radius r_p", "km", 1e3, o->rp);
+    tl_result_number(res, "ra", "apogee radius r_a", "km", 1e3, o->ra);
+    tl_result_number(res, "a", "semi-major axis a", "km", 1e3, o->a);
+    tl_result_number(res, "T_s", "period T", "s", 1.0, o->T);
+    tl_result_number(res, "T_h", "period T", "h", TL_HOUR_S, o->T);
+    tl_result_number(res, "hp", "perigee height h_p = r_p - R", "km", 1e3, o->rp - TL_R_EARTH);
+    tl_result_number(res, "shift_west", "westward shift per revolution ω_e·T", "deg",
+                     TL_DEG2RAD, shift_west);
+    tl_result_number(res, "shift", "longitude change per revolution (east +)", "deg",
+                     TL_DEG2RAD, shift);
+    tl_result_number(res, "lat_min", "lowest latitude", "deg", TL_DEG2RAD, lat_min);
+    tl_result_number(res, "lat_max", "highest latitude", "deg", TL_DEG2RAD, lat_max);
+    tl_result_bool(res, "hits_earth", "the orbit hits the Earth (r_p < R)",
+                   o->rp < TL_R_EARTH);
+}
+
+static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
+{
+    orbit o;
+    orbit_from_params(si, &o);
+    tl_series *s = tl_series_new("track", track_cols, NC);
+    if (tl_result_add_series(res, s) != TL_OK)
+        return tl_result_fail(res, TL_ENOMEM, "out of memory");
+    res->method = opts->method == TL_METHOD_BOOK
+                      ? "book: fixed-point Kepler iteration, tolerance 1e-3"
+                      : "accurate: Newton on Kepler's equation, tolerance 1e-12";
+    long nrev = (long)ceil(si[P_PERIODS] - 1e-9);
+    double E = o.E0, lat_min = HUGE_VAL, lat_max = -HUGE_VAL;
+    tl_error err;
+    for (long k = 0; k < o.npoints; k++) {
+        double t = (double)k * o.dt, row[NC], xyz[3];
+        if (eccentric_at(&o, t, E, opts->method, &E, &err) != TL_OK)
+            return tl_result_fail(res, err.code, "%s", err.msg);
+        double eta = tl_true_from_eccentric(E, o.e);        /* (2.42) */
+        double r = o.p / (1.0 + o.e * cos(eta));             /* (2.16) */
+        earth_fixed(&o, r, o.argp + eta, t, xyz);            /* (2.52) */
+        row[C_T] = t;
+        row[C_E] = E;
+        row[C_ETA] = eta;
+        row[C_R] = r;
+        row[C_X] = xyz[0];
+        row[C_Y] = xyz[1];
+        row[C_Z] = xyz[2];
+        tl_latlon_from_xyz(xyz, &row[C_LAT], &row[C_LON]); /* (2.54) */
+        long rev = (long)floor(t / o.T + 1e-9) + 1;
+        row[C_REV] = (double)(rev > nrev ? nrev : rev);
+        if (row[C_LAT] < lat_min) lat_min = row[C_LAT];
+        if (row[C_LAT] > lat_max) lat_max = row[C_LAT];
+        if (tl_series_append(s, row) != TL_OK)
+            return tl_result_fail(res, TL_ENOMEM, "out of memory");
+        if (opts->progress && k % 1000 == 0 &&
+            opts->progress(opts->progress_ctx, (double)k / (double)o.npoints, k, NAN))
+            return tl_result_fail(res, TL_ECANCEL, "cancelled");
+    }
+    summarise(&o, lat_min, lat_max, res);
+    return TL_OK;
+}
+
+static const tl_figure_def figures[] = {
+    {.id = "map",
+     .title = "Ground track",
+     .kind = TL_FIG_MAP,
+     .xlabel = "longitude λ",
+     .ylabel = "latitude φ",
+     .ncurves = 1,
+     .curves = {{"track", "lon", "lat", "track", 0}},
+     .group_by = "rev",
+     .nmarks = 1,
+     .marks = {{NULL, "start"}}},
+};
+
+const tl_problem tl_problem_groundtrack = {
+    .id = "groundtrack",
+    .chapter = 2,
+    .section = "2.4",
+    .kind = "lab",
+    .title = "Ground track of an Earth satellite",
+    .title_ru = "Расчет трассы искусственного спутника Земли",
+    .about = "Sub-satellite points over a number of periods: Kepler's equation (2.45)-(2.46) "
+             "for E, the true anomaly (2.42), the radius (2.16), Earth-fixed coordinates (2.52) "
+             "and latitude and longitude (2.54); orbit parameters (2.20)-(2.24), (2.47).",
+    .params = params,
+    .nparams = NP,
+    .variant_file = "groundtrack.csv",
+    .check = check,
+    .run = run,
+    .figures = figures,
+    .nfigures = sizeof figures / sizeof figures[0],
+};

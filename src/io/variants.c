@@ -1,0 +1,256 @@
+#include "io/variants.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define MAX_FIELDS 64
+#define MAX_VARIANTS 1000
+
+/* One CSV line split in place at commas (the data pack has no quoting). */
+typedef struct csv_line {
+    size_t n;
+    char *f[MAX_FIELDS];
+} csv_line;
+
+static int split_line(char *s, csv_line *out)
+{
+    out->n = 0;
+    for (;;) {
+        if (out->n == MAX_FIELDS)
+            return -1;
+        out->f[out->n++] = s;
+        char *c = strchr(s, ',');
+        if (!c)
+            return 0;
+        *c = '\0';
+        s = c + 1;
+    }
+}
+
+static char *trim(char *s)
+{
+    while (*s == ' ' || *s == '\t')
+        s++;
+    size_t n = strlen(s);
+    while (n && (s[n - 1] == ' ' || s[n - 1] == '\t' || s[n - 1] == '\r'))
+        s[--n] = '\0';
+    return s;
+}
+
+/* Next line of the buffer: NUL-terminates it and advances *pos. */
+static char *next_line(char *buf, size_t len, size_t *pos)
+{
+    if (*pos >= len)
+        return NULL;
+    char *line = buf + *pos;
+    char *nl = memchr(line, '\n', len - *pos);
+    if (nl) {
+        *nl = '\0';
+        *pos = (size_t)(nl - buf) + 1;
+    } else {
+        *pos = len;
+    }
+    return line;
+}
+
+typedef struct header_map {
+    int col_of_param[TL_MAX_PARAMS]; /* -1: no column, use the default */
+    size_t ncols;
+} header_map;
+
+static tl_status map_header(char *line, const char *fname, const tl_problem *p,
+                            header_map *hm, tl_error *err)
+{
+    csv_line h;
+    if (split_line(line, &h) != 0)
+        return tl_error_set(err, TL_EINVAL, "%s:1: header: more than %d columns",
+                            fname, MAX_FIELDS);
+    for (size_t i = 0; i < h.n; i++)
+        h.f[i] = trim(h.f[i]);
+    if (strcmp(h.f[0], "variant") != 0)
+        return tl_error_set(err, TL_EINVAL,
+                            "%s:1: %s: the first column must be \"variant\"",
+                            fname, h.f[0][0] ? h.f[0] : "(empty)");
+    hm->ncols = h.n;
+    for (size_t k = 0; k < p->nparams; k++) {
+        const char *want = p->params[k].column;
+        hm->col_of_param[k] = -1;
+        if (!want)
+            continue;
+        for (size_t i = 1; i < h.n; i++)
+            if (strcmp(h.f[i], want) == 0) {
+                if (hm->col_of_param[k] >= 0)
+                    return tl_error_set(err, TL_EINVAL, "%s:1: %s: column appears twice",
+                                        fname, want);
+                hm->col_of_param[k] = (int)i;
+            }
+        if (hm->col_of_param[k] < 0)
+            return tl_error_set(err, TL_EINVAL,
+                                "%s:1: %s: missing column (parameter %s)", fname,
+                                want, p->params[k].name);
+    }
+    return TL_OK;
+}
+
+static tl_status parse_row(char *line, size_t lineno, size_t expect_variant,
+                           const char *fname, const tl_problem *p,
+                           const header_map *hm, double *vals, tl_error *err)
+{
+    csv_line r;
+    if (split_line(line, &r) != 0 || r.n != hm->ncols)
+        return tl_error_set(err, TL_EINVAL, "%s:%zu: row: %zu fields, the header has %zu",
+                            fname, lineno, r.n, hm->ncols);
+    double v;
+    if (tl_parse_number(trim(r.f[0]), &v) != TL_OK || v != (double)expect_variant)
+        return tl_error_set(err, TL_EINVAL,
+                            "%s:%zu: variant: \"%s\" should be %zu (variants are numbered in order)",
+                            fname, lineno, trim(r.f[0]), expect_variant);
+    for (size_t k = 0; k < p->nparams; k++) {
+        const tl_param_def *d = &p->params[k];
+        vals[k] = d->def;
+        if (hm->col_of_param[k] < 0)
+            continue;
+        const char *cell = trim(r.f[hm->col_of_param[k]]);
+        if (strchr(cell, ',') || tl_parse_number(cell, &vals[k]) != TL_OK)
+            return tl_error_set(err, TL_EINVAL, "%s:%zu: %s: \"%s\" is not a number",
+                                fname, lineno, d->column, cell);
+        tl_error e;
+        if (tl_param_check(d, vals[k], &e) != TL_OK)
+            return tl_error_set(err, TL_EINVAL, "%s:%zu: %s: %s", fname, lineno,
+                                d->column, e.msg);
+    }
+    return TL_OK;
+}
+
+static int blank(const char *s)
+{
+    return s[strspn(s, " \t\r")] == '\0';
+}
+
+tl_status tl_variants_parse(const char *text, size_t len, const char *fname,
+                            const tl_problem *p, tl_variants *out, tl_error *err)
+{
+    memset(out, 0, sizeof *out);
+    out->nparams = p->nparams;
+    if (memchr(text, '\0', len))
+        return tl_error_set(err, TL_EINVAL, "%s: not a text file (NUL byte)", fname);
+    char *buf = malloc(len + 1);
+    if (!buf)
+        return tl_error_set(err, TL_ENOMEM, "%s: out of memory", fname);
+    memcpy(buf, text, len);
+    buf[len] = '\0';
+    size_t pos = 0, lineno = 1;
+    if (len >= 3 && memcmp(buf, "\xEF\xBB\xBF", 3) == 0)
+        pos = 3; /* a BOM from a spreadsheet */
+    header_map hm = {0};
+    char *line = next_line(buf, len, &pos);
+    tl_status st;
+    if (!line || blank(line)) {
+        st = tl_error_set(err, TL_EINVAL, "%s:1: header: the file is empty", fname);
+        goto fail;
+    }
+    if ((st = map_header(line, fname, p, &hm, err)) != TL_OK)
+        goto fail;
+    while ((line = next_line(buf, len, &pos)) != NULL) {
+        lineno++;
+        if (blank(line))
+            continue;
+        if (out->count == MAX_VARIANTS) {
+            st = tl_error_set(err, TL_EINVAL, "%s:%zu: row: more than %d variants",
+                              fname, lineno, MAX_VARIANTS);
+            goto fail;
+        }
+        double *grown = realloc(out->values, (out->count + 1) * p->nparams * sizeof *grown);
+        if (!grown) {
+            st = tl_error_set(err, TL_ENOMEM, "%s: out of memory", fname);
+            goto fail;
+        }
+        out->values = grown;
+        st = parse_row(line, lineno, out->count + 1, fname, p, &hm,
+                       out->values + out->count * p->nparams, err);
+        if (st != TL_OK)
+            goto fail;
+        out->count++;
+    }
+    if (out->count == 0) {
+        st = tl_error_set(err, TL_EINVAL, "%s:%zu: row: no variants after the header",
+                          fname, lineno);
+        goto fail;
+    }
+    free(buf);
+    return TL_OK;
+fail:
+    free(buf);
+    tl_variants_free(out);
+    return st;
+}
+
+char *tl_read_file(const char *path, size_t *len, tl_error *err)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        tl_error_set(err, TL_EINVAL, "%s: %s", path, strerror(errno));
+        return NULL;
+    }
+    size_t cap = 4096, n = 0;
+    char *buf = malloc(cap);
+    while (buf) {
+        n += fread(buf + n, 1, cap - n - 1, f);
+        if (ferror(f) || feof(f))
+            break;
+        char *g = realloc(buf, cap * 2);
+        if (!g) {
+            free(buf);
+            buf = NULL;
+            break;
+        }
+        buf = g;
+        cap *= 2;
+    }
+    int nomem = !buf;
+    int bad = nomem || ferror(f);
+    int e = errno;
+    fclose(f);
+    if (bad) {
+        free(buf);
+        tl_error_set(err, TL_EINVAL, "%s: %s", path, nomem ? "out of memory" : strerror(e));
+        return NULL;
+    }
+    buf[n] = '\0';
+    *len = n;
+    return buf;
+}
+
+tl_status tl_variants_load(const char *datadir, const tl_problem *p,
+                           tl_variants *out, tl_error *err)
+{
+    memset(out, 0, sizeof *out);
+    out->nparams = p->nparams;
+    if (!p->variant_file)
+        return TL_OK;
+    char path[4096];
+    snprintf(path, sizeof path, "%s/variants/%s", datadir, p->variant_file);
+    size_t len = 0;
+    char *text = tl_read_file(path, &len, err);
+    if (!text)
+        return TL_EINVAL;
+    tl_status st = tl_variants_parse(text, len, path, p, out, err);
+    free(text);
+    return st;
+}
+
+void tl_variants_free(tl_variants *v)
+{
+    free(v->values);
+    v->values = NULL;
+    v->count = 0;
+}
+
+const double *tl_variant_row(const tl_variants *v, size_t n)
+{
+    if (n < 1 || n > v->count)
+        return NULL;
+    return v->values + (n - 1) * v->nparams;
+}

@@ -1,0 +1,39 @@
+/* trajlab: variant tables (share/variants/<id>.csv).
+ *
+ * The file is UTF-8 CSV with a header line; the first column is
+ * "variant" (1, 2, ... in order); every schema parameter with a `column`
+ * must have that column; extra columns (notes, provenance) are allowed
+ * and ignored. Every value is checked against the schema's range. Errors
+ * read "file:line: column: what is wrong".
+ */
+#ifndef TL_VARIANTS_H
+#define TL_VARIANTS_H
+
+#include <stddef.h>
+
+#include "engine/problem.h"
+
+typedef struct tl_variants {
+    size_t count;   /* variants 1..count */
+    size_t nparams; /* = the problem's nparams */
+    double *values; /* count x nparams, shown units; defaults where no column */
+} tl_variants;
+
+/* Pure parser: text of length len, named fname in messages. */
+tl_status tl_variants_parse(const char *text, size_t len, const char *fname,
+                            const tl_problem *p, tl_variants *out, tl_error *err);
+
+/* Reads datadir/variants/<p->variant_file> and parses it. A problem
+ * without a variant file gets count = 0 and no error. */
+tl_status tl_variants_load(const char *datadir, const tl_problem *p,
+                           tl_variants *out, tl_error *err);
+
+void tl_variants_free(tl_variants *v);
+
+/* Values of variant n (1-based), or NULL if out of range. */
+const double *tl_variant_row(const tl_variants *v, size_t n);
+
+/* Reads a whole file into a NUL-terminated buffer (caller frees). */
+char *tl_read_file(const char *path, size_t *len, tl_error *err);
+
+#endif

@@ -1,0 +1,117 @@
+/* trajlab: figures from result data (cairo), no display needed.
+ *
+ * A figure is a tl_figure_def (src/engine/figure.h) applied to a tl_result:
+ * the renderer looks the named series, columns and summary values up in the
+ * result and draws them in the columns' shown units. Output is PNG (written
+ * with libpng, with text metadata and no timestamps), SVG or PDF, always
+ * through tl_atomic_open(): a file is written whole or not at all. The same
+ * input gives the same bytes.
+ *
+ * Sizes: a figure is width_mm x height_mm; a PNG has
+ * round(mm / 25.4 * dpi) pixels per side. SVG and PDF are in points, with
+ * the same layout as the PNG (text and lines scale with dpi the same way).
+ *
+ * Errors: TL_EINVAL with a message naming what is wrong (unknown format,
+ * zero size, an unknown series, column or summary value, an empty series,
+ * no finite data); TL_ENOMEM; TL_ESOLVER when cairo or libpng fail or the
+ * file cannot be written (the message says why). No file is left behind.
+ */
+#ifndef TL_RENDER_H
+#define TL_RENDER_H
+
+#include <stddef.h>
+
+#include "figure.h"
+#include "result.h"
+#include "status.h"
+
+typedef enum tl_format { TL_FMT_PNG = 0, TL_FMT_SVG, TL_FMT_PDF } tl_format;
+
+/* "png", "svg" or "pdf" (case-insensitive) -> *out. TL_EINVAL otherwise,
+ * with a message listing the formats. */
+tl_status tl_format_parse(const char *name, tl_format *out, tl_error *err);
+/* "png", "svg", "pdf": the file-name extension of a format. */
+const char *tl_format_ext(tl_format f);
+
+/* One PNG text chunk: key (1..79 printable Latin letters, digits, spaces
+ * and punctuation) and a UTF-8 value. ASCII values go into tEXt chunks,
+ * others into iTXt. SVG and PDF ignore them except "Title". */
+typedef struct tl_meta {
+    const char *key;
+    const char *value;
+} tl_meta;
+
+/* Coastlines (or any outlines): rings of lon/lat points in degrees. */
+typedef struct tl_polylines {
+    size_t nrings;
+    size_t *start; /* ring r is points start[r] .. start[r] + count[r] - 1 */
+    size_t *count;
+    size_t npoints;
+    double *lon; /* deg */
+    double *lat; /* deg */
+} tl_polylines;
+
+/* Parses the outline text format: '#' comment lines, then rings of
+ * "lon lat" lines (degrees) separated by one or more blank lines. Pure: no
+ * I/O. On error *out is empty and the message names the line. */
+tl_status tl_polylines_parse(const char *text, size_t len, tl_polylines *out,
+                             tl_error *err);
+/* Reads and parses a file (TL_EINVAL naming the path if it cannot). */
+tl_status tl_polylines_load(const char *path, tl_polylines *out, tl_error *err);
+void tl_polylines_free(tl_polylines *pl);
+
+typedef struct tl_render_opts {
+    tl_format format;
+    double width_mm, height_mm; /* default 170 x 110: an A4 report figure */
+    double dpi;                 /* default 150; PNG pixels only */
+    const char *lang;           /* "en" (default) or "ru": the words the
+                                   renderer adds itself ("start") */
+    const tl_meta *meta;        /* PNG text chunks, in this order */
+    size_t nmeta;
+    const tl_polylines *coast;  /* drawn on maps; NULL for none */
+} tl_render_opts;
+
+void tl_render_opts_default(tl_render_opts *o);
+
+/* Draws fig from res into path in o->format (o NULL: the defaults). */
+tl_status tl_render_file(const tl_figure_def *fig, const tl_result *res,
+                         const tl_render_opts *o, const char *path,
+                         tl_error *err);
+
+/* The geometry of a figure, in pixels of the PNG (y down), for tests and
+ * for tools that annotate figures. A box is {x, y, w, h}; w = 0: absent. */
+typedef struct tl_render_layout {
+    int width_px, height_px;
+    double plot[4];    /* the plot area: curves are clipped to it */
+    double legend[4];
+    double title[4];
+    double xlabel[4];
+    double ylabel[4];
+    double y2label[4];
+    double colorbar[4]; /* the heat-map colour bar with its ticks */
+    double xmin, xmax, ymin, ymax; /* axis ranges in shown units */
+    double y2min, y2max;           /* second y axis (if any) */
+} tl_render_layout;
+
+tl_status tl_render_layout_get(const tl_figure_def *fig, const tl_result *res,
+                               const tl_render_opts *o, tl_render_layout *out,
+                               tl_error *err);
+/* Pixel of the data point (x, y) in shown units (right: second y axis). */
+void tl_render_project(const tl_render_layout *l, double x, double y,
+                       int right, double *px, double *py);
+
+/* The figure as text: a title line, `rows` lines of `cols` cells (Unicode
+ * braille, 2 x 4 dots a cell, when utf8; otherwise ASCII: ' ', '\'', '.',
+ * ':' for no dots, dots in the upper half, the lower half, both), each
+ * preceded by a y gutter that shows ymax on the first line and ymin on the
+ * last, then a line with xmin and xmax. The ranges are those of the data
+ * (maps: -180..180, -90..90). A dot (i, j), i = 0..2 cols - 1 from the left,
+ * j = 0..4 rows - 1 from the top, is set for a point at
+ * i = round((x - xmin) / (xmax - xmin) * (2 cols - 1)),
+ * j = round((ymax - y) / (ymax - ymin) * (4 rows - 1)), and along the
+ * straight line between consecutive points. Returns a malloc'ed string
+ * (caller frees) or NULL with err set. */
+char *tl_render_preview(const tl_figure_def *fig, const tl_result *res,
+                        int cols, int rows, int utf8, tl_error *err);
+
+#endif

@@ -1,0 +1,123 @@
+/* trajlab render: internal types shared by the render files.
+ *
+ * A figure goes through three stages:
+ *   resolve.c  figure def + result -> rd_fig: the data in shown units
+ *              (maps: degrees), marks, legend entries; all validation;
+ *   layout.c   rd_fig + size -> rd_layout: plot area, ticks, legend place;
+ *   draw.c     rd_fig + rd_layout -> cairo drawing (any surface).
+ * output.c writes PNG (libpng), SVG and PDF; preview.c draws text.
+ */
+#ifndef TL_RENDER_IMPL_H
+#define TL_RENDER_IMPL_H
+
+#include <cairo.h>
+
+#include "render/render.h"
+
+#define RD_NPAL 9
+#define RD_MAX_LEG 16
+#define RD_MAX_MARKS (TL_FIG_MAX_MARKS + TL_FIG_MAX_CURVES)
+#define RD_MAX_TICKS 64
+#define RD_TEXT 160
+
+/* The curve colours (tests read them through rd_palette). */
+void rd_palette(int i, double rgb[3]);
+
+typedef enum rd_mark_kind {
+    RD_MARK_VLINE, /* event: vertical line at x */
+    RD_MARK_START, /* a curve's first point */
+    RD_MARK_POINT, /* labelled point */
+    RD_MARK_ARROW  /* impulse arrow from (x, y) to (x2, y2) */
+} rd_mark_kind;
+
+typedef struct rd_mark {
+    rd_mark_kind kind;
+    double x, y, x2, y2; /* shown units */
+    int color;           /* palette index (start marks), -1: black */
+    int right;           /* start mark of a right-axis curve */
+    char label[RD_TEXT]; /* "" for none */
+} rd_mark;
+
+typedef struct rd_curve {
+    const tl_fig_curve *def;
+    size_t n;
+    double *x, *y, *z; /* shown units, owned; z for heat maps only */
+    int *color;        /* palette index per point when grouped, or NULL */
+    int base_color;
+    int right, heat, conic;
+    tl_curve_style style; /* resolved: never TL_CURVE_AUTO */
+    double cell_w, cell_h; /* heat-map cell size */
+} rd_curve;
+
+typedef struct rd_legend_entry {
+    char text[RD_TEXT];
+    int color;
+    tl_curve_style style;
+} rd_legend_entry;
+
+typedef struct rd_fig {
+    const tl_figure_def *def;
+    tl_fig_kind kind;
+    int ru;
+    const tl_polylines *coast;
+    size_t ncurves;
+    rd_curve c[TL_FIG_MAX_CURVES];
+    size_t nmarks;
+    rd_mark m[RD_MAX_MARKS];
+    int has_right, has_heat, has_thr, has_body;
+    double thr, body_r;
+    char thr_label[RD_TEXT], body_label[RD_TEXT];
+    char title[RD_TEXT];
+    char xlabel[RD_TEXT], ylabel[RD_TEXT], y2label[RD_TEXT], zlabel[RD_TEXT];
+    /* data ranges of the finite values (left, right, heat values) */
+    double xmin, xmax, ymin, ymax, y2min, y2max, zmin, zmax;
+    size_t nleg;
+    rd_legend_entry leg[RD_MAX_LEG];
+} rd_fig;
+
+/* Resolves and validates; on error frees what it took and sets err. */
+tl_status rd_resolve(const tl_figure_def *def, const tl_result *res,
+                     const tl_render_opts *o, rd_fig *f, tl_error *err);
+void rd_fig_free(rd_fig *f);
+
+/* Visits the curve as polyline pieces in data coordinates, split at NaN,
+ * at map wraps (|dlon| > 180 deg: each piece runs to the map edge) and at
+ * colour changes; step curves come out as their steps. */
+typedef void (*rd_piece_fn)(void *ctx, const double *x, const double *y,
+                            size_t n, int color);
+void rd_curve_pieces(const rd_fig *f, const rd_curve *c, rd_piece_fn fn,
+                     void *ctx);
+
+typedef struct rd_axis {
+    double min, max, step;
+    size_t nt;
+    double t[RD_MAX_TICKS];
+    char lab[RD_MAX_TICKS][32];
+} rd_axis;
+
+typedef struct rd_layout {
+    tl_render_layout pub;
+    double u; /* pixels per point */
+    double fs_title, fs_label, fs_tick, fs_leg, lw;
+    rd_axis x, y, y2, z;
+    int legend_inside;
+    double leg_x[RD_MAX_LEG], leg_y[RD_MAX_LEG]; /* baseline-left of sample */
+    double leg_row;
+} rd_layout;
+
+/* Font, size and options set on cr for text: the same everywhere. */
+void rd_font(cairo_t *cr, double size);
+double rd_text_width(cairo_t *cr, double size, const char *s);
+
+tl_status rd_layout_make(const rd_fig *f, const tl_render_opts *o,
+                         rd_layout *L, tl_error *err);
+void rd_project(const rd_layout *L, double x, double y, int right, double *px,
+                double *py);
+
+/* Draws the whole figure on cr in pixel units (origin top left). */
+void rd_draw(cairo_t *cr, const rd_fig *f, const rd_layout *L);
+
+/* Size checks shared by file output and layout. */
+tl_status rd_check_opts(const tl_render_opts *o, tl_error *err);
+
+#endif

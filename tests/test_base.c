@@ -1,0 +1,129 @@
+/* The shared types: parameter checks and parsing, series, results, and
+ * every registered problem's descriptor. */
+#include "check_tap.h"
+
+#include <string.h>
+
+#include "app/app.h"
+#include "problem.h"
+
+static const tl_param_def e_def = {"e", "eccentricity", "e", "", 1.0, 0.1, 0, 1,
+                                   TL_P_MAX_OPEN, "e"};
+static const tl_param_def n_def = {"n", "count", "n", "", 1.0, 3, 1, 10, TL_P_INTEGER, NULL};
+
+START_TEST(param_ranges_open_and_closed)
+{
+    tl_error err;
+    ck_assert_int_eq(tl_param_check(&e_def, 0.0, &err), TL_OK);
+    ck_assert_int_eq(tl_param_check(&e_def, 0.999, &err), TL_OK);
+    ck_assert_int_eq(tl_param_check(&e_def, 1.0, &err), TL_EINVAL);
+    ck_assert_str_eq(err.msg, "e = 1 is out of range: allowed 0 <= e < 1");
+    ck_assert_int_eq(tl_param_check(&e_def, -0.1, &err), TL_EINVAL);
+    ck_assert_int_eq(tl_param_check(&e_def, NAN, &err), TL_EINVAL);
+    ck_assert_int_eq(tl_param_check(&n_def, 2.5, &err), TL_EINVAL);
+    ck_assert_str_eq(err.msg, "n = 2.5 is out of range: allowed 1 <= n <= 10, a whole number");
+}
+END_TEST
+
+START_TEST(number_parsing_is_strict)
+{
+    double v;
+    ck_assert_int_eq(tl_parse_number("0.25", &v), TL_OK);
+    TL_ASSERT_NEAR(v, 0.25, 0);
+    ck_assert_int_eq(tl_parse_number("0,25", &v), TL_OK); /* decimal comma */
+    TL_ASSERT_NEAR(v, 0.25, 0);
+    ck_assert_int_eq(tl_parse_number("-1.5e3", &v), TL_OK);
+    TL_ASSERT_NEAR(v, -1500, 0);
+    static const char *bad[] = {"", " ", "1x", "x1", "nan", "inf", "0x10", "1e999", "--1", "1 2", "1..2"};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
+        ck_assert_msg(tl_parse_number(bad[i], &v) == TL_EINVAL, "accepted \"%s\"", bad[i]);
+}
+END_TEST
+
+static const tl_column cols[] = {{"t", "time", "s", 1.0}, {"h", "height", "km", 1e3}};
+
+START_TEST(series_store_si_and_show_units)
+{
+    tl_series *s = tl_series_new("a-very-long-series-name-that-does-not-fit", cols, 2);
+    ck_assert_ptr_nonnull(s);
+    ck_assert_uint_lt(strlen(s->name), TL_NAME_MAX);
+    for (int k = 0; k < 1000; k++) {
+        double row[2] = {k, 1000.0 * k};
+        ck_assert_int_eq(tl_series_append(s, row), TL_OK);
+    }
+    ck_assert_uint_eq(s->nrows, 1000);
+    ck_assert_int_eq(tl_series_col(s, "h"), 1);
+    ck_assert_int_eq(tl_series_col(s, "x"), -1);
+    TL_ASSERT_NEAR(tl_series_shown(s, 999, 1), 999.0, 0);
+    tl_series_free(s);
+}
+END_TEST
+
+START_TEST(every_problem_is_well_formed)
+{
+    size_t n;
+    const tl_problem *const *all = tl_registry(&n);
+    ck_assert_uint_ge(n, 1);
+    for (size_t i = 0; i < n; i++) {
+        const tl_problem *p = all[i];
+        ck_assert_ptr_eq(tl_problem_find(p->id), p);
+        ck_assert(p->chapter >= 1 && p->chapter <= 5);
+        ck_assert(p->nparams <= TL_MAX_PARAMS && p->run && p->title && p->about);
+        double shown[TL_MAX_PARAMS];
+        for (size_t k = 0; k < p->nparams; k++) {
+            tl_error err;
+            ck_assert_msg(tl_param_check(&p->params[k], p->params[k].def, &err) == TL_OK,
+                          "%s: default outside its range: %s", p->id, err.msg);
+            ck_assert(p->params[k].scale > 0);
+            ck_assert_int_eq(tl_param_find(p->params, p->nparams, p->params[k].name), (int)k);
+            shown[k] = p->params[k].def;
+        }
+        /* the defaults run, and every figure names series and columns that exist */
+        tl_result r;
+        tl_result_init(&r);
+        ck_assert_msg(tl_problem_run(p, shown, NULL, &r) == TL_OK, "%s: %s", p->id, r.message);
+        for (size_t f = 0; f < p->nfigures; f++)
+            for (size_t c = 0; c < p->figures[f].ncurves; c++) {
+                const tl_fig_curve *cv = &p->figures[f].curves[c];
+                tl_series *s = tl_result_series(&r, cv->series);
+                ck_assert_msg(s != NULL, "%s: figure %s: no series %s", p->id, p->figures[f].id, cv->series);
+                ck_assert(tl_series_col(s, cv->x) >= 0 && tl_series_col(s, cv->y) >= 0);
+            }
+        tl_result_free(&r);
+    }
+}
+END_TEST
+
+START_TEST(set_edits_are_validated)
+{
+    const tl_problem *p = tl_problem_find("groundtrack");
+    double shown[TL_MAX_PARAMS];
+    tl_error err;
+    ck_assert_int_eq(tl_app_values(p, NULL, 0, shown, &err), TL_OK);
+    ck_assert_int_eq(tl_app_set(p, shown, "e=0,5", &err), TL_OK);
+    TL_ASSERT_NEAR(shown[tl_param_find(p->params, p->nparams, "e")], 0.5, 0);
+    ck_assert_int_eq(tl_app_set(p, shown, "=1", &err), TL_EINVAL);
+    ck_assert_int_eq(tl_app_set(p, shown, "e=", &err), TL_EINVAL);
+    ck_assert_int_eq(tl_app_set(p, shown, "i=181", &err), TL_EINVAL);
+    ck_assert_str_eq(err.msg, "i = 181 is out of range: allowed 0 <= i <= 180 deg");
+    TL_ASSERT_NEAR(shown[tl_param_find(p->params, p->nparams, "e")], 0.5, 0); /* unchanged */
+}
+END_TEST
+
+static Suite *suite(void)
+{
+    Suite *s = suite_create("base");
+    TCase *tc = tcase_create("core");
+    tcase_add_test(tc, param_ranges_open_and_closed);
+    tcase_add_test(tc, number_parsing_is_strict);
+    tcase_add_test(tc, series_store_si_and_show_units);
+    tcase_add_test(tc, every_problem_is_well_formed);
+    tcase_add_test(tc, set_edits_are_validated);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+int main(void)
+{
+    return tl_check_main(suite());
+}

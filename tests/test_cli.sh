@@ -1,0 +1,105 @@
+#!/bin/sh
+# The batch CLI: commands, exit statuses, messages, files. Each check runs
+# the installed-layout binary against the source tree's share/.
+. "$top_srcdir/tests/tap.sh"
+tl="$top_builddir/trajlab"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+# run CMD...: stdout in $tmp/out, stderr in $tmp/err, status in $st
+run() { "$@" >"$tmp/out" 2>"$tmp/err"; st=$?; }
+# expect STATUS PATTERN DESCRIPTION CMD...: exit status and a stderr text
+expect() {
+    want=$1 pat=$2 d=$3; shift 3
+    run "$@"
+    if [ "$st" -eq "$want" ] && grep -q -- "$pat" "$tmp/err"; then t_ok "$d"
+    else t_not_ok "$d" "status $st (wanted $want), stderr: $(cat "$tmp/err")"; fi
+}
+
+run "$tl" --version
+t_check "--version names the package and version" grep -q "^trajlab 0" "$tmp/out"
+run "$tl" --help
+t_check "--help lists the run command" grep -q "run " "$tmp/out"
+run "$tl" list
+t_check "list shows groundtrack with its section" grep -q "^groundtrack *2.4" "$tmp/out"
+run "$tl" list --json
+t_check "list --json is a JSON array with the id" grep -q '^\[{"id": "groundtrack"' "$tmp/out"
+run "$tl" variants groundtrack
+[ "$(tail -n +2 "$tmp/out" | wc -l)" -eq 20 ] && t_ok "variants lists 20 rows" || t_not_ok "variants lists 20 rows" "$(cat "$tmp/out")"
+run "$tl" variants groundtrack --json
+t_check "variants --json has variant 20 with p = 12000" grep -q '{"variant": 20, "raan": 150, "i": 28, "argp": 75, "p": 12000, "e": 0.1' "$tmp/out"
+run "$tl" show groundtrack --variant 7
+t_check "show --variant 7 gives p = 25000 km" grep -q "^  p  *25000  *km" "$tmp/out"
+run "$tl" show groundtrack --variant 7 --json
+t_check "show --json has value and unit" grep -q '"e": {"value": 0.05, "unit": ""' "$tmp/out"
+
+# invalid input: exit 2 with the parameter, the value and the range
+expect 2 "e = 1.5 is out of range: allowed 0 <= e < 1" "e >= 1 is refused" \
+    "$tl" run groundtrack --set e=1.5
+expect 2 "e = 1 is out of range" "e = 1 exactly is refused" "$tl" run groundtrack --set e=1
+expect 2 "p = -5 is out of range: allowed 0 < p <= 1000000 km" "p <= 0 is refused" \
+    "$tl" run groundtrack --set p=-5
+expect 2 "p = 0 is out of range" "p = 0 is refused" "$tl" run groundtrack --set p=0
+expect 2 "variant = 21 is out of range: allowed 1 <= variant <= 20" "a missing variant is refused" \
+    "$tl" run groundtrack --variant 21
+expect 2 'expected a variant number' "a variant that is not a number is refused" \
+    "$tl" run groundtrack --variant seven
+expect 2 'unknown parameter "ecc" for groundtrack; known: raan, i' "an unknown parameter is refused" \
+    "$tl" run groundtrack --set ecc=0.1
+expect 2 'e = "0.1x" is not a number: allowed 0 <= e < 1' "a malformed number is refused" \
+    "$tl" run groundtrack --set e=0.1x
+expect 2 'e = "nan" is not a number' "nan is refused" "$tl" run groundtrack --set e=nan
+expect 2 "expected NAME=VALUE" "--set without = is refused" "$tl" run groundtrack --set e
+expect 2 "unknown problem 'nosuch'" "an unknown problem is refused" "$tl" run nosuch
+expect 2 "unknown command 'frobnicate'" "an unknown command is refused" "$tl" frobnicate
+expect 2 "allowed book, accurate" "an unknown method is refused" "$tl" run groundtrack --method fast
+expect 2 "allowed png, svg, pdf" "an unknown format is refused" "$tl" run groundtrack --format gif
+expect 2 "periods / step" "too many points are refused" "$tl" run groundtrack --set step=1e-7
+
+# a damaged variant file: file:line: column: what is wrong
+mkdir -p "$tmp/data/variants" "$tmp/data/maps"
+sed '8s/,25000,/,25x00,/' "$TRAJLAB_DATA/variants/groundtrack.csv" >"$tmp/data/variants/groundtrack.csv"
+expect 2 "groundtrack.csv:8: p_km: \"25x00\" is not a number" "a damaged variant file names file, line and column" \
+    env TRAJLAB_DATA="$tmp/data" "$tl" run groundtrack --variant 1
+sed '1s/,e,/,ecc,/' "$TRAJLAB_DATA/variants/groundtrack.csv" >"$tmp/data/variants/groundtrack.csv"
+expect 2 "groundtrack.csv:1: e: missing column" "a missing column is named" \
+    env TRAJLAB_DATA="$tmp/data" "$tl" variants groundtrack
+sed '4s/,0.7,/,1.7,/' "$TRAJLAB_DATA/variants/groundtrack.csv" >"$tmp/data/variants/groundtrack.csv"
+expect 2 "groundtrack.csv:4: e: e = 1.7 is out of range" "an out-of-range cell is named" \
+    env TRAJLAB_DATA="$tmp/data" "$tl" show groundtrack
+: >"$tmp/data/variants/groundtrack.csv"
+expect 2 "groundtrack.csv:1: header: the file is empty" "an empty variant file is named" \
+    env TRAJLAB_DATA="$tmp/data" "$tl" variants groundtrack
+
+# a run: summary, JSON, files
+run "$tl" run groundtrack --variant 7
+t_check "run prints the period in hours" grep -q "period T  *10.96" "$tmp/out"
+run "$tl" run groundtrack --variant 7 --json --out "$tmp/o"
+t_check "run --json has problem, variant, inputs and results" \
+    grep -q '^{"problem": "groundtrack", "variant": 7, "inputs": {"raan": {"value": 90, "unit": "deg"}' "$tmp/out"
+t_check "run --json reports status ok and the files" grep -q '"status": "ok".*"files": \[".*groundtrack-v7.csv", ".*groundtrack-v7-map.png"\]' "$tmp/out"
+t_check "the CSV has a header with units" grep -q '^t \[s\],E \[rad\],eta \[deg\],r \[km\],X \[km\],Y \[km\],Z \[km\],lat \[deg\],lon \[deg\],rev$' "$tmp/o/groundtrack-v7.csv"
+[ "$(wc -l <"$tmp/o/groundtrack-v7.csv")" -eq 302 ] && t_ok "3 periods at 0.01 T give 301 rows" || t_not_ok "3 periods at 0.01 T give 301 rows" "$(wc -l <"$tmp/o/groundtrack-v7.csv")"
+t_check "the PNG starts with the PNG signature" sh -c "head -c 8 '$tmp/o/groundtrack-v7-map.png' | od -An -tx1 | grep -q '89 50 4e 47 0d 0a 1a 0a'"
+ls "$tmp/o" | grep -q '\.tmp\|XXXXXX\|\.[A-Za-z0-9]\{6\}$' && t_not_ok "no temporary files are left" "$(ls "$tmp/o")" || t_ok "no temporary files are left"
+run "$tl" run groundtrack --variant 7 --method book --json
+t_check "--method book is reported" grep -q '"method": "book' "$tmp/out"
+
+# every variant runs and writes its files
+all=0
+for v in $(seq 1 20); do
+    "$tl" run groundtrack --variant "$v" --out "$tmp/all" >/dev/null 2>"$tmp/err" || all=$v
+    [ -s "$tmp/all/groundtrack-v$v-map.png" ] && [ -s "$tmp/all/groundtrack-v$v.csv" ] || all=$v
+done
+[ "$all" -eq 0 ] && t_ok "all 20 variants run with --out" || t_not_ok "all 20 variants run with --out" "variant $all: $(cat "$tmp/err")"
+
+# output errors: an unwritable directory, a full standard output
+expect 1 "cannot create the directory" "an impossible --out directory fails with exit 1" \
+    "$tl" run groundtrack --out /proc/nonexistent/dir
+if [ -w /dev/full ]; then
+    "$tl" list >/dev/full 2>"$tmp/err"; st=$?
+    [ "$st" -ne 0 ] && grep -q "write error" "$tmp/err" && t_ok "list > /dev/full fails" || t_not_ok "list > /dev/full fails" "status $st"
+fi
+run "$tl"
+[ "$st" -eq 0 ] && t_ok "trajlab with no arguments does not fail" || t_not_ok "trajlab with no arguments does not fail" "status $st"
+t_done
