@@ -55,3 +55,13 @@ dist_variants_DATA = share/variants/groundtrack.csv share/variants/ascent.csv \
 	share/variants/navigation_construction.csv share/variants/entry.csv
 mapsdir = $(pkgdatadir)/maps
 dist_maps_DATA = share/maps/ne_110m_land_outlines.txt
+
+# make installcheck (and so make distcheck): the installed binary finds its
+# installed data without TRAJLAB_DATA, and the man page is there.
+installcheck-local:
+	test -f '$(DESTDIR)$(man1dir)/trajlab.1'
+	test -f '$(DESTDIR)$(variantsdir)/groundtrack.csv'
+	test -f '$(DESTDIR)$(mapsdir)/ne_110m_land_outlines.txt'
+	env -u TRAJLAB_DATA '$(DESTDIR)$(bindir)/trajlab' --help | grep -q -- '$(pkgdatadir)'
+	d=`mktemp -d` && env -u TRAJLAB_DATA '$(DESTDIR)$(bindir)/trajlab' run groundtrack --variant 3 --out "$$d" >/dev/null && \
+	  test -s "$$d/groundtrack-v3-map.png" && rm -rf "$$d"

@@ -23,7 +23,9 @@ t_check "--help lists the run command" grep -q "run " "$tmp/out"
 run "$tl" list
 t_check "list shows groundtrack with its section" grep -q "^groundtrack *2.4" "$tmp/out"
 run "$tl" list --json
-t_check "list --json is a JSON array with the id" grep -q '^\[{"id": "groundtrack"' "$tmp/out"
+t_check "list --json starts a JSON array" grep -q '^\[{"id": ' "$tmp/out"
+t_check "list --json has groundtrack with chapter and section" grep -q '{"id": "groundtrack", "chapter": 2, "section": "2.4", "kind": "lab"' "$tmp/out"
+t_check "list --json ends the array" sh -c "tail -n 1 '$tmp/out' | grep -q '}]\$'"
 run "$tl" variants groundtrack
 [ "$(tail -n +2 "$tmp/out" | wc -l)" -eq 20 ] && t_ok "variants lists 20 rows" || t_not_ok "variants lists 20 rows" "$(cat "$tmp/out")"
 run "$tl" variants groundtrack --json

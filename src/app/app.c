@@ -6,18 +6,35 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "io/atomic.h"
 #include "render/render.h"
 
+#ifndef TL_SRCDATADIR
+#define TL_SRCDATADIR "share"
+#endif
 #ifndef TL_DATADIR
 #define TL_DATADIR "/usr/local/share/trajlab"
 #endif
 
+static int has_variants(const char *dir)
+{
+    char path[4096];
+    snprintf(path, sizeof path, "%s/variants", dir);
+    return access(path, R_OK | X_OK) == 0;
+}
+
 const char *tl_datadir(void)
 {
     const char *d = getenv("TRAJLAB_DATA");
-    return d && *d ? d : TL_DATADIR;
+    if (d && *d)
+        return d;
+    /* an uninstalled build (README's first command runs build/trajlab)
+     * takes the data of its source tree */
+    if (!has_variants(TL_DATADIR) && has_variants(TL_SRCDATADIR))
+        return TL_SRCDATADIR;
+    return TL_DATADIR;
 }
 
 tl_status tl_app_values(const tl_problem *p, const tl_variants *v, size_t n,

@@ -10,7 +10,8 @@
 #include "io/variants.h"
 
 /* The data directory: $TRAJLAB_DATA if set and not empty, else the
- * installed pkgdatadir. */
+ * installed pkgdatadir, or, for a build that is not installed, the source
+ * tree's share/. */
 const char *tl_datadir(void);
 
 /* Shown values of variant n (1-based) of the table, or the schema defaults

@@ -73,7 +73,9 @@ int cmd_list(int argc, char **argv)
         json_key(stdout, "kind"), json_str(stdout, p->kind), fputs(", ", stdout);
         json_key(stdout, "title"), json_str(stdout, p->title), fputs(", ", stdout);
         json_key(stdout, "title_ru"), json_str(stdout, p->title_ru), fputs(", ", stdout);
-        json_key(stdout, "variants"), json_str(stdout, p->variant_file), fputc('}', stdout);
+        json_key(stdout, "variants");
+        p->variant_file ? json_str(stdout, p->variant_file) : (void)fputs("null", stdout);
+        fputc('}', stdout);
     }
     if (json)
         fputs("]\n", stdout);

@@ -103,6 +103,18 @@ static void print_value(FILE *f, const tl_summary_item *it, int json)
         json ? json_str(f, it->text) : (void)fputs(it->text ? it->text : "", f);
 }
 
+/* Prints s left-aligned in width columns: counts characters, not bytes,
+ * so UTF-8 labels (ω_e·T, φ) line up. */
+static void print_padded(const char *s, int width)
+{
+    int n = 0;
+    for (const unsigned char *p = (const unsigned char *)s; *p; p++)
+        n += (*p & 0xC0) != 0x80;
+    fputs(s, stdout);
+    for (; n < width; n++)
+        fputc(' ', stdout);
+}
+
 static void print_text(const tl_problem *p, long n, const tl_result *res,
                        const tl_export_list *files)
 {
@@ -113,7 +125,9 @@ static void print_text(const tl_problem *p, long n, const tl_result *res,
         printf("method: %s\n", res->method);
     for (size_t i = 0; i < res->nsummary; i++) {
         const tl_summary_item *it = &res->summary[i];
-        printf("  %-44s ", it->label);
+        fputs("  ", stdout);
+        print_padded(it->label, 44);
+        fputc(' ', stdout);
         print_value(stdout, it, 0);
         printf("%s%s\n", it->kind == TL_VAL_NUMBER && it->unit[0] ? " " : "",
                it->kind == TL_VAL_NUMBER ? it->unit : "");

@@ -7,8 +7,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli/cli.h"
+#include "ui/ui.h"
 
 static int cmd_help(int argc, char **argv);
 
@@ -88,9 +90,11 @@ static int close_stdout(int status)
 
 static int no_command(void)
 {
-    /* The terminal interface comes with its own issue; until then the
+    /* On a terminal: the interface. Otherwise (a pipe, a file, cron) the
      * bare command shows what there is and how to run it. */
-    printf("trajlab %s: the terminal interface is not built yet; the batch commands work.\n\n",
+    if (isatty(STDIN_FILENO) && isatty(STDOUT_FILENO))
+        return tl_ui_main();
+    printf("trajlab %s: the terminal interface needs a terminal; the batch commands work.\n\n",
            PACKAGE_VERSION);
     char *argv[] = {"list", NULL};
     int st = cmd_list(1, argv);

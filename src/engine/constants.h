@@ -51,4 +51,11 @@
 /* Speed of sound a = 20.0463 sqrt(T) m/s, T in K (L502). */
 #define TL_SOUND_K 20.0463
 
+/* Chapter 4: stagnation-point heating (4.28), f_k = k sqrt(rho/r_n) V^3.25
+ * in W/m^2 with SI inputs (L3128-L3130; the lab's constants L3232). */
+#define TL_FK_COEF 2.6e-5
+#define TL_FK_EXP 3.25
+/* Stefan-Boltzmann constant of (4.30), W/(m^2 K^4) (L3140). */
+#define TL_STEFAN_BOLTZMANN 5.67e-8
+
 #endif

@@ -39,14 +39,18 @@ typedef struct tl_fig_curve {
     /* Appended for src/render/ (all optional, zero/NULL = unused): */
     tl_curve_style style;
     /* Heat map: column of values (coverage in [0, 1]) on a regular x/y
-     * grid; each row is one cell centred at (x, y). The curve is then
-     * drawn as a colour layer under everything else, with a colour bar. */
+     * grid; each row is one cell centred at (x, y), as wide and high as the
+     * smallest spacing of the x and of the y values. The curve is then
+     * drawn as a colour layer under everything else, with a colour bar
+     * labelled by this column (0..1 when all values are inside it). */
     const char *z;
     /* A conic r = p / (1 + e cos nu) drawn at angle omega + nu in the
      * plane (TL_FIG_ORBIT), instead of a series: names of summary values
      * holding p (SI length), e, and omega (rad; NULL = 0). series, x and y
      * may then be NULL. nu_from / nu_to (summary names, rad) draw an arc
-     * only; NULL draws the whole ellipse (or hyperbola branch). */
+     * only; NULL draws the whole ellipse (of an open conic, the part with
+     * r <= 5 p). Lengths are shown in the unit of the first series curve's
+     * x column, or else in the unit of the p summary value. */
     const char *conic_p;
     const char *conic_e;
     const char *conic_omega;
@@ -61,8 +65,10 @@ typedef struct tl_fig_mark {
     const char *label;
     /* Appended for src/render/: with y set, the mark is a labelled point at
      * (summary, y); with x2 and y2 also set, an arrow (an impulse) from
-     * that point to (x2, y2). All are names of summary values in SI, in
-     * the units of the first curve's x and y columns. */
+     * that point to (x2, y2). All are names of summary values (SI), shown
+     * with the scales of the first curve's x and y columns (maps: rad to
+     * deg). A mark whose value is not finite (the event did not happen) is
+     * not drawn. */
     const char *y;
     const char *x2;
     const char *y2;

@@ -109,17 +109,29 @@ tl_status tl_xyz_to_geodetic(const double xyz[3], double *lat, double *lon,
     return TL_ENOCONV;
 }
 
-/* One step of (3.70) for H: from the row of (1.20) that is better
- * conditioned at this latitude.  The book's H = Y/(cos phi sin lambda) - N
- * is singular for sin lambda = 0; sqrt(X^2+Y^2)/cos phi - N is the same
- * row without that singularity, and Z/sin phi - (1 - e^2) N (the Z row)
- * replaces it near the poles, where cos phi -> 0. */
-static double book_height(double p, double z, double lat, double n)
+/* One relaxed step of (3.70) for the latitude and the height, as printed
+ * (the Z row of (1.20) gives phi, the equatorial row gives H), or its
+ * mirror image near the poles (the equatorial row gives phi, the Z row
+ * gives H).  See note 2 of tl_xyz_to_geodetic_book. */
+static void book_step(double p, double z, double gamma, int polar, double n,
+                      double *phi, double *hh)
 {
-    double c = cos(lat), s = sin(lat);
-    if (fabs(c) >= fabs(s))
-        return p / c - n;
-    return z / s - (1.0 - tl_wgs84_e2()) * n;
+    const double e2 = tl_wgs84_e2();
+    double arg, target;
+    if (!polar) {
+        arg = z / ((1.0 - e2) * n + *hh);
+        arg = arg > 1.0 ? 1.0 : (arg < -1.0 ? -1.0 : arg);
+        target = asin(arg);
+    } else {
+        arg = p / (n + *hh);
+        arg = arg > 1.0 ? 1.0 : (arg < 0.0 ? 0.0 : arg);
+        target = copysign(acos(arg), z);
+    }
+    *phi = gamma * target + (1.0 - gamma) * *phi;
+    if (!polar)
+        *hh = p / cos(*phi) - n;
+    else
+        *hh = z / sin(*phi) - (1.0 - e2) * n;
 }
 
 /* ---------------------------------------------------------------------
@@ -127,7 +139,7 @@ static double book_height(double p, double z, double lat, double n)
  *
  *   N^(k)   = gamma a / sqrt(1 - e^2 sin^2 phi^(k-1)) + (1 - gamma) N^(k-1)
  *   phi^(k) = gamma arcsin(Z / ((1 - e^2) N^(k) + H^(k-1))) + (1 - gamma) phi^(k-1)
- *   H^(k)   = sqrt(X^2 + Y^2) / cos phi^(k) - N^(k)   (see book_height)
+ *   H^(k)   = sqrt(X^2 + Y^2) / cos phi^(k) - N^(k)
  *
  * Given:    xyz       Earth-fixed Cartesian coordinates, m (|xyz| > 0)
  *           gamma     relaxation factor, 0 < gamma <= 1 (book: 0.1)
@@ -136,17 +148,29 @@ static double book_height(double p, double z, double lat, double n)
  *           max_iter  iteration limit, >= 1
  * Returned: lat, lon, h  geodetic latitude (rad), longitude (rad), height (m)
  *           iterations   iterations made (may be NULL)
- * Status:   TL_OK, TL_EINVAL (bad argument), TL_ENOCONV (max_iter reached).
+ * Status:   TL_OK, TL_EINVAL (bad argument), TL_ENOCONV (max_iter reached;
+ *           the outputs hold the last iterate).
  * Notes:
  *   1) Start as the book: H^(0) = |r| - R (R = 6371 km), phi^(0) the
  *      geocentric latitude, lambda from (2.54) (it is not iterated);
- *      N^(0) = N(phi^(0)) (the book gives no N^(0)).
- *   2) The arcsin argument is clipped to [-1, 1]: near the poles the
- *      book's start H^(0) = |r| - 6371 km is below the ellipsoid and the
- *      argument exceeds 1 in the first steps.
- *   3) The step test is not an error bound: with gamma = 0.1 the error
- *      shrinks by about 1 - gamma a step, so it is about 10 times the
- *      last step.
+ *      N^(0) = N(phi^(0)) (the book gives no N^(0)).  The book's
+ *      H = Y/(cos phi sin lambda) - N, singular for sin lambda = 0, is
+ *      used as sqrt(X^2 + Y^2)/cos phi - N, the same row of (1.20).
+ *   2) Stability: linearised, one step multiplies the latitude error by
+ *      1 - gamma / cos^2 phi, so the printed iteration converges only for
+ *      cos^2 phi > gamma/2, |phi| < 77.1 deg for gamma = 0.1, and diverges
+ *      (oscillates) nearer the poles.  For |phi^(0)| > 45 deg the mirror
+ *      form is used, with the rows of (1.20) exchanged:
+ *        phi^(k) = gamma sign(Z) arccos(sqrt(X^2+Y^2) / (N^(k) + H^(k-1)))
+ *                  + (1 - gamma) phi^(k-1),
+ *        H^(k)   = Z / sin phi^(k) - (1 - e^2) N^(k),
+ *      whose factor 1 - gamma / sin^2 phi is stable for |phi| > 12.9 deg.
+ *   3) The arcsin (arccos) argument is clipped to its domain: with the
+ *      book's start H^(0) = |r| - 6371 km the argument can exceed 1 in
+ *      the first steps.
+ *   4) The step test is not an error bound: with gamma = 0.1 the error
+ *      shrinks by about 1 - gamma a step (the N relaxation), so it is
+ *      about 10 times the last step.
  * Reference: Savinov (2007) (3.70), LAB 4 (L2593-L2607); (1.20)-(1.21).
  * ------------------------------------------------------------------ */
 tl_status tl_xyz_to_geodetic_book(const double xyz[3], double gamma,
@@ -154,7 +178,6 @@ tl_status tl_xyz_to_geodetic_book(const double xyz[3], double gamma,
                                   double *lat, double *lon, double *h,
                                   int *iterations)
 {
-    const double e2 = tl_wgs84_e2();
     if (!isfinite(xyz[0]) || !isfinite(xyz[1]) || !isfinite(xyz[2]) ||
         !(gamma > 0.0 && gamma <= 1.0) || !(tol_lat > 0.0) || !(tol_h > 0.0) ||
         max_iter < 1)
@@ -165,17 +188,13 @@ tl_status tl_xyz_to_geodetic_book(const double xyz[3], double gamma,
     double p = hypot(xyz[0], xyz[1]), z = xyz[2];
     double phi, hh = r - TL_R_EARTH;
     tl_latlon_from_xyz(xyz, &phi, lon); /* (2.54) */
+    int polar = fabs(phi) > TL_PI / 4;
     double n = tl_wgs84_n(phi);
     for (int k = 1; k <= max_iter; k++) {
+        double phi0 = phi, h0 = hh;
         n = gamma * tl_wgs84_n(phi) + (1.0 - gamma) * n;
-        double arg = z / ((1.0 - e2) * n + hh);
-        arg = arg > 1.0 ? 1.0 : (arg < -1.0 ? -1.0 : arg);
-        double phin = gamma * asin(arg) + (1.0 - gamma) * phi;
-        double hn = book_height(p, z, phin, n);
-        double dphi = phin - phi, dh = hn - hh;
-        phi = phin;
-        hh = hn;
-        if (fabs(dphi) < tol_lat && fabs(dh) < tol_h) {
+        book_step(p, z, gamma, polar, n, &phi, &hh);
+        if (fabs(phi - phi0) < tol_lat && fabs(hh - h0) < tol_h) {
             *lat = phi;
             *h = hh;
             if (iterations)

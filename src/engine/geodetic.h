@@ -31,7 +31,10 @@ tl_status tl_xyz_to_geodetic(const double xyz[3], double *lat, double *lon,
  * gamma in (0, 1] (the book: 0.1), to |d lat| < tol_lat (rad) and
  * |d H| < tol_h (m), at most max_iter iterations.  *iterations (may be
  * NULL) receives the count.  TL_EINVAL for bad arguments, TL_ENOCONV when
- * max_iter is reached (the outputs then hold the last iterate). */
+ * max_iter is reached (the outputs then hold the last iterate).
+ * As printed, (3.70) diverges above |phi| = 77 deg for gamma = 0.1; above
+ * 45 deg the mirror form (rows of (1.20) exchanged) is used, see
+ * geodetic.c.  About 100-250 iterations for tol_lat = 1e-14. */
 tl_status tl_xyz_to_geodetic_book(const double xyz[3], double gamma,
                                   double tol_lat, double tol_h, int max_iter,
                                   double *lat, double *lon, double *h,

@@ -4,6 +4,26 @@
  * and root finding; the default) and the book's fixed-step classical RK4
  * (LAB 5 uses dt = 1 s). The caller's sample() is called at t0, at every
  * multiple of out_step after t0, at each event, and at the end.
+ *
+ * Details of the contract (src/engine/ode.c):
+ *  - Regular samples are at exactly t0 + k out_step (an output within
+ *    1e-9 out_step of tmax is made at tmax). Samples come in time order
+ *    without duplicates: an event within 4e-12 max(1, |t|) of an output
+ *    time is one sample, at the event time, with the event index.
+ *  - Events found together: one sample, with the first terminal event of
+ *    them, else the first. An event whose g is exactly 0 at t0 does not
+ *    fire there (nor again at the point where it was just reported).
+ *  - progress() gets (ctx, (t - t0)/(tmax - t0), steps so far, NAN), at
+ *    most 100 times a run. CVODE stops (by interpolation, without a
+ *    restart) at every output time and every 1% of [t0, tmax]; max_steps
+ *    counts CVODE steps between two such stops.
+ *  - RK4: steps of rk4_step on the grid t0 + j rk4_step, shortened to land
+ *    on output times and tmax; an event is located on a shortened RK4 step
+ *    to 1e-12 max(1, |t|). A nonzero rhs return or a non-finite ydot is a
+ *    failure (a fixed step cannot retry); with CVODE a non-finite ydot is
+ *    fatal as well, a positive return makes CVODE retry.
+ *  - On failure the report holds the last good state, and the samples
+ *    before the failure have been passed on.
  */
 #ifndef TL_ODE_H
 #define TL_ODE_H

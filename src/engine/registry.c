@@ -1,15 +1,31 @@
 /* trajlab: the problem registry, in the book's order.
  *
  * TO ADD A PROBLEM: declare it below and add it to `problems` in its
- * chapter's place; tests/test_registry.c checks every descriptor. */
+ * chapter's place; tests/test_base.c checks every descriptor. */
 #include <string.h>
 
 #include "problem.h"
 
+extern const tl_problem tl_problem_ascent;
+extern const tl_problem tl_problem_frames;
+extern const tl_problem tl_problem_sidereal;
+extern const tl_problem tl_problem_tsiolkovsky;
 extern const tl_problem tl_problem_groundtrack;
+extern const tl_problem tl_problem_deorbit;
+extern const tl_problem tl_problem_entry;
+extern const tl_problem tl_problem_entry2d;
+extern const tl_problem tl_problem_entryranges;
 
 static const tl_problem *const problems[] = {
+    &tl_problem_ascent,
+    &tl_problem_frames,
+    &tl_problem_sidereal,
+    &tl_problem_tsiolkovsky,
     &tl_problem_groundtrack,
+    &tl_problem_deorbit,
+    &tl_problem_entry,
+    &tl_problem_entry2d,
+    &tl_problem_entryranges,
 };
 
 const tl_problem *const *tl_registry(size_t *count)

@@ -1,6 +1,5 @@
 #include "series.h"
 
-#include <assert.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -52,7 +51,6 @@ int tl_series_col(const tl_series *s, const char *name)
 
 double tl_series_get(const tl_series *s, size_t r, size_t c)
 {
-    assert(r < s->nrows && c < s->ncols);
     return s->data[r * s->ncols + c];
 }
 

@@ -42,7 +42,8 @@ tl_status tl_series_append(tl_series *s, const double *row);
 /* Column index by name, or -1. */
 int tl_series_col(const tl_series *s, const char *name);
 
-/* Value at row r, column c (SI). No bounds check beyond an assert. */
+/* Value at row r, column c (SI); r < nrows and c < ncols are the caller's
+ * to keep (no abort() below main). */
 double tl_series_get(const tl_series *s, size_t r, size_t c);
 
 /* Value in the shown unit. */

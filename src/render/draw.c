@@ -8,6 +8,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define RD_PI 3.14159265358979323846
@@ -20,7 +21,7 @@ static void rgb255(cairo_t *cr, int r, int g, int b)
 static void pal(cairo_t *cr, int i)
 {
     double c[3];
-    rd_palette(i, c);
+    tl_render_color(i, c);
     cairo_set_source_rgb(cr, c[0], c[1], c[2]);
 }
 
@@ -126,21 +127,112 @@ static void draw_heat(cairo_t *cr, const rd_fig *f, const rd_layout *L)
     cairo_restore(cr);
 }
 
-static void coast_path(cairo_t *cr, const tl_polylines *pl, const rd_layout *L,
-                       size_t r)
+/* Outlines projected to pixels and thinned by Douglas-Peucker to within
+ * RD_COAST_TOL pixels: the 1:110m rings are denser than any figure shows,
+ * and cairo's time goes with the number of segments (-40 % at 0.5 px). */
+#define RD_COAST_TOL 0.5
+
+typedef struct coast_px {
+    double *x, *y;
+    unsigned char *keep;
+    size_t *stack;
+} coast_px;
+
+static void dp_ring(coast_px *c, size_t a, size_t b)
 {
-    size_t s = pl->start[r];
-    for (size_t i = 0; i < pl->count[r]; i++) {
-        double x, y;
-        rd_project(L, pl->lon[s + i], pl->lat[s + i], 0, &x, &y);
-        if (i == 0)
-            cairo_move_to(cr, x, y);
-        else
-            cairo_line_to(cr, x, y);
+    size_t top = 0;
+    c->stack[top++] = a;
+    c->stack[top++] = b;
+    while (top > 0) {
+        size_t hi = c->stack[--top], lo = c->stack[--top];
+        if (hi <= lo + 1)
+            continue;
+        double dx = c->x[hi] - c->x[lo], dy = c->y[hi] - c->y[lo], l = hypot(dx, dy);
+        double best = -1;
+        size_t bi = lo;
+        for (size_t i = lo + 1; i < hi; i++) {
+            double ex = c->x[i] - c->x[lo], ey = c->y[i] - c->y[lo];
+            double d = l > 0 ? fabs(ex * dy - ey * dx) / l : hypot(ex, ey);
+            if (d > best) {
+                best = d;
+                bi = i;
+            }
+        }
+        if (best > RD_COAST_TOL) {
+            c->keep[bi] = 1;
+            c->stack[top++] = lo;
+            c->stack[top++] = bi;
+            c->stack[top++] = bi;
+            c->stack[top++] = hi;
+        }
     }
 }
 
-static void draw_map_base(cairo_t *cr, const rd_fig *f, const rd_layout *L)
+/* 0, or -1 when out of memory (the caller then draws every point). */
+static int coast_thin(coast_px *c, const tl_polylines *pl, const rd_layout *L)
+{
+    size_t n = pl->npoints;
+    c->x = malloc(n * sizeof *c->x);
+    c->y = malloc(n * sizeof *c->y);
+    c->keep = calloc(n, 1);
+    c->stack = malloc(4 * n * sizeof *c->stack + 4 * sizeof *c->stack);
+    if (!c->x || !c->y || !c->keep || !c->stack)
+        return -1;
+    for (size_t i = 0; i < n; i++)
+        rd_project(L, pl->lon[i], pl->lat[i], 0, &c->x[i], &c->y[i]);
+    for (size_t r = 0; r < pl->nrings; r++) {
+        size_t s = pl->start[r], m = s, e = s + pl->count[r] - 1;
+        if (pl->count[r] == 0)
+            continue;
+        /* a closed ring: split at the point farthest from its start */
+        double far = -1;
+        for (size_t i = s; i <= e; i++) {
+            double d = hypot(c->x[i] - c->x[s], c->y[i] - c->y[s]);
+            if (d > far) {
+                far = d;
+                m = i;
+            }
+        }
+        c->keep[s] = c->keep[m] = c->keep[e] = 1;
+        dp_ring(c, s, m);
+        dp_ring(c, m, e);
+    }
+    return 0;
+}
+
+static void coast_free(coast_px *c)
+{
+    free(c->x);
+    free(c->y);
+    free(c->keep);
+    free(c->stack);
+}
+
+static void coast_path(cairo_t *cr, const tl_polylines *pl, const coast_px *c,
+                       const rd_layout *L, size_t r)
+{
+    size_t s = pl->start[r], n = pl->count[r];
+    int first = 1;
+    for (size_t i = s; i < s + n; i++) {
+        double x, y;
+        if (c) {
+            if (!c->keep[i])
+                continue;
+            x = c->x[i];
+            y = c->y[i];
+        } else {
+            rd_project(L, pl->lon[i], pl->lat[i], 0, &x, &y);
+        }
+        if (first)
+            cairo_move_to(cr, x, y);
+        else
+            cairo_line_to(cr, x, y);
+        first = 0;
+    }
+}
+
+static void draw_map_base(cairo_t *cr, const rd_fig *f, const rd_layout *L,
+                          const coast_px *cp)
 {
     const double *p = L->pub.plot;
     cairo_save(cr);
@@ -150,19 +242,24 @@ static void draw_map_base(cairo_t *cr, const rd_fig *f, const rd_layout *L)
     cairo_fill(cr);
     const tl_polylines *pl = f->coast;
     if (pl && !f->has_heat) {
+        /* all rings in one path: outer rings and the islands in holes wind
+         * one way, holes the other (shapefile order), so the nonzero rule
+         * fills land and leaves holes; one fill is much faster than 287 */
         rgb255(cr, 238, 234, 222); /* land */
+        cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
         for (size_t r = 0; r < pl->nrings; r++) {
             if (pl->count[r] < 3)
                 continue;
-            coast_path(cr, pl, L, r);
+            coast_path(cr, pl, cp, L, r);
             cairo_close_path(cr);
-            cairo_fill(cr);
         }
+        cairo_fill(cr);
     }
     cairo_restore(cr);
 }
 
-static void draw_map_lines(cairo_t *cr, const rd_fig *f, const rd_layout *L)
+static void draw_map_lines(cairo_t *cr, const rd_fig *f, const rd_layout *L,
+                           const coast_px *cp)
 {
     const tl_polylines *pl = f->coast;
     cairo_save(cr);
@@ -173,11 +270,14 @@ static void draw_map_lines(cairo_t *cr, const rd_fig *f, const rd_layout *L)
         else
             rgb255(cr, 150, 145, 135);
         cairo_set_line_width(cr, 0.5 * L->u);
-        cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+        /* thin grey lines: bevel joins and cairo's fast antialiasing look
+         * the same here and halve the time of the longest step of a map */
+        cairo_set_line_join(cr, CAIRO_LINE_JOIN_BEVEL);
+        cairo_set_antialias(cr, CAIRO_ANTIALIAS_FAST);
         for (size_t r = 0; r < pl->nrings; r++) {
             if (pl->count[r] < 2)
                 continue;
-            coast_path(cr, pl, L, r);
+            coast_path(cr, pl, cp, L, r);
         }
         cairo_stroke(cr);
     }
@@ -359,7 +459,34 @@ static void arrow(cairo_t *cr, const rd_layout *L, double ax, double ay,
     cairo_fill(cr);
 }
 
-static void draw_marks(cairo_t *cr, const rd_fig *f, const rd_layout *L)
+/* The label of a start mark, in the quadrant most across the curve's way
+ * (ties: the first of up-right, down-right, up-left, down-left). */
+static void start_label(cairo_t *cr, const rd_layout *L, const rd_mark *m,
+                        double x, double y)
+{
+    static const int q[4][2] = {{1, -1}, {1, 1}, {-1, -1}, {-1, 1}};
+    double x2, y2, u = L->u;
+    rd_project(L, m->x2, m->y2, m->right, &x2, &y2);
+    double dx = x2 - x, dy = y2 - y, d = hypot(dx, dy);
+    int best = 0;
+    if (d > 0 && fabs(m->x2 - m->x) <= 180.0) {
+        double bc = INFINITY;
+        for (int i = 0; i < 4; i++) {
+            double c = fabs(q[i][0] * dx + q[i][1] * dy) / (d * sqrt(2.0));
+            if (c < bc - 1e-9) {
+                bc = c;
+                best = i;
+            }
+        }
+    }
+    int sx = q[best][0], sy = q[best][1];
+    text_at(cr, L->fs_tick, x + sx * 5 * u, y + sy * 3 * u, sx > 0 ? 0 : 1,
+            sy < 0 ? 1 : 0, m->label, 1);
+}
+
+/* Under the curves: event lines and every mark label, so that no label
+ * ever hides data. */
+static void draw_marks_under(cairo_t *cr, const rd_fig *f, const rd_layout *L)
 {
     const double *p = L->pub.plot;
     double u = L->u;
@@ -370,6 +497,7 @@ static void draw_marks(cairo_t *cr, const rd_fig *f, const rd_layout *L)
         double x, y, x2, y2;
         rd_project(L, m->x, m->y, m->right, &x, &y);
         cairo_save(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
         switch (m->kind) {
         case RD_MARK_VLINE: {
             double d[2] = {3 * u, 2 * u};
@@ -387,6 +515,36 @@ static void draw_marks(cairo_t *cr, const rd_fig *f, const rd_layout *L)
             break;
         }
         case RD_MARK_START:
+            start_label(cr, L, m, x, y);
+            break;
+        case RD_MARK_POINT:
+            text_at(cr, L->fs_tick, x + 4 * u, y - 2 * u, 0, 1, m->label, 1);
+            break;
+        case RD_MARK_ARROW:
+            rd_project(L, m->x2, m->y2, 0, &x2, &y2);
+            text_at(cr, L->fs_tick, x2 + 3 * u, y2, 0, 0.5, m->label, 1);
+            break;
+        }
+        cairo_restore(cr);
+    }
+    cairo_restore(cr);
+}
+
+/* Over the curves: the start dots, points and impulse arrows. */
+static void draw_marks_over(cairo_t *cr, const rd_fig *f, const rd_layout *L)
+{
+    double u = L->u;
+    cairo_save(cr);
+    clip_plot(cr, L);
+    for (size_t i = 0; i < f->nmarks; i++) {
+        const rd_mark *m = &f->m[i];
+        double x, y, x2, y2;
+        rd_project(L, m->x, m->y, m->right, &x, &y);
+        cairo_save(cr);
+        switch (m->kind) {
+        case RD_MARK_VLINE:
+            break;
+        case RD_MARK_START:
             cairo_arc(cr, x, y, 3.5 * u, 0, 2 * RD_PI);
             if (m->color >= 0)
                 pal(cr, m->color);
@@ -396,19 +554,16 @@ static void draw_marks(cairo_t *cr, const rd_fig *f, const rd_layout *L)
             cairo_set_source_rgb(cr, 0, 0, 0);
             cairo_set_line_width(cr, 0.8 * u);
             cairo_stroke(cr);
-            text_at(cr, L->fs_tick, x + 5 * u, y - 3 * u, 0, 1, m->label, 1);
             break;
         case RD_MARK_POINT:
             cairo_set_source_rgb(cr, 0, 0, 0);
             cairo_arc(cr, x, y, 2.5 * u, 0, 2 * RD_PI);
             cairo_fill(cr);
-            text_at(cr, L->fs_tick, x + 4 * u, y - 2 * u, 0, 1, m->label, 1);
             break;
         case RD_MARK_ARROW:
             rd_project(L, m->x2, m->y2, 0, &x2, &y2);
             cairo_set_source_rgb(cr, 0, 0, 0);
             arrow(cr, L, x, y, x2, y2);
-            text_at(cr, L->fs_tick, x2 + 3 * u, y2, 0, 0.5, m->label, 1);
             break;
         }
         cairo_restore(cr);
@@ -537,20 +692,24 @@ void rd_draw(cairo_t *cr, const rd_fig *f, const rd_layout *L)
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
+    coast_px cp = {NULL, NULL, NULL, NULL};
+    int thin = f->kind == TL_FIG_MAP && f->coast && coast_thin(&cp, f->coast, L) == 0;
     if (f->kind == TL_FIG_MAP)
-        draw_map_base(cr, f, L);
+        draw_map_base(cr, f, L, thin ? &cp : NULL);
     if (f->has_heat)
         draw_heat(cr, f, L);
     if (f->kind == TL_FIG_MAP)
-        draw_map_lines(cr, f, L);
+        draw_map_lines(cr, f, L, thin ? &cp : NULL);
     else
         draw_grid(cr, L);
+    coast_free(&cp);
     if (f->has_body)
         draw_body(cr, f, L);
     if (f->has_thr)
         draw_threshold(cr, f, L);
+    draw_marks_under(cr, f, L);
     draw_curves(cr, f, L);
-    draw_marks(cr, f, L);
+    draw_marks_over(cr, f, L);
     draw_axes(cr, f, L);
     draw_legend(cr, f, L);
     draw_colorbar(cr, f, L);

@@ -77,6 +77,19 @@ static double nice_step(double raw)
     return s * e;
 }
 
+/* floor and ceil of v that forgive a rounding error at whole numbers */
+static double floor_s(double v)
+{
+    double r = round(v);
+    return fabs(v - r) < 1e-9 * fmax(1.0, fabs(v)) ? r : floor(v);
+}
+
+static double ceil_s(double v)
+{
+    double r = round(v);
+    return fabs(v - r) < 1e-9 * fmax(1.0, fabs(v)) ? r : ceil(v);
+}
+
 /* The 1-2-5 step after step. */
 static double next_step(double step)
 {
@@ -87,7 +100,7 @@ static double next_step(double step)
 
 static void fmt_tick(char *buf, size_t n, double v, double step, double amax)
 {
-    char tmp[32];
+    char tmp[24];
     if (amax >= 1e6 || step < 1e-4) {
         snprintf(tmp, sizeof tmp, "%g", v);
     } else {
@@ -104,7 +117,7 @@ static void fmt_tick(char *buf, size_t n, double v, double step, double amax)
 /* Ticks at the multiples of a->step inside [a->min, a->max]. */
 static void axis_ticks(rd_axis *a)
 {
-    double k0 = ceil(a->min / a->step - 1e-7), k1 = floor(a->max / a->step + 1e-7);
+    double k0 = ceil_s(a->min / a->step), k1 = floor_s(a->max / a->step);
     double amax = fmax(fabs(a->min), fabs(a->max));
     a->nt = 0;
     for (double k = k0; k <= k1 && a->nt < RD_MAX_TICKS; k++) {
@@ -134,8 +147,8 @@ static void axis_loose(rd_axis *a, double lo, double hi, double nmax)
         nmax = 1;
     a->step = nice_step((hi - lo) / nmax);
     for (int it = 0; it < 8; it++) {
-        a->min = floor(lo / a->step + 1e-9) * a->step;
-        a->max = ceil(hi / a->step - 1e-9) * a->step;
+        a->min = floor_s(lo / a->step) * a->step;
+        a->max = ceil_s(hi / a->step) * a->step;
         if ((a->max - a->min) / a->step <= nmax + 1e-9)
             break;
         a->step = next_step(a->step);
@@ -143,12 +156,45 @@ static void axis_loose(rd_axis *a, double lo, double hi, double nmax)
     axis_ticks(a);
 }
 
-static void axis_fixed(rd_axis *a, double lo, double hi, double nmax)
+/* 4 % room above and below the data, so that no curve runs along the
+ * frame. */
+static void pad_range(double *lo, double *hi)
 {
-    widen(&lo, &hi);
+    widen(lo, hi);
+    double pad = 0.04 * (*hi - *lo);
+    *lo -= pad;
+    *hi += pad;
+}
+
+/* A vertical axis of length len pixels: the finest 1-2-5 step whose ticks
+ * are at least gap pixels apart, but never so coarse that fewer than two
+ * ticks remain. */
+static void axis_vertical(rd_axis *a, double lo, double hi, double len, double gap,
+                          int padded, int integer)
+{
+    if (padded)
+        pad_range(&lo, &hi);
+    else
+        widen(&lo, &hi);
     a->min = lo;
     a->max = hi;
-    a->step = nice_step((hi - lo) / (nmax < 1 ? 1 : nmax));
+    double span = hi - lo, step = nice_step(span / 40);
+    if (integer && step < 1)
+        step = 1; /* counts: whole numbers only */
+    for (int it = 0; it < 40 && len * step / span < gap; it++) {
+        double next = next_step(step);
+        a->step = next;
+        axis_ticks(a);
+        if (a->nt < 2) {
+            /* a short axis: the range grows to two multiples of next */
+            a->min = fmin(lo, floor_s(lo / next) * next);
+            a->max = fmax(hi, ceil_s(hi / next) * next);
+            axis_ticks(a);
+            return;
+        }
+        step = next;
+    }
+    a->step = step;
     axis_ticks(a);
 }
 
@@ -199,19 +245,18 @@ static void y_axes(lay_ctx *c, double ah)
 {
     rd_layout *L = c->L;
     const rd_fig *f = c->f;
-    double nmax = floor(ah / (c->th * 2.6));
     if (f->kind == TL_FIG_MAP) {
         L->y.min = -90;
         L->y.max = 90;
         L->y.step = ah / 6 >= c->th * 1.6 ? 30 : ah / 3 >= c->th * 1.6 ? 60 : 90;
         axis_ticks(&L->y);
     } else if (f->kind != TL_FIG_ORBIT || L->y.nt == 0) {
-        axis_loose(&L->y, f->ymin, f->ymax, nmax);
+        axis_vertical(&L->y, f->ymin, f->ymax, ah, c->th * 1.8, 1, f->y_int);
     }
     if (f->has_right)
-        axis_loose(&L->y2, f->y2min, f->y2max, nmax);
+        axis_vertical(&L->y2, f->y2min, f->y2max, ah, c->th * 1.8, 1, f->y2_int);
     if (f->has_heat)
-        axis_fixed(&L->z, f->zmin, f->zmax, fmin(5, nmax));
+        axis_vertical(&L->z, f->zmin, f->zmax, ah, fmax(c->th * 1.8, ah / 6), 0, 0);
 }
 
 static void margins(lay_ctx *c)
@@ -282,6 +327,45 @@ static void legend_size(lay_ctx *c, double aw)
     c->leg_h = 2 * c->leg_pad + rows * L->leg_row;
 }
 
+/* The x axis of line, step and phase plots: the finest 1-2-5 step whose
+ * labels do not touch, with ticks at least 30 pt apart (or at most three).
+ * The range grows to multiples of the step (phase planes: the data with a
+ * margin), but never to more than 2.5 times the data; then it stays the
+ * data range with the ticks inside it. */
+static void x_axis_fit(lay_ctx *c, double pw)
+{
+    rd_layout *L = c->L;
+    const rd_fig *f = c->f;
+    double lo = f->xmin, hi = f->xmax;
+    if (f->kind == TL_FIG_PHASE)
+        pad_range(&lo, &hi);
+    else
+        widen(&lo, &hi);
+    double span = hi - lo, step = nice_step(span / 40);
+    int have = 0;
+    for (int it = 0; it < 60; it++, step = next_step(step)) {
+        rd_axis a;
+        a.step = step;
+        a.min = lo;
+        a.max = hi;
+        if (f->kind != TL_FIG_PHASE) {
+            double m0 = floor_s(lo / step) * step, m1 = ceil_s(hi / step) * step;
+            if (m1 - m0 <= 2.5 * span) {
+                a.min = m0;
+                a.max = m1;
+            }
+        }
+        axis_ticks(&a);
+        if (a.nt < 2 && have)
+            break;
+        L->x = a;
+        have = 1;
+        int calm = pw * step / (a.max - a.min) >= 30 * L->u || a.nt <= 3;
+        if ((calm && !x_overlaps(c->cr, L, &a, pw)) || a.nt <= 2)
+            break;
+    }
+}
+
 /* Plot rectangle inside the margins, x ticks, and the label boxes. */
 static void place_plot(lay_ctx *c)
 {
@@ -296,7 +380,12 @@ static void place_plot(lay_ctx *c)
         else
             ph = pw / 2;
     }
-    double x0 = c->left_m + (aw - pw) / 2, y0 = c->top_m + (ah - ph) / 2;
+    /* whole pixels: sharp frame, and clipping to it costs cairo no mask */
+    pw = floor(pw);
+    ph = f->kind == TL_FIG_MAP ? floor(pw / 2) : floor(ph);
+    if (f->kind == TL_FIG_MAP)
+        pw = 2 * ph;
+    double x0 = floor(c->left_m + (aw - pw) / 2), y0 = floor(c->top_m + (ah - ph) / 2);
     set_box(L->pub.plot, x0, y0, pw, ph);
     if (f->kind == TL_FIG_MAP) {
         L->x.min = -180;
@@ -336,13 +425,7 @@ static void place_plot(lay_ctx *c)
         }
         axis_ticks(&L->y);
     } else {
-        double nmax = floor(pw / (c->th * 4));
-        for (int it = 0; it < 12; it++) {
-            axis_loose(&L->x, f->xmin, f->xmax, nmax);
-            if (!x_overlaps(c->cr, L, &L->x, pw) || nmax <= 1)
-                break;
-            nmax = floor(nmax * 0.75);
-        }
+        x_axis_fit(c, pw);
     }
     L->pub.xmin = L->x.min;
     L->pub.xmax = L->x.max;
@@ -573,8 +656,13 @@ tl_status rd_layout_make(const rd_fig *f, const tl_render_opts *o,
     if (f->nleg > 0 && c.legend_out == 0) {
         L->legend_inside = place_legend_inside(&c);
         if (!L->legend_inside) {
+            /* beside the plot; below it if that leaves the plot too narrow */
             c.legend_out = 1;
             lay_all(&c);
+            if (L->pub.plot[2] < 0.55 * c.W) {
+                c.legend_out = 2;
+                lay_all(&c);
+            }
         }
     }
     cairo_destroy(cr);

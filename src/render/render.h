@@ -35,7 +35,8 @@ const char *tl_format_ext(tl_format f);
 
 /* One PNG text chunk: key (1..79 printable Latin letters, digits, spaces
  * and punctuation) and a UTF-8 value. ASCII values go into tEXt chunks,
- * others into iTXt. SVG and PDF ignore them except "Title". */
+ * others into iTXt; a "Title" chunk with the figure title comes first unless
+ * meta has its own. SVG and PDF ignore them (a PDF carries the title). */
 typedef struct tl_meta {
     const char *key;
     const char *value;
@@ -100,16 +101,24 @@ tl_status tl_render_layout_get(const tl_figure_def *fig, const tl_result *res,
 void tl_render_project(const tl_render_layout *l, double x, double y,
                        int right, double *px, double *py);
 
+/* The colour of curve (or group) i, as drawn: rgb in [0, 1]. Curves take
+ * colours 0, 1, ... in the order of the figure def (dashed curves and heat
+ * maps take none); a grouped curve takes one per group. */
+void tl_render_color(int i, double rgb[3]);
+
 /* The figure as text: a title line, `rows` lines of `cols` cells (Unicode
  * braille, 2 x 4 dots a cell, when utf8; otherwise ASCII: ' ', '\'', '.',
  * ':' for no dots, dots in the upper half, the lower half, both), each
  * preceded by a y gutter that shows ymax on the first line and ymin on the
- * last, then a line with xmin and xmax. The ranges are those of the data
- * (maps: -180..180, -90..90). A dot (i, j), i = 0..2 cols - 1 from the left,
+ * last, then a line with xmin and xmax (and the x label between them when
+ * it fits). The ranges are those of the figure's data, marks, threshold and
+ * body disc (maps: -180..180, -90..90), widened when empty; right-axis
+ * curves use their own y range. Heat-map cells at or above the middle of
+ * the value range set all their dots. A dot (i, j), i = 0..2 cols - 1 from the left,
  * j = 0..4 rows - 1 from the top, is set for a point at
  * i = round((x - xmin) / (xmax - xmin) * (2 cols - 1)),
- * j = round((ymax - y) / (ymax - ymin) * (4 rows - 1)), and along the
- * straight line between consecutive points. Returns a malloc'ed string
+ * j = round((ymax - y) / (ymax - ymin) * (4 rows - 1)) (C's round), and
+ * along the straight (Bresenham) line between consecutive points. Returns a malloc'ed string
  * (caller frees) or NULL with err set. */
 char *tl_render_preview(const tl_figure_def *fig, const tl_result *res,
                         int cols, int rows, int utf8, tl_error *err);

@@ -20,8 +20,6 @@
 #define RD_MAX_TICKS 64
 #define RD_TEXT 160
 
-/* The curve colours (tests read them through rd_palette). */
-void rd_palette(int i, double rgb[3]);
 
 typedef enum rd_mark_kind {
     RD_MARK_VLINE, /* event: vertical line at x */
@@ -71,6 +69,7 @@ typedef struct rd_fig {
     char xlabel[RD_TEXT], ylabel[RD_TEXT], y2label[RD_TEXT], zlabel[RD_TEXT];
     /* data ranges of the finite values (left, right, heat values) */
     double xmin, xmax, ymin, ymax, y2min, y2max, zmin, zmax;
+    int y_int, y2_int; /* every value on that axis is a whole number */
     size_t nleg;
     rd_legend_entry leg[RD_MAX_LEG];
 } rd_fig;

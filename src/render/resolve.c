@@ -14,7 +14,7 @@
 #define RD_PI 3.14159265358979323846
 #define RD_CONIC_N 721
 
-void rd_palette(int i, double rgb[3])
+void tl_render_color(int i, double rgb[3])
 {
     /* distinct, print-safe colours (no greys: those are grid and text) */
     static const unsigned char pal[RD_NPAL][3] = {
@@ -38,9 +38,25 @@ void rd_fig_free(rd_fig *f)
     f->ncurves = 0;
 }
 
+/* After a truncating snprintf: drop a UTF-8 character cut in half, so
+ * that cairo gets valid UTF-8 (it refuses anything else). */
+static void utf8_trim(char *s)
+{
+    size_t n = strlen(s), i = n;
+    while (i > 0 && ((unsigned char)s[i - 1] & 0xC0) == 0x80)
+        i--;
+    if (i == 0)
+        return;
+    unsigned char lead = (unsigned char)s[i - 1];
+    size_t want = lead >= 0xF0 ? 4 : lead >= 0xE0 ? 3 : lead >= 0xC0 ? 2 : 1;
+    if (n - (i - 1) < want)
+        s[i - 1] = '\0';
+}
+
 static void copy_text(char *dst, const char *src)
 {
     snprintf(dst, RD_TEXT, "%s", src ? src : "");
+    utf8_trim(dst);
 }
 
 static void with_unit(char *dst, const char *label, const char *unit)
@@ -51,6 +67,7 @@ static void with_unit(char *dst, const char *label, const char *unit)
         snprintf(dst, RD_TEXT, "%s, %s", label, unit);
     else
         snprintf(dst, RD_TEXT, "%s", label);
+    utf8_trim(dst);
 }
 
 static int is_map(const rd_fig *f)
@@ -93,6 +110,8 @@ typedef struct rd_units {
     double xs, ys, y2s;
     const char *xunit, *yunit, *y2unit;
     const char *xlab, *ylab, *y2lab;
+    double cs;         /* the first conic's p: scale and unit */
+    const char *cunit;
 } rd_units;
 
 static int cmp_dbl(const void *a, const void *b)
@@ -217,6 +236,7 @@ static tl_status series_curve(rd_fig *f, size_t k, const tl_result *res,
                              s->cols[cg].label ? s->cols[cg].label
                                                : s->cols[cg].name,
                              g);
+                    utf8_trim(e->text);
                     e->color = gi;
                     e->style = TL_CURVE_LINE;
                 }
@@ -225,7 +245,7 @@ static tl_status series_curve(rd_fig *f, size_t k, const tl_result *res,
             c->color[r] = gi;
         }
     }
-    if (!un->xunit && !c->right) {
+    if (!un->xunit) {
         un->xs = s->cols[cx].scale != 0 ? s->cols[cx].scale : 1.0;
         un->xunit = s->cols[cx].unit;
         un->xlab = s->cols[cx].label;
@@ -234,7 +254,7 @@ static tl_status series_curve(rd_fig *f, size_t k, const tl_result *res,
         un->y2s = s->cols[cy].scale != 0 ? s->cols[cy].scale : 1.0;
         un->y2unit = s->cols[cy].unit;
         un->y2lab = s->cols[cy].label;
-    } else if (!c->right && !c->heat && !un->yunit) {
+    } else if (!c->right && !un->yunit) {
         un->ys = s->cols[cy].scale != 0 ? s->cols[cy].scale : 1.0;
         un->yunit = s->cols[cy].unit;
         un->ylab = s->cols[cy].label;
@@ -300,9 +320,9 @@ static tl_status conic_curve(rd_fig *f, size_t k, const tl_result *res,
         nu1 = acos(-0.8 / e);
         nu0 = -nu1;
     }
-    if (!un->xunit) {
-        un->xs = un->ys = ip->scale != 0 ? ip->scale : 1.0;
-        un->xunit = un->yunit = ip->unit;
+    if (!un->cunit) {
+        un->cs = ip->scale != 0 ? ip->scale : 1.0;
+        un->cunit = ip->unit ? ip->unit : "";
     }
     c->conic = 1;
     c->n = RD_CONIC_N;
@@ -353,8 +373,14 @@ static void grow(double *lo, double *hi, double v)
         *hi = v;
 }
 
+static int whole(double v)
+{
+    return !isfinite(v) || (fabs(v) < 1e15 && v == floor(v));
+}
+
 static void data_ranges(rd_fig *f)
 {
+    f->y_int = f->y2_int = 1;
     f->xmin = f->ymin = f->y2min = f->zmin = INFINITY;
     f->xmax = f->ymax = f->y2max = f->zmax = -INFINITY;
     for (size_t k = 0; k < f->ncurves; k++) {
@@ -373,10 +399,13 @@ static void data_ranges(rd_fig *f)
                 continue;
             }
             grow(&f->xmin, &f->xmax, c->x[i]);
-            if (c->right)
+            if (c->right) {
                 grow(&f->y2min, &f->y2max, c->y[i]);
-            else
+                f->y2_int &= whole(c->y[i]);
+            } else {
                 grow(&f->ymin, &f->ymax, c->y[i]);
+                f->y_int &= whole(c->y[i]);
+            }
         }
     }
     for (size_t i = 0; i < f->nmarks; i++) {
@@ -392,8 +421,15 @@ static void data_ranges(rd_fig *f)
             }
         }
     }
-    if (f->has_thr)
+    if (f->has_thr) {
         grow(&f->ymin, &f->ymax, f->thr);
+        f->y_int &= whole(f->thr);
+    }
+    for (size_t i = 0; i < f->nmarks; i++)
+        if (f->m[i].kind != RD_MARK_VLINE)
+            f->y_int &= whole(f->m[i].y) && whole(f->m[i].y2);
+    if (f->has_body || f->has_heat)
+        f->y_int = 0;
     if (f->has_body) {
         grow(&f->xmin, &f->xmax, -f->body_r);
         grow(&f->xmin, &f->xmax, f->body_r);
@@ -410,6 +446,22 @@ static void data_ranges(rd_fig *f)
         f->ymin = -90;
         f->ymax = 90;
     }
+}
+
+/* A start mark at row r of c; (x2, y2) is a later point, so that the
+ * label can be put beside the curve's way, not on it. */
+static void start_mark(rd_mark *m, const rd_curve *c, size_t r)
+{
+    m->kind = RD_MARK_START;
+    m->x = m->x2 = c->x[r];
+    m->y = m->y2 = c->y[r];
+    m->right = c->right;
+    m->color = c->color ? c->color[r] : c->base_color;
+    for (size_t k = r + 1; k < c->n && k <= r + 5; k++)
+        if (isfinite(c->x[k]) && isfinite(c->y[k])) {
+            m->x2 = c->x[k];
+            m->y2 = c->y[k];
+        }
 }
 
 static tl_status resolve_marks(rd_fig *f, const tl_result *res,
@@ -435,11 +487,7 @@ static tl_status resolve_marks(rd_fig *f, const tl_result *res,
             size_t r = 0;
             while (r < c->n && !(isfinite(c->x[r]) && isfinite(c->y[r])))
                 r++;
-            m->kind = RD_MARK_START;
-            m->x = c->x[r];
-            m->y = c->y[r];
-            m->right = c->right;
-            m->color = c->color ? c->color[r] : c->base_color;
+            start_mark(m, c, r);
             copy_text(m->label, dm->label ? dm->label : f->ru ? "старт" : "start");
             have_start = 1;
             f->nmarks++;
@@ -490,10 +538,7 @@ static tl_status resolve_marks(rd_fig *f, const tl_result *res,
             r++;
         rd_mark *m = &f->m[f->nmarks++];
         memset(m, 0, sizeof *m);
-        m->kind = RD_MARK_START;
-        m->x = c->x[r];
-        m->y = c->y[r];
-        m->color = c->color ? c->color[r] : c->base_color;
+        start_mark(m, c, r);
         if (is_map(f))
             copy_text(m->label, f->ru ? "старт" : "start");
         have_start = 1;
@@ -522,6 +567,7 @@ static tl_status resolve_extras(rd_fig *f, const tl_result *res,
         else
             snprintf(f->thr_label, RD_TEXT, "%s = %g", it->label ? it->label : it->name,
                      it->value / sc);
+        utf8_trim(f->thr_label);
     }
     if (d->body_radius) {
         const tl_summary_item *it = need_summary(res, d->body_radius, "the body radius", err);
@@ -555,35 +601,34 @@ static tl_status resolve_curves(rd_fig *f, const tl_result *res, rd_units *un,
 {
     const tl_figure_def *d = f->def;
     int color = 0;
-    /* series curves first (they fix the units), then conics */
-    for (int pass = 0; pass < 2; pass++) {
-        for (size_t k = 0; k < d->ncurves; k++) {
-            const tl_fig_curve *dc = &d->curves[k];
-            int conic = dc->conic_p != NULL;
-            if (conic != pass)
-                continue;
-            rd_curve *c = &f->c[k];
-            c->def = dc;
-            c->right = dc->right_axis != 0 && !dc->z;
-            f->has_right |= c->right;
-            c->style = dc->style;
-            if (c->style == TL_CURVE_AUTO)
-                c->style = d->kind == TL_FIG_STEP ? TL_CURVE_STEP : TL_CURVE_LINE;
-            c->base_color = color;
-            f->ncurves = k + 1 > f->ncurves ? k + 1 : f->ncurves;
-            tl_status st = conic ? conic_curve(f, k, res, un, err)
-                                 : series_curve(f, k, res, un, err);
-            if (st != TL_OK)
-                return st;
-            if (c->color) {
-                int maxc = color;
-                for (size_t i = 0; i < c->n; i++)
-                    maxc = c->color[i] > maxc ? c->color[i] : maxc;
-                color = maxc + 1;
-            } else if (!c->heat && c->style != TL_CURVE_DASHED) {
-                color++;
-            }
+    for (size_t k = 0; k < d->ncurves; k++) {
+        const tl_fig_curve *dc = &d->curves[k];
+        int conic = dc->conic_p != NULL;
+        rd_curve *c = &f->c[k];
+        c->def = dc;
+        c->right = dc->right_axis != 0 && !dc->z;
+        f->has_right |= c->right;
+        c->style = dc->style;
+        if (c->style == TL_CURVE_AUTO)
+            c->style = d->kind == TL_FIG_STEP ? TL_CURVE_STEP : TL_CURVE_LINE;
+        c->base_color = color;
+        f->ncurves = k + 1;
+        tl_status st = conic ? conic_curve(f, k, res, un, err)
+                             : series_curve(f, k, res, un, err);
+        if (st != TL_OK)
+            return st;
+        if (c->color) {
+            int maxc = color;
+            for (size_t i = 0; i < c->n; i++)
+                maxc = c->color[i] > maxc ? c->color[i] : maxc;
+            color = maxc + 1;
+        } else if (!c->heat && c->style != TL_CURVE_DASHED) {
+            color++;
         }
+    }
+    if (!un->xunit && un->cunit) {
+        un->xs = un->ys = un->cs;
+        un->xunit = un->yunit = un->cunit;
     }
     if (!un->xunit) {
         un->xs = un->ys = 1.0;
@@ -617,7 +662,7 @@ tl_status rd_resolve(const tl_figure_def *def, const tl_result *res,
                             "figure '%s': %zu curves; needs 1 to %d",
                             def->id ? def->id : "", def->ncurves,
                             TL_FIG_MAX_CURVES);
-    rd_units un = {1.0, 1.0, 1.0, NULL, NULL, NULL, NULL, NULL, NULL};
+    rd_units un = {1.0, 1.0, 1.0, NULL, NULL, NULL, NULL, NULL, NULL, 1.0, NULL};
     tl_status st = resolve_curves(f, res, &un, err);
     if (st == TL_OK)
         st = resolve_extras(f, res, &un, err);
@@ -626,6 +671,15 @@ tl_status rd_resolve(const tl_figure_def *def, const tl_result *res,
     if (st != TL_OK) {
         rd_fig_free(f);
         return st;
+    }
+    /* one curve without a label of its own needs no legend: the axis
+     * label names it */
+    if (f->nleg == 1 && !def->group_by && !f->has_heat) {
+        int labelled = 0;
+        for (size_t k = 0; k < f->ncurves; k++)
+            labelled |= !f->c[k].heat && f->c[k].def->label != NULL;
+        if (!labelled)
+            f->nleg = 0;
     }
     axis_labels(f, &un);
     data_ranges(f);

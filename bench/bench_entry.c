@@ -1,0 +1,82 @@
+/* Benchmark: the entry lab. Targets (issue 6): one variant with CVODE in
+ * under 5 ms, with the book's RK4 (dt = 1 s) in under 5 ms; all 20
+ * variants with all their figures in under 1 s. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "app/app.h"
+#include "problem.h"
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int run_one(const tl_problem *p, const tl_variants *v, size_t n, tl_method m,
+                   const char *out)
+{
+    double shown[TL_MAX_PARAMS];
+    tl_error err = {0};
+    tl_result r;
+    tl_run_opts o = {.method = m};
+    tl_result_init(&r);
+    int bad = tl_app_values(p, v, n, shown, &err) != TL_OK ||
+              tl_problem_run(p, shown, &o, &r) != TL_OK;
+    tl_export_list files;
+    if (!bad && out)
+        bad = tl_app_export(p, &r, n, shown, out, "png", &files, &err) != TL_OK;
+    if (bad)
+        fprintf(stderr, "variant %zu: %s %s\n", n, r.message, err.msg);
+    tl_result_free(&r);
+    return bad;
+}
+
+/* Mean time of one run of variant n, s. */
+static double time_one(const tl_problem *p, const tl_variants *v, size_t n, tl_method m,
+                       int *bad)
+{
+    int reps = 50;
+    double t0 = now();
+    for (int k = 0; k < reps; k++)
+        *bad |= run_one(p, v, n, m, NULL);
+    return (now() - t0) / reps;
+}
+
+int main(void)
+{
+    const tl_problem *p = tl_problem_find("entry");
+    tl_variants v;
+    tl_error err;
+    if (!p || tl_variants_load(tl_datadir(), p, &v, &err) != TL_OK) {
+        fprintf(stderr, "%s\n", p ? err.msg : "no problem entry");
+        return 1;
+    }
+    int bad = 0;
+    double cv = 0, rk = 0;
+    for (size_t n = 1; n <= v.count; n++) { /* the slowest variant counts */
+        double a = time_one(p, &v, n, TL_METHOD_ACCURATE, &bad);
+        double b = time_one(p, &v, n, TL_METHOD_BOOK, &bad);
+        cv = a > cv ? a : cv;
+        rk = b > rk ? b : rk;
+    }
+    char dir[] = "/tmp/trajlab-bench-XXXXXX";
+    if (!mkdtemp(dir))
+        return 1;
+    double t0 = now();
+    for (size_t n = 1; n <= v.count; n++)
+        bad |= run_one(p, &v, n, TL_METHOD_ACCURATE, dir);
+    double all = now() - t0;
+    printf("entry: one variant with CVODE %.3f ms (slowest of 20; target < 5 ms)\n", cv * 1e3);
+    printf("entry: one variant with RK4 dt = 1 s %.3f ms (slowest of 20; target < 5 ms)\n",
+           rk * 1e3);
+    printf("entry: all %zu variants with %zu figures each %.1f ms (target < 1000 ms)\n", v.count,
+           p->nfigures, all * 1e3);
+    char cmd[128];
+    snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
+    bad |= system(cmd) != 0;
+    tl_variants_free(&v);
+    return bad || cv > 5e-3 || rk > 5e-3 || all > 1.0;
+}

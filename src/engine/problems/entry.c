@@ -1,0 +1,98 @@
+/* entry: LAB 5 «Расчет траектории движения КА скользящего типа»,
+ * sections 4.1-4.4 of the book, 20 variants (share/variants/entry.csv).
+ *
+ * The 3-D equations of motion (4.24)-(4.25) with a constant roll gamma
+ * (4.26), from h0 = 120 km to h_k = 9 km (an event), psi = lambda = phi = 0
+ * at t = 0, nose radius 3 m (L3175-L3185); at every point g (1.54),
+ * rho (1.64), q, the load factors (4.2), the heat flux (4.28), the heat
+ * (4.29), the wall temperature (4.31)-(4.32) and the ablation (4.33)-(4.35)
+ * (methodological notes L3210-L3239). The model is in entry_common.c.
+ *
+ * Sign convention (one for the whole program): theta < 0 is descent, as
+ * in the variant table; section 4.2's theta > 0 is not used here.
+ */
+#include "problem.h"
+#include "problems/entry_common.h"
+
+static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
+{
+    tl_entry_case c;
+    tl_entry_case_from_params(si, opts, 0, &c);
+    return tl_entry_run(&c, si[TL_EP_CMP] != 0.0, res);
+}
+
+static const tl_figure_def figures[] = {
+    {.id = "load",
+     .title = "Load factor n(t) (4.2)",
+     .kind = TL_FIG_LINE,
+     .xlabel = "time t",
+     .ylabel = "load factor n",
+     .ncurves = 1,
+     .curves = {{"full", "t", "n", "n", 0}},
+     .nmarks = 1,
+     .marks = {{"t_n_max", "n_max"}}},
+    {.id = "heat",
+     .title = "Heat flux f_k(t) (4.28) and wall temperature T_w (4.31)-(4.32)",
+     .kind = TL_FIG_LINE,
+     .xlabel = "time t",
+     .ylabel = "heat flux f_k",
+     .y2label = "wall temperature T_w",
+     .ncurves = 2,
+     .curves = {{"full", "t", "fk", "f_k", 0}, {"full", "t", "Tw", "T_w", 1}},
+     .nmarks = 2,
+     .marks = {{"t1", "ablation starts"}, {"t2", "ablation ends"}}},
+    {.id = "hv",
+     .title = "Height h(t) and speed V(t)",
+     .kind = TL_FIG_LINE,
+     .xlabel = "time t",
+     .ylabel = "height h",
+     .y2label = "speed V",
+     .ncurves = 2,
+     .curves = {{"full", "t", "h", "h", 0}, {"full", "t", "V", "V", 1}},
+     .nmarks = 0},
+    {.id = "ground",
+     .title = "Ground projection: downrange L = λR, crossrange L_бок = φR",
+     .kind = TL_FIG_LINE,
+     .xlabel = "downrange L",
+     .ylabel = "crossrange L_бок",
+     .ncurves = 1,
+     .curves = {{"full", "L", "Lc", "ground track", 0}},
+     .nmarks = 1,
+     .marks = {{NULL, "entry"}}},
+    {.id = "ablation",
+     .title = "Ablated thickness δ(t) (4.35)",
+     .kind = TL_FIG_LINE,
+     .xlabel = "time t",
+     .ylabel = "ablated thickness δ",
+     .ncurves = 1,
+     .curves = {{"full", "t", "delta", "δ", 0}},
+     .nmarks = 2,
+     .marks = {{"t1", "ablation starts"}, {"t2", "ablation ends"}}},
+};
+
+const tl_problem tl_problem_entry = {
+    .id = "entry",
+    .chapter = 4,
+    .section = "4.3",
+    .kind = "lab",
+    .title = "Gliding entry trajectory with heating and ablation",
+    .title_ru = "Расчет траектории движения КА скользящего типа",
+    .about = "3-D entry of a gliding capsule with a constant roll γ from h0 = 120 km to "
+             "hk = 9 km: equations of motion (4.24)-(4.25) over a spherical non-rotating "
+             "Earth, gravity (1.54), exponential atmosphere (1.64), load factors (4.2); at the "
+             "stagnation point (nose radius 3 m) the heat flux (4.28), the heat Q (4.29), the "
+             "wall temperature (4.31)-(4.32) and, once the wall reaches T_р, the ablation "
+             "(4.33)-(4.35). Downrange L = λR and crossrange φR (entry along the equator, "
+             "ψ = λ = φ = 0). Sign convention: θ < 0 is descent (section 4.2 alone counts "
+             "descent positive); a positive entry angle would climb out and is refused. "
+             "γ > 0 banks to the right (south, φ < 0). A skip-out that leaves the atmosphere "
+             "is reported as an infeasible run. Methods: CVODE (accurate) or the book's RK4 "
+             "with Δt = 1 s; compare = 1 shows both.",
+    .params = tl_entry_params,
+    .nparams = TL_EP_COUNT,
+    .variant_file = "entry.csv",
+    .check = tl_entry_check,
+    .run = run,
+    .figures = figures,
+    .nfigures = sizeof figures / sizeof figures[0],
+};

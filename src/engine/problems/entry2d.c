@@ -1,0 +1,126 @@
+/* entry2d: task 4.4 (computer), the planar entry trajectory (4.27) with a
+ * roll program gamma(t) (4.26): constant (the parameter roll), or a table
+ * passed to tl_entry2d_run_table() (entry2d.h).
+ *
+ * Outputs of the task (L3164-L3169): V, theta, h, L, n, f_k against t and
+ * n_max, f_k,max, Q and delta; the same heating model as the lab
+ * (4.28)-(4.35). The planar model is the 3-D one restricted to the plane
+ * of r_вх and V_вх (psi = phi = 0, the lateral equation dropped), so it
+ * takes the lab's variant table too. The model is in entry_common.c.
+ *
+ * Sign convention: theta < 0 is descent.
+ */
+#include "problems/entry2d.h"
+
+#include "problem.h"
+#include "problems/entry_common.h"
+
+static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
+{
+    tl_entry_case c;
+    tl_entry_case_from_params(si, opts, 1, &c);
+    return tl_entry_run(&c, si[TL_EP_CMP] != 0.0, res);
+}
+
+tl_status tl_entry2d_run_table(const double *shown, const tl_roll_table *tab,
+                               const tl_run_opts *opts, tl_result *res)
+{
+    double si[TL_EP_COUNT];
+    tl_error err;
+    tl_run_opts defaults = {0};
+    if (!opts)
+        opts = &defaults;
+    if (tl_params_to_si(tl_entry_params, TL_EP_COUNT, shown, si, &err) != TL_OK ||
+        tl_entry_check(si, &err) != TL_OK || tl_roll_table_check(tab, &err) != TL_OK)
+        return tl_result_fail(res, err.code, "%s", err.msg);
+    res->status = TL_OK;
+    tl_entry_case c;
+    tl_entry_case_from_params(si, opts, 1, &c);
+    c.table = tab;
+    tl_status st = tl_entry_run(&c, si[TL_EP_CMP] != 0.0, res);
+    if (st != TL_OK && res->status == TL_OK)
+        tl_result_fail(res, st, "%s", tl_status_name(st));
+    return res->status;
+}
+
+static const tl_figure_def figures[] = {
+    {.id = "load",
+     .title = "Load factor n(t) (4.2)",
+     .kind = TL_FIG_LINE,
+     .xlabel = "time t",
+     .ylabel = "load factor n",
+     .ncurves = 1,
+     .curves = {{"full", "t", "n", "n", 0}},
+     .nmarks = 1,
+     .marks = {{"t_n_max", "n_max"}}},
+    {.id = "heat",
+     .title = "Heat flux f_k(t) (4.28) and wall temperature T_w (4.31)-(4.32)",
+     .kind = TL_FIG_LINE,
+     .xlabel = "time t",
+     .ylabel = "heat flux f_k",
+     .y2label = "wall temperature T_w",
+     .ncurves = 2,
+     .curves = {{"full", "t", "fk", "f_k", 0}, {"full", "t", "Tw", "T_w", 1}},
+     .nmarks = 2,
+     .marks = {{"t1", "ablation starts"}, {"t2", "ablation ends"}}},
+    {.id = "hv",
+     .title = "Height h(t) and speed V(t)",
+     .kind = TL_FIG_LINE,
+     .xlabel = "time t",
+     .ylabel = "height h",
+     .y2label = "speed V",
+     .ncurves = 2,
+     .curves = {{"full", "t", "h", "h", 0}, {"full", "t", "V", "V", 1}},
+     .nmarks = 0},
+    {.id = "profile",
+     .title = "Trajectory profile: height against downrange",
+     .kind = TL_FIG_LINE,
+     .xlabel = "downrange L",
+     .ylabel = "height h",
+     .ncurves = 1,
+     .curves = {{"full", "L", "h", "h(L)", 0}},
+     .nmarks = 1,
+     .marks = {{NULL, "entry"}}},
+    {.id = "ablation",
+     .title = "Ablated thickness δ(t) (4.35)",
+     .kind = TL_FIG_LINE,
+     .xlabel = "time t",
+     .ylabel = "ablated thickness δ",
+     .ncurves = 1,
+     .curves = {{"full", "t", "delta", "δ", 0}},
+     .nmarks = 2,
+     .marks = {{"t1", "ablation starts"}, {"t2", "ablation ends"}}},
+    {.id = "roll",
+     .title = "Roll program γ(t) (4.26)",
+     .kind = TL_FIG_LINE,
+     .xlabel = "time t",
+     .ylabel = "roll γ",
+     .ncurves = 1,
+     .curves = {{"full", "t", "gamma", "γ", 0}},
+     .nmarks = 0},
+};
+
+const tl_problem tl_problem_entry2d = {
+    .id = "entry2d",
+    .chapter = 4,
+    .section = "4.4",
+    .kind = "task",
+    .title = "Planar entry with a roll program (task 4.4)",
+    .title_ru = "Расчет плоской траектории движения КА (задача 4.4)",
+    .about = "Planar entry (4.27) in the plane of the entry radius and velocity, with the "
+             "roll program γ(t) (4.26): constant here, or a table γ(t) through "
+             "tl_entry2d_run_table (the optimal programs of chapter 5). Gravity (1.54), "
+             "exponential atmosphere (1.64), load factor (4.2); heat flux (4.28), total heat "
+             "(4.29), wall temperature (4.31)-(4.32) and ablation (4.33)-(4.35) at the "
+             "stagnation point. Outputs V, θ, h, L, n, f_k against t and n_max, f_k,max, Q, δ. "
+             "Sign convention: θ < 0 is descent. Takes the variants of the entry lab; a "
+             "skip-out is reported as an infeasible run. Methods: CVODE (accurate) or the "
+             "book's RK4 with Δt = 1 s.",
+    .params = tl_entry_params,
+    .nparams = TL_EP_COUNT,
+    .variant_file = "entry.csv",
+    .check = tl_entry_check,
+    .run = run,
+    .figures = figures,
+    .nfigures = sizeof figures / sizeof figures[0],
+};

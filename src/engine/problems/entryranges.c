@@ -1,0 +1,170 @@
+/* entryranges: task 4.3 (L3116-L3118), the downrange and crossrange of the
+ * atmospheric segment by the geometry of Fig. 4.4 (L3096-L3100).
+ *
+ * Given the geocentric radius vectors of the entry point r_вх and of the
+ * end point r_k and the normal n to the initial plane of motion (the plane
+ * of r_вх and V_вх, n along r_вх x V_вх): the end point K is projected on
+ * the initial plane (r̄_k = r_k - (r_k·n)n); the downrange is the arc A'B'
+ * on the surface, L = Δλ R_З with Δλ the angle from r_вх to r̄_k along the
+ * motion, and the crossrange the arc K'B', L_бок = Δψ R_З with
+ * sin Δψ = r_k·n/|r_k| (positive to the side of n, left of the motion).
+ */
+#include <math.h>
+
+#include "constants.h"
+#include "problem.h"
+#include "vecmat.h"
+
+enum { P_RIX, P_RIY, P_RIZ, P_RKX, P_RKY, P_RKZ, P_NX, P_NY, P_NZ, NP };
+
+#define COORD(nm, lab, sym, def) \
+    {nm, lab, sym, "km", 1e3, def, -1e6, 1e6, TL_P_KEY, NULL}
+#define NORMAL(nm, lab, sym, def) {nm, lab, sym, "", 1.0, def, -1e3, 1e3, TL_P_KEY, NULL}
+
+/* The defaults are the data of task 4.3 (L3116-L3118). */
+static const tl_param_def params[NP] = {
+    [P_RIX] = COORD("rin_x", "entry point r_вх, x", "x_вх", 1936),
+    [P_RIY] = COORD("rin_y", "entry point r_вх, y", "y_вх", 3090),
+    [P_RIZ] = COORD("rin_z", "entry point r_вх, z", "z_вх", 5349),
+    [P_RKX] = COORD("rk_x", "end point r_k, x", "x_k", 0),
+    [P_RKY] = COORD("rk_y", "end point r_k, y", "y_k", 3060),
+    [P_RKZ] = COORD("rk_z", "end point r_k, z", "z_k", 5600),
+    [P_NX] = NORMAL("n_x", "normal to the initial plane, x", "n_x", 0),
+    [P_NY] = NORMAL("n_y", "normal to the initial plane, y", "n_y", -0.86602540378443865),
+    [P_NZ] = NORMAL("n_z", "normal to the initial plane, z", "n_z", 0.5),
+};
+
+#define IN_PLANE_TOL 0.01 /* |r_вх·n|/|r_вх| allowed (0.57 deg) */
+
+typedef struct geometry {
+    double rin[3], rk[3], n[3];
+} geometry;
+
+static void geometry_from(const double *si, geometry *g)
+{
+    tl_vset(si[P_RIX], si[P_RIY], si[P_RIZ], g->rin);
+    tl_vset(si[P_RKX], si[P_RKY], si[P_RKZ], g->rk);
+    tl_vset(si[P_NX], si[P_NY], si[P_NZ], g->n);
+}
+
+static tl_status check(const double *si, tl_error *err)
+{
+    geometry g;
+    double nh[3];
+    geometry_from(si, &g);
+    if (tl_vunit(g.n, nh) == 0.0)
+        return tl_error_set(err, TL_EINVAL, "n = (0, 0, 0): the normal must not be zero");
+    if (tl_vnorm(g.rin) == 0.0 || tl_vnorm(g.rk) == 0.0)
+        return tl_error_set(err, TL_EINVAL, "r_%s = (0, 0, 0): a point must not be the centre",
+                            tl_vnorm(g.rin) == 0.0 ? "in" : "k");
+    double off = tl_vdot(g.rin, nh) / tl_vnorm(g.rin);
+    if (fabs(off) > IN_PLANE_TOL)
+        return tl_error_set(err, TL_EINVAL,
+                            "r_in is not in the plane normal to n: r_in·n/|r_in| = %.6g is out "
+                            "of range: allowed |r_in·n/|r_in|| <= %g",
+                            off, IN_PLANE_TOL);
+    if (fabs(tl_vdot(g.rk, nh)) / tl_vnorm(g.rk) > 1.0 - 1e-12)
+        return tl_error_set(err, TL_EINVAL,
+                            "r_k is along n: the end point has no projection on the plane");
+    return TL_OK;
+}
+
+/* Fig. 4.4: the ranges as central angles, signed. */
+typedef struct ranges {
+    double dlam, dpsi, off_in, total, rbar_k[3];
+} ranges;
+
+static ranges compute(const geometry *g)
+{
+    ranges r;
+    double nh[3], rin[3], cr[3];
+    tl_vunit(g->n, nh);
+    tl_vaxpy(g->rin, -tl_vdot(g->rin, nh), nh, rin);          /* r_вх in the plane */
+    tl_vaxpy(g->rk, -tl_vdot(g->rk, nh), nh, r.rbar_k);       /* r̄_k: K projected */
+    tl_vcross(rin, r.rbar_k, cr);
+    r.dlam = atan2(tl_vdot(cr, nh), tl_vdot(rin, r.rbar_k));  /* arc A'B' */
+    r.dpsi = asin(tl_vdot(g->rk, nh) / tl_vnorm(g->rk));      /* arc K'B' */
+    r.off_in = asin(tl_vdot(g->rin, nh) / tl_vnorm(g->rin));
+    tl_vcross(g->rin, g->rk, cr);
+    r.total = atan2(tl_vnorm(cr), tl_vdot(g->rin, g->rk));    /* arc A'K' */
+    return r;
+}
+
+static const tl_column xy_cols[] = {
+    {"L", "downrange", "km", 1e3},
+    {"Lc", "crossrange", "km", 1e3},
+};
+
+static tl_status sketch(const char *name, double x0, double y0, double x1, double y1,
+                        tl_result *res)
+{
+    tl_series *s = tl_series_new(name, xy_cols, 2);
+    double a[2] = {x0, y0}, b[2] = {x1, y1};
+    if (tl_result_add_series(res, s) != TL_OK || tl_series_append(s, a) != TL_OK ||
+        tl_series_append(s, b) != TL_OK)
+        return TL_ENOMEM;
+    return TL_OK;
+}
+
+static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
+{
+    (void)opts;
+    geometry g;
+    geometry_from(si, &g);
+    ranges r = compute(&g);
+    double R = TL_R_EARTH, L = r.dlam * R, Lc = r.dpsi * R;
+    res->method = "geometry of Fig. 4.4: projection on the initial plane";
+    tl_result_number(res, "L", "downrange L = Δλ R_З", "km", 1e3, L);
+    tl_result_number(res, "Lc", "crossrange L_бок = Δψ R_З (+ to the side of n)", "km", 1e3,
+                     Lc);
+    tl_result_number(res, "dlambda", "downrange angle Δλ", "deg", TL_DEG2RAD, r.dlam);
+    tl_result_number(res, "dpsi", "crossrange angle Δψ", "deg", TL_DEG2RAD, r.dpsi);
+    tl_result_number(res, "total", "central angle between r_вх and r_k", "deg", TL_DEG2RAD,
+                     r.total);
+    tl_result_number(res, "h_in", "entry height |r_вх| - R_З", "km", 1e3, tl_vnorm(g.rin) - R);
+    tl_result_number(res, "h_k", "end height |r_k| - R_З", "km", 1e3, tl_vnorm(g.rk) - R);
+    tl_result_number(res, "off_in", "angle of r_вх out of the plane", "deg", TL_DEG2RAD,
+                     r.off_in);
+    tl_result_number(res, "rbar_x", "projection r̄_k, x", "km", 1e3, r.rbar_k[0]);
+    tl_result_number(res, "rbar_y", "projection r̄_k, y", "km", 1e3, r.rbar_k[1]);
+    tl_result_number(res, "rbar_z", "projection r̄_k, z", "km", 1e3, r.rbar_k[2]);
+    if (sketch("plane", 0.0, 0.0, L, 0.0, res) != TL_OK ||
+        sketch("offset", L, 0.0, L, Lc, res) != TL_OK)
+        return tl_result_fail(res, TL_ENOMEM, "out of memory");
+    return TL_OK;
+}
+
+static const tl_figure_def figures[] = {
+    {.id = "ranges",
+     .title = "Downrange A'B' and crossrange B'K' on the surface (Fig. 4.4)",
+     .kind = TL_FIG_LINE,
+     .xlabel = "downrange",
+     .ylabel = "crossrange",
+     .ncurves = 2,
+     .curves = {{"plane", "L", "Lc", "trace of the initial plane A'B'", 0},
+                {"offset", "L", "Lc", "lateral offset B'K'", 0}},
+     .nmarks = 2,
+     .marks = {{NULL, "A' (entry)"}, {"L", "K' (end)", "Lc"}}},
+};
+
+const tl_problem tl_problem_entryranges = {
+    .id = "entryranges",
+    .chapter = 4,
+    .section = "4.3",
+    .kind = "task",
+    .title = "Downrange and crossrange of the atmospheric segment (task 4.3)",
+    .title_ru = "Продольная и боковая дальность на атмосферном участке (задача 4.3)",
+    .about = "From the geocentric entry point r_вх, the end point r_k and the normal n to the "
+             "initial plane of motion (along r_вх × V_вх): the end point is projected on the "
+             "plane, the downrange is the surface arc L = Δλ R_З from the entry point to the "
+             "projection, and the crossrange the arc L_бок = Δψ R_З from the projection to the "
+             "end point (Fig. 4.4), positive to the side of n. The defaults are the data of "
+             "task 4.3.",
+    .params = params,
+    .nparams = NP,
+    .variant_file = NULL,
+    .check = check,
+    .run = run,
+    .figures = figures,
+    .nfigures = sizeof figures / sizeof figures[0],
+};

@@ -1,0 +1,265 @@
+/* trajlab ui: export: the CSV of the main series and every figure (PNG,
+ * SVG or PDF) of the last result into a directory the user can edit
+ * (default ./trajlab-out/); the files written are listed by full path. */
+#include "ui/ui-impl.h"
+
+#include <form.h>
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <wctype.h>
+
+#define LABEL_W 12
+
+static const char *const formats[] = {"png", "svg", "pdf"};
+#define NFORMATS (sizeof formats / sizeof formats[0])
+
+typedef struct export_priv {
+    char dir[UI_STATE_PATH_MAX];
+    size_t format;
+    tl_export_list list; /* the files written by the last export */
+    char shown[16][PATH_MAX];
+    int fresh;
+    FORM *form;
+    FIELD *fields[2];
+    WINDOW *win;
+} export_priv;
+
+static export_priv *priv(ui *u)
+{
+    return u->priv[UI_I_EXPORT];
+}
+
+tl_status ui_export(ui *u, const char *dir, const char *format, tl_export_list *out,
+                    tl_error *err)
+{
+    out->count = 0;
+    if (!u->has_res)
+        return tl_error_set(err, TL_EINVAL, "%s", _("nothing to export: run the problem first"));
+    u->rendered = 1;
+    tl_status st = tl_app_export(u->res_p, &u->res, u->res_variant, u->res_val, dir, format,
+                                 out, err);
+    if (st == TL_OK && ui_result_current(u))
+        u->m.dirty = 0;
+    return st;
+}
+
+static void export_enter(ui *u)
+{
+    export_priv *e = calloc(1, sizeof *e);
+    u->priv[UI_I_EXPORT] = e;
+    if (!e)
+        return;
+    snprintf(e->dir, sizeof e->dir, "%s", u->st.export_dir);
+    for (size_t i = 0; i < NFORMATS; i++)
+        if (strcmp(u->st.format, formats[i]) == 0)
+            e->format = i;
+}
+
+static void export_unlayout(ui *u)
+{
+    export_priv *e = priv(u);
+    if (!e)
+        return;
+    if (e->form) {
+        unpost_form(e->form);
+        free_form(e->form);
+    }
+    if (e->fields[0])
+        free_field(e->fields[0]);
+    if (e->win)
+        delwin(e->win);
+    e->form = NULL;
+    e->fields[0] = NULL;
+    e->win = NULL;
+}
+
+static void export_leave(ui *u)
+{
+    export_unlayout(u);
+    free(u->priv[UI_I_EXPORT]);
+    u->priv[UI_I_EXPORT] = NULL;
+}
+
+static void export_layout(ui *u)
+{
+    export_priv *e = priv(u);
+    if (!e)
+        return;
+    int w = COLS - LABEL_W - 3;
+    e->fields[0] = new_field(1, w, 0, 0, 0, 0);
+    e->fields[1] = NULL;
+    e->win = newwin(1, w, 3, LABEL_W + 2);
+    if (!e->fields[0] || !e->win) {
+        export_unlayout(u);
+        return;
+    }
+    field_opts_off(e->fields[0], O_AUTOSKIP | O_BLANK | O_STATIC);
+    set_max_field(e->fields[0], (int)sizeof e->dir - 1);
+    set_field_buffer(e->fields[0], 0, e->dir);
+    set_field_back(e->fields[0], ui_attr(u, UI_R_FIELD_CUR));
+    if (!(e->form = new_form(e->fields))) {
+        export_unlayout(u);
+        return;
+    }
+    set_form_win(e->form, e->win);
+    set_form_sub(e->form, e->win);
+    post_form(e->form);
+    form_driver(e->form, REQ_END_FIELD);
+    e->fresh = 1;
+}
+
+/* The field's text, trimmed, into e->dir and the session state. */
+static void take_dir(ui *u, export_priv *e)
+{
+    if (!e->form)
+        return;
+    form_driver(e->form, REQ_VALIDATION);
+    const char *b = field_buffer(e->fields[0], 0);
+    while (b && *b == ' ')
+        b++;
+    snprintf(e->dir, sizeof e->dir, "%s", b ? b : "");
+    size_t n = strlen(e->dir);
+    while (n > 0 && e->dir[n - 1] == ' ')
+        e->dir[--n] = '\0';
+    if (e->dir[0])
+        snprintf(u->st.export_dir, sizeof u->st.export_dir, "%s", e->dir);
+    snprintf(u->st.format, sizeof u->st.format, "%s", formats[e->format]);
+}
+
+static void write_files(ui *u, export_priv *e)
+{
+    char dir[UI_STATE_PATH_MAX];
+    tl_error err;
+    take_dir(u, e);
+    snprintf(dir, sizeof dir, "%s", e->dir);
+    size_t n = strlen(dir);
+    while (n > 1 && dir[n - 1] == '/') /* "./trajlab-out/" -> "./trajlab-out" */
+        dir[--n] = '\0';
+    if (!dir[0]) {
+        ui_error(u, "%s", _("Enter a directory to write into."));
+        return;
+    }
+    if (ui_export(u, dir, formats[e->format], &e->list, &err) != TL_OK) {
+        ui_error(u, "%s: %s", _("Export failed"), err.msg);
+        return;
+    }
+    for (size_t i = 0; i < e->list.count && i < 16; i++)
+        if (!realpath(e->list.paths[i], e->shown[i]))
+            snprintf(e->shown[i], sizeof e->shown[i], "%s", e->list.paths[i]);
+    ui_msg(u, _("%zu files written."), e->list.count);
+}
+
+static void export_draw(ui *u)
+{
+    export_priv *e = priv(u);
+    char base[128], line[512];
+    ui_draw_header(u, _("export"));
+    if (!e || !u->has_res)
+        return;
+    tl_app_basename(u->res_p, u->res_variant, base, sizeof base);
+    snprintf(line, sizeof line, _("The table (%s.csv) and the figures of %s, into the directory:"),
+             base, ui_problem_title(u->res_p));
+    ui_put(u, stdscr, 1, 1, COLS - 2, line, UI_R_TITLE);
+    ui_put(u, stdscr, 3, 1, LABEL_W, _("Directory"), UI_R_NORMAL);
+    ui_put(u, stdscr, 5, 1, LABEL_W, _("Format"), UI_R_NORMAL);
+    int x = LABEL_W + 2;
+    for (size_t i = 0; i < NFORMATS; i++) {
+        char t[16];
+        snprintf(t, sizeof t, " %s ", formats[i]);
+        for (char *c = t; *c; c++)
+            *c = (char)(*c >= 'a' && *c <= 'z' ? *c - 32 : *c);
+        x += ui_put(u, stdscr, 5, x, 6, t, i == e->format ? UI_R_SELECT : UI_R_DIM) + 1;
+    }
+    ui_put(u, stdscr, 5, x + 1, COLS - x - 2, _("(F2 switches)"), UI_R_DIM);
+    if (e->list.count) {
+        ui_put(u, stdscr, 7, 1, COLS - 2, _("Written:"), UI_R_OK);
+        for (size_t i = 0; i < e->list.count && i < 16 && 8 + (int)i < LINES - 2; i++)
+            ui_put(u, stdscr, 8 + (int)i, 3, COLS - 4, e->shown[i], UI_R_NORMAL);
+    } else if (!u->msg[0]) {
+        ui_put(u, stdscr, LINES - 2, 0, COLS,
+               _("Enter writes the files; existing files of the same name are replaced."),
+               UI_R_DIM);
+    }
+}
+
+static void export_refresh(ui *u)
+{
+    export_priv *e = priv(u);
+    if (!e || !e->form)
+        return;
+    pos_form_cursor(e->form);
+    touchwin(e->win); /* stdscr was drawn over it */
+    wnoutrefresh(e->win);
+    u->cursor = 1;
+}
+
+static int edit_key(export_priv *e, const ui_key *k)
+{
+    int req = 0;
+    if (k->is_key) {
+        switch (k->code) {
+        case KEY_LEFT: req = REQ_PREV_CHAR; break;
+        case KEY_RIGHT: req = REQ_NEXT_CHAR; break;
+        case KEY_HOME: req = REQ_BEG_FIELD; break;
+        case KEY_END: req = REQ_END_FIELD; break;
+        case KEY_BACKSPACE: req = REQ_DEL_PREV; break;
+        case KEY_DC: req = REQ_DEL_CHAR; break;
+        default: return 0;
+        }
+    } else if (k->code == 127 || k->code == 8) {
+        req = REQ_DEL_PREV;
+    } else if (iswprint(k->code)) {
+        if (e->fresh)
+            form_driver(e->form, REQ_CLR_FIELD);
+        e->fresh = 0;
+        form_driver_w(e->form, OK, (wchar_t)k->code);
+        return UI_HANDLED;
+    } else {
+        return 0;
+    }
+    e->fresh = 0;
+    form_driver(e->form, req);
+    return UI_HANDLED;
+}
+
+static int export_key(ui *u, ui_action a, const ui_key *k)
+{
+    export_priv *e = priv(u);
+    if (!e || !e->form)
+        return 0;
+    switch (a) {
+    case ACT_OPEN: write_files(u, e); break;
+    case ACT_FORMAT: e->format = (e->format + 1) % NFORMATS; take_dir(u, e); break;
+    case ACT_CLEAR: form_driver(e->form, REQ_CLR_FIELD); e->fresh = 0; break;
+    case ACT_BACK: case ACT_QUIT: case ACT_HELP: take_dir(u, e); return 0;
+    case ACT_NONE: return edit_key(e, k);
+    default: return 0;
+    }
+    return UI_HANDLED;
+}
+
+static void export_sync(ui *u)
+{
+    export_priv *e = priv(u);
+    if (e)
+        take_dir(u, e);
+}
+
+const ui_screen ui_screen_export = {
+    .index = UI_I_EXPORT,
+    .name = N_("Export"),
+    .help = N_("Writes the table of the results as CSV (names and units in the header) and "
+               "every figure as PNG, SVG or PDF into the directory you give (it is created if "
+               "needed; a relative path starts in the directory you started trajlab from). "
+               "The paths written are listed. The directory and format are remembered."),
+    .enter = export_enter,
+    .leave = export_leave,
+    .layout = export_layout,
+    .unlayout = export_unlayout,
+    .draw = export_draw,
+    .show = export_refresh,
+    .key = export_key,
+    .sync = export_sync,
+};

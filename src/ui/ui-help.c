@@ -1,0 +1,136 @@
+/* trajlab ui: help for the screen below (F1 or ?): what it is for and all
+ * its keys, from the key table; and the screen shown when the terminal is
+ * smaller than 80 x 24. */
+#include "ui/ui-impl.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct help_priv {
+    int top; /* first line shown */
+    int nlines;
+} help_priv;
+
+static void help_enter(ui *u)
+{
+    u->priv[UI_I_HELP] = calloc(1, sizeof(help_priv));
+}
+
+static void help_leave(ui *u)
+{
+    free(u->priv[UI_I_HELP]);
+    u->priv[UI_I_HELP] = NULL;
+}
+
+typedef struct help_ctx {
+    ui *u;
+    int y, skip, bottom;
+    int line; /* lines counted so far */
+} help_ctx;
+
+static void help_line(help_ctx *c, const char *keys, const char *text, ui_role r)
+{
+    int y = c->y + c->line - c->skip;
+    c->line++;
+    if (y < c->y || y >= c->bottom)
+        return;
+    if (keys) {
+        ui_put(c->u, stdscr, y, 3, 16, keys, UI_R_TITLE);
+        ui_put(c->u, stdscr, y, 20, COLS - 21, text, r);
+    } else {
+        ui_put(c->u, stdscr, y, 1, COLS - 2, text, r);
+    }
+}
+
+static void key_line(void *ctx, const char *keys, const char *text)
+{
+    help_line(ctx, keys, text, UI_R_NORMAL);
+}
+
+static void help_text(help_ctx *c, const char *s, ui_role r)
+{
+    while (*s) {
+        size_t next, n = ui_text_wrap(s, COLS - 2, c->u->utf8, &next);
+        char line[1024];
+        ui_text_copy(line, sizeof line, s, n);
+        help_line(c, NULL, line, r);
+        if (!next)
+            break;
+        s += next;
+    }
+}
+
+static void help_draw(ui *u)
+{
+    help_priv *h = u->priv[UI_I_HELP];
+    const ui_screen *s = ui_below(u);
+    char where[128];
+    if (!h || !s)
+        return;
+    snprintf(where, sizeof where, "%s  >  %s", _("help"), _(s->name));
+    ui_draw_header(u, where);
+    help_ctx c = {u, 1, h->top, LINES - 2, 0};
+    help_text(&c, _(s->help), UI_R_NORMAL);
+    help_line(&c, NULL, "", UI_R_NORMAL);
+    help_line(&c, NULL, _("Keys:"), UI_R_TITLE);
+    ui_key_help(1u << s->index, key_line, &c);
+    help_line(&c, NULL, "", UI_R_NORMAL);
+    help_text(&c,
+              _("Your session (the problem, the variant and your edited values) is saved when "
+                "you quit and also when the connection drops; trajlab starts where you left "
+                "off. The batch commands do the same from a script: trajlab --help."),
+              UI_R_DIM);
+    h->nlines = c.line;
+}
+
+static int help_key(ui *u, ui_action a, const ui_key *k)
+{
+    help_priv *h = u->priv[UI_I_HELP];
+    int page = LINES - 4;
+    (void)k;
+    if (!h)
+        return 0;
+    switch (a) {
+    case ACT_UP: h->top -= h->top > 0; break;
+    case ACT_DOWN: h->top += h->top + page < h->nlines; break;
+    case ACT_PGUP: h->top = h->top > page ? h->top - page : 0; break;
+    case ACT_PGDN: h->top = h->top + 2 * page < h->nlines ? h->top + page : (h->nlines > page ? h->nlines - page : 0); break;
+    case ACT_HOME: h->top = 0; break;
+    case ACT_END: h->top = h->nlines > page ? h->nlines - page : 0; break;
+    case ACT_HELP: ui_pop(u); break;
+    default: return 0;
+    }
+    return UI_HANDLED;
+}
+
+const ui_screen ui_screen_help = {
+    .index = UI_I_HELP,
+    .name = N_("Help"),
+    .help = N_("Help."),
+    .enter = help_enter,
+    .leave = help_leave,
+    .draw = help_draw,
+    .key = help_key,
+};
+
+/* The terminal is too small: only quitting and redrawing work. */
+static int small_key(ui *u, ui_action a, const ui_key *k)
+{
+    (void)u;
+    (void)k;
+    return a == ACT_QUIT || a == ACT_REDRAW ? 0 : UI_HANDLED;
+}
+
+static void small_draw(ui *u)
+{
+    (void)u;
+}
+
+const ui_screen ui_screen_small = {
+    .index = UI_I_SMALL,
+    .name = N_("Window too small"),
+    .help = "",
+    .draw = small_draw,
+    .key = small_key,
+};

@@ -1,0 +1,223 @@
+/* trajlab ui: what the screens share.
+ *
+ * A screen is a const ui_screen of callbacks (tmux's window modes, htop's
+ * panels). Screens form a stack: the main menu at the bottom, then the
+ * problem, the form, the results, a preview, help on top. Only the top
+ * screen owns curses objects (windows, menus, forms): they are built by
+ * layout() for the current terminal size and freed by unlayout() when the
+ * screen is covered, popped or the terminal is resized. Everything a
+ * screen must keep across that lives in its private state (u->priv[idx],
+ * made by enter(), freed by leave()) or in the ui itself.
+ *
+ * Keys go through one table (ui-keys.c): key -> action, per screen. A key
+ * handler returns UI_HANDLED if it used the action; the main loop then
+ * handles the global ones (help, quit, redraw).
+ *
+ * TO ADD A SCREEN: give it the next UI_I_* index, a UI_S_* bit, its
+ * bindings in ui-keys.c, and a const ui_screen in its own ui-<name>.c.
+ */
+#ifndef TL_UI_IMPL_H
+#define TL_UI_IMPL_H
+
+#include <curses.h>
+#include <stddef.h>
+#include <wchar.h>
+
+#include "app/app.h"
+#include "engine/problem.h"
+#include "ui/ui-book.h"
+#include "ui/ui-model.h"
+#include "ui/ui-state.h"
+#include "ui/ui-text.h"
+
+/* Translation hooks: _() for text shown now, N_() marks static tables. */
+const char *ui_tr(const char *s);
+#define _(s) ui_tr(s)
+#define N_(s) (s)
+
+enum ui_index {
+    UI_I_MENU, UI_I_PROBLEM, UI_I_FORM, UI_I_RUN, UI_I_RESULTS,
+    UI_I_PREVIEW, UI_I_EXPORT, UI_I_HELP, UI_I_SMALL, UI_NSCREENS
+};
+
+enum {
+    UI_S_MENU = 1u << UI_I_MENU,
+    UI_S_PROBLEM = 1u << UI_I_PROBLEM,
+    UI_S_FORM = 1u << UI_I_FORM,
+    UI_S_RUN = 1u << UI_I_RUN,
+    UI_S_RESULTS = 1u << UI_I_RESULTS,
+    UI_S_PREVIEW = 1u << UI_I_PREVIEW,
+    UI_S_EXPORT = 1u << UI_I_EXPORT,
+    UI_S_HELP = 1u << UI_I_HELP,
+    UI_S_SMALL = 1u << UI_I_SMALL,
+    UI_S_ALL = (1u << UI_NSCREENS) - 1
+};
+
+/* Key handler flags (htop's HANDLED / REDRAW). */
+enum { UI_HANDLED = 1, UI_REDRAW = 2 };
+
+typedef enum ui_action {
+    ACT_NONE = 0,
+    ACT_HELP, ACT_QUIT, ACT_BACK, ACT_REDRAW,
+    ACT_OPEN, ACT_UP, ACT_DOWN, ACT_PGUP, ACT_PGDN, ACT_HOME, ACT_END, ACT_LEFT, ACT_RIGHT,
+    ACT_NEXT, ACT_PREV,
+    ACT_RUN, ACT_RESET, ACT_REVERT, ACT_CLEAR, ACT_RESULTS,
+    ACT_CANCEL,
+    ACT_EXPORT, ACT_PREVIEW, ACT_FORMAT, ACT_TAB_SUMMARY, ACT_TAB_TABLE, ACT_TAB_FIGURES,
+    ACT_MORE, ACT_LESS, ACT_SERIES, ACT_METHOD,
+    UI_NACTIONS
+} ui_action;
+
+typedef struct ui_key {
+    int is_key;   /* 1: a KEY_* code; 0: a character */
+    wint_t code;
+} ui_key;
+
+struct ui;
+
+typedef struct ui_binding {
+    unsigned screens; /* UI_S_* bits */
+    int is_key;
+    wint_t code;
+    ui_action action;
+    const char *name;  /* as the key line writes it: "F5" */
+    const char *label; /* key-line label, NULL: help only */
+    const char *help;  /* what it does, for the help screen */
+    int (*enabled)(const struct ui *u); /* NULL: always */
+} ui_binding;
+
+typedef struct ui_screen {
+    enum ui_index index;
+    const char *name; /* "Main menu" */
+    const char *help; /* what the screen is for (help screen) */
+    void (*enter)(struct ui *u);
+    void (*leave)(struct ui *u);
+    void (*layout)(struct ui *u);
+    void (*unlayout)(struct ui *u);
+    void (*draw)(struct ui *u);    /* into stdscr, below the header */
+    void (*show)(struct ui *u); /* its own windows, after stdscr; may be NULL */
+    int (*key)(struct ui *u, ui_action a, const ui_key *k);
+    void (*sync)(struct ui *u); /* pending edits into the model; may be NULL */
+} ui_screen;
+
+#define UI_DEPTH 12
+#define UI_MIN_COLS 80
+#define UI_MIN_LINES 24
+
+typedef enum ui_role {
+    UI_R_NORMAL, UI_R_HEADER, UI_R_KEY, UI_R_LABEL, UI_R_ERROR, UI_R_EDITED,
+    UI_R_DIM, UI_R_TITLE, UI_R_SELECT, UI_R_FIELD, UI_R_FIELD_CUR, UI_R_OK,
+    UI_R_BAR, UI_NROLES
+} ui_role;
+
+typedef struct ui {
+    ui_model m;  /* the open problem (m.p NULL: none) */
+    ui_state st; /* the session state (loaded at start, saved at exit) */
+    int resume;  /* the main menu offers to continue st */
+    char state_path[UI_STATE_PATH_MAX];
+
+    tl_result res; /* the last run, for the results screen */
+    int has_res;
+    const tl_problem *res_p;
+    size_t res_variant;
+    double res_val[TL_MAX_PARAMS];
+    size_t preview_fig; /* the figure the preview opens with */
+
+    const ui_screen *stack[UI_DEPTH];
+    int depth;
+    void *priv[UI_NSCREENS];
+    int laid_out; /* the top screen has its curses objects */
+
+    int utf8, color;
+    int small; /* the terminal is below 80 x 24 */
+    int cursor;
+    int shown_cursor; /* what curs_set was last told (-1: unknown) */
+    int dead_reads;   /* reads that failed at once in a row */
+    tl_method method;
+    char msg[TL_MSG_MAX];
+    int msg_error;
+    int rendered; /* cairo has been used: clean up at exit */
+    int quit;
+    int exit_status;
+} ui;
+
+/* ui-main.c: the stack, the loop, input. */
+void ui_push(ui *u, const ui_screen *s);
+void ui_pop(ui *u);
+const ui_screen *ui_top(const ui *u);
+const ui_screen *ui_below(const ui *u); /* the screen under the top, or NULL */
+void ui_frame(ui *u);                   /* draw everything now */
+void ui_relayout(ui *u);
+/* Waits up to ms (-1 for ever) for a key: 1 and *k, or 0 on timeout. */
+int ui_read_key(ui *u, ui_key *k, int ms);
+int ui_signalled(void); /* SIGHUP/SIGTERM/SIGINT arrived */
+double ui_now_ms(void);  /* a monotonic clock */
+void ui_request_quit(ui *u); /* asks if there are unexported edits */
+void ui_msg(ui *u, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+void ui_error(ui *u, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+/* Opens problem p in the model (asks before dropping edits of another). */
+int ui_open_problem(ui *u, const tl_problem *p);
+void ui_set_result(ui *u, tl_result *res); /* takes ownership */
+void ui_drop_result(ui *u);
+/* Are the results from the values now in the form? */
+int ui_result_current(const ui *u);
+
+/* ui-keys.c: the one key table. */
+const ui_binding *ui_key_find(unsigned screen, const ui_key *k);
+void ui_draw_keyline(ui *u, unsigned screen);
+/* Help lines for a screen: calls fn(ctx, keys, help) once per action. */
+void ui_key_help(unsigned screen, void (*fn)(void *ctx, const char *keys, const char *help),
+                 void *ctx);
+int ui_can_run(const ui *u);
+int ui_has_results(const ui *u);
+
+/* ui-draw.c: attributes and text. */
+void ui_colors_init(ui *u);
+attr_t ui_attr(const ui *u, ui_role r);
+short ui_pair(const ui *u, ui_role r);
+void ui_set_attr(const ui *u, WINDOW *w, ui_role r);
+/* Draws UTF-8 text s at (y, x) in at most width cells (clipped, display
+ * form); returns the cells drawn. */
+int ui_put(const ui *u, WINDOW *w, int y, int x, int width, const char *s, ui_role r);
+/* Like ui_put, padded with spaces to width. */
+void ui_put_pad(const ui *u, WINDOW *w, int y, int x, int width, const char *s, ui_role r);
+void ui_putf(const ui *u, WINDOW *w, int y, int x, int width, ui_role r, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 7, 8)))
+#endif
+    ;
+/* Word-wrapped text in rows y..y+rows-1; returns the rows used. */
+int ui_put_wrapped(const ui *u, int y, int x, int width, int rows, const char *s, ui_role r);
+void ui_hline(const ui *u, int y);
+void ui_draw_header(ui *u, const char *where);
+void ui_draw_status(ui *u);
+/* The display form of s (for menu item names). */
+void ui_display(const ui *u, const char *s, char *buf, size_t len);
+/* Asks a yes/no question in a box over the current screen. */
+int ui_confirm(ui *u, const char *question);
+/* The problem's title in the interface language. */
+const char *ui_problem_title(const tl_problem *p);
+/* "Lab" / "Task" */
+const char *ui_problem_kind(const tl_problem *p);
+
+/* ui-run.c: runs the open problem with a progress screen. */
+void ui_run(ui *u);
+
+/* ui-export.c */
+/* Writes the CSV and figures of the last result into dir (format "png",
+ * ...); lists the paths in out. */
+tl_status ui_export(ui *u, const char *dir, const char *format, tl_export_list *out,
+                    tl_error *err);
+
+extern const ui_screen ui_screen_menu, ui_screen_problem, ui_screen_form, ui_screen_run,
+    ui_screen_results, ui_screen_preview, ui_screen_export, ui_screen_help, ui_screen_small;
+
+#endif

@@ -1,0 +1,185 @@
+/* trajlab ui: the one key table (htop's Action.c), the key line at the
+ * bottom and the key list of the help screen.
+ *
+ * A key maps to an action per screen: the first row of the table whose
+ * screens include the current one and whose key matches wins. The order
+ * of the rows is also the order of the key line and of the help screen.
+ *
+ * TO ADD A KEY: add a row here (and its action to ui_action in
+ * ui-impl.h if new); the screen's key() handles the action.
+ */
+#include "ui/ui-impl.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#define CTRL(c) ((c) & 0x1f)
+#define ESC 27
+
+/* Screens where letters, Home/End and Left/Right edit text. */
+#define TEXT (UI_S_FORM | UI_S_EXPORT)
+#define LISTS (UI_S_MENU | UI_S_PROBLEM | UI_S_RESULTS | UI_S_HELP | UI_S_PREVIEW)
+#define NOT(m) (UI_S_ALL & ~(unsigned)(m))
+
+int ui_can_run(const ui *u)
+{
+    return u->m.p && ui_model_block(&u->m) == NULL;
+}
+
+int ui_has_results(const ui *u)
+{
+    return u->has_res;
+}
+
+static const ui_binding bindings[] = {
+    {NOT(UI_S_SMALL | UI_S_RUN), 1, KEY_F(1), ACT_HELP, "F1", N_("Help"),
+     N_("show the keys of this screen"), NULL},
+    {NOT(UI_S_SMALL | UI_S_RUN | UI_S_EXPORT), 0, '?', ACT_HELP, "?", NULL, N_("help"), NULL},
+
+    /* the main menu */
+    {UI_S_MENU, 0, '\r', ACT_OPEN, "Enter", N_("Open"), N_("open the highlighted problem"), NULL},
+    {UI_S_MENU, 0, '1', ACT_NONE, "1-5", N_("Chapter"), N_("jump to chapter 1 .. 5"), NULL},
+    /* the problem: its variants */
+    {UI_S_PROBLEM, 0, '\r', ACT_OPEN, "Enter", N_("Choose"),
+     N_("take the highlighted variant and edit its parameters"), NULL},
+    {UI_S_PROBLEM, 0, '0', ACT_NONE, "0-9", N_("Variant No."),
+     N_("type a variant number to jump to it"), NULL},
+    /* the parameter form */
+    {UI_S_FORM, 1, KEY_F(5), ACT_RUN, "F5", N_("Run"),
+     N_("run the computation (not while a field is invalid)"), ui_can_run},
+    {UI_S_FORM, 0, CTRL('r'), ACT_RUN, "^R", NULL, N_("run the computation"), ui_can_run},
+    {UI_S_FORM, 0, '\t', ACT_NEXT, "Tab", N_("Next"), N_("take the value, go to the next field"),
+     NULL},
+    {UI_S_FORM, 1, KEY_BTAB, ACT_PREV, "S-Tab", NULL, N_("go to the previous field"), NULL},
+    {UI_S_FORM, 0, '\r', ACT_OPEN, "Enter", NULL,
+     N_("take the value and go to the next field (an invalid value stays)"), NULL},
+    {UI_S_FORM, 1, KEY_F(2), ACT_REVERT, "F2", N_("Undo"),
+     N_("set this field back to the variant's value"), NULL},
+    {UI_S_FORM, 1, KEY_F(3), ACT_RESET, "F3", N_("Reset"),
+     N_("reset all fields to the variant's values"), NULL},
+    {UI_S_FORM, 1, KEY_F(6), ACT_RESULTS, "F6", N_("Results"), N_("show the last results again"),
+     ui_has_results},
+    {UI_S_FORM, 1, KEY_F(7), ACT_METHOD, "F7", NULL,
+     N_("switch the method: accurate (Newton, CVODE) or the book's own"), NULL},
+    {TEXT, 0, CTRL('u'), ACT_CLEAR, "^U", NULL, N_("clear the field"), NULL},
+    /* the run */
+    {UI_S_RUN, 0, ESC, ACT_CANCEL, "Esc", N_("Cancel"), N_("stop the computation"), NULL},
+    /* the results */
+    {UI_S_RESULTS, 0, '\t', ACT_NEXT, "Tab", N_("Pane"),
+     N_("next pane: summary, table, figures"), NULL},
+    {UI_S_RESULTS, 1, KEY_BTAB, ACT_PREV, "S-Tab", NULL, N_("previous pane"), NULL},
+    {UI_S_RESULTS, 0, 's', ACT_TAB_SUMMARY, "s", NULL, N_("the summary"), NULL},
+    {UI_S_RESULTS, 0, 't', ACT_TAB_TABLE, "t", NULL, N_("the table of the series"), NULL},
+    {UI_S_RESULTS, 0, 'f', ACT_TAB_FIGURES, "f", NULL, N_("the list of figures"), NULL},
+    {UI_S_RESULTS, 0, 'p', ACT_PREVIEW, "p", N_("Preview"), N_("preview the highlighted figure"),
+     NULL},
+    {UI_S_RESULTS, 0, '\r', ACT_OPEN, "Enter", NULL, N_("preview the highlighted figure"), NULL},
+    {UI_S_RESULTS | UI_S_PREVIEW, 0, 'e', ACT_EXPORT, "e", N_("Export"),
+     N_("write the CSV and the figures to a directory"), NULL},
+    {UI_S_RESULTS, 0, '+', ACT_MORE, "+", NULL, N_("table: show every n-th row, n larger"), NULL},
+    {UI_S_RESULTS, 0, '-', ACT_LESS, "-", NULL, N_("table: show every n-th row, n smaller"), NULL},
+    {UI_S_RESULTS, 0, '>', ACT_SERIES, ">", NULL, N_("table: the next series"), NULL},
+    /* the export */
+    {UI_S_EXPORT, 0, '\r', ACT_OPEN, "Enter", N_("Write"), N_("write the files"), NULL},
+    {UI_S_EXPORT, 1, KEY_F(2), ACT_FORMAT, "F2", N_("Format"), N_("switch PNG / SVG / PDF"),
+     NULL},
+
+    /* moving */
+    {NOT(UI_S_SMALL | UI_S_RUN | UI_S_EXPORT), 1, KEY_UP, ACT_UP, "Up", NULL, N_("move up"),
+     NULL},
+    {NOT(UI_S_SMALL | UI_S_RUN | UI_S_EXPORT), 1, KEY_DOWN, ACT_DOWN, "Down", NULL,
+     N_("move down"), NULL},
+    {LISTS | UI_S_FORM, 1, KEY_PPAGE, ACT_PGUP, "PgUp", NULL, N_("page up"), NULL},
+    {LISTS | UI_S_FORM, 1, KEY_NPAGE, ACT_PGDN, "PgDn", NULL, N_("page down"), NULL},
+    {LISTS, 1, KEY_HOME, ACT_HOME, "Home", NULL, N_("to the top"), NULL},
+    {LISTS, 1, KEY_END, ACT_END, "End", NULL, N_("to the bottom"), NULL},
+    {UI_S_RESULTS | UI_S_PREVIEW, 1, KEY_LEFT, ACT_LEFT, "Left", NULL,
+     N_("table: columns to the left; preview: the previous figure"), NULL},
+    {UI_S_RESULTS | UI_S_PREVIEW, 1, KEY_RIGHT, ACT_RIGHT, "Right", NULL,
+     N_("table: columns to the right; preview: the next figure"), NULL},
+
+    /* leaving */
+    {UI_S_HELP, 0, 'q', ACT_BACK, "q", NULL, N_("close the help"), NULL},
+    {NOT(UI_S_MENU | UI_S_RUN | UI_S_SMALL), 0, ESC, ACT_BACK, "Esc", N_("Back"),
+     N_("back to the previous screen"), NULL},
+    {NOT(UI_S_RUN), 1, KEY_F(10), ACT_QUIT, "F10", N_("Quit"),
+     N_("quit trajlab (asks only if edited values were not exported)"), NULL},
+    {NOT(UI_S_RUN | UI_S_EXPORT | UI_S_HELP), 0, 'q', ACT_QUIT, "q", NULL, N_("quit"), NULL},
+    {UI_S_ALL, 0, CTRL('l'), ACT_REDRAW, "^L", NULL, N_("redraw the screen"), NULL},
+};
+
+#define NBIND (sizeof bindings / sizeof bindings[0])
+
+static int key_is(const ui_binding *b, const ui_key *k)
+{
+    if (b->is_key != k->is_key)
+        return k->is_key && k->code == KEY_ENTER && !b->is_key && b->code == '\r';
+    if (b->code == k->code)
+        return 1;
+    /* Enter arrives as CR (nonl), LF or KEY_ENTER; digits as a range */
+    if (!b->is_key && b->code == '\r' && k->code == '\n')
+        return 1;
+    if (!b->is_key && b->action == ACT_NONE && b->code == '1')
+        return k->code >= '1' && k->code <= '5';
+    if (!b->is_key && b->action == ACT_NONE && b->code == '0')
+        return k->code >= '0' && k->code <= '9';
+    return 0;
+}
+
+const ui_binding *ui_key_find(unsigned screen, const ui_key *k)
+{
+    for (size_t i = 0; i < NBIND; i++)
+        if ((bindings[i].screens & screen) && key_is(&bindings[i], k))
+            return &bindings[i];
+    return NULL;
+}
+
+/* Was this action's label already drawn earlier on the line? */
+static int seen_before(size_t i, unsigned screen)
+{
+    for (size_t j = 0; j < i; j++)
+        if ((bindings[j].screens & screen) && bindings[j].label &&
+            bindings[j].action == bindings[i].action && bindings[i].action != ACT_NONE)
+            return 1;
+    return 0;
+}
+
+void ui_draw_keyline(ui *u, unsigned screen)
+{
+    int y = LINES - 1, x = 0;
+    for (size_t i = 0; i < NBIND; i++) {
+        const ui_binding *b = &bindings[i];
+        if (!(b->screens & screen) || !b->label || seen_before(i, screen))
+            continue;
+        const char *label = _(b->label);
+        int need = ui_text_width(b->name, u->utf8) + ui_text_width(label, u->utf8) + 2;
+        if (x + need > COLS)
+            break;
+        int on = !b->enabled || b->enabled(u);
+        char lab[128];
+        snprintf(lab, sizeof lab, " %s ", label);
+        x += ui_put(u, stdscr, y, x, COLS - x, b->name, on ? UI_R_KEY : UI_R_DIM);
+        x += ui_put(u, stdscr, y, x, COLS - x, lab, on ? UI_R_LABEL : UI_R_DIM) + 1;
+    }
+}
+
+void ui_key_help(unsigned screen, void (*fn)(void *ctx, const char *keys, const char *help),
+                 void *ctx)
+{
+    unsigned char done[NBIND] = {0};
+    for (size_t i = 0; i < NBIND; i++) {
+        if (!(bindings[i].screens & screen) || done[i])
+            continue;
+        char keys[64] = "";
+        for (size_t j = i; j < NBIND; j++) {
+            const ui_binding *b = &bindings[j];
+            if (!(b->screens & screen) || done[j] ||
+                (j != i && (b->action != bindings[i].action || b->action == ACT_NONE)))
+                continue;
+            size_t n = strlen(keys);
+            snprintf(keys + n, sizeof keys - n, "%s%s", n ? ", " : "", b->name);
+            done[j] = 1;
+        }
+        fn(ctx, keys, _(bindings[i].help));
+    }
+}

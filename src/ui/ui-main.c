@@ -1,0 +1,403 @@
+/* trajlab ui: start-up, the screen stack, the main loop, signals, exit. */
+#include <config.h>
+
+#include "ui/ui.h"
+#include "ui/ui-impl.h"
+
+#include <cairo.h>
+#include <fontconfig/fontconfig.h>
+#include <langinfo.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+/* The only global: set by the signal handler, read by the loops. */
+static volatile sig_atomic_t got_signal;
+
+static void on_signal(int sig)
+{
+    got_signal = sig;
+}
+
+int ui_signalled(void)
+{
+    return got_signal != 0;
+}
+
+/* No SA_RESTART: a read blocked in get_wch returns, and the loop saves. */
+static void catch_signals(void)
+{
+    static const int sigs[] = {SIGHUP, SIGTERM, SIGINT};
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
+        sigaction(sigs[i], &sa, NULL);
+}
+
+/* ---- the screen stack ------------------------------------------------ */
+
+const ui_screen *ui_top(const ui *u)
+{
+    return u->depth ? u->stack[u->depth - 1] : NULL;
+}
+
+const ui_screen *ui_below(const ui *u)
+{
+    return u->depth > 1 ? u->stack[u->depth - 2] : NULL;
+}
+
+static void unlayout_top(ui *u)
+{
+    const ui_screen *s = ui_top(u);
+    if (u->laid_out && s && s->unlayout)
+        s->unlayout(u);
+    u->laid_out = 0;
+}
+
+void ui_relayout(ui *u)
+{
+    unlayout_top(u);
+}
+
+void ui_push(ui *u, const ui_screen *s)
+{
+    if (u->depth == UI_DEPTH)
+        return;
+    unlayout_top(u);
+    u->stack[u->depth++] = s;
+    if (s->enter)
+        s->enter(u);
+}
+
+void ui_pop(ui *u)
+{
+    if (u->depth <= 1)
+        return;
+    unlayout_top(u);
+    const ui_screen *s = u->stack[--u->depth];
+    if (s->leave)
+        s->leave(u);
+}
+
+static void ensure_layout(ui *u)
+{
+    const ui_screen *s = ui_top(u);
+    u->small = COLS < UI_MIN_COLS || LINES < UI_MIN_LINES;
+    if (u->small || u->laid_out)
+        return;
+    if (s->layout)
+        s->layout(u);
+    u->laid_out = 1;
+}
+
+/* ---- messages ---------------------------------------------------------- */
+
+static void vmsg(ui *u, int error, const char *fmt, va_list ap)
+{
+    vsnprintf(u->msg, sizeof u->msg, fmt, ap);
+    u->msg_error = error;
+}
+
+void ui_msg(ui *u, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vmsg(u, 0, fmt, ap);
+    va_end(ap);
+}
+
+void ui_error(ui *u, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vmsg(u, 1, fmt, ap);
+    va_end(ap);
+}
+
+/* ---- drawing and input ------------------------------------------------- */
+
+static void draw_small(ui *u)
+{
+    char text[256];
+    snprintf(text, sizeof text,
+             _("The window is %d x %d: please enlarge the window to at least %d x %d. "
+               "(F10 or q quits.)"),
+             COLS, LINES, UI_MIN_COLS, UI_MIN_LINES);
+    int w = COLS > 4 ? COLS - 2 : COLS;
+    ui_put_wrapped(u, LINES / 2 > 1 ? LINES / 2 - 1 : 0, COLS > 4 ? 1 : 0, w, LINES, text,
+                   UI_R_TITLE);
+}
+
+void ui_frame(ui *u)
+{
+    const ui_screen *s = ui_top(u);
+    ensure_layout(u);
+    u->cursor = 0;
+    werase(stdscr);
+    if (u->small) {
+        draw_small(u);
+    } else {
+        s->draw(u);
+        ui_draw_status(u);
+        ui_draw_keyline(u, 1u << s->index);
+    }
+    wnoutrefresh(stdscr);
+    if (!u->small && s->show)
+        s->show(u);
+    if (u->cursor != u->shown_cursor) {
+        curs_set(u->cursor);
+        u->shown_cursor = u->cursor;
+    }
+    doupdate();
+}
+
+double ui_now_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec / 1e6;
+}
+
+/* get_wch returns ERR at once, again and again, when the terminal has gone
+ * (end of file without a SIGHUP): count those and end the session. */
+int ui_read_key(ui *u, ui_key *k, int ms)
+{
+    wint_t ch;
+    double t0 = ms > 0 ? ui_now_ms() : 0;
+    timeout(ms);
+    int r = get_wch(&ch);
+    if (r == ERR) {
+        if (ms > 0 && ui_now_ms() - t0 < ms / 4.0 && ++u->dead_reads > 200)
+            got_signal = SIGHUP;
+        return 0;
+    }
+    u->dead_reads = 0;
+    k->is_key = r == KEY_CODE_YES;
+    k->code = ch;
+    return 1;
+}
+
+/* ---- the open problem and its results --------------------------------- */
+
+int ui_open_problem(ui *u, const tl_problem *p)
+{
+    char q[TL_MSG_MAX];
+    if (u->m.p == p)
+        return 1;
+    if (u->m.p && u->m.dirty && ui_model_nedited(&u->m) > 0) {
+        snprintf(q, sizeof q, _("Drop the %zu edited values of \"%s\" and open \"%s\"?"),
+                 ui_model_nedited(&u->m), ui_problem_title(u->m.p), ui_problem_title(p));
+        if (!ui_confirm(u, q))
+            return 0;
+    }
+    ui_model_close(&u->m);
+    ui_model_open(&u->m, p, tl_datadir());
+    if (u->m.load_err[0])
+        ui_error(u, "%s", u->m.load_err);
+    return u->m.p != NULL;
+}
+
+void ui_drop_result(ui *u)
+{
+    if (u->has_res)
+        tl_result_free(&u->res);
+    u->has_res = 0;
+}
+
+void ui_set_result(ui *u, tl_result *res)
+{
+    ui_drop_result(u);
+    u->res = *res;
+    u->has_res = 1;
+    u->res_p = u->m.p;
+    u->res_variant = u->m.variant;
+    memcpy(u->res_val, u->m.val, sizeof u->res_val);
+}
+
+int ui_result_current(const ui *u)
+{
+    return u->has_res && u->res_p == u->m.p && u->res_variant == u->m.variant &&
+           memcmp(u->res_val, u->m.val, sizeof u->res_val) == 0;
+}
+
+/* ---- quitting and the session state ----------------------------------- */
+
+static void sync_top(ui *u)
+{
+    const ui_screen *s = ui_top(u);
+    if (u->laid_out && s && s->sync)
+        s->sync(u);
+}
+
+void ui_request_quit(ui *u)
+{
+    sync_top(u);
+    size_t n = u->m.p ? ui_model_nedited(&u->m) : 0;
+    if (n > 0 && u->m.dirty) {
+        char q[TL_MSG_MAX];
+        snprintf(q, sizeof q,
+                 _("%zu edited values were not exported (they are kept for your next "
+                   "session). Quit trajlab?"),
+                 n);
+        if (!ui_confirm(u, q))
+            return;
+    }
+    u->quit = 1;
+}
+
+static void load_state(ui *u)
+{
+    tl_error err;
+    ui_state_init(&u->st);
+    if (ui_state_path(u->state_path, sizeof u->state_path) != 0) {
+        u->state_path[0] = '\0';
+        return;
+    }
+    if (ui_state_load(u->state_path, &u->st, &err) != TL_OK) {
+        ui_error(u, _("The last session could not be read: %s"), err.msg);
+        return;
+    }
+    const tl_problem *p = u->st.problem[0] ? tl_problem_find(u->st.problem) : NULL;
+    if (!p)
+        return;
+    ui_model_open(&u->m, p, tl_datadir());
+    if (u->m.p)
+        ui_model_restore(&u->m, &u->st);
+    u->resume = u->m.p != NULL;
+}
+
+static void save_state(ui *u)
+{
+    tl_error err;
+    if (!u->state_path[0])
+        return;
+    ui_model_save(&u->m, &u->st);
+    if (ui_state_save(u->state_path, &u->st, &err) != TL_OK)
+        snprintf(u->msg, sizeof u->msg, "%s", err.msg); /* shown on stderr at exit */
+    else
+        u->msg[0] = '\0';
+}
+
+/* ---- the loop -------------------------------------------------------------- */
+
+static void global_action(ui *u, ui_action a)
+{
+    switch (a) {
+    case ACT_HELP:
+        if (ui_top(u) != &ui_screen_help && !u->small)
+            ui_push(u, &ui_screen_help);
+        break;
+    case ACT_QUIT:
+        ui_request_quit(u);
+        break;
+    case ACT_REDRAW:
+        clearok(curscr, TRUE);
+        break;
+    case ACT_BACK:
+        ui_pop(u);
+        break;
+    default:
+        break;
+    }
+}
+
+static void dispatch(ui *u, const ui_key *k)
+{
+    if (k->is_key && k->code == KEY_RESIZE) {
+        ui_relayout(u);
+        clearok(curscr, TRUE);
+        return;
+    }
+    const ui_screen *s = u->small ? &ui_screen_small : ui_top(u);
+    const ui_binding *b = ui_key_find(1u << s->index, k);
+    ui_action a = b ? b->action : ACT_NONE;
+    u->msg[0] = '\0';
+    int fl = s->key ? s->key(u, a, k) : 0;
+    if (!(fl & UI_HANDLED))
+        global_action(u, a);
+}
+
+static void loop(ui *u)
+{
+    int redraw = 1;
+    while (!u->quit && !got_signal) {
+        if (redraw)
+            ui_frame(u);
+        ui_key k;
+        redraw = ui_read_key(u, &k, 250);
+        if (redraw)
+            dispatch(u, &k);
+    }
+}
+
+static SCREEN *start_curses(ui *u)
+{
+    SCREEN *scr = newterm(NULL, stdout, stdin);
+    if (!scr)
+        return NULL;
+    set_term(scr);
+    cbreak();
+    noecho();
+    nonl();
+    intrflush(stdscr, FALSE);
+    keypad(stdscr, TRUE);
+    set_escdelay(25);
+    u->utf8 = strcmp(nl_langinfo(CODESET), "UTF-8") == 0;
+    ui_colors_init(u);
+    return scr;
+}
+
+static void finish(ui *u, SCREEN *scr)
+{
+    sync_top(u);
+    save_state(u);
+    unlayout_top(u);
+    while (u->depth > 0) {
+        const ui_screen *s = u->stack[--u->depth];
+        if (s->leave)
+            s->leave(u);
+    }
+    curs_set(1);
+    endwin();
+    delscreen(scr);
+    if (u->msg[0])
+        fprintf(stderr, "trajlab: %s\n", u->msg);
+    ui_drop_result(u);
+    ui_model_close(&u->m);
+    if (u->rendered) {
+        cairo_debug_reset_static_data();
+        FcFini();
+    }
+}
+
+int tl_ui_main(void)
+{
+    ui *u = calloc(1, sizeof *u);
+    if (!u) {
+        fputs("trajlab: out of memory\n", stderr);
+        return 1;
+    }
+    u->shown_cursor = -1;
+    catch_signals();
+    load_state(u);
+    SCREEN *scr = start_curses(u);
+    if (!scr) {
+        const char *t = getenv("TERM");
+        fprintf(stderr, "trajlab: cannot start the terminal interface (TERM=%s); "
+                        "the batch commands work: trajlab --help\n", t ? t : "");
+        ui_model_close(&u->m);
+        free(u);
+        return 1;
+    }
+    ui_push(u, &ui_screen_menu);
+    loop(u);
+    finish(u, scr);
+    int status = got_signal ? 128 + got_signal : 0;
+    free(u);
+    return status;
+}

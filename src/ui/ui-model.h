@@ -1,0 +1,70 @@
+/* trajlab ui: what the parameter form edits, without curses.
+ *
+ * One open problem: its variant table, the chosen variant (the default of
+ * every field), the current value and text of every field, and why a field
+ * or the whole set is invalid. Values are in the schema's shown units. A
+ * field is "edited" when its value differs from the variant's or its text
+ * is invalid. `dirty` tells whether edits were made since the last export
+ * (quitting asks only then).
+ */
+#ifndef TL_UI_MODEL_H
+#define TL_UI_MODEL_H
+
+#include <stddef.h>
+
+#include "engine/problem.h"
+#include "io/variants.h"
+#include "ui/ui-state.h"
+
+#define UI_TEXT_MAX 64
+
+typedef struct ui_model {
+    const tl_problem *p; /* NULL: nothing open */
+    tl_variants vars;
+    char load_err[TL_MSG_MAX]; /* why the variant table could not be read */
+    size_t variant;            /* 1..vars.count; 0: the schema defaults */
+    double base[TL_MAX_PARAMS];
+    double val[TL_MAX_PARAMS];
+    char text[TL_MAX_PARAMS][UI_TEXT_MAX];
+    char err[TL_MAX_PARAMS][TL_MSG_MAX]; /* "" when the field is valid */
+    char cross[TL_MSG_MAX];              /* the problem's own check; "" if ok */
+    int dirty;
+} ui_model;
+
+/* Opens p: reads its variants from datadir (a damaged or missing table is
+ * reported in m->load_err and the schema defaults are used) and selects
+ * variant 1 (or the defaults when there is no table). */
+void ui_model_open(ui_model *m, const tl_problem *p, const char *datadir);
+void ui_model_close(ui_model *m);
+
+/* Selects variant n (0: defaults) and resets every field to it. */
+tl_status ui_model_variant(ui_model *m, size_t n, tl_error *err);
+
+/* Resets all fields, or field i, to the variant's value. */
+void ui_model_reset(ui_model *m);
+void ui_model_reset_field(ui_model *m, size_t i);
+
+/* Takes the text typed into field i: on success the value is set and the
+ * text normalised; otherwise err[i] says why ("e = 1.5 is out of range:
+ * allowed 0 <= e < 1", "e = \"x\" is not a number: allowed ...") and the
+ * value keeps its last valid setting. */
+tl_status ui_model_set_text(ui_model *m, size_t i, const char *text);
+
+int ui_model_edited(const ui_model *m, size_t i);
+size_t ui_model_nedited(const ui_model *m);
+
+/* Why the problem cannot be run now (the first invalid field, or the
+ * problem's own feasibility check), or NULL. */
+const char *ui_model_block(const ui_model *m);
+
+/* The text of a value as the form shows it ("%.15g"). */
+void ui_model_format(double v, char *buf, size_t len);
+
+/* The session state of the model (problem, variant, edited values). */
+void ui_model_save(const ui_model *m, ui_state *s);
+/* Applies the state's variant and values to an open model of the same
+ * problem; entries that do not fit the schema are skipped. Returns the
+ * number of values applied. */
+size_t ui_model_restore(ui_model *m, const ui_state *s);
+
+#endif

@@ -1,0 +1,251 @@
+/* trajlab ui: the session state file (see ui-state.h for the format). */
+#include "ui/ui-state.h"
+
+#include <errno.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "io/atomic.h"
+#include "io/variants.h"
+
+#define STATE_MAGIC "trajlab-session"
+#define STATE_VERSION 1
+#define LINE_MAX_LEN 2048
+
+void ui_state_init(ui_state *s)
+{
+    memset(s, 0, sizeof *s);
+    snprintf(s->export_dir, sizeof s->export_dir, "./trajlab-out/");
+    snprintf(s->format, sizeof s->format, "png");
+}
+
+static int is_name(const char *v, size_t max, int lower_only)
+{
+    size_t n = strlen(v);
+    if (n == 0 || n >= max)
+        return 0;
+    for (size_t i = 0; i < n; i++) {
+        char c = v[i];
+        int ok = (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+                 (lower_only ? c == '-' : (c >= 'A' && c <= 'Z'));
+        if (!ok)
+            return 0;
+    }
+    return 1;
+}
+
+static int parse_count(const char *v, size_t *out)
+{
+    char *end;
+    errno = 0;
+    if (!(v[0] >= '0' && v[0] <= '9'))
+        return -1;
+    unsigned long n = strtoul(v, &end, 10);
+    if (errno || *end || n > 1000000)
+        return -1;
+    *out = n;
+    return 0;
+}
+
+static int parse_set(const char *v, ui_state *s)
+{
+    const char *sp = strchr(v, ' ');
+    char name[TL_NAME_MAX];
+    double x;
+    if (!sp || (size_t)(sp - v) >= sizeof name)
+        return -1;
+    memcpy(name, v, (size_t)(sp - v));
+    name[sp - v] = '\0';
+    if (!is_name(name, sizeof name, 0) || tl_parse_number(sp + 1, &x) != TL_OK)
+        return -1;
+    size_t k = 0;
+    while (k < s->nset && strcmp(s->set[k].name, name) != 0)
+        k++;
+    if (k == TL_MAX_PARAMS)
+        return -1;
+    if (k == s->nset)
+        s->nset++;
+    snprintf(s->set[k].name, sizeof s->set[k].name, "%s", name);
+    s->set[k].value = x;
+    return 0;
+}
+
+static int parse_format(const char *v, ui_state *s)
+{
+    if (strcmp(v, "png") != 0 && strcmp(v, "svg") != 0 && strcmp(v, "pdf") != 0)
+        return -1;
+    snprintf(s->format, sizeof s->format, "%s", v);
+    return 0;
+}
+
+/* One "key value" line; 0 if taken, -1 if skipped. */
+static int parse_line(const char *key, const char *v, ui_state *s)
+{
+    if (strcmp(key, STATE_MAGIC) == 0)
+        return strcmp(v, "1") == 0 ? 0 : -1;
+    if (strcmp(key, "problem") == 0) {
+        if (!is_name(v, sizeof s->problem, 1))
+            return -1;
+        snprintf(s->problem, sizeof s->problem, "%s", v);
+        s->nset = 0;
+        s->variant = 0;
+        return 0;
+    }
+    if (strcmp(key, "variant") == 0)
+        return parse_count(v, &s->variant);
+    if (strcmp(key, "set") == 0)
+        return parse_set(v, s);
+    if (strcmp(key, "export-dir") == 0) {
+        if (!v[0] || strlen(v) >= sizeof s->export_dir)
+            return -1;
+        snprintf(s->export_dir, sizeof s->export_dir, "%s", v);
+        return 0;
+    }
+    if (strcmp(key, "format") == 0)
+        return parse_format(v, s);
+    return -1;
+}
+
+/* Splits "key value" (value may be empty); -1 for a comment or blank line,
+ * -2 for a malformed one. */
+static int split_line(char *line, char **key, char **value)
+{
+    size_t n = strlen(line);
+    if (n && line[n - 1] == '\r')
+        line[--n] = '\0';
+    if (n == 0 || line[0] == '#')
+        return -1;
+    char *sp = strchr(line, ' ');
+    *key = line;
+    *value = sp ? sp + 1 : line + n;
+    if (sp)
+        *sp = '\0';
+    return **key ? 0 : -2;
+}
+
+int ui_state_parse(const char *text, size_t len, ui_state *s)
+{
+    int skipped = 0;
+    size_t i = 0;
+    while (i < len) {
+        size_t j = i;
+        while (j < len && text[j] != '\n')
+            j++;
+        char line[LINE_MAX_LEN], *key, *value;
+        size_t n = j - i;
+        if (n >= sizeof line || memchr(text + i, '\0', n)) {
+            skipped++;
+        } else {
+            memcpy(line, text + i, n);
+            line[n] = '\0';
+            int r = split_line(line, &key, &value);
+            if (r == -2 || (r == 0 && parse_line(key, value, s) != 0))
+                skipped++;
+        }
+        i = j + 1;
+    }
+    return skipped;
+}
+
+static size_t add(char *buf, size_t len, size_t used, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+
+static size_t add(char *buf, size_t len, size_t used, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    int k = vsnprintf(used < len ? buf + used : NULL, used < len ? len - used : 0, fmt, ap);
+    va_end(ap);
+    return used + (k > 0 ? (size_t)k : 0);
+}
+
+size_t ui_state_format(const ui_state *s, char *buf, size_t len)
+{
+    size_t u = 0;
+    if (len)
+        buf[0] = '\0';
+    u = add(buf, len, u, "# trajlab session state: written by trajlab, safe to delete\n");
+    u = add(buf, len, u, "%s %d\n", STATE_MAGIC, STATE_VERSION);
+    if (s->problem[0]) {
+        u = add(buf, len, u, "problem %s\nvariant %zu\n", s->problem, s->variant);
+        for (size_t k = 0; k < s->nset; k++)
+            u = add(buf, len, u, "set %s %.17g\n", s->set[k].name, s->set[k].value);
+    }
+    if (s->export_dir[0] && !strchr(s->export_dir, '\n'))
+        u = add(buf, len, u, "export-dir %s\n", s->export_dir);
+    u = add(buf, len, u, "format %s\n", s->format[0] ? s->format : "png");
+    return u;
+}
+
+int ui_state_path(char *buf, size_t len)
+{
+    const char *x = getenv("XDG_STATE_HOME");
+    const char *h = getenv("HOME");
+    int n;
+    if (x && x[0] == '/')
+        n = snprintf(buf, len, "%s/trajlab/session", x);
+    else if (h && h[0])
+        n = snprintf(buf, len, "%s/.local/state/trajlab/session", h);
+    else
+        return -1;
+    return n > 0 && (size_t)n < len ? 0 : -1;
+}
+
+tl_status ui_state_load(const char *path, ui_state *s, tl_error *err)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        if (errno == ENOENT)
+            return TL_OK;
+        return tl_error_set(err, TL_EINFEASIBLE, "%s: %s", path, strerror(errno));
+    }
+    fclose(f);
+    size_t len;
+    char *text = tl_read_file(path, &len, err);
+    if (!text)
+        return TL_EINFEASIBLE;
+    ui_state_parse(text, len, s);
+    free(text);
+    return TL_OK;
+}
+
+static int make_parent(const char *path)
+{
+    char dir[UI_STATE_PATH_MAX];
+    const char *slash = strrchr(path, '/');
+    if (!slash || slash == path)
+        return 0;
+    size_t n = (size_t)(slash - path);
+    if (n >= sizeof dir) {
+        errno = ENAMETOOLONG;
+        return -1;
+    }
+    memcpy(dir, path, n);
+    dir[n] = '\0';
+    return tl_mkdir_p(dir);
+}
+
+tl_status ui_state_save(const char *path, const ui_state *s, tl_error *err)
+{
+    size_t need = ui_state_format(s, NULL, 0);
+    char *text = malloc(need + 1);
+    if (!text)
+        return tl_error_set(err, TL_ENOMEM, "out of memory");
+    ui_state_format(s, text, need + 1);
+    tl_atomic a;
+    tl_status st = TL_OK;
+    if (make_parent(path) != 0 || tl_atomic_open(&a, path) != 0) {
+        st = tl_error_set(err, TL_EINFEASIBLE, "%s: %s", path, strerror(errno));
+    } else {
+        fputs(text, a.fp);
+        if (tl_atomic_commit(&a) != 0)
+            st = tl_error_set(err, TL_EINFEASIBLE, "%s: %s", path, strerror(errno));
+    }
+    free(text);
+    return st;
+}

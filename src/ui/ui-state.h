@@ -1,0 +1,66 @@
+/* trajlab ui: the session state of a user, kept between runs.
+ *
+ * File: $XDG_STATE_HOME/trajlab/session (an absolute XDG_STATE_HOME), else
+ * $HOME/.local/state/trajlab/session. Written whole or not at all (an
+ * atomic rename). Text, one "key value" a line:
+ *
+ *     # trajlab session state
+ *     trajlab-session 1
+ *     problem groundtrack
+ *     variant 7
+ *     set e 0.29999999999999999
+ *     export-dir ./trajlab-out/
+ *     format png
+ *
+ * The parser is forgiving: unknown keys, malformed lines and bad values
+ * are skipped (and counted), so a damaged file costs at most the entries
+ * on its damaged lines.
+ */
+#ifndef TL_UI_STATE_H
+#define TL_UI_STATE_H
+
+#include <stddef.h>
+
+#include "engine/param.h"
+#include "engine/series.h"
+#include "engine/status.h"
+
+#define UI_STATE_PATH_MAX 1024
+
+typedef struct ui_state_set {
+    char name[TL_NAME_MAX];
+    double value; /* shown unit */
+} ui_state_set;
+
+typedef struct ui_state {
+    char problem[TL_NAME_MAX]; /* "" when none */
+    size_t variant;            /* 0: the defaults */
+    size_t nset;
+    ui_state_set set[TL_MAX_PARAMS];
+    char export_dir[UI_STATE_PATH_MAX];
+    char format[8]; /* "png", "svg" or "pdf" */
+} ui_state;
+
+/* No problem; export to ./trajlab-out/ as PNG. */
+void ui_state_init(ui_state *s);
+
+/* Parses text (len bytes; need not be NUL-terminated) over the current
+ * content of s. Returns the number of lines skipped. */
+int ui_state_parse(const char *text, size_t len, ui_state *s);
+
+/* Writes the file text into buf; returns the length it needs (like
+ * snprintf: buf holds it all when the result is < len). */
+size_t ui_state_format(const ui_state *s, char *buf, size_t len);
+
+/* The state file's path; -1 when neither XDG_STATE_HOME nor HOME gives
+ * one (or it does not fit). */
+int ui_state_path(char *buf, size_t len);
+
+/* Reads path into s (after ui_state_init). A missing file is not an
+ * error (returns TL_OK with s unchanged). */
+tl_status ui_state_load(const char *path, ui_state *s, tl_error *err);
+
+/* Creates the directory and writes the file atomically. */
+tl_status ui_state_save(const char *path, const ui_state *s, tl_error *err);
+
+#endif

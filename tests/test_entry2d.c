@@ -1,0 +1,280 @@
+/* entry2d (task 4.4): the planar entry (4.27) with a roll program, constant
+ * or a table gamma(t) (tl_entry2d_run_table), against independent facts:
+ * the planar equations see the roll only through cos gamma (a bank
+ * reversal changes nothing), a constant table is the constant program,
+ * the interpolation is linear, lift up flies farther and softer than lift
+ * down, and the two integrators agree. */
+#include "check_tap.h"
+
+#include <string.h>
+
+#include "constants.h"
+#include "problem.h"
+#include "problems/entry2d.h"
+
+static const tl_problem *e2d(void)
+{
+    const tl_problem *p = tl_problem_find("entry2d");
+    ck_assert_ptr_nonnull(p);
+    return p;
+}
+
+static int idx(const char *name)
+{
+    int k = tl_param_find(e2d()->params, e2d()->nparams, name);
+    ck_assert_msg(k >= 0, "no parameter %s", name);
+    return k;
+}
+
+/* Variant 14 of the lab (L3202): sigma_x 3.5e-4, K 0.3, gamma 70 deg,
+ * V 7600 m/s, theta -3 deg, T_р 2100 K, H_м 1000 kJ/kg, eps 0.75, rho_м 1400. */
+static void values(double *shown)
+{
+    const tl_problem *p = e2d();
+    static const double v14[] = {3.5e-4, 0.3, 70, 7600, -3, 2100, 1000, 0.75, 1400};
+    for (size_t k = 0; k < p->nparams; k++)
+        shown[k] = p->params[k].def;
+    memcpy(shown, v14, sizeof v14);
+}
+
+static double sv(const tl_result *r, const char *name)
+{
+    const tl_summary_item *it = tl_result_find(r, name);
+    ck_assert_msg(it != NULL, "no summary value %s", name);
+    return it->value;
+}
+
+static void run_const(const double *shown, tl_method m, tl_result *r)
+{
+    tl_run_opts o = {.method = m};
+    tl_result_init(r);
+    tl_status st = tl_problem_run(e2d(), shown, &o, r);
+    ck_assert_msg(st == TL_OK, "entry2d failed: %s", r->message);
+}
+
+static void run_table(const double *shown, const tl_roll_table *tab, tl_method m, tl_result *r)
+{
+    tl_run_opts o = {.method = m};
+    tl_result_init(r);
+    tl_status st = tl_entry2d_run_table(shown, tab, &o, r);
+    ck_assert_msg(st == TL_OK, "entry2d (table) failed: %s", r->message);
+}
+
+static const char *names[] = {"n_max", "Q", "t_f", "V_f", "L", "fk_max", "delta", "t1", "t2"};
+
+static void same_results(const tl_result *a, const tl_result *b, double rel)
+{
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+        TL_ASSERT_NEAR(sv(b, names[i]), sv(a, names[i]), rel * fabs(sv(a, names[i])));
+}
+
+START_TEST(a_constant_table_is_the_constant_program)
+{
+    double shown[TL_MAX_PARAMS];
+    values(shown);
+    tl_method m = _i ? TL_METHOD_BOOK : TL_METHOD_ACCURATE;
+    double g = 70 * TL_DEG2RAD;
+    double t1[] = {0}, g1[] = {g};
+    double t3[] = {0, 100, 1000}, g3[] = {g, g, g};
+    tl_roll_table one = {1, t1, g1}, three = {3, t3, g3};
+    tl_result a, b, c;
+    run_const(shown, m, &a);
+    run_table(shown, &one, m, &b);
+    run_table(shown, &three, m, &c);
+    same_results(&a, &b, 0);
+    same_results(&a, &c, 0);
+    ck_assert(strstr(b.method, "roll program from a table") != NULL);
+    tl_result_free(&a);
+    tl_result_free(&b);
+    tl_result_free(&c);
+}
+END_TEST
+
+START_TEST(a_bank_reversal_does_not_change_the_planar_flight)
+{
+    /* (4.27) has cos gamma only: reversing +70 -> -70 deg at t = 150 s
+     * (within 1 microsecond) leaves the planar trajectory unchanged */
+    double shown[TL_MAX_PARAMS];
+    values(shown);
+    double g = 70 * TL_DEG2RAD;
+    double t[] = {0, 150, 150 + 1e-6, 250, 250 + 1e-6}, gm[] = {g, g, -g, -g, g};
+    tl_roll_table tab = {5, t, gm};
+    tl_result a, b;
+    run_const(shown, TL_METHOD_ACCURATE, &a);
+    run_table(shown, &tab, TL_METHOD_ACCURATE, &b);
+    same_results(&a, &b, 1e-6);
+    /* but the roll column shows the reversal */
+    const tl_series *s = tl_result_series(&b, "full");
+    int ct = tl_series_col(s, "t"), cg = tl_series_col(s, "gamma");
+    for (size_t k = 0; k < s->nrows; k++) {
+        double tk = tl_series_get(s, k, (size_t)ct), gk = tl_series_get(s, k, (size_t)cg);
+        if (tk < 149.5 || tk > 250.5)
+            TL_ASSERT_NEAR(gk, g, 1e-12);
+        else if (tk > 150.5 && tk < 249.5)
+            TL_ASSERT_NEAR(gk, -g, 1e-12);
+    }
+    tl_result_free(&a);
+    tl_result_free(&b);
+}
+END_TEST
+
+START_TEST(the_roll_is_interpolated_linearly)
+{
+    double t[] = {10, 110, 210}, g[] = {0.0, 1.0, 0.5};
+    tl_roll_table tab = {3, t, g};
+    tl_error err;
+    ck_assert_int_eq(tl_roll_table_check(&tab, &err), TL_OK);
+    TL_ASSERT_NEAR(tl_roll_table_at(&tab, -5), 0.0, 0);   /* held before */
+    TL_ASSERT_NEAR(tl_roll_table_at(&tab, 10), 0.0, 0);
+    TL_ASSERT_NEAR(tl_roll_table_at(&tab, 35), 0.25, 1e-15);
+    TL_ASSERT_NEAR(tl_roll_table_at(&tab, 110), 1.0, 0);
+    TL_ASSERT_NEAR(tl_roll_table_at(&tab, 160), 0.75, 1e-15);
+    TL_ASSERT_NEAR(tl_roll_table_at(&tab, 1e4), 0.5, 0);  /* held after */
+    /* and the run uses it at every point of the full series */
+    double shown[TL_MAX_PARAMS];
+    values(shown);
+    tl_result r;
+    run_table(shown, &tab, TL_METHOD_BOOK, &r);
+    const tl_series *s = tl_result_series(&r, "full");
+    int ct = tl_series_col(s, "t"), cg = tl_series_col(s, "gamma");
+    for (size_t k = 0; k < s->nrows; k++) {
+        double tk = tl_series_get(s, k, (size_t)ct), want;
+        if (tk <= 10)
+            want = 0;
+        else if (tk <= 110)
+            want = (tk - 10) / 100;
+        else if (tk <= 210)
+            want = 1 - 0.5 * (tk - 110) / 100;
+        else
+            want = 0.5;
+        TL_ASSERT_NEAR(tl_series_get(s, k, (size_t)cg), want, 1e-12);
+    }
+    tl_result_free(&r);
+}
+END_TEST
+
+START_TEST(lift_up_flies_farther_and_softer_than_lift_down)
+{
+    double shown[TL_MAX_PARAMS];
+    values(shown);
+    shown[idx("roll")] = 0;
+    tl_result up, down, half;
+    run_const(shown, TL_METHOD_ACCURATE, &up);
+    /* lift down from t = 60 s on: the table; the constant roll 90 between */
+    double t[] = {60, 60 + 1e-6}, g[] = {0.0, TL_PI};
+    tl_roll_table tab = {2, t, g};
+    run_table(shown, &tab, TL_METHOD_ACCURATE, &down);
+    shown[idx("roll")] = 90;
+    run_const(shown, TL_METHOD_ACCURATE, &half);
+    ck_assert(sv(&up, "L") > sv(&half, "L") && sv(&half, "L") > sv(&down, "L"));
+    ck_assert(sv(&up, "n_max") < sv(&half, "n_max") && sv(&half, "n_max") < sv(&down, "n_max"));
+    ck_assert(sv(&up, "t_f") > sv(&down, "t_f"));
+    tl_result_free(&up);
+    tl_result_free(&down);
+    tl_result_free(&half);
+}
+END_TEST
+
+START_TEST(the_integrators_agree_with_a_table)
+{
+    double shown[TL_MAX_PARAMS];
+    values(shown);
+    double t[] = {0, 100, 200, 300}, g[] = {0.2, 1.2, -0.4, 0.9};
+    tl_roll_table tab = {4, t, g};
+    tl_result a, b;
+    run_table(shown, &tab, TL_METHOD_ACCURATE, &a);
+    run_table(shown, &tab, TL_METHOD_BOOK, &b);
+    TL_ASSERT_NEAR(sv(&b, "n_max"), sv(&a, "n_max"), 0.005 * sv(&a, "n_max"));
+    TL_ASSERT_NEAR(sv(&b, "Q"), sv(&a, "Q"), 0.01 * sv(&a, "Q"));
+    TL_ASSERT_NEAR(sv(&b, "L"), sv(&a, "L"), 0.01 * sv(&a, "L"));
+    ck_assert(strncmp(b.method, "book: classical RK4", 19) == 0);
+    tl_result_free(&a);
+    tl_result_free(&b);
+}
+END_TEST
+
+static void table_refused(const tl_roll_table *tab, const char *want)
+{
+    double shown[TL_MAX_PARAMS];
+    values(shown);
+    tl_result r;
+    tl_result_init(&r);
+    ck_assert_int_eq(tl_entry2d_run_table(shown, tab, NULL, &r), TL_EINVAL);
+    ck_assert_str_eq(r.message, want);
+    ck_assert_uint_eq(r.nseries, 0);
+    tl_result_free(&r);
+}
+
+START_TEST(bad_tables_and_values_are_refused)
+{
+    double t[] = {0, 100, 100}, g[] = {0, 0.5, 0.6};
+    tl_roll_table dup = {3, t, g}, empty = {0, t, g};
+    table_refused(&dup, "roll table: node 3: t = 100 s is not after t = 100 s of node 2 "
+                        "(times must increase)");
+    table_refused(&empty, "roll table: 0 nodes; allowed 1 to 100000");
+    table_refused(NULL, "roll table: 0 nodes; allowed 1 to 100000");
+    double t2[] = {0, 50}, g2[] = {0, NAN};
+    tl_roll_table bad = {2, t2, g2};
+    table_refused(&bad, "roll table: node 2 (t = 50 s, gamma = nan deg) is not finite");
+    double g3[] = {0, 7.0};
+    tl_roll_table big = {2, t2, g3};
+    table_refused(&big, "roll table: node 2: gamma = 401.0704566 deg is out of range: "
+                        "allowed -360 <= gamma <= 360 deg");
+    /* the parameters are validated as by tl_problem_run */
+    double shown[TL_MAX_PARAMS];
+    values(shown);
+    shown[idx("eps")] = 1.5;
+    double t1[] = {0}, g1[] = {0};
+    tl_roll_table ok = {1, t1, g1};
+    tl_result r;
+    tl_result_init(&r);
+    ck_assert_int_eq(tl_entry2d_run_table(shown, &ok, NULL, &r), TL_EINVAL);
+    ck_assert_str_eq(r.message, "eps = 1.5 is out of range: allowed 0 < eps <= 1");
+    tl_result_free(&r);
+    values(shown);
+    shown[idx("hk")] = 200;
+    tl_result_init(&r);
+    ck_assert_int_eq(tl_entry2d_run_table(shown, &ok, NULL, &r), TL_EINVAL);
+    ck_assert(strncmp(r.message, "hk = 200 km is out of range", 27) == 0);
+    tl_result_free(&r);
+}
+END_TEST
+
+START_TEST(a_planar_skip_out_is_reported)
+{
+    double shown[TL_MAX_PARAMS];
+    values(shown);
+    shown[idx("K")] = 0.5;
+    shown[idx("v0")] = 8500;
+    shown[idx("sigma_x")] = 4e-4;
+    double t[] = {0}, g[] = {0};
+    tl_roll_table tab = {1, t, g};
+    tl_result r;
+    tl_result_init(&r);
+    ck_assert_int_eq(tl_entry2d_run_table(shown, &tab, NULL, &r), TL_EINFEASIBLE);
+    ck_assert_msg(strstr(r.message, "skip-out") != NULL, "%s", r.message);
+    ck_assert(sv(&r, "skip_out") == 1.0);
+    tl_result_free(&r);
+}
+END_TEST
+
+static Suite *suite(void)
+{
+    Suite *s = suite_create("entry2d");
+    TCase *tc = tcase_create("roll program");
+    tcase_set_timeout(tc, 60);
+    tcase_add_loop_test(tc, a_constant_table_is_the_constant_program, 0, 2);
+    tcase_add_test(tc, a_bank_reversal_does_not_change_the_planar_flight);
+    tcase_add_test(tc, the_roll_is_interpolated_linearly);
+    tcase_add_test(tc, lift_up_flies_farther_and_softer_than_lift_down);
+    tcase_add_test(tc, the_integrators_agree_with_a_table);
+    tcase_add_test(tc, bad_tables_and_values_are_refused);
+    tcase_add_test(tc, a_planar_skip_out_is_reported);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+int main(void)
+{
+    return tl_check_main(suite());
+}

@@ -1,0 +1,475 @@
+/* The parts of the terminal interface that need no terminal: the session
+ * state file (format, forgiving parser, path, atomic save), the form's
+ * model (variants, validation with the reasons, edits, restore), the book's
+ * table of contents over the registry, and the text helpers (widths,
+ * fitting, wrapping, ASCII fallbacks). */
+#include "check_tap.h"
+
+#include <locale.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "problem.h"
+#include "ui/ui-book.h"
+#include "ui/ui-model.h"
+#include "ui/ui-state.h"
+#include "ui/ui-text.h"
+
+static const tl_problem *gt(void)
+{
+    return tl_problem_find("groundtrack");
+}
+
+/* ---- the state file ---------------------------------------------------- */
+
+START_TEST(state_round_trips)
+{
+    ui_state a, b;
+    char buf[4096];
+    ui_state_init(&a);
+    snprintf(a.problem, sizeof a.problem, "groundtrack");
+    a.variant = 7;
+    a.nset = 2;
+    snprintf(a.set[0].name, sizeof a.set[0].name, "e");
+    a.set[0].value = 0.3;
+    snprintf(a.set[1].name, sizeof a.set[1].name, "p");
+    a.set[1].value = 1.0 / 3.0;
+    snprintf(a.export_dir, sizeof a.export_dir, "/tmp/my report/out");
+    snprintf(a.format, sizeof a.format, "svg");
+    size_t n = ui_state_format(&a, buf, sizeof buf);
+    ck_assert_uint_lt(n, sizeof buf);
+    ck_assert_uint_eq(n, strlen(buf));
+    ui_state_init(&b);
+    ck_assert_int_eq(ui_state_parse(buf, n, &b), 0);
+    ck_assert_str_eq(b.problem, "groundtrack");
+    ck_assert_uint_eq(b.variant, 7);
+    ck_assert_uint_eq(b.nset, 2);
+    ck_assert_str_eq(b.set[1].name, "p");
+    ck_assert(b.set[0].value == 0.3 && b.set[1].value == 1.0 / 3.0); /* exact */
+    ck_assert_str_eq(b.export_dir, "/tmp/my report/out");
+    ck_assert_str_eq(b.format, "svg");
+}
+END_TEST
+
+START_TEST(state_format_measures_like_snprintf)
+{
+    ui_state a;
+    char small[10];
+    ui_state_init(&a);
+    size_t need = ui_state_format(&a, NULL, 0);
+    ck_assert_uint_eq(ui_state_format(&a, small, sizeof small), need);
+    ck_assert_uint_eq(strlen(small), sizeof small - 1);
+}
+END_TEST
+
+START_TEST(state_parser_skips_damage)
+{
+    const char *t = "# comment\r\n"
+                    "trajlab-session 1\n"
+                    "problem groundtrack\n"
+                    "variant seven\n"          /* bad number */
+                    "variant 7\n"
+                    "set e\n"                  /* no value */
+                    "set e 0,25\n"             /* decimal comma */
+                    "set e; rm -rf 1\n"        /* bad name */
+                    "set p nan\n"              /* not finite */
+                    "format gif\n"             /* unknown format */
+                    "export-dir \n"            /* empty */
+                    "colour blue\n"            /* unknown key */
+                    "problem ../../etc\n"      /* bad id */
+                    " leading space\n"
+                    "\n";
+    ui_state s;
+    ui_state_init(&s);
+    ck_assert_int_eq(ui_state_parse(t, strlen(t), &s), 9);
+    ck_assert_str_eq(s.problem, "groundtrack");
+    ck_assert_uint_eq(s.variant, 7);
+    ck_assert_uint_eq(s.nset, 1);
+    ck_assert(s.set[0].value == 0.25);
+    ck_assert_str_eq(s.format, "png");
+    ck_assert_str_eq(s.export_dir, "./trajlab-out/");
+}
+END_TEST
+
+START_TEST(state_parser_survives_every_byte_mutation)
+{
+    char good[512], buf[512];
+    ui_state a, s;
+    ui_state_init(&a);
+    snprintf(a.problem, sizeof a.problem, "groundtrack");
+    a.variant = 3;
+    a.nset = 1;
+    snprintf(a.set[0].name, sizeof a.set[0].name, "e");
+    a.set[0].value = 0.5;
+    size_t n = ui_state_format(&a, good, sizeof good);
+    static const char bytes[] = {'\0', '\n', ' ', '=', 'x', '9', '-', '\xff', '\xd0'};
+    for (size_t i = 0; i < n; i++)
+        for (size_t b = 0; b < sizeof bytes; b++) {
+            memcpy(buf, good, n);
+            buf[i] = bytes[b];
+            ui_state_init(&s);
+            ui_state_parse(buf, n, &s);
+            ck_assert_uint_le(s.nset, TL_MAX_PARAMS);
+            ck_assert_uint_lt(strlen(s.problem), sizeof s.problem);
+        }
+    /* a line far too long is skipped, not cut */
+    char *big = malloc(100000);
+    memset(big, 'a', 99999);
+    memcpy(big, "problem ", 8);
+    ui_state_init(&s);
+    ck_assert_int_eq(ui_state_parse(big, 99999, &s), 1);
+    ck_assert_str_eq(s.problem, "");
+    free(big);
+}
+END_TEST
+
+START_TEST(state_path_follows_xdg)
+{
+    char p[UI_STATE_PATH_MAX];
+    setenv("HOME", "/home/student", 1);
+    setenv("XDG_STATE_HOME", "/var/state", 1);
+    ck_assert_int_eq(ui_state_path(p, sizeof p), 0);
+    ck_assert_str_eq(p, "/var/state/trajlab/session");
+    setenv("XDG_STATE_HOME", "relative/is/ignored", 1);
+    ck_assert_int_eq(ui_state_path(p, sizeof p), 0);
+    ck_assert_str_eq(p, "/home/student/.local/state/trajlab/session");
+    unsetenv("XDG_STATE_HOME");
+    ck_assert_int_eq(ui_state_path(p, sizeof p), 0);
+    ck_assert_str_eq(p, "/home/student/.local/state/trajlab/session");
+    unsetenv("HOME");
+    ck_assert_int_eq(ui_state_path(p, sizeof p), -1);
+    setenv("HOME", "/h", 1);
+    ck_assert_int_eq(ui_state_path(p, 5), -1);
+}
+END_TEST
+
+START_TEST(state_saves_atomically_and_loads)
+{
+    char dir[] = "/tmp/test_ui_stateXXXXXX", path[512], cmd[600];
+    ck_assert_ptr_nonnull(mkdtemp(dir));
+    snprintf(path, sizeof path, "%s/deep/er/trajlab/session", dir);
+    ui_state a, b;
+    tl_error err;
+    ui_state_init(&a);
+    snprintf(a.problem, sizeof a.problem, "groundtrack");
+    a.variant = 12;
+    ck_assert_int_eq(ui_state_load(path, &a, &err), TL_OK); /* missing: no error */
+    ck_assert_uint_eq(a.variant, 12);
+    ck_assert_msg(ui_state_save(path, &a, &err) == TL_OK, "%s", err.msg);
+    ui_state_init(&b);
+    ck_assert_int_eq(ui_state_load(path, &b, &err), TL_OK);
+    ck_assert_uint_eq(b.variant, 12);
+    /* nothing but the file itself is left in its directory */
+    snprintf(cmd, sizeof cmd, "test \"$(ls -A '%s/deep/er/trajlab')\" = session", dir);
+    ck_assert_int_eq(system(cmd), 0);
+    /* a directory that cannot be made: an error naming the path, no file */
+    char bad[600];
+    snprintf(bad, sizeof bad, "%s/deep/er/trajlab/session/x/session", dir);
+    ck_assert_int_eq(ui_state_save(bad, &a, &err), TL_EINFEASIBLE);
+    ck_assert(strstr(err.msg, bad) != NULL);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    ck_assert_int_eq(system(cmd), 0);
+}
+END_TEST
+
+/* ---- the model of the form --------------------------------------------- */
+
+START_TEST(model_opens_variant_one_and_switches)
+{
+    ui_model m;
+    tl_error err;
+    ui_model_open(&m, gt(), getenv("TRAJLAB_DATA"));
+    ck_assert_str_eq(m.load_err, "");
+    ck_assert_uint_eq(m.vars.count, 20);
+    ck_assert_uint_eq(m.variant, 1);
+    ck_assert_int_eq(ui_model_variant(&m, 7, &err), TL_OK);
+    ck_assert_str_eq(m.text[3], "25000");
+    ck_assert_str_eq(m.text[4], "0.05");
+    ck_assert_uint_eq(ui_model_nedited(&m), 0);
+    ck_assert_ptr_null(ui_model_block(&m));
+    ck_assert_int_eq(ui_model_variant(&m, 21, &err), TL_EINVAL);
+    ck_assert_str_eq(err.msg, "variant = 21 is out of range: allowed 1 <= variant <= 20");
+    ck_assert_uint_eq(m.variant, 7);
+    ui_model_close(&m);
+}
+END_TEST
+
+START_TEST(model_refuses_with_the_reason)
+{
+    ui_model m;
+    tl_error err;
+    ui_model_open(&m, gt(), getenv("TRAJLAB_DATA"));
+    ui_model_variant(&m, 7, &err);
+    ck_assert_int_eq(ui_model_set_text(&m, 4, " 1.5 "), TL_EINVAL);
+    ck_assert_str_eq(m.err[4], "e = 1.5 is out of range: allowed 0 <= e < 1");
+    ck_assert(m.val[4] == 0.05); /* the last valid value stays */
+    ck_assert_str_eq(m.text[4], "1.5");
+    ck_assert_str_eq(ui_model_block(&m), m.err[4]);
+    ck_assert_int_eq(ui_model_edited(&m, 4), 1);
+    ck_assert_int_eq(ui_model_set_text(&m, 4, "abc"), TL_EINVAL);
+    ck_assert_str_eq(m.err[4], "e = \"abc\" is not a number: allowed 0 <= e < 1");
+    ck_assert_int_eq(ui_model_set_text(&m, 4, ""), TL_EINVAL);
+    ck_assert_str_eq(m.err[4], "e: enter a value: allowed 0 <= e < 1");
+    ck_assert_int_eq(ui_model_set_text(&m, 4, "0,3"), TL_OK); /* a decimal comma */
+    ck_assert_str_eq(m.err[4], "");
+    ck_assert_str_eq(m.text[4], "0.3");
+    ck_assert(m.val[4] == 0.3);
+    ck_assert_ptr_null(ui_model_block(&m));
+    ck_assert_uint_eq(ui_model_nedited(&m), 1);
+    ck_assert_int_eq(m.dirty, 1);
+    ui_model_reset_field(&m, 4);
+    ck_assert_uint_eq(ui_model_nedited(&m), 0);
+    ui_model_close(&m);
+}
+END_TEST
+
+START_TEST(model_runs_the_problems_own_check)
+{
+    ui_model m;
+    ui_model_open(&m, gt(), getenv("TRAJLAB_DATA"));
+    int step = tl_param_find(gt()->params, gt()->nparams, "step");
+    ck_assert_int_eq(ui_model_set_text(&m, (size_t)step, "1e-7"), TL_OK);
+    ck_assert(strstr(m.cross, "periods / step") != NULL);
+    ck_assert_ptr_nonnull(ui_model_block(&m));
+    ui_model_reset(&m);
+    ck_assert_str_eq(m.cross, "");
+    ck_assert_ptr_null(ui_model_block(&m));
+    ui_model_close(&m);
+}
+END_TEST
+
+START_TEST(model_saves_and_restores_edits)
+{
+    ui_model m, r;
+    ui_state s;
+    tl_error err;
+    ui_model_open(&m, gt(), getenv("TRAJLAB_DATA"));
+    ui_model_variant(&m, 7, &err);
+    ui_model_set_text(&m, 3, "26000");
+    ui_model_set_text(&m, 4, "1.5"); /* invalid: not saved */
+    ui_state_init(&s);
+    ui_model_save(&m, &s);
+    ck_assert_str_eq(s.problem, "groundtrack");
+    ck_assert_uint_eq(s.variant, 7);
+    ck_assert_uint_eq(s.nset, 1);
+    ck_assert_str_eq(s.set[0].name, "p");
+    /* restore into a fresh model; entries that do not fit are skipped */
+    snprintf(s.set[1].name, sizeof s.set[1].name, "nosuch");
+    s.set[1].value = 1;
+    snprintf(s.set[2].name, sizeof s.set[2].name, "e");
+    s.set[2].value = 7; /* out of range */
+    s.nset = 3;
+    ui_model_open(&r, gt(), getenv("TRAJLAB_DATA"));
+    ck_assert_uint_eq(ui_model_restore(&r, &s), 1);
+    ck_assert_uint_eq(r.variant, 7);
+    ck_assert(r.val[3] == 26000 && r.val[4] == 0.05);
+    ck_assert_str_eq(r.text[3], "26000");
+    ck_assert_int_eq(r.dirty, 0);
+    ck_assert_uint_eq(ui_model_nedited(&r), 1);
+    /* another problem's state, or a variant out of range: nothing applies */
+    s.variant = 99;
+    ck_assert_uint_eq(ui_model_restore(&r, &s), 0);
+    snprintf(s.problem, sizeof s.problem, "entry");
+    s.variant = 7;
+    ck_assert_uint_eq(ui_model_restore(&r, &s), 0);
+    ui_model_close(&m);
+    ui_model_close(&r);
+}
+END_TEST
+
+START_TEST(model_reports_a_damaged_table)
+{
+    char dir[] = "/tmp/test_ui_dataXXXXXX", path[512], cmd[600];
+    ck_assert_ptr_nonnull(mkdtemp(dir));
+    snprintf(path, sizeof path, "%s/variants", dir);
+    mkdir(path, 0777);
+    snprintf(path, sizeof path, "%s/variants/groundtrack.csv", dir);
+    FILE *f = fopen(path, "w");
+    fputs("variant,nothing\n1,2\n", f);
+    fclose(f);
+    ui_model m;
+    ui_model_open(&m, gt(), dir);
+    ck_assert(strstr(m.load_err, "groundtrack.csv:1") != NULL);
+    ck_assert_uint_eq(m.variant, 0); /* the schema defaults */
+    ck_assert(m.val[4] == gt()->params[4].def);
+    ui_model_close(&m);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    ck_assert_int_eq(system(cmd), 0);
+}
+END_TEST
+
+/* ---- the book --------------------------------------------------------- */
+
+START_TEST(book_has_five_chapters_and_every_problem_a_place)
+{
+    size_t n, np;
+    const ui_chapter *ch = ui_book_chapters(&n);
+    ck_assert_uint_eq(n, 5);
+    ck_assert_str_eq(ch[0].title, "Launch vehicle: powered flight");
+    ck_assert_str_eq(ch[1].title, "Orbits, ground tracks and manoeuvres");
+    ck_assert_str_eq(ch[2].title, "Navigation");
+    ck_assert_str_eq(ch[3].title, "Atmospheric entry");
+    ck_assert_str_eq(ch[4].title, "Optimal control");
+    ck_assert_str_eq(ch[3].title_ru, "Вход в атмосферу и посадка");
+    ck_assert_uint_eq(ch[4].nsections, 10);
+    ck_assert_ptr_null(ui_book_chapter(6));
+    const tl_problem *const *all = tl_registry(&np);
+    for (size_t i = 0; i < np; i++) {
+        const ui_chapter *c = ui_book_chapter(all[i]->chapter);
+        ck_assert_msg(c != NULL, "%s: chapter %d", all[i]->id, all[i]->chapter);
+        int places = ui_book_holds(c, NULL, all[i]);
+        for (size_t s = 0; s < c->nsections; s++)
+            places += ui_book_holds(c, &c->sections[s], all[i]);
+        ck_assert_msg(places == 1, "%s is in %d places", all[i]->id, places);
+    }
+    const ui_section *s24 = ui_book_section(ui_book_chapter(2), "2.4");
+    ck_assert_ptr_nonnull(s24);
+    ck_assert(ui_book_holds(ui_book_chapter(2), s24, gt()));
+}
+END_TEST
+
+START_TEST(book_places_ranges_under_their_first_section)
+{
+    tl_problem p = *gt();
+    const ui_chapter *c1 = ui_book_chapter(1);
+    p.chapter = 1;
+    p.section = "1.1-1.2";
+    ck_assert(ui_book_holds(c1, ui_book_section(c1, "1.1"), &p));
+    p.section = "A";
+    ck_assert(ui_book_holds(c1, NULL, &p));
+}
+END_TEST
+
+/* ---- text ------------------------------------------------------------- */
+
+START_TEST(text_ascii_fallbacks)
+{
+    char buf[128];
+    ui_text_conv("Ω, η0, Δt ≤ 1·2 «Трасса»", 0, buf, sizeof buf);
+    ck_assert_str_eq(buf, "Omega, eta0, Deltat <= 1*2 \"Trassa\"");
+    ui_text_conv("\xff bad", 0, buf, sizeof buf);
+    ck_assert_str_eq(buf, "? bad");
+    ui_text_conv("Ω", 1, buf, sizeof buf);
+    ck_assert_str_eq(buf, "Ω");
+    ui_text_conv("tab\there", 1, buf, sizeof buf); /* controls are dropped */
+    ck_assert_str_eq(buf, "tabhere");
+    ck_assert_int_eq(ui_text_width("Ω η0", 0), 10); /* "Omega eta0" */
+    ck_assert_int_eq(ui_text_width("Ω η0", 1), 4);
+}
+END_TEST
+
+START_TEST(text_fit_cuts_at_cells)
+{
+    char buf[64];
+    ck_assert_int_eq(ui_text_fit("ground track", 1, 6, 0, buf, sizeof buf), 6);
+    ck_assert_str_eq(buf, "groun…");
+    ck_assert_int_eq(ui_text_fit("ground track", 0, 6, 0, buf, sizeof buf), 6);
+    ck_assert_str_eq(buf, "groun~");
+    ck_assert_int_eq(ui_text_fit("ηηη", 1, 5, 1, buf, sizeof buf), 5);
+    ck_assert_str_eq(buf, "ηηη  ");
+    ck_assert_int_eq(ui_text_fit("Ω", 0, 3, 0, buf, sizeof buf), 1);
+    ck_assert_str_eq(buf, "~"); /* "Omega" does not fit in 3 */
+    ck_assert_int_eq(ui_text_fit("abc", 1, 0, 0, buf, sizeof buf), 0);
+    ck_assert_str_eq(buf, "");
+    ui_text_fit("abcdef", 1, 10, 1, buf, 4); /* a small buffer: cut, terminated */
+    ck_assert_str_eq(buf, "abc");
+}
+END_TEST
+
+START_TEST(text_wraps_at_spaces)
+{
+    const char *s = "Kepler's equation (2.45) for E, the true anomaly";
+    size_t next, n = ui_text_wrap(s, 20, 1, &next);
+    ck_assert_uint_eq(n, 17); /* "Kepler's equation" */
+    ck_assert_str_eq(s + next, "(2.45) for E, the true anomaly");
+    n = ui_text_wrap("abcdefghij", 4, 1, &next); /* a long word is broken */
+    ck_assert_uint_eq(n, 4);
+    ck_assert_uint_eq(next, 4);
+    n = ui_text_wrap("short", 20, 1, &next);
+    ck_assert_uint_eq(n, 5);
+    ck_assert_uint_eq(next, 5);
+    n = ui_text_wrap("", 20, 1, &next);
+    ck_assert_uint_eq(n, 0);
+    ck_assert_uint_eq(next, 0);
+    n = ui_text_wrap("one\ntwo", 20, 1, &next);
+    ck_assert_uint_eq(n, 3);
+    ck_assert_uint_eq(next, 4);
+    n = ui_text_wrap("ΩΩΩ ΩΩ", 4, 1, &next); /* widths in cells, not bytes */
+    ck_assert_uint_eq(n, 6);
+    /* every text is consumed in finitely many lines, each within the width */
+    const char *t = "Sub-satellite points over a number of periods: Kepler's equation";
+    for (int w = 1; w < 30; w++) {
+        const char *p = t;
+        int lines = 0;
+        while (*p && lines < 200) {
+            size_t nx, k = ui_text_wrap(p, w, 1, &nx);
+            char line[128];
+            ui_text_copy(line, sizeof line, p, k);
+            ck_assert_int_le(ui_text_width(line, 1), w);
+            ck_assert_uint_gt(nx, 0);
+            p += nx;
+            lines++;
+        }
+        ck_assert_int_lt(lines, 200);
+    }
+}
+END_TEST
+
+START_TEST(text_utf8_decoding)
+{
+    uint32_t cp;
+    char out[8];
+    ck_assert_uint_eq(ui_utf8_next("Ω", &cp), 2);
+    ck_assert_uint_eq(cp, 0x3A9);
+    ck_assert_uint_eq(ui_utf8_next("\xE2\xA0\x80", &cp), 3);
+    ck_assert_uint_eq(cp, 0x2800);
+    ck_assert_uint_eq(ui_utf8_next("\xC0\x80", &cp), 1); /* overlong */
+    ck_assert_uint_eq(cp, 0xFFFD);
+    ck_assert_uint_eq(ui_utf8_next("\xE2\x28\xA1", &cp), 1); /* bad continuation */
+    ck_assert_uint_eq(ui_utf8_put(0x1F600, out), 4);
+    ck_assert_uint_eq(ui_utf8_next(out, &cp), 4);
+    ck_assert_uint_eq(cp, 0x1F600);
+    ui_text_copy(out, sizeof out, "ηηηη", 3); /* never half a character */
+    ck_assert_str_eq(out, "η");
+}
+END_TEST
+
+static Suite *suite(void)
+{
+    Suite *s = suite_create("ui_state");
+    TCase *st = tcase_create("state");
+    tcase_add_test(st, state_round_trips);
+    tcase_add_test(st, state_format_measures_like_snprintf);
+    tcase_add_test(st, state_parser_skips_damage);
+    tcase_add_test(st, state_parser_survives_every_byte_mutation);
+    tcase_add_test(st, state_path_follows_xdg);
+    tcase_add_test(st, state_saves_atomically_and_loads);
+    suite_add_tcase(s, st);
+    TCase *mo = tcase_create("model");
+    tcase_add_test(mo, model_opens_variant_one_and_switches);
+    tcase_add_test(mo, model_refuses_with_the_reason);
+    tcase_add_test(mo, model_runs_the_problems_own_check);
+    tcase_add_test(mo, model_saves_and_restores_edits);
+    tcase_add_test(mo, model_reports_a_damaged_table);
+    suite_add_tcase(s, mo);
+    TCase *bk = tcase_create("book");
+    tcase_add_test(bk, book_has_five_chapters_and_every_problem_a_place);
+    tcase_add_test(bk, book_places_ranges_under_their_first_section);
+    suite_add_tcase(s, bk);
+    TCase *tx = tcase_create("text");
+    tcase_add_test(tx, text_ascii_fallbacks);
+    tcase_add_test(tx, text_fit_cuts_at_cells);
+    tcase_add_test(tx, text_wraps_at_spaces);
+    tcase_add_test(tx, text_utf8_decoding);
+    suite_add_tcase(s, tx);
+    return s;
+}
+
+int main(void)
+{
+    setlocale(LC_ALL, "C.UTF-8"); /* wcwidth for the UTF-8 widths */
+    return tl_check_main(suite());
+}
