@@ -59,12 +59,14 @@ static int bench(const char *what, const tl_figure_def *fig, const tl_result *re
     qsort(t, RUNS, sizeof t[0], cmp);
     qsort(c, RUNS, sizeof c[0], cmp);
     double med = c[RUNS / 2];
-    printf("%-40s wall: median %6.2f max %6.2f first %6.2f ms; cpu: median %6.2f ms "
-           "(target < %g ms) %s\n",
-           what, t[RUNS / 2], t[RUNS - 1], first, med, target_ms,
-           med < target_ms ? "ok" : "SLOW");
+    printf("%-40s wall: median %6.2f max %6.2f first %6.2f ms; cpu: median %6.2f ms",
+           what, t[RUNS / 2], t[RUNS - 1], first, med);
+    if (target_ms > 0)
+        printf(" (target < %g ms) %s\n", target_ms, med < target_ms ? "ok" : "SLOW");
+    else
+        printf(" (not judged)\n");
     unlink(path);
-    return med < target_ms ? 0 : 1;
+    return target_ms <= 0 || med < target_ms ? 0 : 1;
 }
 
 int main(void)
@@ -98,7 +100,7 @@ int main(void)
     bad |= bench("ground-track map with coastlines, PNG", &fx_map_fig, &r, &o, path, 60);
     if (strcmp(dir, "/tmp") != 0) {
         printf("the same map written to /tmp (with fsync; not judged):\n");
-        bench("ground-track map, PNG, to /tmp", &fx_map_fig, &r, &o, disk, 1e9);
+        bench("ground-track map, PNG, to /tmp", &fx_map_fig, &r, &o, disk, 0);
     }
     double t0 = now_ms();
     tl_polylines pl2;

@@ -141,11 +141,18 @@ START_TEST(any_burn_from_an_ellipse_matches_two_body)
         /* p (km), e, eta (deg), dv, chi (deg) */
         {7500, 0.1, 120, 300, 30},   {7500, 0.1, 250, 300, -20}, {8000, 0.15, 180, 500, 10},
         {7000, 0.05, 30, 500, 60},   {9000, 0.2, 300, 1500, -45}, {6900, 0.02, 90, 2500, 120},
+        {7000, 0.05, 300, 6000, 150}, /* a hyperbola after the burn */
     };
     const double *c = cases[_i];
     double v[NPAR];
     values(v, c[0], c[1], c[2], c[3], c[4], 120, -2);
     against_two_body(v);
+    if (_i == 6) {
+        tl_result r;
+        run_ok(v, &r);
+        ck_assert_msg(sv(&r, "e1") > 1, "e1 = %g", sv(&r, "e1"));
+        tl_result_free(&r);
+    }
 }
 END_TEST
 
@@ -317,7 +324,7 @@ static Suite *suite(void)
     TCase *tc = tcase_create("core");
     tcase_set_timeout(tc, 60);
     tcase_add_loop_test(tc, retro_burn_from_a_circular_orbit_matches_two_body, 0, 5);
-    tcase_add_loop_test(tc, any_burn_from_an_ellipse_matches_two_body, 0, 6);
+    tcase_add_loop_test(tc, any_burn_from_an_ellipse_matches_two_body, 0, 7);
     tcase_add_loop_test(tc, task_4_1_optimal_chi_of_a_circular_orbit, 0, 5);
     tcase_add_test(tc, steepest_entry_from_an_ellipse_is_a_retro_burn_at_apogee);
     tcase_add_loop_test(tc, task_4_2_retro_impulse_for_a_required_angle, 0, 4);

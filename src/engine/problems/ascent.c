@@ -38,11 +38,18 @@
  * int X/m; V_k - V_0 = J1 - J2 - J3 - J4 - J5 per stage.
  *
  * Targeting: dvartheta and vartheta2' such that h = h* and theta_m = 0 at
- * V = V* (1.60), by Newton's method (KINSOL; the book method uses the own
- * damped Newton of nlsolve) from the entered values, then, if that fails, a
- * Levenberg-Marquardt minimisation of the scaled miss from a grid of starts
- * over (and beyond) the book's guide ranges: either it reaches the target or
- * it reports the closest approach found and why the target was not reached.
+ * V = V* (1.60), to 10 m and 0.001 deg (the solver aims at 1/100 of that),
+ * over the programs whose stage 2 starts pointing forward
+ * (|vartheta_k1 + dvartheta| <= 90 deg) with |vartheta2'| <= 0.05 rad/s:
+ *   1. Newton's method (KINSOL; the book method: nlsolve's own damped
+ *      Newton) from the entered values;
+ *   2. if the vehicle does not reach V* there, Newton again from the first
+ *      larger dvartheta (steps of 0.1 rad) where it does;
+ *   3. otherwise Levenberg-Marquardt on the scaled miss from the best points
+ *      of a grid over and beyond the book's guide ranges (L891).
+ * The result says which step hit, or that none did, with the closest
+ * approach found and why (the edge of the programs, or a local minimum).
+ * "hit" is decided from the final run, never from the solver's claim.
  */
 #include <math.h>
 #include <stdarg.h>
@@ -654,7 +661,6 @@ typedef struct target_out {
     target_kind kind;
     double x[2], F[2];
     int have_F;
-    long starts;
     long iter, nfev; /* history rows and stage-2 runs */
 } target_out;
 
@@ -781,7 +787,6 @@ static void target_search(target_ctx *tc, target_out *out)
         gx[k][0] = gx[b][0], gx[k][1] = gx[b][1], gn[k] = gn[b];
         gx[b][0] = tx0, gx[b][1] = tx1, gn[b] = tn;
         double x[2] = {gx[k][0], gx[k][1]}, F[2];
-        out->starts++;
         if (!lm_minimise(tc, x, F, 60))
             continue;
         keep_best(out, x, F);
@@ -810,7 +815,6 @@ static int newton_from(target_ctx *tc, const double x0[2], target_out *out)
     tl_nl_report rep;
     tl_error err;
     double x[2] = {x0[0], x0[1]}, F[2];
-    out->starts++;
     tl_status st = tl_nl_solve(&pr, x, &o, &rep, &err);
     if (tc->fatal) {
         tl_error_set(&tc->err, TL_ESOLVER, "%s", tc->err.msg);
@@ -834,7 +838,6 @@ static tl_status target(target_ctx *tc, const double x0[2], target_out *out)
 {
     double F[2];
     out->have_F = 0;
-    out->starts = 0;
     int r = newton_from(tc, x0, out);
     if (r < 0)
         return tc->err.code;
@@ -926,15 +929,14 @@ static const char *target_text(target_kind k)
     case TGT_SEARCH:
         return "converged (Newton failed from the entered values; found by a search)";
     case TGT_MISS_EDGE:
-        return "not reached: with the program (1.66) no Δϑ, ϑ̇2 gives h = h* and θ_m = 0 at "
-               "V = V*; the closest approach (least (Δh/10 m)² + (θ_m/0.001°)²) lies at the "
-               "edge of the programs searched, where stage 2 starts pointing straight up "
-               "(ϑ_k1 + Δϑ = 90°) or |ϑ̇2| = 0.05 rad/s: this vehicle cannot climb to h* "
-               "by V = V* with this program (a steeper stage 1, a larger theta_k1, may)";
+        return "not reached: the closest approach (least (Δh/10 m)² + (θ_m/0.001°)²) is at "
+               "the edge of the programs searched (stage 2 starting straight up, ϑ_k1 + Δϑ = "
+               "90°, or |ϑ̇2| = 0.05 rad/s): with the program (1.66) this vehicle cannot reach "
+               "h* with θ_m = 0 at V = V*; a steeper stage 1 (a larger theta_k1) may";
     case TGT_MISS_LOCAL:
-        return "not reached: no Δϑ, ϑ̇2 found with h = h* and θ_m = 0 at V = V*; the "
-               "closest approach (least (Δh/10 m)² + (θ_m/0.001°)²) is a local minimum of "
-               "the miss";
+        return "not reached: the closest approach (least (Δh/10 m)² + (θ_m/0.001°)²) is a "
+               "local minimum of the miss; no Δϑ, ϑ̇2 with h = h* and θ_m = 0 at V = V* was "
+               "found";
     default: return "not reached: no Δϑ, ϑ̇2 tried lets stage 2 reach V = V*";
     }
 }

@@ -1,0 +1,49 @@
+#!/bin/sh
+# The issue's walk under valgrind (memcheck): no invalid reads or writes,
+# no definite leaks ("still reachable" memory of ncurses is fine); then a
+# session ended by SIGHUP after an edit, under valgrind too.
+. "$top_srcdir/tests/tap.sh"
+. "$top_srcdir/tests/test_ui_lib.sh"
+command -v valgrind >/dev/null 2>&1 || ui_skip_all "valgrind is not installed"
+if ldd "$tl" 2>/dev/null | grep -q 'libasan\|libubsan'; then ui_skip_all "a sanitizer build"; fi
+
+vg_log="$ui_tmp/vg.%p.log"
+ui_wrap="valgrind --log-file=$vg_log --leak-check=full --show-leak-kinds=definite,indirect \
+--errors-for-leak-kinds=definite --error-exitcode=99 --track-origins=yes"
+ui_scale=20
+
+# vg_check TAG: every log of this tag is clean.
+vg_check() {
+    bad=0
+    for f in "$ui_tmp"/vg.*.log; do
+        [ -f "$f" ] || continue
+        grep -q "ERROR SUMMARY: 0 errors" "$f" || bad=1
+        grep -q "definitely lost: [1-9]" "$f" && bad=1
+        grep -q "Invalid \(read\|write\)" "$f" && bad=1
+        [ "$bad" -eq 0 ] || { t_not_ok "$1: valgrind finds no errors and no definite leaks" "$(head -60 "$f")"; rm -f "$ui_tmp"/vg.*.log; return; }
+    done
+    ls "$ui_tmp"/vg.*.log >/dev/null 2>&1 && t_ok "$1: valgrind finds no errors and no definite leaks" ||
+        t_not_ok "$1: valgrind finds no errors and no definite leaks" "no valgrind log"
+    rm -f "$ui_tmp"/vg.*.log
+}
+
+ui_walk "valgrind"
+vg_check "the walk"
+
+ui_start
+ui_expect "valgrind: the restart offers to continue" "^> Continue: Ground track" 10
+ui_keys Enter
+ui_wait "variant 7 of 20" >/dev/null
+ui_field p >/dev/null
+ui_type 26500
+ui_keys Tab
+ui_expect "valgrind: the edit is marked" "^\* p .*26500 "
+tm resize-window -t ui -x 100 -y 30
+ui_wait "variant 7 of 20" >/dev/null
+kill -HUP "$(ui_pid)"
+if ui_wait_exit 10 && [ "$ui_status" = 129 ]; then t_ok "valgrind: SIGHUP ends the session cleanly"
+else t_not_ok "valgrind: SIGHUP ends the session cleanly" "status '$ui_status'"; fi
+grep -q "^set p 26500$" "$ui_state/trajlab/session" && t_ok "valgrind: the edit was saved" ||
+    t_not_ok "valgrind: the edit was saved" "$(cat "$ui_state/trajlab/session")"
+vg_check "SIGHUP"
+t_done
