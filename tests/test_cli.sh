@@ -95,6 +95,30 @@ for v in $(seq 1 20); do
 done
 [ "$all" -eq 0 ] && t_ok "all 20 variants run with --out" || t_not_ok "all 20 variants run with --out" "variant $all: $(cat "$tmp/err")"
 
+# a table input: a constant roll program equals the constant roll parameter
+printf 't [s],roll [deg]\n0,30\n2000,30\n' >"$tmp/roll30.csv"
+run "$tl" run entry2d --variant 3 --set roll=30 --json
+want=$(grep -o '"n_max": {[^}]*}' "$tmp/out")
+run "$tl" run entry2d --variant 3 --set roll=0 --table "$tmp/roll30.csv" --json
+got=$(grep -o '"n_max": {[^}]*}' "$tmp/out")
+[ -n "$want" ] && [ "$got" = "$want" ] && t_ok "a constant roll table gives the constant-roll result" ||
+    t_not_ok "a constant roll table gives the constant-roll result" "wanted $want, got $got"
+printf 't,roll\n0,0\n150,90\n' >"$tmp/rollv.csv"
+run "$tl" run entry2d --variant 3 --table "$tmp/rollv.csv" --json
+[ "$st" -eq 0 ] && ! grep -q "$want" "$tmp/out" && t_ok "a varying roll table changes the result" ||
+    t_not_ok "a varying roll table changes the result" "status $st"
+expect 2 "entry takes no table input" "a table for a problem without one is refused" \
+    "$tl" run entry --table "$tmp/roll30.csv"
+printf 't,rol\n0,1\n' >"$tmp/bad.csv"
+expect 2 "bad.csv:1: roll: missing column" "a table without its column is refused" \
+    "$tl" run entry2d --table "$tmp/bad.csv"
+printf 't,roll\n0,1\n5,x\n' >"$tmp/bad.csv"
+expect 2 'bad.csv:3: roll: "x" is not a number' "a bad table cell names file, line and column" \
+    "$tl" run entry2d --table "$tmp/bad.csv"
+printf 't,roll\n5,1\n5,2\n' >"$tmp/bad.csv"
+expect 2 "times must increase" "a table with repeated times is refused" "$tl" run entry2d --table "$tmp/bad.csv"
+expect 2 "No such file" "a missing table file is named" "$tl" run entry2d --table "$tmp/none.csv"
+
 # output errors: an unwritable directory, a full standard output
 expect 1 "cannot create the directory" "an impossible --out directory fails with exit 1" \
     "$tl" run groundtrack --out /proc/nonexistent/dir

@@ -148,6 +148,8 @@ static void show_text(const tl_problem *p, long n, const double *shown)
         tl_param_range_text(d, range, sizeof range);
         printf("  %-8s %-12.10g %-4s %s (%s)\n", d->name, shown[k], d->unit, d->label, range);
     }
+    if (p->table_about)
+        printf("\nTable input (run --table FILE): %s\n", p->table_about);
 }
 
 static void show_json(const tl_problem *p, long n, const double *shown)

@@ -6,6 +6,7 @@
 #include "app/app.h"
 #include "cli/cli.h"
 #include "cli/json.h"
+#include "io/table.h"
 
 #define MAX_SETS 64
 
@@ -17,6 +18,7 @@ typedef struct run_args {
     tl_method method;
     const char *out;
     const char *format;
+    const char *table;
     int json;
 } run_args;
 
@@ -31,6 +33,8 @@ static int run_help(void)
            "                         book's own iteration or RK4)\n"
            "  -o, --out DIR          write DIR/ID-vN.csv and the figures there\n"
            "  -f, --format FMT       figure format: png (default), svg, pdf\n"
+           "  -t, --table FILE       a table input (CSV with a header), for the problems\n"
+           "                         that take one (entry2d: a roll program t [s], roll [deg])\n"
            "  -j, --json             print one JSON object instead of the summary\n"
            "  -h, --help             display this help and exit\n");
     return 1;
@@ -53,6 +57,7 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         {"variant", required_argument, NULL, 'v'}, {"set", required_argument, NULL, 's'},
         {"method", required_argument, NULL, 'm'},  {"out", required_argument, NULL, 'o'},
         {"format", required_argument, NULL, 'f'},  {"json", no_argument, NULL, 'j'},
+        {"table", required_argument, NULL, 't'},
         {"help", no_argument, NULL, 'h'},          {NULL, 0, NULL, 0},
     };
     memset(a, 0, sizeof *a);
@@ -60,7 +65,7 @@ static int parse_run_args(int argc, char **argv, run_args *a)
     a->format = "png";
     int c;
     optind = 1;
-    while ((c = getopt_long(argc, argv, "v:s:m:o:f:jh", opts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "v:s:m:o:f:t:jh", opts, NULL)) != -1) {
         switch (c) {
         case 'v':
             if ((a->variant = cli_variant_number(optarg)) < 0)
@@ -77,6 +82,7 @@ static int parse_run_args(int argc, char **argv, run_args *a)
             break;
         case 'o': a->out = optarg; break;
         case 'f': a->format = optarg; break;
+        case 't': a->table = optarg; break;
         case 'j': a->json = 1; break;
         case 'h': return run_help();
         default: cli_usage_error("run"); return -1;
@@ -118,7 +124,10 @@ static void print_padded(const char *s, int width)
 static void print_text(const tl_problem *p, long n, const tl_result *res,
                        const tl_export_list *files)
 {
-    printf("%s, %s%ld: %s\n", p->id, n ? "variant " : "custom values", n ? n : 0, p->title);
+    if (n)
+        printf("%s, variant %ld: %s\n", p->id, n, p->title);
+    else
+        printf("%s, default values: %s\n", p->id, p->title);
     if (res->status != TL_OK)
         return;
     if (res->method)
@@ -213,9 +222,18 @@ int cmd_run(int argc, char **argv)
     double shown[TL_MAX_PARAMS];
     if (!p || build_values(p, &a, shown) != 0)
         return EXIT_USAGE;
+    tl_table table = {0};
+    tl_run_opts opts = {.method = a.method};
+    if (a.table) {
+        tl_error err;
+        if (!p->table_cols)
+            return cli_fail(EXIT_USAGE, "--table: %s takes no table input", p->id);
+        if (tl_table_load(a.table, p->table_cols, p->ntable_cols, &table, &err) != TL_OK)
+            return cli_fail(EXIT_USAGE, "%s", err.msg);
+        opts.table = &table;
+    }
     tl_result res;
     tl_result_init(&res);
-    tl_run_opts opts = {.method = a.method};
     tl_status st = tl_problem_run(p, shown, &opts, &res);
     tl_export_list files = {0};
     if (st == TL_OK && a.out) {
@@ -231,5 +249,6 @@ int cmd_run(int argc, char **argv)
     if (st != TL_OK)
         cli_fail(0, "%s", res.message);
     tl_result_free(&res);
+    tl_table_free(&table);
     return exit_status(st);
 }

@@ -58,4 +58,9 @@
 /* Stefan-Boltzmann constant of (4.30), W/(m^2 K^4) (L3140). */
 #define TL_STEFAN_BOLTZMANN 5.67e-8
 
+/* LAB 1 (L769): tolerances of the orbit insertion, Δh = 5 km and
+ * Δθ_m = 5 deg (m and rad). */
+#define TL_LAB1_TOL_H 5e3
+#define TL_LAB1_TOL_THM (5.0 * TL_DEG2RAD)
+
 #endif

@@ -15,11 +15,12 @@ typedef enum tl_fig_kind {
     TL_FIG_MAP,   /* equirectangular world map: x = longitude, y = latitude */
     TL_FIG_ORBIT, /* conics in a plane, equal scales, central body disc */
     TL_FIG_PHASE, /* phase plane with a switching curve */
-    TL_FIG_BARS   /* bar chart of summary values */
+    TL_FIG_BARS   /* grouped bar chart: one bar per curve and category */
 } tl_fig_kind;
 
 #define TL_FIG_MAX_CURVES 8
 #define TL_FIG_MAX_MARKS 8
+#define TL_FIG_MAX_CATEGORIES 8
 
 /* How a curve is drawn (appended for src/render/; 0 keeps the default). */
 typedef enum tl_curve_style {
@@ -95,6 +96,10 @@ typedef struct tl_figure_def {
     const char *body_radius; /* summary value: radius (SI length) of the
                                 central body disc of an orbit sketch */
     const char *body_label;  /* text beside the disc, e.g. "Earth" */
+    /* TL_FIG_BARS: every curve's x column holds the category (a whole
+     * number 1, 2, ...), its y column the value; categories[k] names
+     * category k + 1 under its group of bars (NULL: the number). */
+    const char *categories[TL_FIG_MAX_CATEGORIES];
 } tl_figure_def;
 
 #endif

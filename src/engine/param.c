@@ -26,9 +26,10 @@ tl_status tl_param_check(const tl_param_def *def, double v, tl_error *err)
     if (ok)
         return TL_OK;
     tl_param_range_text(def, range, sizeof range);
-    return tl_error_set(err, TL_EINVAL, "%s = %.10g is out of range: allowed %s%s",
+    return tl_error_set(err, TL_EINVAL, "%s = %.10g is out of range: allowed %s%s%s%s%s",
                         def->name, v, range,
-                        (def->flags & TL_P_INTEGER) ? ", a whole number" : "");
+                        (def->flags & TL_P_INTEGER) ? ", a whole number" : "",
+                        def->why ? " (" : "", def->why ? def->why : "", def->why ? ")" : "");
 }
 
 tl_status tl_params_to_si(const tl_param_def *defs, size_t n,

@@ -29,6 +29,9 @@ typedef struct tl_param_def {
     double min, max;    /* allowed range, shown unit */
     unsigned flags;     /* TL_P_* */
     const char *column; /* variant-file column, or NULL */
+    const char *why;    /* why the range is what it is, added to the
+                           out-of-range message ("a positive angle means
+                           climbing out"), or NULL */
 } tl_param_def;
 
 #define TL_MAX_PARAMS 48

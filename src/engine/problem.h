@@ -28,10 +28,19 @@ typedef enum tl_method {
 typedef int (*tl_progress_fn)(void *ctx, double fraction, long iteration,
                               double functional);
 
+/* A table input of a problem (e.g. a roll program γ(t)): rows of values
+ * in SI, in the order of the problem's table_cols. Not owned. */
+typedef struct tl_table {
+    size_t nrows;
+    size_t ncols;
+    const double *data; /* row-major, nrows x ncols */
+} tl_table;
+
 typedef struct tl_run_opts {
     tl_method method;
     tl_progress_fn progress; /* may be NULL */
     void *progress_ctx;
+    const tl_table *table;   /* the problem's table input, or NULL */
 } tl_run_opts;
 
 typedef struct tl_problem {
@@ -52,6 +61,11 @@ typedef struct tl_problem {
     tl_status (*run)(const double *si, const tl_run_opts *opts, tl_result *res);
     const tl_figure_def *figures;
     size_t nfigures;
+    /* The columns of an optional table input (run --table FILE), or NULL
+     * when the problem takes none; table_about says what it is. */
+    const tl_column *table_cols;
+    size_t ntable_cols;
+    const char *table_about;
 } tl_problem;
 
 /* The registry: all problems, in book order. */

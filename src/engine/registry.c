@@ -54,6 +54,11 @@ tl_status tl_problem_run(const tl_problem *p, const double *shown,
         opts = &defaults;
     if (p->nparams > TL_MAX_PARAMS)
         return tl_result_fail(res, TL_EINVAL, "%s: too many parameters", p->id);
+    if (opts->table && !p->table_cols)
+        return tl_result_fail(res, TL_EINVAL, "%s takes no table input", p->id);
+    if (opts->table && opts->table->ncols != p->ntable_cols)
+        return tl_result_fail(res, TL_EINVAL, "%s: the table has %zu columns, %zu expected",
+                              p->id, opts->table->ncols, p->ntable_cols);
     if (tl_params_to_si(p->params, p->nparams, shown, si, &err) != TL_OK ||
         (p->check && p->check(si, &err) != TL_OK))
         return tl_result_fail(res, err.code, "%s", err.msg);

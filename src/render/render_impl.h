@@ -19,6 +19,10 @@
 #define RD_MAX_MARKS (TL_FIG_MAX_MARKS + TL_FIG_MAX_CURVES)
 #define RD_MAX_TICKS 64
 #define RD_TEXT 160
+/* bar charts: categories 1 .. RD_MAX_CATS; a group of bars is
+ * RD_BAR_GROUP category units wide, centred on its category */
+#define RD_MAX_CATS 32
+#define RD_BAR_GROUP 0.8
 
 
 typedef enum rd_mark_kind {
@@ -72,6 +76,9 @@ typedef struct rd_fig {
     int y_int, y2_int; /* every value on that axis is a whole number */
     size_t nleg;
     rd_legend_entry leg[RD_MAX_LEG];
+    /* bar charts: categories kmin .. kmax (x = k), named cat[k - 1] */
+    int kmin, kmax;
+    char cat[RD_MAX_CATS][RD_TEXT];
 } rd_fig;
 
 /* Resolves and validates; on error frees what it took and sets err. */
@@ -112,6 +119,12 @@ tl_status rd_layout_make(const rd_fig *f, const tl_render_opts *o,
                          rd_layout *L, tl_error *err);
 void rd_project(const rd_layout *L, double x, double y, int right, double *px,
                 double *py);
+
+/* Bar charts: the box {x, y, w, h} in pixels of the bar of curve i of n
+ * at category k with value v (shown units), unrounded; 0, or -1 when there
+ * is no bar (k or v not finite). */
+int rd_bar_box(const tl_render_layout *l, size_t n, size_t i, double k,
+               double v, double box[4]);
 
 /* Draws the whole figure on cr in pixel units (origin top left). */
 void rd_draw(cairo_t *cr, const rd_fig *f, const rd_layout *L);

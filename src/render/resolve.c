@@ -446,6 +446,13 @@ static void data_ranges(rd_fig *f)
         f->ymin = -90;
         f->ymax = 90;
     }
+    /* bars: every category's group, and bars stand on y = 0 */
+    if (f->kind == TL_FIG_BARS && f->kmin <= f->kmax && isfinite(f->ymin)) {
+        f->xmin = f->kmin - 0.5;
+        f->xmax = f->kmax + 0.5;
+        f->ymin = fmin(f->ymin, 0.0);
+        f->ymax = fmax(f->ymax, 0.0);
+    }
 }
 
 /* A start mark at row r of c; (x2, y2) is a later point, so that the
@@ -596,6 +603,75 @@ static void axis_labels(rd_fig *f, const rd_units *un)
     copy_text(f->title, d->title);
 }
 
+/* ---- bar charts ------------------------------------------------------- */
+
+/* What a bar chart does not draw is refused, not ignored. */
+static tl_status bars_check_def(const tl_figure_def *d, tl_error *err)
+{
+    const char *id = d->id ? d->id : "", *what = NULL;
+    size_t k = 0;
+    for (; k < d->ncurves && !what; k++) {
+        const tl_fig_curve *c = &d->curves[k];
+        what = c->conic_p ? "a conic" : c->z ? "a heat map (z)" : c->right_axis ? "a right axis"
+               : c->style != TL_CURVE_AUTO ? "a line style" : NULL;
+    }
+    if (what)
+        return tl_error_set(err, TL_EINVAL,
+                            "figure '%s' (kind bars): curve %zu asks for %s; a bar chart "
+                            "draws one bar per category and curve, nothing else",
+                            id, k, what);
+    what = d->group_by ? "group_by" : d->nmarks ? "marks" : d->threshold ? "a threshold"
+           : d->body_radius ? "a body disc" : NULL;
+    if (what)
+        return tl_error_set(err, TL_EINVAL,
+                            "figure '%s' (kind bars): a bar chart takes no %s", id, what);
+    return TL_OK;
+}
+
+/* Categories are whole numbers 1 .. RD_MAX_CATS, at most one row each per
+ * curve; rows without a category (NaN) are no bar. */
+static tl_status bars_categories(rd_fig *f, tl_error *err)
+{
+    const tl_figure_def *d = f->def;
+    const char *id = d->id ? d->id : "";
+    f->kmin = RD_MAX_CATS + 1;
+    f->kmax = 0;
+    for (size_t c = 0; c < f->ncurves; c++) {
+        rd_curve *cv = &f->c[c];
+        size_t row_of[RD_MAX_CATS + 1] = {0}; /* row + 1 of category k */
+        for (size_t r = 0; r < cv->n; r++) {
+            double x = cv->x[r];
+            if (isnan(x))
+                continue;
+            if (!(fabs(x - round(x)) <= 1e-9 && x >= 1 && x <= RD_MAX_CATS))
+                return tl_error_set(err, TL_EINVAL,
+                                    "figure '%s' (kind bars): row %zu of series '%s' has "
+                                    "%g in the category column '%s'; categories are whole "
+                                    "numbers 1 to %d",
+                                    id, r + 1, d->curves[c].series, x, d->curves[c].x,
+                                    RD_MAX_CATS);
+            int k = (int)lround(x);
+            if (row_of[k])
+                return tl_error_set(err, TL_EINVAL,
+                                    "figure '%s' (kind bars): curve %zu (series '%s') has "
+                                    "rows %zu and %zu for category %d; one bar each",
+                                    id, c + 1, d->curves[c].series, row_of[k], r + 1, k);
+            row_of[k] = r + 1;
+            cv->x[r] = k;
+            f->kmin = k < f->kmin ? k : f->kmin;
+            f->kmax = k > f->kmax ? k : f->kmax;
+        }
+    }
+    for (int k = 1; k <= RD_MAX_CATS; k++) {
+        const char *name = k <= TL_FIG_MAX_CATEGORIES ? d->categories[k - 1] : NULL;
+        if (name)
+            copy_text(f->cat[k - 1], name);
+        else
+            snprintf(f->cat[k - 1], RD_TEXT, "%d", k);
+    }
+    return TL_OK;
+}
+
 static tl_status resolve_curves(rd_fig *f, const tl_result *res, rd_units *un,
                                 tl_error *err)
 {
@@ -652,18 +728,22 @@ tl_status rd_resolve(const tl_figure_def *def, const tl_result *res,
     f->kind = def->kind;
     f->ru = o && o->lang && strncmp(o->lang, "ru", 2) == 0;
     f->coast = o ? o->coast : NULL;
-    if (def->kind < TL_FIG_LINE || def->kind > TL_FIG_PHASE)
+    if (def->kind < TL_FIG_LINE || def->kind > TL_FIG_BARS)
         return tl_error_set(err, TL_EINVAL,
                             "figure '%s': kind %d is not one the renderer "
-                            "draws (line, step, map, orbit, phase)",
+                            "draws (line, step, map, orbit, phase, bars)",
                             def->id ? def->id : "", (int)def->kind);
     if (def->ncurves == 0 || def->ncurves > TL_FIG_MAX_CURVES)
         return tl_error_set(err, TL_EINVAL,
                             "figure '%s': %zu curves; needs 1 to %d",
                             def->id ? def->id : "", def->ncurves,
                             TL_FIG_MAX_CURVES);
+    if (def->kind == TL_FIG_BARS && bars_check_def(def, err) != TL_OK)
+        return err ? err->code : TL_EINVAL;
     rd_units un = {1.0, 1.0, 1.0, NULL, NULL, NULL, NULL, NULL, NULL, 1.0, NULL};
     tl_status st = resolve_curves(f, res, &un, err);
+    if (st == TL_OK && def->kind == TL_FIG_BARS)
+        st = bars_categories(f, err);
     if (st == TL_OK)
         st = resolve_extras(f, res, &un, err);
     if (st == TL_OK)

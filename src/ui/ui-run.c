@@ -115,7 +115,7 @@ void ui_run(ui *u)
     tl_result_init(&res);
     ui_push(u, &ui_screen_run);
     ui_frame(u);
-    tl_run_opts o = {u->method, progress, u};
+    tl_run_opts o = {.method = u->method, .progress = progress, .progress_ctx = u};
     double t0 = ui_now_ms();
     tl_problem_run(u->m.p, u->m.val, &o, &res);
     double secs = (ui_now_ms() - t0) / 1e3;

@@ -165,12 +165,10 @@ enum { H_ITER, H_DTHETA, H_RATE2, H_DH, H_THM, H_FNORM, HNC };
 
 /* ---- the vehicle ---------------------------------------------------- */
 
-/* Targeting tolerances of the issue (10 m, 0.001 deg) and the lab's
- * tolerances for the verdict (L769: 5 km, 5 deg). */
+/* Targeting tolerances (issue 5: 10 m, 0.001 deg); the lab's own for the
+ * verdict are TL_LAB1_TOL_H, TL_LAB1_TOL_THM (L769: 5 km, 5 deg). */
 #define TOL_H 10.0
 #define TOL_THM (0.001 * TL_DEG2RAD)
-#define LAB_TOL_H 5e3
-#define LAB_TOL_THM (5.0 * TL_DEG2RAD)
 /* The solver aims at 1/100 of the tolerances. */
 #define FNORM_TOL 0.01
 /* Stage 2 may burn down to this fraction of m02 (a guard: the table gives
@@ -956,8 +954,8 @@ static void summarise(tl_result *res, const design *d, const stage1_end *e1,
     tl_result_bool(res, "hit", "target hit (10 m, 0.001°)",
                    e2->kind == END_VSTAR && fabs(dh) <= TOL_H && fabs(p2->theta_m) <= TOL_THM);
     tl_result_bool(res, "in_lab_tol", "within the lab's tolerances (5 km, 5°)",
-                   e2->kind == END_VSTAR && fabs(dh) <= LAB_TOL_H &&
-                       fabs(p2->theta_m) <= LAB_TOL_THM);
+                   e2->kind == END_VSTAR && fabs(dh) <= TL_LAB1_TOL_H &&
+                       fabs(p2->theta_m) <= TL_LAB1_TOL_THM);
     tl_result_text(res, "targeting", "targeting", target_text(tg->kind));
     tl_result_number(res, "dh", "miss Δh = h - h*", "km", 1e3, dh);
     tl_result_number(res, "theta_m_k2", "miss θ_m(t_k2)", "deg", TL_DEG2RAD, p2->theta_m);

@@ -12,11 +12,48 @@
  */
 #include "problems/entry2d.h"
 
+#include <stdlib.h>
+
+#include "constants.h"
 #include "problem.h"
 #include "problems/entry_common.h"
 
+/* The table input of the descriptor: the roll program γ(t). */
+static const tl_column table_cols[] = {
+    {"t", "time t", "s", 1.0},
+    {"roll", "roll angle γ", "deg", TL_DEG2RAD},
+};
+
+/* A roll program from the run's table (columns t, roll; SI). */
+static tl_status run_with_table(const double *si, const tl_run_opts *opts, tl_result *res)
+{
+    const tl_table *tb = opts->table;
+    double *buf = malloc((tb->nrows ? 2 * tb->nrows : 1) * sizeof *buf);
+    if (!buf)
+        return tl_result_fail(res, TL_ENOMEM, "out of memory");
+    for (size_t k = 0; k < tb->nrows; k++) {
+        buf[k] = tb->data[k * tb->ncols];
+        buf[tb->nrows + k] = tb->data[k * tb->ncols + 1];
+    }
+    tl_roll_table tab = {tb->nrows, buf, buf + tb->nrows};
+    tl_error err;
+    tl_status st;
+    if (tl_roll_table_check(&tab, &err) != TL_OK) {
+        st = tl_result_fail(res, err.code, "%s", err.msg);
+    } else {
+        tl_entry_case c;
+        tl_entry_case_from_params(si, opts, 1, &c);
+        c.table = &tab;
+        st = tl_entry_run(&c, si[TL_EP_CMP] != 0.0, res);
+    }
+    free(buf);
+    return st;
+}
+
 static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
 {
+    if (opts->table)
+        return run_with_table(si, opts, res);
     tl_entry_case c;
     tl_entry_case_from_params(si, opts, 1, &c);
     return tl_entry_run(&c, si[TL_EP_CMP] != 0.0, res);
@@ -108,8 +145,8 @@ const tl_problem tl_problem_entry2d = {
     .title = "Planar entry with a roll program (task 4.4)",
     .title_ru = "Расчет плоской траектории движения КА (задача 4.4)",
     .about = "Planar entry (4.27) in the plane of the entry radius and velocity, with the "
-             "roll program γ(t) (4.26): constant here, or a table γ(t) through "
-             "tl_entry2d_run_table (the optimal programs of chapter 5). Gravity (1.54), "
+             "roll program γ(t) (4.26): constant, or a table γ(t) from a CSV file "
+             "(run --table FILE; the optimal programs of chapter 5). Gravity (1.54), "
              "exponential atmosphere (1.64), load factor (4.2); heat flux (4.28), total heat "
              "(4.29), wall temperature (4.31)-(4.32) and ablation (4.33)-(4.35) at the "
              "stagnation point. Outputs V, θ, h, L, n, f_k against t and n_max, f_k,max, Q, δ. "
@@ -123,4 +160,8 @@ const tl_problem tl_problem_entry2d = {
     .run = run,
     .figures = figures,
     .nfigures = sizeof figures / sizeof figures[0],
+    .table_cols = table_cols,
+    .ntable_cols = 2,
+    .table_about = "roll program γ(t): columns t [s] and roll [deg], linear between the "
+                   "nodes and held at both ends (replaces the parameter roll)",
 };

@@ -1,0 +1,26 @@
+/* trajlab: table inputs (run --table FILE), e.g. a roll program γ(t).
+ *
+ * CSV with a header line; a header cell is a column name, optionally
+ * followed by its unit in brackets ("roll [deg]"), as trajlab's own CSV
+ * export writes it. The columns the problem needs may come in any order;
+ * others are ignored. Values are in the columns' shown units and are
+ * returned in SI. Errors read "file:line: column: what is wrong". */
+#ifndef TL_TABLE_H
+#define TL_TABLE_H
+
+#include <stddef.h>
+
+#include "engine/problem.h"
+
+#define TL_TABLE_MAX_ROWS 100000
+
+/* Parses text into out (out->data malloc'ed, caller frees with
+ * tl_table_free). */
+tl_status tl_table_parse(const char *text, size_t len, const char *fname,
+                         const tl_column *cols, size_t ncols, tl_table *out,
+                         tl_error *err);
+tl_status tl_table_load(const char *path, const tl_column *cols, size_t ncols,
+                        tl_table *out, tl_error *err);
+void tl_table_free(tl_table *t);
+
+#endif
