@@ -58,6 +58,14 @@ expect 2 "allowed book, accurate" "an unknown method is refused" "$tl" run groun
 expect 2 "allowed png, svg, pdf" "an unknown format is refused" "$tl" run groundtrack --format gif
 expect 2 "periods / step" "too many points are refused" "$tl" run groundtrack --set step=1e-7
 
+# entry inputs that make no physical sense are refused with the reason
+expect 2 "theta0 = 1 is out of range: allowed -89 <= theta0 <= 0 deg (a positive angle means climbing out" \
+    "a positive entry angle is refused with the reason" "$tl" run entry --set theta0=1
+expect 2 "sigma_x = 0 is out of range" "sigma_x <= 0 is refused" "$tl" run entry --set sigma_x=0
+expect 2 "eps = 1.2 is out of range: allowed 0 < eps <= 1" "emissivity above 1 is refused" "$tl" run entry --set eps=1.2
+expect 2 "the end height must be below the entry height" "an end height above the entry height is refused" \
+    "$tl" run entry --set hk=130
+
 # a damaged variant file: file:line: column: what is wrong
 mkdir -p "$tmp/data/variants" "$tmp/data/maps"
 sed '8s/,25000,/,25x00,/' "$TRAJLAB_DATA/variants/groundtrack.csv" >"$tmp/data/variants/groundtrack.csv"
