@@ -280,4 +280,46 @@ static inline void fx_sine(tl_result *r, size_t n)
     tl_result_add_series(r, s);
 }
 
+/* ---- grouped bars: 3 categories (stages), 4 quantities --------------- */
+
+static const tl_column fx_bar_cols[] = {
+    {"stage", "stage", "", 1.0},
+    {"ideal", "ideal velocity", "m/s", 1.0},
+    {"gravity", "gravity loss", "m/s", 1.0},
+    {"drag", "drag loss", "m/s", 1.0},
+    {"reserve", "speed reserve", "m/s", 1.0},
+};
+
+static const tl_figure_def fx_bars_fig = {
+    .id = "losses", .title = "Velocity budget by stage", .kind = TL_FIG_BARS,
+    .xlabel = "stage", .ylabel = "velocity", .ncurves = 4,
+    .curves = {{"budget", "stage", "ideal", "ideal velocity", 0},
+               {"budget", "stage", "gravity", "gravity loss", 0},
+               {"budget", "stage", "drag", "drag loss", 0},
+               {"budget", "stage", "reserve", "speed reserve", 0}},
+    .categories = {"stage 1", "stage 2", "both"}};
+
+/* value of quantity q (0..3) at stage k (1..3): stage 2 has no drag (NaN)
+ * and a negative reserve */
+static inline double fx_bar_value(int q, int k)
+{
+    static const double v[4][3] = {{4200, 3600, 7800},
+                                   {1100, 450, 1550},
+                                   {250, NAN, 250},
+                                   {500, -600, 300}};
+    return v[q][k - 1];
+}
+
+static inline void fx_bars(tl_result *r)
+{
+    tl_result_init(r);
+    tl_series *s = tl_series_new("budget", fx_bar_cols, 5);
+    for (int k = 1; k <= 3; k++) {
+        double row[5] = {k, fx_bar_value(0, k), fx_bar_value(1, k), fx_bar_value(2, k),
+                         fx_bar_value(3, k)};
+        tl_series_append(s, row);
+    }
+    tl_result_add_series(r, s);
+}
+
 #endif

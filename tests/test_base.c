@@ -8,8 +8,9 @@
 #include "problem.h"
 
 static const tl_param_def e_def = {"e", "eccentricity", "e", "", 1.0, 0.1, 0, 1,
-                                   TL_P_MAX_OPEN, "e"};
-static const tl_param_def n_def = {"n", "count", "n", "", 1.0, 3, 1, 10, TL_P_INTEGER, NULL};
+                                   TL_P_MAX_OPEN, "e", NULL};
+static const tl_param_def n_def = {"n", "count", "n", "", 1.0, 3, 1, 10, TL_P_INTEGER, NULL,
+                                   "a count of whole things"};
 
 START_TEST(param_ranges_open_and_closed)
 {
@@ -21,7 +22,8 @@ START_TEST(param_ranges_open_and_closed)
     ck_assert_int_eq(tl_param_check(&e_def, -0.1, &err), TL_EINVAL);
     ck_assert_int_eq(tl_param_check(&e_def, NAN, &err), TL_EINVAL);
     ck_assert_int_eq(tl_param_check(&n_def, 2.5, &err), TL_EINVAL);
-    ck_assert_str_eq(err.msg, "n = 2.5 is out of range: allowed 1 <= n <= 10, a whole number");
+    ck_assert_str_eq(err.msg, "n = 2.5 is out of range: allowed 1 <= n <= 10, a whole number "
+                              "(a count of whole things)");
 }
 END_TEST
 

@@ -531,12 +531,15 @@ static void expect_refused(const char *name, double value, const char *want)
 
 START_TEST(invalid_inputs_are_refused_with_the_reason)
 {
-    expect_refused("theta0", 1, "theta0 = 1 is out of range: allowed -89 <= theta0 <= 0 deg");
-    expect_refused("sigma_x", 0, "sigma_x = 0 is out of range: allowed 0 < sigma_x <= 0.01 m²/N");
+    expect_refused("theta0", 1, "theta0 = 1 is out of range: allowed -89 <= theta0 <= 0 deg "
+                                         "(a positive angle means climbing out of the atmosphere)");
+    expect_refused("sigma_x", 0, "sigma_x = 0 is out of range: allowed 0 < sigma_x <= 0.01 m²/N"
+                                          " (a vehicle without drag (sigma_x <= 0) never slows down)");
     expect_refused("sigma_x", -2e-4,
-                   "sigma_x = -0.0002 is out of range: allowed 0 < sigma_x <= 0.01 m²/N");
-    expect_refused("eps", 0, "eps = 0 is out of range: allowed 0 < eps <= 1");
-    expect_refused("eps", 1.2, "eps = 1.2 is out of range: allowed 0 < eps <= 1");
+                   "sigma_x = -0.0002 is out of range: allowed 0 < sigma_x <= 0.01 m²/N"
+                   " (a vehicle without drag (sigma_x <= 0) never slows down)");
+    expect_refused("eps", 0, "eps = 0 is out of range: allowed 0 < eps <= 1 (the emissivity of a real surface lies in (0, 1])");
+    expect_refused("eps", 1.2, "eps = 1.2 is out of range: allowed 0 < eps <= 1 (the emissivity of a real surface lies in (0, 1])");
     expect_refused("hk", 130,
                    "hk = 130 km is out of range: allowed 0 <= hk < h0 = 120 km "
                    "(the end height must be below the entry height)");

@@ -229,7 +229,7 @@ START_TEST(bad_tables_and_values_are_refused)
     tl_result r;
     tl_result_init(&r);
     ck_assert_int_eq(tl_entry2d_run_table(shown, &ok, NULL, &r), TL_EINVAL);
-    ck_assert_str_eq(r.message, "eps = 1.5 is out of range: allowed 0 < eps <= 1");
+    ck_assert_str_eq(r.message, "eps = 1.5 is out of range: allowed 0 < eps <= 1 (the emissivity of a real surface lies in (0, 1])");
     tl_result_free(&r);
     values(shown);
     shown[idx("hk")] = 200;

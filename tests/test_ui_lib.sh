@@ -79,28 +79,48 @@ ui_expect() {
     else t_not_ok "$1" "wanted /$2/ on the screen:" "$(ui_dump)"; fi
 }
 
-# ui_select PATTERN: Down until the highlighted ("> ") line matches.
+# ui_select PATTERN: Down until the highlighted ("> ") line matches; after
+# each key, wait for the highlight to move (slow runs under valgrind).
 ui_select() {
     i=0
+    ui_grab
+    cur=$(grep "^> " "$ui_tmp/screen")
     while [ $i -lt 80 ]; do
-        ui_grab
-        grep -q -- "^> .*$1" "$ui_tmp/screen" && return 0
+        case "$cur" in *$1*) return 0 ;; esac
         ui_keys Down
-        ui_wait "^> " 2 >/dev/null
-        sleep 0.02
+        n=$(( 2 * 20 * ui_scale ))
+        while [ "$n" -gt 0 ]; do
+            ui_grab
+            now=$(grep "^> " "$ui_tmp/screen")
+            [ "$now" != "$cur" ] && break
+            sleep 0.05
+            n=$((n - 1))
+        done
+        [ "$now" = "$cur" ] && return 1
+        cur=$now
         i=$((i + 1))
     done
     return 1
 }
 
+# ui_status_line: the line above the key line.
+ui_status_line() { ui_grab; tail -n 2 "$ui_tmp/screen" | head -n 1; }
+
 # ui_field NAME: Tab until the status line names the field.
 ui_field() {
     i=0
+    cur=$(ui_status_line)
     while [ $i -lt 60 ]; do
-        ui_grab
-        tail -n 2 "$ui_tmp/screen" | head -n 1 | grep -q -- "^$1: " && return 0
+        case "$cur" in "$1: "*) return 0 ;; esac
         ui_keys Tab
-        sleep 0.05
+        n=$(( 2 * 20 * ui_scale ))
+        while [ "$n" -gt 0 ]; do
+            now=$(ui_status_line)
+            [ "$now" != "$cur" ] && break
+            sleep 0.05
+            n=$((n - 1))
+        done
+        cur=$now
         i=$((i + 1))
     done
     return 1

@@ -300,14 +300,15 @@ static void draw_map_lines(cairo_t *cr, const rd_fig *f, const rd_layout *L,
     cairo_restore(cr);
 }
 
-static void draw_grid(cairo_t *cr, const rd_layout *L)
+/* Grid lines at the ticks; bar charts only across (not through bars). */
+static void draw_grid(cairo_t *cr, const rd_fig *f, const rd_layout *L)
 {
     const double *p = L->pub.plot;
     cairo_save(cr);
     clip_plot(cr, L);
     rgb255(cr, 222, 222, 222);
     cairo_set_line_width(cr, 0.4 * L->u);
-    for (size_t i = 0; i < L->x.nt; i++) {
+    for (size_t i = 0; f->kind != TL_FIG_BARS && i < L->x.nt; i++) {
         double x, y;
         rd_project(L, L->x.t[i], 0, 0, &x, &y);
         cairo_move_to(cr, x, p[1]);
@@ -396,6 +397,46 @@ static void draw_curves(cairo_t *cr, const rd_fig *f, const rd_layout *L)
         curve_flush(&ctx);
     }
     cairo_restore(cr);
+}
+
+/* Bar charts: each bar one filled rectangle with edges on whole pixels
+ * (neighbours share an edge: no seam, no overlap), none for NaN or for a
+ * bar less than a pixel high; then the zero line when the axis has
+ * negative values. */
+static void draw_bars(cairo_t *cr, const rd_fig *f, const rd_layout *L)
+{
+    cairo_save(cr);
+    clip_plot(cr, L);
+    cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
+    for (size_t k = 0; k < f->ncurves; k++) {
+        const rd_curve *c = &f->c[k];
+        for (size_t r = 0; r < c->n; r++) {
+            double b[4];
+            if (rd_bar_box(&L->pub, f->ncurves, k, c->x[r], c->y[r], b) != 0)
+                continue;
+            double x0 = floor(b[0] + 0.5), x1 = floor(b[0] + b[2] + 0.5);
+            double y0 = floor(b[1] + 0.5), y1 = floor(b[1] + b[3] + 0.5);
+            if (x1 <= x0 || y1 <= y0)
+                continue;
+            pal(cr, c->base_color);
+            cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
+            cairo_fill(cr);
+        }
+    }
+    cairo_restore(cr);
+    if (L->y.min < 0 && L->y.max > 0) {
+        const double *p = L->pub.plot;
+        double x, y;
+        rd_project(L, 0, 0, 0, &x, &y);
+        cairo_save(cr);
+        clip_plot(cr, L);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        cairo_set_line_width(cr, 0.8 * L->u);
+        cairo_move_to(cr, p[0], y);
+        cairo_line_to(cr, p[0] + p[2], y);
+        cairo_stroke(cr);
+        cairo_restore(cr);
+    }
 }
 
 static void draw_body(cairo_t *cr, const rd_fig *f, const rd_layout *L)
@@ -587,7 +628,9 @@ static void draw_axes(cairo_t *cr, const rd_fig *f, const rd_layout *L)
         rd_project(L, L->x.t[i], 0, 0, &x, &y);
         cairo_move_to(cr, x, p[1] + p[3]);
         cairo_line_to(cr, x, p[1] + p[3] + tick);
-        text_at(cr, L->fs_tick, x, p[1] + p[3] + tick + gap, 0.5, 0, L->x.lab[i], 0);
+        /* bar charts: the category's name under its group */
+        const char *lab = f->kind == TL_FIG_BARS ? f->cat[(int)L->x.t[i] - 1] : L->x.lab[i];
+        text_at(cr, L->fs_tick, x, p[1] + p[3] + tick + gap, 0.5, 0, lab, 0);
     }
     for (size_t i = 0; i < L->y.nt; i++) {
         double x, y;
@@ -631,7 +674,11 @@ static void draw_legend(cairo_t *cr, const rd_fig *f, const rd_layout *L)
         const rd_legend_entry *e = &f->leg[i];
         double x = b[0] + L->leg_x[i], y = b[1] + L->leg_y[i];
         cairo_save(cr);
-        if (e->style == TL_CURVE_POINTS) {
+        if (f->kind == TL_FIG_BARS) {
+            pal(cr, e->color);
+            cairo_rectangle(cr, x + 3 * u, y - 3.5 * u, 10 * u, 7 * u);
+            cairo_fill(cr);
+        } else if (e->style == TL_CURVE_POINTS) {
             pal(cr, e->color);
             cairo_arc(cr, x + 8 * u, y, 2 * u, 0, 2 * RD_PI);
             cairo_fill(cr);
@@ -701,14 +748,17 @@ void rd_draw(cairo_t *cr, const rd_fig *f, const rd_layout *L)
     if (f->kind == TL_FIG_MAP)
         draw_map_lines(cr, f, L, thin ? &cp : NULL);
     else
-        draw_grid(cr, L);
+        draw_grid(cr, f, L);
     coast_free(&cp);
     if (f->has_body)
         draw_body(cr, f, L);
     if (f->has_thr)
         draw_threshold(cr, f, L);
     draw_marks_under(cr, f, L);
-    draw_curves(cr, f, L);
+    if (f->kind == TL_FIG_BARS)
+        draw_bars(cr, f, L);
+    else
+        draw_curves(cr, f, L);
     draw_marks_over(cr, f, L);
     draw_axes(cr, f, L);
     draw_legend(cr, f, L);

@@ -198,6 +198,40 @@ static void axis_vertical(rd_axis *a, double lo, double hi, double len, double g
     axis_ticks(a);
 }
 
+/* Bar charts: one tick per category, at x = k, from kmin - 0.5 to
+ * kmax + 0.5. The labels are the figure's category names (f->cat), drawn
+ * from there: lab[] stays empty. */
+static void axis_bars_x(rd_axis *a, const rd_fig *f)
+{
+    memset(a, 0, sizeof *a);
+    a->min = f->xmin;
+    a->max = f->xmax;
+    a->step = 1;
+    for (int k = f->kmin; k <= f->kmax && a->nt < RD_MAX_TICKS; k++)
+        a->t[a->nt++] = k;
+}
+
+/* Bar charts: the y axis starts at 0 and has 4 % room on the side where
+ * the bars are; below 0 it reaches down to a tick, so that negative bars
+ * can be read off a labelled grid line. */
+static void axis_bars_y(rd_axis *a, const rd_fig *f, double len, double gap)
+{
+    double lo = f->ymin, hi = f->ymax, span = hi - lo;
+    if (!(span > 0)) {
+        hi = 1; /* all bars 0 */
+        span = 1;
+    }
+    if (hi > 0)
+        hi += 0.04 * span;
+    if (lo < 0)
+        lo -= 0.04 * span;
+    axis_vertical(a, lo, hi, len, gap, 0, f->y_int);
+    if (lo < 0) {
+        a->min = fmin(a->min, floor_s(lo / a->step) * a->step);
+        axis_ticks(a);
+    }
+}
+
 static double max_label_w(cairo_t *cr, double fs, const rd_axis *a)
 {
     double w = 0;
@@ -250,6 +284,8 @@ static void y_axes(lay_ctx *c, double ah)
         L->y.max = 90;
         L->y.step = ah / 6 >= c->th * 1.6 ? 30 : ah / 3 >= c->th * 1.6 ? 60 : 90;
         axis_ticks(&L->y);
+    } else if (f->kind == TL_FIG_BARS) {
+        axis_bars_y(&L->y, f, ah, c->th * 1.8);
     } else if (f->kind != TL_FIG_ORBIT || L->y.nt == 0) {
         axis_vertical(&L->y, f->ymin, f->ymax, ah, c->th * 1.8, 1, f->y_int);
     }
@@ -424,6 +460,8 @@ static void place_plot(lay_ctx *c)
             L->x.step = L->y.step = next_step(L->x.step);
         }
         axis_ticks(&L->y);
+    } else if (f->kind == TL_FIG_BARS) {
+        axis_bars_x(&L->x, f);
     } else {
         x_axis_fit(c, pw);
     }
@@ -526,6 +564,22 @@ static void hit_piece(void *ctx, const double *x, const double *y, size_t n,
     }
 }
 
+/* Bars under the box (x0, y0, x1, y1). */
+static size_t bar_hits(const rd_fig *f, const rd_layout *L, const double b[4])
+{
+    size_t hits = 0;
+    for (size_t k = 0; k < f->ncurves; k++) {
+        const rd_curve *c = &f->c[k];
+        for (size_t r = 0; r < c->n; r++) {
+            double q[4];
+            if (rd_bar_box(&L->pub, f->ncurves, k, c->x[r], c->y[r], q) != 0)
+                continue;
+            hits += !(q[0] + q[2] < b[0] || q[0] > b[2] || q[1] + q[3] < b[1] || q[1] > b[3]);
+        }
+    }
+    return hits;
+}
+
 static size_t legend_hits(const rd_fig *f, const rd_layout *L, const double b[4])
 {
     hit_ctx h = {L, {b[0], b[1], b[0] + b[2], b[1] + b[3]}, 0, 0};
@@ -534,6 +588,8 @@ static size_t legend_hits(const rd_fig *f, const rd_layout *L, const double b[4]
     h.box[1] -= m;
     h.box[2] += m;
     h.box[3] += m;
+    if (f->kind == TL_FIG_BARS)
+        return bar_hits(f, L, h.box);
     for (size_t k = 0; k < f->ncurves; k++) {
         if (f->c[k].heat)
             continue;
@@ -599,7 +655,10 @@ static void lay_all(lay_ctx *c)
     memset(&L->x, 0, sizeof L->x);
     memset(&L->y, 0, sizeof L->y);
     /* first pass: rough x labels for the right margin */
-    axis_loose(&L->x, f->xmin, f->xmax, 5);
+    if (f->kind == TL_FIG_BARS)
+        axis_bars_x(&L->x, f);
+    else
+        axis_loose(&L->x, f->xmin, f->xmax, 5);
     margins(c);
     double ah = c->H - c->top_m - c->bottom_m;
     y_axes(c, ah);
@@ -686,6 +745,33 @@ void tl_render_project(const tl_render_layout *l, double x, double y, int right,
     double lo = right ? l->y2min : l->ymin, hi = right ? l->y2max : l->ymax;
     *px = p[0] + (x - l->xmin) / (l->xmax - l->xmin) * p[2];
     *py = p[1] + p[3] - (y - lo) / (hi - lo) * p[3];
+}
+
+void rd_bar_span(size_t n, size_t i, double k, double *x0, double *x1)
+{
+    *x0 = k - RD_BAR_GROUP / 2 + RD_BAR_GROUP * (double)i / (double)n;
+    *x1 = k - RD_BAR_GROUP / 2 + RD_BAR_GROUP * (double)(i + 1) / (double)n;
+}
+
+int rd_bar_box(const tl_render_layout *l, size_t n, size_t i, double k,
+               double v, double box[4])
+{
+    if (!isfinite(k) || !isfinite(v) || n == 0 || i >= n)
+        return -1;
+    double x0, x1, px0, py0, px1, py1;
+    rd_bar_span(n, i, k, &x0, &x1);
+    tl_render_project(l, x0, 0, 0, &px0, &py0);
+    tl_render_project(l, x1, v, 0, &px1, &py1);
+    set_box(box, px0, fmin(py0, py1), px1 - px0, fabs(py1 - py0));
+    return 0;
+}
+
+int tl_render_bar_rect(const tl_render_layout *l, const tl_figure_def *fig,
+                       size_t i, double k, double v, double box[4])
+{
+    if (!l || !fig || fig->kind != TL_FIG_BARS || fig->ncurves > TL_FIG_MAX_CURVES)
+        return -1;
+    return rd_bar_box(l, fig->ncurves, i, k, v, box);
 }
 
 tl_status tl_render_layout_get(const tl_figure_def *fig, const tl_result *res,

@@ -140,6 +140,65 @@ static void pv_heat(pv_canvas *c, const rd_fig *f, const rd_curve *h)
     }
 }
 
+/* Bar charts: the bar of curve i at category k, value v, fills the dot
+ * columns from its left edge's up to (not with) its right edge's, so that
+ * neighbours do not merge (one column when they are the same), in the rows
+ * from j(0) to j(v), both included. */
+static void pv_bars(pv_canvas *c, const rd_fig *f)
+{
+    c->right = 0;
+    for (size_t i = 0; i < f->ncurves; i++) {
+        const rd_curve *cv = &f->c[i];
+        for (size_t r = 0; r < cv->n; r++) {
+            double k = cv->x[r], v = cv->y[r], x0, x1;
+            if (!isfinite(k) || !isfinite(v))
+                continue;
+            rd_bar_span(f->ncurves, i, k, &x0, &x1);
+            long i0, j0, i1, j1;
+            pv_dot_of(c, x0, 0, &i0, &j0);
+            pv_dot_of(c, x1, v, &i1, &j1);
+            long jlo = j0 < j1 ? j0 : j1, jhi = j0 < j1 ? j1 : j0;
+            for (long di = i0; di < i1 || di == i0; di++)
+                for (long dj = jlo; dj <= jhi; dj++)
+                    pv_set(c, di, dj);
+        }
+    }
+}
+
+static int pv_chars(const char *s)
+{
+    int n = 0;
+    for (const unsigned char *p = (const unsigned char *)s; *p; p++)
+        n += (*p & 0xC0) != 0x80;
+    return n;
+}
+
+/* Bar charts, the last line: each category's name centred on the cell of
+ * its group's centre, one space at least between names; a name that does
+ * not fit is left out. */
+static void pv_categories(pv_buf *b, const rd_fig *f, const pv_canvas *c, int cols,
+                          int gw, int utf8)
+{
+    pv_add(b, "%*s ", gw, "");
+    int at = 0, placed = 0;
+    for (int k = f->kmin; k <= f->kmax; k++) {
+        const char *s = f->cat[k - 1];
+        int len = pv_chars(s);
+        long i, j;
+        pv_dot_of(c, k, 0, &i, &j);
+        int start = (int)(i / 2) - len / 2, min = placed ? at + 1 : 0;
+        if (start < min)
+            start = min;
+        if (len == 0 || start + len > cols)
+            continue;
+        pv_add(b, "%*s", start - at, "");
+        pv_text(b, s, utf8);
+        at = start + len;
+        placed = 1;
+    }
+    pv_add(b, "\n");
+}
+
 static void widen(double *lo, double *hi)
 {
     if (*hi > *lo)
@@ -193,6 +252,10 @@ static void pv_compose(pv_buf *b, const rd_fig *f, const pv_canvas *c, int cols,
             pv_cell(b, c, k, r, utf8);
         pv_add(b, "\n");
     }
+    if (f->kind == TL_FIG_BARS) {
+        pv_categories(b, f, c, cols, gw, utf8);
+        return;
+    }
     /* x range under the cells: xmin at the left, xmax ending at the right */
     int used = (int)(strlen(xl) + strlen(xr));
     pv_add(b, "%*s %s", gw, "", xl);
@@ -235,7 +298,10 @@ char *tl_render_preview(const tl_figure_def *fig, const tl_result *res,
         widen(&c.y2min, &c.y2max);
     c.dot = calloc((size_t)c.w * (size_t)c.h, 1);
     pv_buf b = {NULL, 0, 0, c.dot != NULL};
-    if (c.dot) {
+    if (c.dot && f.kind == TL_FIG_BARS) {
+        pv_bars(&c, &f);
+        pv_compose(&b, &f, &c, cols, rows, utf8);
+    } else if (c.dot) {
         for (size_t k = 0; k < f.ncurves; k++) {
             if (f.c[k].heat) {
                 pv_heat(&c, &f, &f.c[k]);

@@ -13,7 +13,7 @@
  *
  * Errors: TL_EINVAL with a message naming what is wrong (unknown format,
  * zero size, an unknown series, column or summary value, an empty series,
- * no finite data); TL_ENOMEM; TL_ESOLVER when cairo or libpng fail or the
+ * a curve without a finite point, a bad bar-chart category); TL_ENOMEM; TL_ESOLVER when cairo or libpng fail or the
  * file cannot be written (the message says why). No file is left behind.
  */
 #ifndef TL_RENDER_H
@@ -101,6 +101,30 @@ tl_status tl_render_layout_get(const tl_figure_def *fig, const tl_result *res,
 void tl_render_project(const tl_render_layout *l, double x, double y,
                        int right, double *px, double *py);
 
+/* Bar charts (TL_FIG_BARS). Every curve's x column holds the category, a
+ * whole number 1 to 32 (NaN: the row is no bar; anything else, or two rows
+ * of one curve with the same category, is TL_EINVAL), its y column the
+ * value. The x axis runs in category units from the smallest category
+ * - 0.5 to the largest + 0.5, with a tick at every whole k between,
+ * labelled fig->categories[k - 1] or else the number; the y axis has 1-2-5
+ * ticks and reaches from 0 to above the highest value; with negative
+ * values, from a tick below the lowest of them, and a zero line is drawn.
+ * The bar of curve i (0-based, n = fig->ncurves) at category k with value
+ * v spans, in data units,
+ *   x from k - 0.4 + 0.8 i / n  to  k - 0.4 + 0.8 (i + 1) / n,
+ *   y from 0 to v,
+ * filled with tl_render_color(i); the legend shows a swatch of that colour
+ * with the curve's label. Marks, thresholds, heat maps, conics, a second
+ * axis, styles and group_by are TL_EINVAL in a bar chart. This function
+ * puts that bar's box {x, y, w, h} in pixels of l into box (projected as by
+ * tl_render_project, not rounded; h = 0 for v = 0); the PNG draws it with
+ * every edge rounded to the nearest whole pixel (floor(e + 0.5)), and not
+ * at all when that leaves no pixel. Returns 0, or -1 with box untouched
+ * when there is no such bar: fig is not a bar chart, i >= n, or k or v is
+ * not finite (NaN is no bar). */
+int tl_render_bar_rect(const tl_render_layout *l, const tl_figure_def *fig,
+                       size_t i, double k, double v, double box[4]);
+
 /* The colour of curve (or group) i, as drawn: rgb in [0, 1]. Curves take
  * colours 0, 1, ... in the order of the figure def (dashed curves and heat
  * maps take none); a grouped curve takes one per group. */
@@ -118,7 +142,17 @@ void tl_render_color(int i, double rgb[3]);
  * j = 0..4 rows - 1 from the top, is set for a point at
  * i = round((x - xmin) / (xmax - xmin) * (2 cols - 1)),
  * j = round((ymax - y) / (ymax - ymin) * (4 rows - 1)) (C's round), and
- * along the straight (Bresenham) line between consecutive points. Returns a malloc'ed string
+ * along the straight (Bresenham) line between consecutive points.
+ * Bar charts: x runs from the smallest category - 0.5 to the largest
+ * + 0.5 and y from min(0, values) to max(0, values); the bar of curve i at
+ * category k with value v (edges x0, x1 as for tl_render_bar_rect) sets the
+ * dots i with i(x0) <= i < i(x1) (just i(x0) when i(x1) <= i(x0)) in the
+ * rows j from j(0) to j(v), both included, with i() and j() the formulas
+ * above. The last line is then the gutter's width in spaces plus one, and
+ * each category's name (as under the figure), left to right, starting at
+ * cell floor(i(k) / 2) - floor(len / 2) (len: its characters), or one
+ * cell after the previous name if that is later; a name that would end
+ * past the last cell is left out. Returns a malloc'ed string
  * (caller frees) or NULL with err set. */
 char *tl_render_preview(const tl_figure_def *fig, const tl_result *res,
                         int cols, int rows, int utf8, tl_error *err);

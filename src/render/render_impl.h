@@ -120,6 +120,9 @@ tl_status rd_layout_make(const rd_fig *f, const tl_render_opts *o,
 void rd_project(const rd_layout *L, double x, double y, int right, double *px,
                 double *py);
 
+/* Bar charts: the left and right edges (category units) of the bar of
+ * curve i of n at category k. */
+void rd_bar_span(size_t n, size_t i, double k, double *x0, double *x1);
 /* Bar charts: the box {x, y, w, h} in pixels of the bar of curve i of n
  * at category k with value v (shown units), unrounded; 0, or -1 when there
  * is no bar (k or v not finite). */

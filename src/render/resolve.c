@@ -609,19 +609,18 @@ static void axis_labels(rd_fig *f, const rd_units *un)
 static tl_status bars_check_def(const tl_figure_def *d, tl_error *err)
 {
     const char *id = d->id ? d->id : "", *what = NULL;
-    size_t k = 0;
-    for (; k < d->ncurves && !what; k++) {
+    for (size_t k = 0; k < d->ncurves; k++) {
         const tl_fig_curve *c = &d->curves[k];
         what = c->conic_p ? "a conic" : c->z ? "a heat map (z)" : c->right_axis ? "a right axis"
                : c->style != TL_CURVE_AUTO ? "a line style" : NULL;
+        if (what)
+            return tl_error_set(err, TL_EINVAL,
+                                "figure '%s' (kind bars): curve %zu asks for %s; a bar "
+                                "chart draws one bar per category and curve, nothing else",
+                                id, k + 1, what);
     }
-    if (what)
-        return tl_error_set(err, TL_EINVAL,
-                            "figure '%s' (kind bars): curve %zu asks for %s; a bar chart "
-                            "draws one bar per category and curve, nothing else",
-                            id, k, what);
-    what = d->group_by ? "group_by" : d->nmarks ? "marks" : d->threshold ? "a threshold"
-           : d->body_radius ? "a body disc" : NULL;
+    what = d->group_by ? "group_by" : d->nmarks ? "marks" : d->threshold ? "threshold"
+           : d->body_radius ? "body disc (body_radius)" : NULL;
     if (what)
         return tl_error_set(err, TL_EINVAL,
                             "figure '%s' (kind bars): a bar chart takes no %s", id, what);
