@@ -660,7 +660,7 @@ START_TEST(figures_name_existing_data)
         }
         ck_assert(fd->threshold == NULL || tl_result_find(&r, fd->threshold) != NULL);
     }
-    ck_assert_int_eq(bars, 1);
+    ck_assert_int_eq(bars, 2); /* ideal and gained; the four losses */
     tl_result_free(&r);
 }
 END_TEST
