@@ -26,6 +26,7 @@ TESTS_ENVIRONMENT = TRAJLAB_DATA='$(abs_top_srcdir)/share'; export TRAJLAB_DATA;
 	top_srcdir='$(abs_top_srcdir)'; export top_srcdir; \
 	top_builddir='$(abs_top_builddir)'; export top_builddir; \
 	CK_TAP_LOG_FILE_NAME=-; export CK_TAP_LOG_FILE_NAME; \
+	LSAN_OPTIONS='suppressions=$(abs_top_srcdir)/tests/lsan.supp:print_suppressions=0'; export LSAN_OPTIONS; \
 	LC_ALL=C.UTF-8; export LC_ALL;
 
 TEST_LIBS = $(CHECK_LIBS)
@@ -45,7 +46,7 @@ include $(srcdir)/src/cli/cli.am
 include $(srcdir)/tests/tests.am
 include $(srcdir)/bench/bench.am
 
-EXTRA_DIST += tools/bootstrap tools/test tests/tap.sh tests/check_tap.h README.md .ci/run doc
+EXTRA_DIST += tools/bootstrap tools/test tests/tap.sh tests/check_tap.h tests/lsan.supp README.md .ci/run doc
 dist_man_MANS = man/trajlab.1
 
 # Data: variant tables and the coastline outline, installed under pkgdatadir.

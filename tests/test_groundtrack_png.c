@@ -179,6 +179,7 @@ static Suite *suite(void)
     Suite *s = suite_create("groundtrack_png");
     TCase *tc = tcase_create("core");
     tcase_set_timeout(tc, 60);
+    tcase_add_checked_fixture(tc, NULL, tl_render_shutdown);
     tcase_add_loop_test(tc, every_variant_draws_a_real_map, 1, 21);
     suite_add_tcase(s, tc);
     return s;

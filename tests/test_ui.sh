@@ -16,9 +16,15 @@ ui_grab_e
 if grep -q "$(printf '\033')\[[0-9;]*4[0-7]m" "$ui_tmp/screen_e"; then t_ok "colours are on by default"
 else t_not_ok "colours are on by default" "$(cat -v "$ui_tmp/screen_e" | head -3)"; fi
 
-# a resize during a screen: the screen is laid out for the new size
+# a digit jumps to the chapter's first problem
 ui_keys 2
-ui_select "Ground track of an Earth satellite" >/dev/null
+ui_expect "2 jumps to a problem of chapter 2" "^ \(Lab\|Task\) 2\.[0-9]*: "
+ui_keys 4
+ui_expect "4 jumps to a problem of chapter 4" "^ \(Lab\|Task\) 4\.[0-9]*: "
+ui_keys Home
+
+# a resize during a screen: the screen is laid out for the new size
+ui_select "Lab  *Ground track of an Earth satellite" >/dev/null
 ui_keys Enter
 ui_wait "No\." >/dev/null
 ui_type 7
@@ -101,6 +107,26 @@ kill -TERM "$(ui_pid)"
 if ui_wait_exit 10 && [ "$ui_status" = 143 ]; then t_ok "SIGTERM ends trajlab (status 128 + 15)"
 else t_not_ok "SIGTERM ends trajlab (status 128 + 15)" "status '$ui_status'"; fi
 if grep -q "^set i 60$" "$sf"; then t_ok "SIGTERM saves the session"; else t_not_ok "SIGTERM saves the session" "$(cat "$sf")"; fi
+
+# the connection drops for real: the tmux server goes, the pty hangs up
+ui_start
+ui_wait "Continue" 10 >/dev/null
+ui_keys Enter
+ui_wait "variant 7 of 20" >/dev/null
+ui_field raan >/dev/null
+ui_type 100
+ui_keys Tab
+ui_wait "^\* .*longitude.* 100 " >/dev/null
+pid=$(ui_pid)
+tm kill-server
+n=100
+while [ $n -gt 0 ] && ! grep -q "^set raan 100$" "$sf" 2>/dev/null; do sleep 0.05; n=$((n - 1)); done
+if grep -q "^set raan 100$" "$sf"; then t_ok "a hang-up of the terminal saves the edit"
+else t_not_ok "a hang-up of the terminal saves the edit" "$(cat "$sf")"; fi
+n=100
+while [ $n -gt 0 ] && kill -0 "$pid" 2>/dev/null; do sleep 0.05; n=$((n - 1)); done
+if kill -0 "$pid" 2>/dev/null; then t_not_ok "trajlab exits after the hang-up"; kill -KILL "$pid"
+else t_ok "trajlab exits after the hang-up"; fi
 
 # a damaged state file costs nothing but its damaged lines
 printf 'trajlab-session 1\nproblem groundtrack\nvariant 99\n\377\377\nset e 7\n' >"$sf"

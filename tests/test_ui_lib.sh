@@ -5,7 +5,9 @@
 # (extra VAR=value words for the program) before ui_start.
 tl="$top_builddir/trajlab"
 ui_tmp=$(mktemp -d)
-ui_sock="trajlab-test-$$"
+ui_base="trajlab-test-$$"
+ui_n=0
+ui_sock="$ui_base-0"
 ui_lang=${ui_lang:-C.UTF-8}
 ui_env=${ui_env:-}
 ui_wrap=${ui_wrap:-}
@@ -20,7 +22,12 @@ set -g default-terminal tmux-256color
 set -g history-limit 100
 EOF
 
-ui_cleanup() { tmux -L "$ui_sock" kill-server 2>/dev/null; rm -rf "$ui_tmp"; }
+ui_cleanup() {
+    i=0
+    while [ $i -le $ui_n ]; do tmux -L "$ui_base-$i" kill-server 2>/dev/null; i=$((i + 1)); done
+    rm -f "${TMUX_TMPDIR:-/tmp}/tmux-$(id -u)/$ui_base-"*
+    rm -rf "$ui_tmp"
+}
 trap ui_cleanup EXIT
 
 # ui_skip_all REASON: no tmux (or the like): one skipped test, exit 0.
@@ -30,9 +37,12 @@ command -v tmux >/dev/null 2>&1 || ui_skip_all "tmux is not installed"
 
 tm() { tmux -L "$ui_sock" "$@"; }
 
-# ui_start [VAR=value]...: a fresh session running trajlab in $ui_tmp/work.
+# ui_start [VAR=value]...: a fresh session running trajlab in $ui_tmp/work,
+# on a server of its own (a new socket: no race with the old server's exit).
 ui_start() {
     tm kill-server 2>/dev/null
+    ui_n=$((ui_n + 1))
+    ui_sock="$ui_base-$ui_n"
     # shellcheck disable=SC2086
     tm -f "$ui_tmp/tmux.conf" new-session -d -x 80 -y 24 -s ui \
         "cd '$ui_tmp/work' && exec env -i PATH=/usr/bin:/bin HOME='$ui_tmp/home' \
@@ -79,7 +89,7 @@ ui_expect() {
     else t_not_ok "$1" "wanted /$2/ on the screen:" "$(ui_dump)"; fi
 }
 
-# ui_select PATTERN: Down until the highlighted ("> ") line matches; after
+# ui_select GLOB: Down until the highlighted ("> ") line matches; after
 # each key, wait for the highlight to move (slow runs under valgrind).
 ui_select() {
     i=0
@@ -170,8 +180,7 @@ ui_walk() {
     rm -rf "$ui_tmp/work/trajlab-out"
     ui_start
     ui_expect "$w: the main menu shows the chapters" "Chapter 2\. Orbits, ground tracks and manoeuvres" 10
-    ui_keys 2
-    if ui_select "Ground track of an Earth satellite"; then t_ok "$w: the cursor reaches the ground-track lab"
+    if ui_select "Lab  *Ground track of an Earth satellite"; then t_ok "$w: the cursor reaches the ground-track lab"
     else t_not_ok "$w: the cursor reaches the ground-track lab" "$(ui_dump)"; fi
     ui_keys Enter
     ui_expect "$w: Enter opens the lab with its description" "Lab 2\.4: Ground track of an Earth satellite"

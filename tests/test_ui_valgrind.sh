@@ -17,6 +17,7 @@ vg_check() {
     bad=0
     for f in "$ui_tmp"/vg.*.log; do
         [ -f "$f" ] || continue
+        grep "ERROR SUMMARY\|definitely lost\|still reachable\|total heap usage" "$f" | sed "s/^==[0-9]*== */# $1: /"
         grep -q "ERROR SUMMARY: 0 errors" "$f" || bad=1
         grep -q "definitely lost: [1-9]" "$f" && bad=1
         grep -q "Invalid \(read\|write\)" "$f" && bad=1

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "cli/cli.h"
+#include "render/render.h"
 #include "ui/ui.h"
 
 static int cmd_help(int argc, char **argv);
@@ -128,5 +129,8 @@ int main(int argc, char **argv)
     setlocale(LC_ALL, "");
     /* numbers are read and written with a decimal point in every locale */
     setlocale(LC_NUMERIC, "C");
-    return close_stdout(dispatch(argc, argv));
+    int status = close_stdout(dispatch(argc, argv));
+    if (argc >= 2) /* the interface cleans up after itself */
+        tl_render_shutdown();
+    return status;
 }

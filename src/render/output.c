@@ -10,6 +10,7 @@
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
+#include <fontconfig/fontconfig.h>
 #include <errno.h>
 #include <png.h>
 #include <stdint.h>
@@ -377,4 +378,10 @@ tl_status tl_render_file(const tl_figure_def *fig, const tl_result *res,
     }
     rd_fig_free(&f);
     return st;
+}
+
+void tl_render_shutdown(void)
+{
+    cairo_debug_reset_static_data();
+    FcFini();
 }

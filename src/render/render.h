@@ -157,4 +157,8 @@ void tl_render_color(int i, double rgb[3]);
 char *tl_render_preview(const tl_figure_def *fig, const tl_result *res,
                         int cols, int rows, int utf8, tl_error *err);
 
+/* Frees the font and surface caches of cairo and fontconfig: call once at
+ * exit, after the last figure, so leak checkers see a clean process. */
+void tl_render_shutdown(void);
+
 #endif

@@ -154,7 +154,17 @@ void ui_draw_status(ui *u)
 
 const char *ui_problem_title(const tl_problem *p)
 {
-    return _(p->title);
+    return ui_lang_ru() && p->title_ru && p->title_ru[0] ? p->title_ru : _(p->title);
+}
+
+const char *ui_chapter_title(const ui_chapter *ch)
+{
+    return ui_lang_ru() ? ch->title_ru : ch->title;
+}
+
+const char *ui_section_title(const ui_section *s)
+{
+    return ui_lang_ru() ? s->title_ru : s->title;
 }
 
 const char *ui_problem_kind(const tl_problem *p)

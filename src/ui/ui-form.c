@@ -323,6 +323,10 @@ static int edit_key(form_priv *f, const ui_key *k)
 static int form_key(ui *u, ui_action a, const ui_key *k)
 {
     form_priv *f = priv(u);
+    if (f && !f->form && a == ACT_RUN && u->m.p && u->m.p->nparams == 0) {
+        run_now(u); /* a problem without parameters */
+        return UI_HANDLED;
+    }
     if (!f || !f->form)
         return 0;
     long per = f->per_page, n = (long)u->m.p->nparams, cur = (long)f->cur;

@@ -30,7 +30,10 @@
 #include "ui/ui-state.h"
 #include "ui/ui-text.h"
 
-/* Translation hooks: _() for text shown now, N_() marks static tables. */
+/* Translation hooks (ui-lang.c): _() for text shown now, N_() marks
+ * static tables for xgettext. */
+void ui_lang_init(void);
+int ui_lang_ru(void); /* the Russian catalogue is in use */
 const char *ui_tr(const char *s);
 #define _(s) ui_tr(s)
 #define N_(s) (s)
@@ -203,6 +206,9 @@ void ui_draw_status(ui *u);
 void ui_display(const ui *u, const char *s, char *buf, size_t len);
 /* Asks a yes/no question in a box over the current screen. */
 int ui_confirm(ui *u, const char *question);
+/* The titles in the interface language (the book's Russian ones in ru). */
+const char *ui_chapter_title(const ui_chapter *ch);
+const char *ui_section_title(const ui_section *s);
 /* The problem's title in the interface language. */
 const char *ui_problem_title(const tl_problem *p);
 /* "Lab" / "Task" */

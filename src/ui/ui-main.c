@@ -383,6 +383,7 @@ int tl_ui_main(void)
         return 1;
     }
     u->shown_cursor = -1;
+    ui_lang_init();
     catch_signals();
     load_state(u);
     SCREEN *scr = start_curses(u);

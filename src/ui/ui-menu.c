@@ -95,15 +95,18 @@ static void row_text(const ui *u, const menu_row *r, char *buf, size_t len)
         resume_text(u, buf, len);
         break;
     case ROW_CHAPTER:
-        snprintf(buf, len, _("Chapter %d. %s"), r->ch->num, _(r->ch->title));
+        snprintf(buf, len, _("Chapter %d. %s"), r->ch->num, ui_chapter_title(r->ch));
         break;
     case ROW_SECTION:
-        snprintf(buf, len, "   %-4s %s", r->sec->num, _(r->sec->title));
+        snprintf(buf, len, "   %-4s %s", r->sec->num, ui_section_title(r->sec));
         break;
-    case ROW_PROBLEM:
-        snprintf(buf, len, "         %-5s %s  [%s]", ui_problem_kind(r->p),
+    case ROW_PROBLEM: {
+        const char *kind = ui_problem_kind(r->p);
+        int pad = 6 - ui_text_width(kind, 1); /* padded by width, not bytes */
+        snprintf(buf, len, "         %s%*s%s  [%s]", kind, pad > 0 ? pad : 1, "",
                  ui_problem_title(r->p), r->p->id);
         break;
+    }
     }
 }
 

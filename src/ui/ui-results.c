@@ -12,7 +12,7 @@ enum { PANE_SUMMARY, PANE_TABLE, PANE_FIGURES, NPANES };
 
 static const size_t strides[] = {1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 10000};
 #define NSTRIDES (sizeof strides / sizeof strides[0])
-#define COL_W 12
+#define COL_W 13
 #define STACK_LINES 40
 
 typedef struct results_priv {
@@ -143,7 +143,7 @@ static void draw_table(ui *u, results_priv *r, int y, int h)
         size_t row = (r->row_top + k) * stride;
         for (size_t c = 0; c < nc; c++) {
             char v[64];
-            snprintf(v, sizeof v, "%.7g", tl_series_shown(s, row, cols[c]));
+            snprintf(v, sizeof v, "%.6g", tl_series_shown(s, row, cols[c]));
             put_right(u, y + 1 + (int)k, 1 + (int)c * COL_W, COL_W - 1, v,
                       c == 0 ? UI_R_DIM : UI_R_NORMAL);
         }
