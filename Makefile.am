@@ -46,7 +46,7 @@ include $(srcdir)/src/cli/cli.am
 include $(srcdir)/tests/tests.am
 include $(srcdir)/bench/bench.am
 
-EXTRA_DIST += tools/bootstrap tools/test tests/tap.sh tests/check_tap.h tests/lsan.supp README.md .ci/run doc
+EXTRA_DIST += tools/bootstrap tools/test tests/tap.sh tests/check_tap.h tests/lsan.supp tests/fuzz README.md .ci/run doc
 dist_man_MANS = man/trajlab.1
 
 # Data: variant tables and the coastline outline, installed under pkgdatadir.

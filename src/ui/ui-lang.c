@@ -25,7 +25,7 @@
 
 /* TRANSLATORS: the language code of this catalogue ("ru"); the interface
  * takes the Russian titles of the book when it reads "ru". */
-static const char marker[] = N_("trajlab-language");
+#define MARKER N_("trajlab-language")
 
 static int ready, russian;
 
@@ -41,7 +41,7 @@ void ui_lang_init(void)
     bindtextdomain(DOMAIN, dir && dir[0] ? dir : TL_LOCALEDIR);
     bind_textdomain_codeset(DOMAIN, "UTF-8");
     ready = 1;
-    russian = strcmp(dgettext(DOMAIN, marker), "ru") == 0;
+    russian = strcmp(dgettext(DOMAIN, MARKER), "ru") == 0;
 }
 
 int ui_lang_ru(void)

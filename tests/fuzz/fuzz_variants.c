@@ -1,0 +1,25 @@
+/* libFuzzer target: the variant-table parser against every problem's
+ * schema. It must never crash, leak or read out of bounds; a failure
+ * must always come with a message naming the file. */
+#include <stddef.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "io/variants.h"
+#include "problem.h"
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    size_t n;
+    const tl_problem *const *all = tl_registry(&n);
+    for (size_t i = 0; i < n; i++) {
+        tl_variants v;
+        tl_error err;
+        if (tl_variants_parse((const char *)data, size, "f.csv", all[i], &v, &err) == TL_OK)
+            tl_variants_free(&v);
+        else if (strncmp(err.msg, "f.csv", 5) != 0)
+            abort();
+    }
+    return 0;
+}
