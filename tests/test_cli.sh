@@ -20,6 +20,13 @@ run "$tl" --version
 t_check "--version names the package and version" grep -q "^trajlab 0" "$tmp/out"
 run "$tl" --help
 t_check "--help lists the run command" grep -q "run " "$tmp/out"
+# the man page keeps step with --help: every long option of both is in the other
+run "$tl" run --help
+missing=""
+for o in $(grep -o -- '--[a-z]*' "$tmp/out" | sort -u); do
+    grep -q -- "$(echo "$o" | sed 's/-/\\\\-/g')" "$top_srcdir/man/trajlab.1" || missing="$missing $o"
+done
+[ -z "$missing" ] && t_ok "the man page has every option of run --help" || t_not_ok "the man page has every option of run --help" "missing:$missing"
 run "$tl" list
 t_check "list shows groundtrack with its section" grep -q "^groundtrack *2.4" "$tmp/out"
 run "$tl" list --json

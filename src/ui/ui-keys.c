@@ -144,20 +144,41 @@ static int seen_before(size_t i, unsigned screen)
     return 0;
 }
 
+static int essential(ui_action a)
+{
+    return a == ACT_HELP || a == ACT_BACK || a == ACT_QUIT || a == ACT_CANCEL;
+}
+
+static int shown_on_line(size_t i, unsigned screen)
+{
+    return (bindings[i].screens & screen) && bindings[i].label && !seen_before(i, screen);
+}
+
+static int item_width(const ui *u, const ui_binding *b)
+{
+    return ui_text_width(b->name, u->utf8) + ui_text_width(_(b->label), u->utf8) + 3;
+}
+
+/* The key line: the screen's keys in table order; Help, Back and Quit are
+ * always there, the others as long as they fit. */
 void ui_draw_keyline(ui *u, unsigned screen)
 {
-    int y = LINES - 1, x = 0;
+    int y = LINES - 1, x = 0, reserved = 0;
+    for (size_t i = 0; i < NBIND; i++)
+        if (shown_on_line(i, screen) && essential(bindings[i].action))
+            reserved += item_width(u, &bindings[i]);
     for (size_t i = 0; i < NBIND; i++) {
         const ui_binding *b = &bindings[i];
-        if (!(b->screens & screen) || !b->label || seen_before(i, screen))
+        if (!shown_on_line(i, screen))
             continue;
-        const char *label = _(b->label);
-        int need = ui_text_width(b->name, u->utf8) + ui_text_width(label, u->utf8) + 2;
-        if (x + need > COLS)
-            break;
+        int need = item_width(u, b), ess = essential(b->action);
+        if (ess)
+            reserved -= need;
+        if (x + need + reserved > COLS + 1)
+            continue;
         int on = !b->enabled || b->enabled(u);
         char lab[128];
-        snprintf(lab, sizeof lab, " %s ", label);
+        snprintf(lab, sizeof lab, " %s ", _(b->label));
         x += ui_put(u, stdscr, y, x, COLS - x, b->name, on ? UI_R_KEY : UI_R_DIM);
         x += ui_put(u, stdscr, y, x, COLS - x, lab, on ? UI_R_LABEL : UI_R_DIM) + 1;
     }

@@ -102,7 +102,7 @@ static void row_text(const ui *u, const menu_row *r, char *buf, size_t len)
         break;
     case ROW_PROBLEM: {
         const char *kind = ui_problem_kind(r->p);
-        int pad = 6 - ui_text_width(kind, 1); /* padded by width, not bytes */
+        int pad = 7 - ui_text_width(kind, 1); /* padded by width, not bytes */
         snprintf(buf, len, "         %s%*s%s  [%s]", kind, pad > 0 ? pad : 1, "",
                  ui_problem_title(r->p), r->p->id);
         break;
