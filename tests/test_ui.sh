@@ -101,12 +101,34 @@ ui_wait "^\* .*0\.0001 " >/dev/null
 ui_keys F5 Escape
 ui_expect "Esc cancels a long run" "The run was cancelled" 20
 if ! ui_dead && ui_wait "variant 7 of 20"; then t_ok "after the cancel the form is back"; else t_not_ok "after the cancel the form is back" "$(ui_dump)"; fi
+# the same long run to its end: a progress bar, then the results
+ui_keys F5
+ui_expect "a long run shows its progress" "Computing: Ground track.*variant 7" 10
+ui_expect "the long run ends in the results" "perigee radius r_p" 60
+ui_keys Escape
+ui_wait "variant 7 of 20" >/dev/null
 
 # SIGTERM: saved too (the edited i = 60 is in the state)
 kill -TERM "$(ui_pid)"
 if ui_wait_exit 10 && [ "$ui_status" = 143 ]; then t_ok "SIGTERM ends trajlab (status 128 + 15)"
 else t_not_ok "SIGTERM ends trajlab (status 128 + 15)" "status '$ui_status'"; fi
 if grep -q "^set i 60$" "$sf"; then t_ok "SIGTERM saves the session"; else t_not_ok "SIGTERM saves the session" "$(cat "$sf")"; fi
+
+# a hang-up while the quit question is open: the edits are saved, not lost
+ui_start
+ui_wait "Continue" 10 >/dev/null
+ui_keys Enter
+ui_wait "variant 7 of 20" >/dev/null
+ui_field i >/dev/null
+ui_type 61
+ui_keys Tab
+ui_wait "^\* i .*61 " >/dev/null
+ui_keys q
+ui_wait "Quit trajlab?" >/dev/null
+kill -HUP "$(ui_pid)"
+if ui_wait_exit 10 && [ "$ui_status" = 129 ] && grep -q "^set i 61$" "$sf"; then
+    t_ok "SIGHUP during the quit question saves the edits"
+else t_not_ok "SIGHUP during the quit question saves the edits" "status '$ui_status'" "$(cat "$sf")"; fi
 
 # the connection drops for real: the tmux server goes, the pty hangs up
 ui_start

@@ -1,14 +1,15 @@
 #!/bin/sh
-# The walk without colours (NO_COLOR=1) and under a non-UTF-8
-# locale (LANG=C): the same screens, attributes instead of colours, and
-# plain ASCII on the screen (Greek symbols by name, an ASCII preview).
+# The walk without colours (NO_COLOR=1, and a monochrome terminal)
+# and under a non-UTF-8 locale (LANG=C): the same screens, attributes
+# instead of colours, and plain ASCII on the screen (Greek symbols by name,
+# an ASCII preview). Then the interface in Russian (LANGUAGE=ru).
 . "$top_srcdir/tests/tap.sh"
 . "$top_srcdir/tests/test_ui_lib.sh"
 
 esc=$(printf '\033')
 ui_walk_check() {
     case "$1:$2" in
-    NO_COLOR=1:form)
+    NO_COLOR=1:form|monochrome:form)
         ui_grab_e
         # 39 and 49 are the default colours (resets), not colours
         if grep -q "$esc\[\([0-9;]*;\)\{0,1\}[34][0-7]m\|$esc\[[0-9;]*[34]8;" "$ui_tmp/screen_e"; then
@@ -31,6 +32,10 @@ ui_walk_check() {
 
 ui_env="NO_COLOR=1"
 ui_walk "NO_COLOR=1"
+
+# a terminal without colours (its terminfo entry has none)
+ui_env="TERM=xterm-mono"
+ui_walk "monochrome"
 
 ui_env=""
 ui_lang=C

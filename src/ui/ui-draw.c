@@ -215,8 +215,8 @@ int ui_confirm(ui *u, const char *question)
         }
         ui_key k;
         redraw = ui_read_key(u, &k, 250);
-        if (ui_signalled())
-            return 1;
+        if (ui_signalled()) /* "no": nothing is dropped; the loop then saves and ends */
+            return 0;
         if (!redraw || k.is_key) {
             if (redraw && k.code == KEY_RESIZE) {
                 ui_relayout(u);

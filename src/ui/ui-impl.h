@@ -57,7 +57,7 @@ enum {
 };
 
 /* Key handler flags (htop's HANDLED / REDRAW). */
-enum { UI_HANDLED = 1, UI_REDRAW = 2 };
+enum { UI_HANDLED = 1 };
 
 typedef enum ui_action {
     ACT_NONE = 0,
@@ -204,7 +204,9 @@ void ui_draw_header(ui *u, const char *where);
 void ui_draw_status(ui *u);
 /* The display form of s (for menu item names). */
 void ui_display(const ui *u, const char *s, char *buf, size_t len);
-/* Asks a yes/no question in a box over the current screen. */
+/* Asks a yes/no question in a box over the current screen: 1 for yes.
+ * A signal (SIGHUP, SIGTERM) answers no: nothing is dropped, and the main
+ * loop then saves the session and ends. */
 int ui_confirm(ui *u, const char *question);
 /* The titles in the interface language (the book's Russian ones in ru). */
 const char *ui_chapter_title(const ui_chapter *ch);

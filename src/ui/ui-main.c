@@ -3,9 +3,8 @@
 
 #include "ui/ui.h"
 #include "ui/ui-impl.h"
+#include "render/render.h"
 
-#include <cairo.h>
-#include <fontconfig/fontconfig.h>
 #include <langinfo.h>
 #include <signal.h>
 #include <stdarg.h>
@@ -369,10 +368,8 @@ static void finish(ui *u, SCREEN *scr)
         fprintf(stderr, "trajlab: %s\n", u->msg);
     ui_drop_result(u);
     ui_model_close(&u->m);
-    if (u->rendered) {
-        cairo_debug_reset_static_data();
-        FcFini();
-    }
+    if (u->rendered)
+        tl_render_shutdown();
 }
 
 int tl_ui_main(void)

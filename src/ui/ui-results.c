@@ -74,6 +74,8 @@ static void value_text(const tl_summary_item *it, char *buf, size_t len)
 static void draw_summary(ui *u, results_priv *r, int y, int h)
 {
     int lw = 12;
+    if (h <= 0)
+        return;
     for (size_t i = 0; i < u->res.nsummary; i++) {
         int w = ui_text_width(_(u->res.summary[i].label), u->utf8);
         lw = w > lw ? w : lw;
@@ -124,6 +126,8 @@ static void draw_table(ui *u, results_priv *r, int y, int h)
 {
     const tl_series *s = series_at(u, r->series);
     size_t cols[64], stride = strides[r->stride];
+    if (h <= 0)
+        return;
     if (!s || s->ncols == 0) {
         ui_put(u, stdscr, y, 2, COLS - 4, _("This problem gives no table."), UI_R_DIM);
         return;
@@ -185,6 +189,8 @@ static const char *kind_name(tl_fig_kind k)
 static void draw_figures(ui *u, results_priv *r, int y, int h, int focus)
 {
     const tl_problem *p = u->res_p;
+    if (h <= 0)
+        return;
     if (p->nfigures == 0) {
         ui_put(u, stdscr, y, 2, COLS - 4, _("This problem draws no figures."), UI_R_DIM);
         return;
@@ -253,10 +259,10 @@ static void results_draw(ui *u)
                UI_R_EDITED);
     }
     int h = LINES - 2 - y;
+    draw_tabs(u, r);
     if (LINES >= STACK_LINES) {
         draw_stacked(u, r, y, h);
     } else {
-        draw_tabs(u, r);
         for (int i = 0; i < NPANES; i++)
             r->body_h[i] = h;
         if (r->pane == PANE_SUMMARY)
