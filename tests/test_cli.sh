@@ -73,6 +73,10 @@ expect 2 "eps = 1.2 is out of range: allowed 0 < eps <= 1" "emissivity above 1 i
 expect 2 "the end height must be below the entry height" "an end height above the entry height is refused" \
     "$tl" run entry --set hk=130
 
+expect 2 '--lang "xx": allowed en, ru' "an unknown language is refused" "$tl" --lang xx list
+run "$tl" --lang ru run groundtrack --variant 2 --json
+[ "$st" -eq 0 ] && grep -q '"variant": 2' "$tmp/out" && t_ok "--lang before a command is taken" || t_not_ok "--lang before a command is taken" "status $st"
+
 # a damaged variant file: file:line: column: what is wrong
 mkdir -p "$tmp/data/variants" "$tmp/data/maps"
 sed '8s/,25000,/,25x00,/' "$TRAJLAB_DATA/variants/groundtrack.csv" >"$tmp/data/variants/groundtrack.csv"

@@ -158,6 +158,10 @@ static tl_status export_figures(const tl_problem *p, const tl_result *res, size_
     tl_render_opts_default(&ro);
     if (tl_format_parse(format, &ro.format, err) != TL_OK)
         return TL_EINVAL;
+    /* the language of the words the renderer adds: the interface's */
+    const char *language = getenv("LANGUAGE");
+    if (language && strncmp(language, "ru", 2) == 0)
+        ro.lang = "ru";
     meta_buf meta;
     build_meta(p, n, shown, &meta);
     ro.meta = meta.items;
@@ -173,6 +177,10 @@ static tl_status export_figures(const tl_problem *p, const tl_result *res, size_
                 break;
             have_coast = 1;
             ro.coast = &coast;
+        }
+        if (out->count == sizeof out->paths / sizeof out->paths[0]) {
+            st = tl_error_set(err, TL_EINFEASIBLE, "%s: more figures than an export holds", p->id);
+            break;
         }
         char *path = out->paths[out->count];
         snprintf(path, sizeof out->paths[0], "%s/%s-%s.%s", dir, base, p->figures[f].id,

@@ -52,6 +52,8 @@ static void usage(FILE *f)
         fprintf(f, "  %-9s %s\n            %s\n", commands[i].name, commands[i].args,
                 commands[i].summary);
     fprintf(f, "\nOptions:\n"
+               "  --lang LANG    language of the interface and figures: en, ru\n"
+               "                 (before the command; LANGUAGE=ru works too)\n"
                "  -h, --help     display this help and exit\n"
                "  -V, --version  output version information and exit\n\n"
                "Environment:\n"
@@ -104,8 +106,32 @@ static int no_command(void)
     return st;
 }
 
+/* --lang LANG (or --lang=LANG) before the command: the language of the
+ * interface and of the words the figures add. Returns how many
+ * arguments it took, or -1 after an error message. */
+static int lang_option(int argc, char **argv)
+{
+    const char *v = NULL;
+    int used = 0;
+    if (argc >= 2 && strncmp(argv[1], "--lang=", 7) == 0)
+        v = argv[1] + 7, used = 1;
+    else if (argc >= 2 && strcmp(argv[1], "--lang") == 0)
+        v = argc >= 3 ? argv[2] : "", used = 2;
+    if (!used)
+        return 0;
+    if (strcmp(v, "en") != 0 && strcmp(v, "ru") != 0)
+        return cli_fail(-1, "--lang \"%s\": allowed en, ru", v);
+    tl_ui_set_lang(v);
+    return used;
+}
+
 static int dispatch(int argc, char **argv)
 {
+    int shift = lang_option(argc, argv);
+    if (shift < 0)
+        return EXIT_USAGE;
+    argc -= shift;
+    argv += shift;
     if (argc < 2)
         return no_command();
     const char *a = argv[1];

@@ -500,8 +500,27 @@ static void arrow(cairo_t *cr, const rd_layout *L, double ax, double ay,
     cairo_fill(cr);
 }
 
+/* Does a label of the start mark in quadrant (sx, sy) fit in the plot? */
+static int start_label_fits(cairo_t *cr, const rd_layout *L, const char *s, double x,
+                            double y, int sx, int sy)
+{
+    const double *p = L->pub.plot;
+    cairo_save(cr);
+    rd_font(cr, L->fs_tick);
+    cairo_font_extents_t fe;
+    cairo_text_extents_t te;
+    cairo_font_extents(cr, &fe);
+    cairo_text_extents(cr, s, &te);
+    cairo_restore(cr);
+    double x0 = x + sx * 5 * L->u, w = te.x_advance, h = fe.ascent + fe.descent;
+    double y0 = y + sy * 3 * L->u;
+    double left = sx > 0 ? x0 : x0 - w, top = sy < 0 ? y0 - h : y0;
+    return left >= p[0] && left + w <= p[0] + p[2] && top >= p[1] && top + h <= p[1] + p[3];
+}
+
 /* The label of a start mark, in the quadrant most across the curve's way
- * (ties: the first of up-right, down-right, up-left, down-left). */
+ * among those where it fits inside the plot (ties: the first of up-right,
+ * down-right, up-left, down-left). */
 static void start_label(cairo_t *cr, const rd_layout *L, const rd_mark *m,
                         double x, double y)
 {
@@ -509,17 +528,19 @@ static void start_label(cairo_t *cr, const rd_layout *L, const rd_mark *m,
     double x2, y2, u = L->u;
     rd_project(L, m->x2, m->y2, m->right, &x2, &y2);
     double dx = x2 - x, dy = y2 - y, d = hypot(dx, dy);
-    int best = 0;
-    if (d > 0 && fabs(m->x2 - m->x) <= 180.0) {
-        double bc = INFINITY;
+    int across = d > 0 && fabs(m->x2 - m->x) <= 180.0;
+    int best = -1;
+    double bc = INFINITY;
+    for (int pass = 0; pass < 2 && best < 0; pass++)
         for (int i = 0; i < 4; i++) {
-            double c = fabs(q[i][0] * dx + q[i][1] * dy) / (d * sqrt(2.0));
+            if (pass == 0 && !start_label_fits(cr, L, m->label, x, y, q[i][0], q[i][1]))
+                continue;
+            double c = across ? fabs(q[i][0] * dx + q[i][1] * dy) / (d * sqrt(2.0)) : 0.0;
             if (c < bc - 1e-9) {
                 bc = c;
                 best = i;
             }
         }
-    }
     int sx = q[best][0], sy = q[best][1];
     text_at(cr, L->fs_tick, x + sx * 5 * u, y + sy * 3 * u, sx > 0 ? 0 : 1,
             sy < 0 ? 1 : 0, m->label, 1);

@@ -17,6 +17,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <unistd.h>
+
+#ifndef TL_BUILDLOCALEDIR
+#define TL_BUILDLOCALEDIR "po"
+#endif
 #ifndef TL_LOCALEDIR
 #define TL_LOCALEDIR "/usr/local/share/locale"
 #endif
@@ -35,10 +40,22 @@ void tl_ui_set_lang(const char *lang)
         setenv("LANGUAGE", lang, 1);
 }
 
-void ui_lang_init(void)
+/* $TRAJLAB_LOCALEDIR, else the installed catalogue, else (a build that
+ * is not installed: README's first command) the one in the build tree. */
+static const char *catalogue_dir(void)
 {
     const char *dir = getenv("TRAJLAB_LOCALEDIR");
-    bindtextdomain(DOMAIN, dir && dir[0] ? dir : TL_LOCALEDIR);
+    if (dir && dir[0])
+        return dir;
+    if (access(TL_LOCALEDIR "/ru/LC_MESSAGES/" DOMAIN ".mo", R_OK) != 0 &&
+        access(TL_BUILDLOCALEDIR "/ru/LC_MESSAGES/" DOMAIN ".mo", R_OK) == 0)
+        return TL_BUILDLOCALEDIR;
+    return TL_LOCALEDIR;
+}
+
+void ui_lang_init(void)
+{
+    bindtextdomain(DOMAIN, catalogue_dir());
     bind_textdomain_codeset(DOMAIN, "UTF-8");
     ready = 1;
     russian = strcmp(dgettext(DOMAIN, MARKER), "ru") == 0;
