@@ -141,4 +141,50 @@ void tl_entry_case_from_params(const double *si, const tl_run_opts *opts, int pl
  * full series "other" and its results with the differences. */
 tl_status tl_entry_run(const tl_entry_case *c, int compare, tl_result *res);
 
+/* The figures that entry and entry2d share (one definition for both). */
+#define TL_ENTRY_FIG_LOAD \
+    {.id = "load", \
+     .title = "Load factor n(t) (4.2)", \
+     .kind = TL_FIG_LINE, \
+     .xlabel = "time t", \
+     .ylabel = "load factor n", \
+     .ncurves = 1, \
+     .curves = {{"full", "t", "n", "n", 0}}, \
+     .nmarks = 1, \
+     .marks = {{"t_n_max", "n_max"}}}
+
+#define TL_ENTRY_FIG_HEAT \
+    {.id = "heat", \
+     .title = "Heat flux f_k(t) (4.28) and wall temperature T_w (4.31)-(4.32)", \
+     .kind = TL_FIG_LINE, \
+     .xlabel = "time t", \
+     .ylabel = "heat flux f_k", \
+     .y2label = "wall temperature T_w", \
+     .ncurves = 2, \
+     .curves = {{"full", "t", "fk", "f_k", 0}, {"full", "t", "Tw", "T_w", 1}}, \
+     .nmarks = 2, \
+     .marks = {{"t1", "ablation starts"}, {"t2", "ablation ends"}}}
+
+#define TL_ENTRY_FIG_HV \
+    {.id = "hv", \
+     .title = "Height h(t) and speed V(t)", \
+     .kind = TL_FIG_LINE, \
+     .xlabel = "time t", \
+     .ylabel = "height h", \
+     .y2label = "speed V", \
+     .ncurves = 2, \
+     .curves = {{"full", "t", "h", "h", 0}, {"full", "t", "V", "V", 1}}, \
+     .nmarks = 0}
+
+#define TL_ENTRY_FIG_ABLATION \
+    {.id = "ablation", \
+     .title = "Ablated thickness δ(t) (4.35)", \
+     .kind = TL_FIG_LINE, \
+     .xlabel = "time t", \
+     .ylabel = "ablated thickness δ", \
+     .ncurves = 1, \
+     .curves = {{"full", "t", "delta", "δ", 0}}, \
+     .nmarks = 2, \
+     .marks = {{"t1", "ablation starts"}, {"t2", "ablation ends"}}}
+
 #endif
