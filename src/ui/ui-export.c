@@ -195,34 +195,6 @@ static void export_refresh(ui *u)
     u->cursor = 1;
 }
 
-static int edit_key(export_priv *e, const ui_key *k)
-{
-    int req = 0;
-    if (k->is_key) {
-        switch (k->code) {
-        case KEY_LEFT: req = REQ_PREV_CHAR; break;
-        case KEY_RIGHT: req = REQ_NEXT_CHAR; break;
-        case KEY_HOME: req = REQ_BEG_FIELD; break;
-        case KEY_END: req = REQ_END_FIELD; break;
-        case KEY_BACKSPACE: req = REQ_DEL_PREV; break;
-        case KEY_DC: req = REQ_DEL_CHAR; break;
-        default: return 0;
-        }
-    } else if (k->code == 127 || k->code == 8) {
-        req = REQ_DEL_PREV;
-    } else if (iswprint(k->code)) {
-        if (e->fresh)
-            form_driver(e->form, REQ_CLR_FIELD);
-        e->fresh = 0;
-        form_driver_w(e->form, OK, (wchar_t)k->code);
-        return UI_HANDLED;
-    } else {
-        return 0;
-    }
-    e->fresh = 0;
-    form_driver(e->form, req);
-    return UI_HANDLED;
-}
 
 static int export_key(ui *u, ui_action a, const ui_key *k)
 {
@@ -234,7 +206,7 @@ static int export_key(ui *u, ui_action a, const ui_key *k)
     case ACT_FORMAT: e->format = (e->format + 1) % NFORMATS; take_dir(u, e); break;
     case ACT_CLEAR: form_driver(e->form, REQ_CLR_FIELD); e->fresh = 0; break;
     case ACT_BACK: case ACT_QUIT: case ACT_HELP: take_dir(u, e); return 0;
-    case ACT_NONE: return edit_key(e, k);
+    case ACT_NONE: return ui_field_edit_key(e->form, &e->fresh, k);
     default: return 0;
     }
     return UI_HANDLED;

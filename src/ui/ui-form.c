@@ -291,34 +291,6 @@ static void run_now(ui *u)
     ui_run(u); /* the form is laid out anew afterwards: touch nothing here */
 }
 
-static int edit_key(form_priv *f, const ui_key *k)
-{
-    int req = 0;
-    if (k->is_key) {
-        switch (k->code) {
-        case KEY_LEFT: req = REQ_PREV_CHAR; break;
-        case KEY_RIGHT: req = REQ_NEXT_CHAR; break;
-        case KEY_HOME: req = REQ_BEG_FIELD; break;
-        case KEY_END: req = REQ_END_FIELD; break;
-        case KEY_BACKSPACE: req = REQ_DEL_PREV; break;
-        case KEY_DC: req = REQ_DEL_CHAR; break;
-        default: return 0;
-        }
-    } else if (k->code == 127 || k->code == 8) {
-        req = REQ_DEL_PREV;
-    } else if (iswprint(k->code)) {
-        if (f->fresh)
-            form_driver(f->form, REQ_CLR_FIELD);
-        form_driver_w(f->form, OK, (wchar_t)k->code);
-        f->fresh = 0;
-        return UI_HANDLED;
-    } else {
-        return 0;
-    }
-    form_driver(f->form, req);
-    f->fresh = 0;
-    return UI_HANDLED;
-}
 
 static int form_key(ui *u, ui_action a, const ui_key *k)
 {
@@ -357,7 +329,7 @@ static int form_key(ui *u, ui_action a, const ui_key *k)
             ui_msg(u, "%s", _("No results yet: F5 runs the computation."));
         break;
     case ACT_BACK: case ACT_HELP: case ACT_QUIT: commit(u); return 0;
-    case ACT_NONE: return edit_key(f, k);
+    case ACT_NONE: return ui_field_edit_key(f->form, &f->fresh, k);
     default: return 0;
     }
     return UI_HANDLED;

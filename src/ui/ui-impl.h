@@ -78,6 +78,11 @@ typedef struct ui_key {
 
 struct ui;
 
+/* Line editing of a form field (ui-keys.c); fresh: the next character
+ * replaces the field's text. Returns UI_HANDLED or 0. */
+struct formnode;
+int ui_field_edit_key(struct formnode *form, int *fresh, const ui_key *k);
+
 typedef struct ui_binding {
     unsigned screens; /* UI_S_* bits */
     int is_key;

@@ -10,8 +10,10 @@
  */
 #include "ui/ui-impl.h"
 
+#include <form.h>
 #include <stdio.h>
 #include <string.h>
+#include <wctype.h>
 
 #define CTRL(c) ((c) & 0x1f)
 #define ESC 27
@@ -203,4 +205,36 @@ void ui_key_help(unsigned screen, void (*fn)(void *ctx, const char *keys, const 
         }
         fn(ctx, keys, _(bindings[i].help));
     }
+}
+
+/* Line editing inside a form field, shared by the parameter form and the
+ * export directory: the first character typed into a fresh field replaces
+ * its text (as in a spreadsheet), later ones insert. */
+int ui_field_edit_key(FORM *form, int *fresh, const ui_key *k)
+{
+    int req = 0;
+    if (k->is_key) {
+        switch (k->code) {
+        case KEY_LEFT: req = REQ_PREV_CHAR; break;
+        case KEY_RIGHT: req = REQ_NEXT_CHAR; break;
+        case KEY_HOME: req = REQ_BEG_FIELD; break;
+        case KEY_END: req = REQ_END_FIELD; break;
+        case KEY_BACKSPACE: req = REQ_DEL_PREV; break;
+        case KEY_DC: req = REQ_DEL_CHAR; break;
+        default: return 0;
+        }
+    } else if (k->code == 127 || k->code == 8) {
+        req = REQ_DEL_PREV;
+    } else if (iswprint(k->code)) {
+        if (*fresh)
+            form_driver(form, REQ_CLR_FIELD);
+        *fresh = 0;
+        form_driver_w(form, OK, (wchar_t)k->code);
+        return UI_HANDLED;
+    } else {
+        return 0;
+    }
+    *fresh = 0;
+    form_driver(form, req);
+    return UI_HANDLED;
 }
