@@ -14,38 +14,17 @@
 #include "constants.h"
 #include "problem.h"
 #include "render/render.h"
+#include "render_test_util.h"
 
-typedef struct image {
-    png_uint_32 w, h;
-    unsigned char *rgb; /* w * h * 3 */
-} image;
-
-static int read_png(const char *path, image *im)
-{
-    png_image pi;
-    memset(&pi, 0, sizeof pi);
-    pi.version = PNG_IMAGE_VERSION;
-    if (!png_image_begin_read_from_file(&pi, path))
-        return -1;
-    pi.format = PNG_FORMAT_RGB;
-    im->w = pi.width;
-    im->h = pi.height;
-    im->rgb = malloc(PNG_IMAGE_SIZE(pi));
-    if (!im->rgb || !png_image_finish_read(&pi, NULL, im->rgb, 0, NULL)) {
-        free(im->rgb);
-        png_image_free(&pi);
-        return -1;
-    }
-    return 0;
-}
-
-static const unsigned char *px(const image *im, long x, long y)
+/* The pixel at (x, y), clamped into the image: the windows below may reach
+ * past its edge. */
+static const unsigned char *px(const img *im, long x, long y)
 {
     if (x < 0) x = 0;
     if (y < 0) y = 0;
     if (x >= (long)im->w) x = (long)im->w - 1;
     if (y >= (long)im->h) y = (long)im->h - 1;
-    return im->rgb + ((size_t)y * im->w + (size_t)x) * 3;
+    return pix(im, (int)x, (int)y);
 }
 
 static int close_to(const unsigned char *p, const unsigned char *q, int tol)
@@ -54,7 +33,7 @@ static int close_to(const unsigned char *p, const unsigned char *q, int tol)
 }
 
 /* A pixel of colour c within 2 px of (x, y)? */
-static int colour_near(const image *im, double x, double y, const unsigned char c[3])
+static int colour_near(const img *im, double x, double y, const unsigned char c[3])
 {
     for (long dy = -2; dy <= 2; dy++)
         for (long dx = -2; dx <= 2; dx++)
@@ -65,7 +44,7 @@ static int colour_near(const image *im, double x, double y, const unsigned char 
 
 /* The most common colour of a 9x9 window: robust to a track line
  * crossing it. */
-static void window_colour(const image *im, double x, double y, unsigned char out[3])
+static void window_colour(const img *im, double x, double y, unsigned char out[3])
 {
     int best = -1;
     for (long a = -4; a <= 4; a++)
@@ -94,15 +73,13 @@ static void check_variant(const tl_problem *p, const tl_variants *v, size_t n, c
     ck_assert_msg(tl_app_export(p, &res, n, shown, dir, "png", &files, &err) == TL_OK, "%s", err.msg);
     char path[4200];
     snprintf(path, sizeof path, "%s/groundtrack-v%zu-map.png", dir, n);
-    image im;
-    ck_assert_msg(read_png(path, &im) == 0, "cannot read %s", path);
+    img im;
+    ck_assert_msg(img_load(path, &im, 0) == 0, "cannot read %s", path);
 
     tl_render_opts ro;
     tl_render_opts_default(&ro);
     tl_polylines coast;
-    char cpath[4096];
-    snprintf(cpath, sizeof cpath, "%s/maps/ne_110m_land_outlines.txt", tl_datadir());
-    ck_assert_int_eq(tl_polylines_load(cpath, &coast, &err), TL_OK);
+    coast_load(tl_datadir(), &coast);
     ro.coast = &coast;
     tl_render_layout lay;
     ck_assert_int_eq(tl_render_layout_get(&p->figures[0], &res, &ro, &lay, &err), TL_OK);
@@ -152,7 +129,7 @@ static void check_variant(const tl_problem *p, const tl_variants *v, size_t n, c
     ck_assert_msg(nland >= 4 && nsea >= 3, "variant %zu: land at %d of 5 land points, sea at %d of 4 sea points",
                   n, nland, nsea);
     tl_polylines_free(&coast);
-    free(im.rgb);
+    free(im.px);
     unlink(path);
     snprintf(path, sizeof path, "%s/groundtrack-v%zu.csv", dir, n);
     unlink(path);

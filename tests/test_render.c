@@ -3,115 +3,15 @@
  * must project), not from a stored picture. SVG and PDF files are read as
  * text. One figure per test, at a fixed size. */
 #include <cairo.h>
-#include <dirent.h>
-#include <fontconfig/fontconfig.h>
 #include <png.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "check_tap.h"
 #include "render/render_impl.h" /* white box: ticks and text widths */
 #include "render_fixtures.h"
-
-static char tmpdir[256];
-
-static void tpath(char *buf, size_t n, const char *name)
-{
-    snprintf(buf, n, "%s/%s", tmpdir, name);
-}
-
-static int exists(const char *path)
-{
-    struct stat st;
-    return stat(path, &st) == 0;
-}
-
-/* Any entry of tmpdir whose name starts with prefix (temporaries too). */
-static int left_behind(const char *prefix)
-{
-    DIR *d = opendir(tmpdir);
-    ck_assert_ptr_nonnull(d);
-    int found = 0;
-    struct dirent *e;
-    while ((e = readdir(d)))
-        if (strncmp(e->d_name, prefix, strlen(prefix)) == 0)
-            found = 1;
-    closedir(d);
-    return found;
-}
-
-static char *slurp(const char *path, size_t *len)
-{
-    FILE *fp = fopen(path, "rb");
-    ck_assert_msg(fp != NULL, "cannot open %s", path);
-    fseek(fp, 0, SEEK_END);
-    long n = ftell(fp);
-    fseek(fp, 0, SEEK_SET);
-    char *buf = malloc((size_t)n + 1);
-    ck_assert_ptr_nonnull(buf);
-    ck_assert_uint_eq(fread(buf, 1, (size_t)n, fp), (size_t)n);
-    buf[n] = '\0';
-    fclose(fp);
-    *len = (size_t)n;
-    return buf;
-}
-
-static void coast_load(tl_polylines *pl)
-{
-    const char *dir = getenv("TRAJLAB_DATA");
-    char path[512];
-    if (dir)
-        snprintf(path, sizeof path, "%s/maps/ne_110m_land_outlines.txt", dir);
-    else
-        snprintf(path, sizeof path, "/work/shared/data/coastlines/ne_110m_land_outlines.txt");
-    tl_error err = {0};
-    ck_assert_msg(tl_polylines_load(path, pl, &err) == TL_OK, "%s", err.msg);
-}
-
-/* ---- reading PNGs back ------------------------------------------------- */
-
-typedef struct img {
-    int w, h;
-    unsigned char *px; /* RGB */
-} img;
-
-static void img_read(const char *path, img *im)
-{
-    png_image pi;
-    memset(&pi, 0, sizeof pi);
-    pi.version = PNG_IMAGE_VERSION;
-    ck_assert_msg(png_image_begin_read_from_file(&pi, path), "%s: %s", path, pi.message);
-    pi.format = PNG_FORMAT_RGB;
-    im->w = (int)pi.width;
-    im->h = (int)pi.height;
-    im->px = malloc(PNG_IMAGE_SIZE(pi));
-    ck_assert_ptr_nonnull(im->px);
-    ck_assert_msg(png_image_finish_read(&pi, NULL, im->px, 0, NULL), "%s: %s", path,
-                  pi.message);
-}
-
-static const unsigned char *pix(const img *im, int x, int y)
-{
-    return im->px + 3 * ((size_t)y * (size_t)im->w + (size_t)x);
-}
-
-static double cdist(const unsigned char *p, const double rgb[3])
-{
-    double d = 0;
-    for (int k = 0; k < 3; k++) {
-        double e = p[k] - 255.0 * rgb[k];
-        d += e * e;
-    }
-    return sqrt(d);
-}
-
-static double lum(const unsigned char *p)
-{
-    return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
-}
+#include "render_test_util.h"
 
 /* A pixel of colour rgb (within tol) within r pixels of (x, y). */
 static int near_color(const img *im, double x, double y, const double rgb[3], int r,
@@ -141,12 +41,6 @@ static int near_dark(const img *im, double x, double y, int r, double maxlum)
     return 0;
 }
 
-static int in_box(const double b[4], double x, double y, double m)
-{
-    return b[2] > 0 && x >= b[0] - m && x <= b[0] + b[2] + m && y >= b[1] - m &&
-           y <= b[1] + b[3] + m;
-}
-
 static void color_of(int i, double rgb[3])
 {
     tl_render_color(i, rgb);
@@ -162,22 +56,9 @@ static void check_common(const img *im, const tl_render_layout *L, double wmm,
     ck_assert_int_eq(im->w, L->width_px);
     ck_assert_int_eq(im->h, (int)lround(hmm / 25.4 * dpi));
     ck_assert_int_eq(im->h, L->height_px);
-    long coloured = 0, first_x = -1, first_y = -1;
-    for (int y = 0; y < im->h; y++)
-        for (int x = 0; x < im->w; x++) {
-            if (in_box(L->plot, x, y, 1.5) || in_box(L->legend, x, y, 1.5) ||
-                in_box(L->colorbar, x, y, 1.5))
-                continue;
-            const unsigned char *p = pix(im, x, y);
-            int mx = p[0] > p[1] ? (p[0] > p[2] ? p[0] : p[2]) : (p[1] > p[2] ? p[1] : p[2]);
-            int mn = p[0] < p[1] ? (p[0] < p[2] ? p[0] : p[2]) : (p[1] < p[2] ? p[1] : p[2]);
-            if (mx - mn > 30) {
-                if (coloured++ == 0) {
-                    first_x = x;
-                    first_y = y;
-                }
-            }
-        }
+    const double *skip[] = {L->plot, L->legend, L->colorbar};
+    long first_x, first_y;
+    long coloured = coloured_outside(im, skip, 3, &first_x, &first_y);
     ck_assert_msg(coloured == 0,
                   "%ld coloured pixels outside the plot area, first at (%ld, %ld)",
                   coloured, first_x, first_y);
@@ -317,15 +198,10 @@ static void render_png(const tl_figure_def *fig, const tl_result *res,
                        const tl_polylines *coast, const char *name, img *im,
                        tl_render_layout *L)
 {
-    char path[512];
-    tpath(path, sizeof path, name);
     tl_render_opts o;
     tl_render_opts_default(&o);
     o.coast = coast;
-    tl_error err = {0};
-    ck_assert_msg(tl_render_file(fig, res, &o, path, &err) == TL_OK, "%s", err.msg);
-    ck_assert_msg(tl_render_layout_get(fig, res, &o, L, &err) == TL_OK, "%s", err.msg);
-    img_read(path, im);
+    render_read(fig, res, &o, name, im, L);
     check_common(im, L, 170, 110, 150);
 }
 
@@ -334,7 +210,7 @@ static void render_png(const tl_figure_def *fig, const tl_result *res,
 START_TEST(map_groundtrack)
 {
     tl_polylines pl;
-    coast_load(&pl);
+    coast_load(NULL, &pl);
     tl_result r;
     fx_groundtrack(&r, 301);
     img im;
@@ -434,7 +310,7 @@ END_TEST
 START_TEST(map_heat)
 {
     tl_polylines pl;
-    coast_load(&pl);
+    coast_load(NULL, &pl);
     tl_result r;
     fx_coverage(&r);
     img im;
@@ -803,7 +679,7 @@ static void render_to(const tl_figure_def *fig, const tl_result *r,
 START_TEST(svg_paths)
 {
     tl_polylines pl;
-    coast_load(&pl);
+    coast_load(NULL, &pl);
     tl_result r;
     fx_groundtrack(&r, 301);
     render_to(&fx_map_fig, &r, &pl, TL_FMT_SVG, "map.svg");
@@ -885,7 +761,7 @@ END_TEST
 START_TEST(golden_identical_bytes)
 {
     tl_polylines pl;
-    coast_load(&pl);
+    coast_load(NULL, &pl);
     tl_result r;
     fx_groundtrack(&r, 301);
     const tl_format fmts[3] = {TL_FMT_PNG, TL_FMT_SVG, TL_FMT_PDF};
@@ -1072,32 +948,7 @@ static void sine_expected(int cols, int rows, int utf8, char **lines)
         long dj = lround((ymax - y) / (ymax - ymin) * (H - 1));
         dot[dj * W + di] = 1;
     }
-    /* Unicode braille: dots 1,2,3,7 down the left column, 4,5,6,8 down
-     * the right; dot k is bit k-1 of the offset from U+2800 */
-    static const int num[4][2] = {{1, 4}, {2, 5}, {3, 6}, {7, 8}};
-    for (int r = 0; r < rows; r++) {
-        char *s = lines[r];
-        for (int c = 0; c < cols; c++) {
-            unsigned v = 0;
-            int top = 0, bot = 0;
-            for (int a = 0; a < 4; a++)
-                for (int b = 0; b < 2; b++)
-                    if (dot[(4 * r + a) * W + 2 * c + b]) {
-                        v |= 1u << (num[a][b] - 1);
-                        top |= a < 2;
-                        bot |= a >= 2;
-                    }
-            if (utf8) {
-                unsigned cp = 0x2800 + v;
-                *s++ = (char)(0xE0 | (cp >> 12));
-                *s++ = (char)(0x80 | ((cp >> 6) & 0x3F));
-                *s++ = (char)(0x80 | (cp & 0x3F));
-            } else {
-                *s++ = top && bot ? ':' : top ? '\'' : bot ? '.' : ' ';
-            }
-        }
-        *s = '\0';
-    }
+    dots_to_cells(dot, cols, rows, utf8, lines);
     free(dot);
 }
 
@@ -1117,15 +968,7 @@ static void check_sine_preview(int utf8)
      * range's width; then the x range */
     char *save = NULL, *line = strtok_r(txt, "\n", &save);
     ck_assert_str_eq(line, "Sine: y");
-    for (int i = 0; i < rows; i++) {
-        line = strtok_r(NULL, "\n", &save);
-        ck_assert_ptr_nonnull(line);
-        const char *gut = i == 0 ? " 1 " : i == rows - 1 ? "-1 " : "   ";
-        ck_assert_msg(strncmp(line, gut, strlen(gut)) == 0, "row %d gutter: \"%s\"", i, line);
-        const char *cells = line + 3;
-        ck_assert_msg(strcmp(cells, lines[i]) == 0, "row %d:\n got  \"%s\"\n want \"%s\"",
-                      i, cells, lines[i]);
-    }
+    check_preview_rows(&save, rows, " 1 ", "-1 ", "   ", lines);
     line = strtok_r(NULL, "\n", &save);
     ck_assert_ptr_nonnull(line);
     ck_assert_msg(strncmp(line, "   0 ", 5) == 0 && strstr(line, "6.283") &&
@@ -1167,14 +1010,8 @@ END_TEST
 static void expect_bad(const tl_figure_def *fig, const tl_result *r,
                        const tl_render_opts *o, const char *name, const char *words)
 {
-    char path[512];
-    tpath(path, sizeof path, name);
     tl_error err = {0};
-    tl_status st = tl_render_file(fig, r, o, path, &err);
-    ck_assert_msg(st == TL_EINVAL, "%s: status %d (%s)", name, (int)st, err.msg);
-    ck_assert_msg(strstr(err.msg, words) != NULL, "%s: message \"%s\" lacks \"%s\"", name,
-                  err.msg, words);
-    ck_assert_msg(!exists(path) && !left_behind(name), "%s: a file was left", name);
+    expect_refused(fig, r, o, name, words, &err);
 }
 
 START_TEST(bad_requests)
@@ -1307,7 +1144,7 @@ START_TEST(polylines_parse)
         ck_assert_ptr_null(pl.lon);
     }
     /* the shipped file: 287 rings, 10582 points (its header says so) */
-    coast_load(&pl);
+    coast_load(NULL, &pl);
     ck_assert_uint_eq(pl.nrings, 287);
     ck_assert_uint_eq(pl.npoints, 10582);
     tl_polylines_free(&pl);
@@ -1316,20 +1153,14 @@ START_TEST(polylines_parse)
 }
 END_TEST
 
-/* After every test (in Check's child process too): fonts and cairo's
- * caches are let go, so leak checkers see nothing of them. */
-static void fonts_teardown(void)
-{
-    cairo_debug_reset_static_data();
-    FcFini();
-}
-
 static Suite *render_suite(void)
 {
     Suite *s = suite_create("render");
     TCase *k = tcase_create("kinds");
     tcase_set_timeout(k, 60);
-    tcase_add_checked_fixture(k, NULL, fonts_teardown);
+    /* after every test (in Check's child process too): fonts and cairo's
+     * caches are let go, so leak checkers see nothing of them */
+    tcase_add_checked_fixture(k, NULL, tl_render_shutdown);
     tcase_add_test(k, map_groundtrack);
     tcase_add_test(k, map_wrap_breaks);
     tcase_add_test(k, map_heat);
@@ -1342,7 +1173,7 @@ static Suite *render_suite(void)
     suite_add_tcase(s, k);
     TCase *f = tcase_create("files");
     tcase_set_timeout(f, 60);
-    tcase_add_checked_fixture(f, NULL, fonts_teardown);
+    tcase_add_checked_fixture(f, NULL, tl_render_shutdown);
     tcase_add_test(f, svg_paths);
     tcase_add_test(f, pdf_pages);
     tcase_add_test(f, golden_identical_bytes);
@@ -1351,7 +1182,7 @@ static Suite *render_suite(void)
     suite_add_tcase(s, f);
     TCase *t = tcase_create("text");
     tcase_set_timeout(t, 60);
-    tcase_add_checked_fixture(t, NULL, fonts_teardown);
+    tcase_add_checked_fixture(t, NULL, tl_render_shutdown);
     tcase_add_test(t, font_covers_greek_cyrillic);
     tcase_add_test(t, russian_labels);
     tcase_add_test(t, long_labels);
@@ -1362,37 +1193,7 @@ static Suite *render_suite(void)
     return s;
 }
 
-static void rm_tree(const char *dir)
-{
-    DIR *d = opendir(dir);
-    if (!d)
-        return;
-    struct dirent *e;
-    char p[1024];
-    while ((e = readdir(d)))
-        if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
-            snprintf(p, sizeof p, "%s/%s", dir, e->d_name);
-            unlink(p);
-        }
-    closedir(d);
-    rmdir(dir);
-}
-
 int main(void)
 {
-    const char *keep = getenv("TL_RENDER_KEEP"); /* a directory to keep the figures in */
-    if (keep) {
-        snprintf(tmpdir, sizeof tmpdir, "%s", keep);
-        mkdir(tmpdir, 0777);
-    } else {
-        snprintf(tmpdir, sizeof tmpdir, "/tmp/test_render.XXXXXX");
-        if (!mkdtemp(tmpdir))
-            return EXIT_FAILURE;
-    }
-    int rc = tl_check_main(render_suite());
-    if (!keep)
-        rm_tree(tmpdir);
-    cairo_debug_reset_static_data();
-    FcFini();
-    return rc;
+    return render_test_main("/tmp/test_render.XXXXXX", render_suite);
 }

@@ -5,112 +5,19 @@
  * comes from the rule in render.h (tl_render_bar_rect's comment) and
  * tl_render_project, not from a stored picture. The SVG is read as text;
  * the preview is compared with the grid the documented dot rule gives. */
-#include <cairo.h>
-#include <dirent.h>
-#include <fontconfig/fontconfig.h>
-#include <png.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "check_tap.h"
 #include "render/render_impl.h" /* white box: ticks, category names */
 #include "render_fixtures.h"
+#include "render_test_util.h"
 
 #define NQ 4 /* quantities (curves) of fx_bars_fig */
 #define NK 3 /* categories */
 
-static char tmpdir[256];
-
-static void tpath(char *buf, size_t n, const char *name)
-{
-    snprintf(buf, n, "%s/%s", tmpdir, name);
-}
-
-static int exists(const char *path)
-{
-    struct stat st;
-    return stat(path, &st) == 0;
-}
-
-static int left_behind(const char *prefix)
-{
-    DIR *d = opendir(tmpdir);
-    ck_assert_ptr_nonnull(d);
-    int found = 0;
-    struct dirent *e;
-    while ((e = readdir(d)))
-        if (strncmp(e->d_name, prefix, strlen(prefix)) == 0)
-            found = 1;
-    closedir(d);
-    return found;
-}
-
-static char *slurp(const char *path, size_t *len)
-{
-    FILE *fp = fopen(path, "rb");
-    ck_assert_msg(fp != NULL, "cannot open %s", path);
-    fseek(fp, 0, SEEK_END);
-    long n = ftell(fp);
-    fseek(fp, 0, SEEK_SET);
-    char *buf = malloc((size_t)n + 1);
-    ck_assert_ptr_nonnull(buf);
-    ck_assert_uint_eq(fread(buf, 1, (size_t)n, fp), (size_t)n);
-    buf[n] = '\0';
-    fclose(fp);
-    *len = (size_t)n;
-    return buf;
-}
-
 /* ---- reading PNGs back ------------------------------------------------- */
-
-typedef struct img {
-    int w, h;
-    unsigned char *px; /* RGB */
-} img;
-
-static void img_read(const char *path, img *im)
-{
-    png_image pi;
-    memset(&pi, 0, sizeof pi);
-    pi.version = PNG_IMAGE_VERSION;
-    ck_assert_msg(png_image_begin_read_from_file(&pi, path), "%s: %s", path, pi.message);
-    pi.format = PNG_FORMAT_RGB;
-    im->w = (int)pi.width;
-    im->h = (int)pi.height;
-    im->px = malloc(PNG_IMAGE_SIZE(pi));
-    ck_assert_ptr_nonnull(im->px);
-    ck_assert_msg(png_image_finish_read(&pi, NULL, im->px, 0, NULL), "%s: %s", path,
-                  pi.message);
-}
-
-static const unsigned char *pix(const img *im, int x, int y)
-{
-    return im->px + 3 * ((size_t)y * (size_t)im->w + (size_t)x);
-}
-
-static double cdist(const unsigned char *p, const double rgb[3])
-{
-    double d = 0;
-    for (int k = 0; k < 3; k++) {
-        double e = p[k] - 255.0 * rgb[k];
-        d += e * e;
-    }
-    return sqrt(d);
-}
-
-static double lum(const unsigned char *p)
-{
-    return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
-}
-
-static int in_box(const double b[4], double x, double y, double m)
-{
-    return b[2] > 0 && x >= b[0] - m && x <= b[0] + b[2] + m && y >= b[1] - m &&
-           y <= b[1] + b[3] + m;
-}
 
 /* Pixels darker than maxlum in the pixel rectangle [x0, x1] x [y0, y1]. */
 static long dark_in(const img *im, double x0, double y0, double x1, double y1, double maxlum)
@@ -189,12 +96,7 @@ static void color_run(const img *im, int x, int y, int dir, const double rgb[3],
 static void render_png(const tl_figure_def *fig, const tl_result *res, const char *name,
                        img *im, tl_render_layout *L)
 {
-    char path[512];
-    tpath(path, sizeof path, name);
-    tl_error err = {0};
-    ck_assert_msg(tl_render_file(fig, res, NULL, path, &err) == TL_OK, "%s", err.msg);
-    ck_assert_msg(tl_render_layout_get(fig, res, NULL, L, &err) == TL_OK, "%s", err.msg);
-    img_read(path, im);
+    render_read(fig, res, NULL, name, im, L);
     ck_assert_int_eq(im->w, (int)lround(170 / 25.4 * 150));
     ck_assert_int_eq(im->h, (int)lround(110 / 25.4 * 150));
     ck_assert_int_eq(im->w, L->width_px);
@@ -215,19 +117,9 @@ static void white_layout(const tl_figure_def *fig, const tl_result *res, rd_fig 
 /* Outside the plot area and the legend no pixel is coloured. */
 static void check_no_colour_outside(const img *im, const tl_render_layout *L)
 {
-    long coloured = 0, fx = -1, fy = -1;
-    for (int y = 0; y < im->h; y++)
-        for (int x = 0; x < im->w; x++) {
-            if (in_box(L->plot, x, y, 1.5) || in_box(L->legend, x, y, 1.5))
-                continue;
-            const unsigned char *p = pix(im, x, y);
-            int mx = p[0] > p[1] ? (p[0] > p[2] ? p[0] : p[2]) : (p[1] > p[2] ? p[1] : p[2]);
-            int mn = p[0] < p[1] ? (p[0] < p[2] ? p[0] : p[2]) : (p[1] < p[2] ? p[1] : p[2]);
-            if (mx - mn > 30 && coloured++ == 0) {
-                fx = x;
-                fy = y;
-            }
-        }
+    const double *skip[] = {L->plot, L->legend};
+    long fx, fy;
+    long coloured = coloured_outside(im, skip, 2, &fx, &fy);
     ck_assert_msg(coloured == 0, "%ld coloured pixels outside the plot, first at (%ld, %ld)",
                   coloured, fx, fy);
 }
@@ -568,30 +460,7 @@ static void bars_expected(int cols, int rows, int utf8, char **lines, char *last
                 for (long j = jlo; j <= jhi; j++)
                     dot[j * W + i] = 1;
         }
-    static const int num[4][2] = {{1, 4}, {2, 5}, {3, 6}, {7, 8}};
-    for (int r = 0; r < rows; r++) {
-        char *s = lines[r];
-        for (int c = 0; c < cols; c++) {
-            unsigned v = 0;
-            int top = 0, bot = 0;
-            for (int a = 0; a < 4; a++)
-                for (int b = 0; b < 2; b++)
-                    if (dot[(4 * r + a) * W + 2 * c + b]) {
-                        v |= 1u << (num[a][b] - 1);
-                        top |= a < 2;
-                        bot |= a >= 2;
-                    }
-            if (utf8) {
-                unsigned cp = 0x2800 + v;
-                *s++ = (char)(0xE0 | (cp >> 12));
-                *s++ = (char)(0x80 | ((cp >> 6) & 0x3F));
-                *s++ = (char)(0x80 | (cp & 0x3F));
-            } else {
-                *s++ = top && bot ? ':' : top ? '\'' : bot ? '.' : ' ';
-            }
-        }
-        *s = '\0';
-    }
+    dots_to_cells(dot, cols, rows, utf8, lines);
     /* the names: "stage 1", "stage 2", "both", each centred on the cell
      * of its group's centre; the gutter is 4 wide ("7800", "-600") */
     static const char *nm[3] = {"stage 1", "stage 2", "both"};
@@ -627,14 +496,7 @@ static void check_bars_preview(int utf8)
     bars_expected(cols, rows, utf8, lines, last);
     char *save = NULL, *line = strtok_r(txt, "\n", &save);
     ck_assert_str_eq(line, "Velocity budget by stage: velocity, m/s");
-    for (int i = 0; i < rows; i++) {
-        line = strtok_r(NULL, "\n", &save);
-        ck_assert_ptr_nonnull(line);
-        const char *gut = i == 0 ? "7800 " : i == rows - 1 ? "-600 " : "     ";
-        ck_assert_msg(strncmp(line, gut, 5) == 0, "row %d gutter: \"%s\"", i, line);
-        ck_assert_msg(strcmp(line + 5, lines[i]) == 0, "row %d:\n got  \"%s\"\n want \"%s\"",
-                      i, line + 5, lines[i]);
-    }
+    check_preview_rows(&save, rows, "7800 ", "-600 ", "     ", lines);
     line = strtok_r(NULL, "\n", &save);
     ck_assert_ptr_nonnull(line);
     ck_assert_msg(strcmp(line, last) == 0, "names line:\n got  \"%s\"\n want \"%s\"", line,
@@ -663,14 +525,8 @@ END_TEST
 static void expect_bad(const tl_figure_def *fig, const tl_result *r, const char *name,
                        const char *words)
 {
-    char path[512];
-    tpath(path, sizeof path, name);
     tl_error err = {0};
-    tl_status st = tl_render_file(fig, r, NULL, path, &err);
-    ck_assert_msg(st == TL_EINVAL, "%s: status %d (%s)", name, (int)st, err.msg);
-    ck_assert_msg(strstr(err.msg, words) != NULL, "%s: message \"%s\" lacks \"%s\"", name,
-                  err.msg, words);
-    ck_assert_msg(!exists(path) && !left_behind(name), "%s: a file was left", name);
+    expect_refused(fig, r, NULL, name, words, &err);
     tl_render_layout L;
     ck_assert_int_eq(tl_render_layout_get(fig, r, NULL, &L, &err), TL_EINVAL);
     ck_assert_ptr_null(tl_render_preview(fig, r, 40, 10, 1, &err));
@@ -751,18 +607,12 @@ START_TEST(bars_refused)
 }
 END_TEST
 
-static void fonts_teardown(void)
-{
-    cairo_debug_reset_static_data();
-    FcFini();
-}
-
 static Suite *bars_suite(void)
 {
     Suite *s = suite_create("render_bars");
     TCase *t = tcase_create("bars");
     tcase_set_timeout(t, 60);
-    tcase_add_checked_fixture(t, NULL, fonts_teardown);
+    tcase_add_checked_fixture(t, NULL, tl_render_shutdown);
     tcase_add_test(t, bars_png);
     tcase_add_test(t, bars_category_names);
     tcase_add_test(t, bars_positive_sparse);
@@ -774,37 +624,7 @@ static Suite *bars_suite(void)
     return s;
 }
 
-static void rm_tree(const char *dir)
-{
-    DIR *d = opendir(dir);
-    if (!d)
-        return;
-    struct dirent *e;
-    char p[1024];
-    while ((e = readdir(d)))
-        if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
-            snprintf(p, sizeof p, "%s/%s", dir, e->d_name);
-            unlink(p);
-        }
-    closedir(d);
-    rmdir(dir);
-}
-
 int main(void)
 {
-    const char *keep = getenv("TL_RENDER_KEEP"); /* a directory to keep the figures in */
-    if (keep) {
-        snprintf(tmpdir, sizeof tmpdir, "%s", keep);
-        mkdir(tmpdir, 0777);
-    } else {
-        snprintf(tmpdir, sizeof tmpdir, "/tmp/test_render_bars.XXXXXX");
-        if (!mkdtemp(tmpdir))
-            return EXIT_FAILURE;
-    }
-    int rc = tl_check_main(bars_suite());
-    if (!keep)
-        rm_tree(tmpdir);
-    cairo_debug_reset_static_data();
-    FcFini();
-    return rc;
+    return render_test_main("/tmp/test_render_bars.XXXXXX", bars_suite);
 }
