@@ -114,7 +114,7 @@ static inline char *slurp(const char *path, size_t *len)
 
 /* The shipped coastlines, to draw maps with and to look for them in the
  * picture: from dir/maps; dir NULL: from $TRAJLAB_DATA/maps, or else the
- * copy under /work/shared/data. */
+ * source tree's share/maps ($top_srcdir, set by the test harness). */
 static inline void coast_load(const char *dir, tl_polylines *pl)
 {
     char path[4096];
@@ -123,7 +123,8 @@ static inline void coast_load(const char *dir, tl_polylines *pl)
     if (dir)
         snprintf(path, sizeof path, "%s/maps/ne_110m_land_outlines.txt", dir);
     else
-        snprintf(path, sizeof path, "/work/shared/data/coastlines/ne_110m_land_outlines.txt");
+        snprintf(path, sizeof path, "%s/share/maps/ne_110m_land_outlines.txt",
+                 getenv("top_srcdir") ? getenv("top_srcdir") : ".");
     tl_error err = {0};
     ck_assert_msg(tl_polylines_load(path, pl, &err) == TL_OK, "%s", err.msg);
 }

@@ -158,10 +158,14 @@ static tl_status export_figures(const tl_problem *p, const tl_result *res, size_
     tl_render_opts_default(&ro);
     if (tl_format_parse(format, &ro.format, err) != TL_OK)
         return TL_EINVAL;
-    /* the language of the words the renderer adds: the interface's */
+    /* the language of the words the renderer adds: the interface's (the
+     * catalogue's marker reads "ru" under a Russian LC_MESSAGES, too) */
     const char *language = getenv("LANGUAGE");
-    if (language && strncmp(language, "ru", 2) == 0)
+    if ((language && strncmp(language, "ru", 2) == 0) ||
+        strcmp(tl_app_tr("trajlab-language"), "ru") == 0)
         ro.lang = "ru";
+    /* the words of the figure (titles, labels, units): the catalogue's */
+    ro.translate = tl_app_tr;
     meta_buf meta;
     build_meta(p, n, shown, &meta);
     ro.meta = meta.items;

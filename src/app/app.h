@@ -41,4 +41,13 @@ tl_status tl_app_export(const tl_problem *p, const tl_result *res, size_t n,
 /* Writes one series as CSV (shown units) through an atomic file. */
 tl_status tl_write_series_csv(const tl_series *s, const char *path, tl_error *err);
 
+/* Binds the message catalogue (domain "trajlab"): $TRAJLAB_LOCALEDIR,
+ * else the installed localedir, else the build tree's po/. May be called
+ * again (after TRAJLAB_LOCALEDIR changes). */
+void tl_app_lang_init(void);
+/* The catalogue's translation of s (s itself when it has none, is NULL or
+ * empty); binds the catalogue first if tl_app_lang_init() was not called.
+ * The figures' translate hook. */
+const char *tl_app_tr(const char *s);
+
 #endif

@@ -70,6 +70,12 @@ typedef struct tl_render_opts {
     const tl_meta *meta;        /* PNG text chunks, in this order */
     size_t nmeta;
     const tl_polylines *coast;  /* drawn on maps; NULL for none */
+    /* Applied to every word taken from the figure def and the result
+     * (title, axis labels, units, legend, mark, category, group, body and
+     * threshold labels) before it is drawn; NULL: none. Units are passed
+     * as whole strings ("km/s"). Must return a string (not NULL) that
+     * lives while the figure is drawn. */
+    const char *(*translate)(const char *text);
 } tl_render_opts;
 
 void tl_render_opts_default(tl_render_opts *o);

@@ -61,6 +61,7 @@ typedef struct rd_fig {
     const tl_figure_def *def;
     tl_fig_kind kind;
     int ru;
+    const char *(*translate)(const char *text);
     const tl_polylines *coast;
     size_t ncurves;
     rd_curve c[TL_FIG_MAX_CURVES];

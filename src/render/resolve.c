@@ -53,6 +53,15 @@ static void utf8_trim(char *s)
         s[i - 1] = '\0';
 }
 
+/* A word from the figure def or the result, through the translate hook. */
+static const char *tr(const rd_fig *f, const char *s)
+{
+    if (!s || !s[0] || !f->translate)
+        return s;
+    const char *t = f->translate(s);
+    return t ? t : s;
+}
+
 static void copy_text(char *dst, const char *src)
 {
     snprintf(dst, RD_TEXT, "%s", src ? src : "");
@@ -218,7 +227,8 @@ static tl_status series_curve(rd_fig *f, size_t k, const tl_result *res,
         c->cell_w = cell_size(c->x, n);
         c->cell_h = cell_size(c->y, n);
         if (!f->has_heat) {
-            with_unit(f->zlabel, s->cols[cz].label, s->cols[cz].unit);
+            with_unit(f->zlabel, tr(f, s->cols[cz].label),
+                      tr(f, s->cols[cz].unit));
             f->has_heat = 1;
         }
     }
@@ -233,8 +243,8 @@ static tl_status series_curve(rd_fig *f, size_t k, const tl_result *res,
                 if (f->nleg < RD_MAX_LEG) {
                     rd_legend_entry *e = &f->leg[f->nleg++];
                     snprintf(e->text, RD_TEXT, "%s %g",
-                             s->cols[cg].label ? s->cols[cg].label
-                                               : s->cols[cg].name,
+                             tr(f, s->cols[cg].label ? s->cols[cg].label
+                                                     : s->cols[cg].name),
                              g);
                     utf8_trim(e->text);
                     e->color = gi;
@@ -261,7 +271,7 @@ static tl_status series_curve(rd_fig *f, size_t k, const tl_result *res,
     }
     if (!c->heat && cg < 0 && f->nleg < RD_MAX_LEG) {
         rd_legend_entry *e = &f->leg[f->nleg++];
-        copy_text(e->text, d->label ? d->label : s->cols[cy].label);
+        copy_text(e->text, tr(f, d->label ? d->label : s->cols[cy].label));
         e->color = c->base_color;
         e->style = c->style;
     }
@@ -340,7 +350,7 @@ static tl_status conic_curve(rd_fig *f, size_t k, const tl_result *res,
     if (f->nleg < RD_MAX_LEG) {
         rd_legend_entry *le = &f->leg[f->nleg++];
         if (d->label)
-            copy_text(le->text, d->label);
+            copy_text(le->text, tr(f, d->label));
         else
             snprintf(le->text, RD_TEXT, "%s %zu", f->ru ? "орбита" : "orbit", k + 1);
         le->color = c->base_color;
@@ -495,7 +505,7 @@ static tl_status resolve_marks(rd_fig *f, const tl_result *res,
             while (r < c->n && !(isfinite(c->x[r]) && isfinite(c->y[r])))
                 r++;
             start_mark(m, c, r);
-            copy_text(m->label, dm->label ? dm->label : f->ru ? "старт" : "start");
+            copy_text(m->label, dm->label ? tr(f, dm->label) : f->ru ? "старт" : "start");
             have_start = 1;
             f->nmarks++;
             continue;
@@ -506,7 +516,7 @@ static tl_status resolve_marks(rd_fig *f, const tl_result *res,
         double sx = is_map(f) ? 180.0 / RD_PI : 1.0 / un->xs;
         double sy = is_map(f) ? 180.0 / RD_PI : 1.0 / un->ys;
         m->x = ix->value * sx;
-        copy_text(m->label, dm->label ? dm->label : ix->label);
+        copy_text(m->label, tr(f, dm->label ? dm->label : ix->label));
         if (!dm->y) {
             m->kind = RD_MARK_VLINE;
         } else {
@@ -569,11 +579,12 @@ static tl_status resolve_extras(rd_fig *f, const tl_result *res,
         f->thr = it->value / un->ys;
         double sc = it->scale != 0 ? it->scale : 1.0;
         if (it->unit && it->unit[0])
-            snprintf(f->thr_label, RD_TEXT, "%s = %g %s", it->label ? it->label : it->name,
-                     it->value / sc, it->unit);
+            snprintf(f->thr_label, RD_TEXT, "%s = %g %s",
+                     tr(f, it->label ? it->label : it->name), it->value / sc,
+                     tr(f, it->unit));
         else
-            snprintf(f->thr_label, RD_TEXT, "%s = %g", it->label ? it->label : it->name,
-                     it->value / sc);
+            snprintf(f->thr_label, RD_TEXT, "%s = %g",
+                     tr(f, it->label ? it->label : it->name), it->value / sc);
         utf8_trim(f->thr_label);
     }
     if (d->body_radius) {
@@ -586,7 +597,7 @@ static tl_status resolve_extras(rd_fig *f, const tl_result *res,
                                 d->body_radius, it->value);
         f->has_body = 1;
         f->body_r = it->value / un->xs;
-        copy_text(f->body_label, d->body_label);
+        copy_text(f->body_label, tr(f, d->body_label));
     }
     return TL_OK;
 }
@@ -594,13 +605,16 @@ static tl_status resolve_extras(rd_fig *f, const tl_result *res,
 static void axis_labels(rd_fig *f, const rd_units *un)
 {
     const tl_figure_def *d = f->def;
-    with_unit(f->xlabel, d->xlabel ? d->xlabel : un->xlab, un->xunit);
-    with_unit(f->ylabel, d->ylabel ? d->ylabel : un->ylab, un->yunit);
+    with_unit(f->xlabel, tr(f, d->xlabel ? d->xlabel : un->xlab),
+              tr(f, un->xunit));
+    with_unit(f->ylabel, tr(f, d->ylabel ? d->ylabel : un->ylab),
+              tr(f, un->yunit));
     if (f->has_right)
-        with_unit(f->y2label, d->y2label ? d->y2label : un->y2lab, un->y2unit);
+        with_unit(f->y2label, tr(f, d->y2label ? d->y2label : un->y2lab),
+                  tr(f, un->y2unit));
     if (is_map(f) && !d->xlabel && !un->xlab)
         copy_text(f->xlabel, f->ru ? "долгота, град" : "longitude, deg");
-    copy_text(f->title, d->title);
+    copy_text(f->title, tr(f, d->title));
 }
 
 /* ---- bar charts ------------------------------------------------------- */
@@ -664,7 +678,7 @@ static tl_status bars_categories(rd_fig *f, tl_error *err)
     for (int k = 1; k <= RD_MAX_CATS; k++) {
         const char *name = k <= TL_FIG_MAX_CATEGORIES ? d->categories[k - 1] : NULL;
         if (name)
-            copy_text(f->cat[k - 1], name);
+            copy_text(f->cat[k - 1], tr(f, name));
         else
             snprintf(f->cat[k - 1], RD_TEXT, "%d", k);
     }
@@ -727,6 +741,7 @@ tl_status rd_resolve(const tl_figure_def *def, const tl_result *res,
     f->kind = def->kind;
     f->ru = o && o->lang && strncmp(o->lang, "ru", 2) == 0;
     f->coast = o ? o->coast : NULL;
+    f->translate = o ? o->translate : NULL;
     if (def->kind < TL_FIG_LINE || def->kind > TL_FIG_BARS)
         return tl_error_set(err, TL_EINVAL,
                             "figure '%s': kind %d is not one the renderer "

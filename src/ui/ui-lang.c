@@ -5,8 +5,9 @@
  * needed) or a Russian LC_MESSAGES locale; tl_ui_set_lang() sets LANGUAGE
  * for a command-line option. Under a non-UTF-8 locale such as C gettext
  * ignores LANGUAGE, so the interface stays English there. The catalogue is
- * looked up in $TRAJLAB_LOCALEDIR (tests, an uninstalled build), else in
- * the installed localedir.
+ * bound by tl_app_lang_init() (src/app/app-lang.c, shared with the
+ * figures): $TRAJLAB_LOCALEDIR (tests, an uninstalled build), else the
+ * installed localedir, else the build tree's po/.
  */
 #include <config.h>
 
@@ -17,14 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <unistd.h>
-
-#ifndef TL_BUILDLOCALEDIR
-#define TL_BUILDLOCALEDIR "po"
-#endif
-#ifndef TL_LOCALEDIR
-#define TL_LOCALEDIR "/usr/local/share/locale"
-#endif
+#include "app/app.h"
 
 #define DOMAIN "trajlab"
 
@@ -40,23 +34,9 @@ void tl_ui_set_lang(const char *lang)
         setenv("LANGUAGE", lang, 1);
 }
 
-/* $TRAJLAB_LOCALEDIR, else the installed catalogue, else (a build that
- * is not installed: README's first command) the one in the build tree. */
-static const char *catalogue_dir(void)
-{
-    const char *dir = getenv("TRAJLAB_LOCALEDIR");
-    if (dir && dir[0])
-        return dir;
-    if (access(TL_LOCALEDIR "/ru/LC_MESSAGES/" DOMAIN ".mo", R_OK) != 0 &&
-        access(TL_BUILDLOCALEDIR "/ru/LC_MESSAGES/" DOMAIN ".mo", R_OK) == 0)
-        return TL_BUILDLOCALEDIR;
-    return TL_LOCALEDIR;
-}
-
 void ui_lang_init(void)
 {
-    bindtextdomain(DOMAIN, catalogue_dir());
-    bind_textdomain_codeset(DOMAIN, "UTF-8");
+    tl_app_lang_init(); /* src/app/app-lang.c: one binding for all */
     ready = 1;
     russian = strcmp(dgettext(DOMAIN, MARKER), "ru") == 0;
 }

@@ -1,0 +1,53 @@
+/* trajlab: the message catalogue (gettext, domain "trajlab") that the
+ * terminal interface and the figures share.
+ *
+ * The catalogue is looked up in $TRAJLAB_LOCALEDIR (tests, an uninstalled
+ * build), else in the installed localedir, else in the build tree's po/
+ * (a build that is not installed). The language is chosen the gettext
+ * way: LANGUAGE=ru under a UTF-8 locale, or a Russian LC_MESSAGES locale.
+ */
+#include <config.h>
+
+#include "app/app.h"
+
+#include <libintl.h>
+#include <stdlib.h>
+
+#include <unistd.h>
+
+#ifndef TL_BUILDLOCALEDIR
+#define TL_BUILDLOCALEDIR "po"
+#endif
+#ifndef TL_LOCALEDIR
+#define TL_LOCALEDIR "/usr/local/share/locale"
+#endif
+
+#define DOMAIN "trajlab"
+
+static int ready;
+
+static const char *catalogue_dir(void)
+{
+    const char *dir = getenv("TRAJLAB_LOCALEDIR");
+    if (dir && dir[0])
+        return dir;
+    if (access(TL_LOCALEDIR "/ru/LC_MESSAGES/" DOMAIN ".mo", R_OK) != 0 &&
+        access(TL_BUILDLOCALEDIR "/ru/LC_MESSAGES/" DOMAIN ".mo", R_OK) == 0)
+        return TL_BUILDLOCALEDIR;
+    return TL_LOCALEDIR;
+}
+
+void tl_app_lang_init(void)
+{
+    bindtextdomain(DOMAIN, catalogue_dir());
+    bind_textdomain_codeset(DOMAIN, "UTF-8");
+    ready = 1;
+}
+
+const char *tl_app_tr(const char *s)
+{
+    if (!ready)
+        tl_app_lang_init();
+    /* dgettext("") would give the catalogue's header */
+    return s && s[0] ? dgettext(DOMAIN, s) : s;
+}
