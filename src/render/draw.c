@@ -500,9 +500,10 @@ static void arrow(cairo_t *cr, const rd_layout *L, double ax, double ay,
     cairo_fill(cr);
 }
 
-/* Does a label of the start mark in quadrant (sx, sy) fit in the plot? */
-static int start_label_fits(cairo_t *cr, const rd_layout *L, const char *s, double x,
-                            double y, int sx, int sy)
+/* Does a label placed (ox, oy) units from (x, y) towards quadrant
+ * (sx, sy) fit in the plot? */
+static int label_fits(cairo_t *cr, const rd_layout *L, const char *s, double x, double y,
+                      int sx, int sy, double ox, double oy)
 {
     const double *p = L->pub.plot;
     cairo_save(cr);
@@ -512,8 +513,8 @@ static int start_label_fits(cairo_t *cr, const rd_layout *L, const char *s, doub
     cairo_font_extents(cr, &fe);
     cairo_text_extents(cr, s, &te);
     cairo_restore(cr);
-    double x0 = x + sx * 5 * L->u, w = te.x_advance, h = fe.ascent + fe.descent;
-    double y0 = y + sy * 3 * L->u;
+    double x0 = x + sx * ox * L->u, w = te.x_advance, h = fe.ascent + fe.descent;
+    double y0 = y + sy * oy * L->u;
     double left = sx > 0 ? x0 : x0 - w, top = sy < 0 ? y0 - h : y0;
     return left >= p[0] && left + w <= p[0] + p[2] && top >= p[1] && top + h <= p[1] + p[3];
 }
@@ -533,7 +534,7 @@ static void start_label(cairo_t *cr, const rd_layout *L, const rd_mark *m,
     double bc = INFINITY;
     for (int pass = 0; pass < 2 && best < 0; pass++)
         for (int i = 0; i < 4; i++) {
-            if (pass == 0 && !start_label_fits(cr, L, m->label, x, y, q[i][0], q[i][1]))
+            if (pass == 0 && !label_fits(cr, L, m->label, x, y, q[i][0], q[i][1], 5, 3))
                 continue;
             double c = across ? fabs(q[i][0] * dx + q[i][1] * dy) / (d * sqrt(2.0)) : 0.0;
             if (c < bc - 1e-9) {
@@ -544,6 +545,21 @@ static void start_label(cairo_t *cr, const rd_layout *L, const rd_mark *m,
     int sx = q[best][0], sy = q[best][1];
     text_at(cr, L->fs_tick, x + sx * 5 * u, y + sy * 3 * u, sx > 0 ? 0 : 1,
             sy < 0 ? 1 : 0, m->label, 1);
+}
+
+/* The label of a labelled point: up-right of it, or in the first other
+ * quadrant (up-left, down-right, down-left) where it stays in the plot. */
+static void point_label(cairo_t *cr, const rd_layout *L, const char *label, double x,
+                        double y)
+{
+    static const int q[4][2] = {{1, -1}, {-1, -1}, {1, 1}, {-1, 1}};
+    int k = 0;
+    while (k < 4 && !label_fits(cr, L, label, x, y, q[k][0], q[k][1], 4, 2))
+        k++;
+    if (k == 4)
+        k = 0;
+    text_at(cr, L->fs_tick, x + q[k][0] * 4 * L->u, y + q[k][1] * 2 * L->u,
+            q[k][0] > 0 ? 0 : 1, q[k][1] < 0 ? 1 : 0, label, 1);
 }
 
 /* Under the curves: event lines and every mark label, so that no label
@@ -580,7 +596,7 @@ static void draw_marks_under(cairo_t *cr, const rd_fig *f, const rd_layout *L)
             start_label(cr, L, m, x, y);
             break;
         case RD_MARK_POINT:
-            text_at(cr, L->fs_tick, x + 4 * u, y - 2 * u, 0, 1, m->label, 1);
+            point_label(cr, L, m->label, x, y);
             break;
         case RD_MARK_ARROW:
             rd_project(L, m->x2, m->y2, 0, &x2, &y2);
