@@ -63,7 +63,7 @@ int cmd_list(int argc, char **argv)
     for (size_t i = 0; i < n; i++) {
         const tl_problem *p = all[i];
         if (!json) {
-            printf("%-12s %-4s %-4s %s\n", p->id, p->section, p->kind, p->title);
+            printf("%-12s %-8s %-4s %s\n", p->id, p->section, p->kind, p->title);
             continue;
         }
         fputs(i ? ",\n {" : "{", stdout);
