@@ -3,36 +3,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "io/csv.h"
 #include "io/variants.h"
 
-#define MAX_FIELDS 64
-
-static char *trim(char *s)
-{
-    while (*s == ' ' || *s == '\t')
-        s++;
-    size_t n = strlen(s);
-    while (n && (s[n - 1] == ' ' || s[n - 1] == '\t' || s[n - 1] == '\r'))
-        s[--n] = '\0';
-    return s;
-}
-
-/* Splits line at commas into f[]; returns the count, or -1 if too many. */
-static int split(char *line, char **f)
-{
-    int n = 0;
-    for (;;) {
-        if (n == MAX_FIELDS)
-            return -1;
-        f[n++] = trim(line);
-        char *c = strchr(line, ',');
-        if (!c)
-            return n;
-        *c = '\0';
-        f[n - 1] = trim(f[n - 1]);
-        line = c + 1;
-    }
-}
+#define MAX_FIELDS TL_CSV_MAX_FIELDS
 
 /* "roll [deg]" -> "roll": the name part of a header cell. */
 static void cell_name(const char *cell, char *name, size_t len)
@@ -50,7 +24,7 @@ static tl_status map_header(char *line, const char *fname, const tl_column *cols
                             int *where, int *nfields, tl_error *err)
 {
     char *f[MAX_FIELDS];
-    if ((*nfields = split(line, f)) < 0)
+    if ((*nfields = tl_csv_split(line, f)) < 0)
         return tl_error_set(err, TL_EINVAL, "%s:1: header: more than %d columns", fname, MAX_FIELDS);
     for (size_t c = 0; c < ncols; c++) {
         where[c] = -1;
@@ -71,7 +45,7 @@ static tl_status parse_row(char *line, size_t lineno, const char *fname, const t
                            size_t ncols, const int *where, int nfields, double *row, tl_error *err)
 {
     char *f[MAX_FIELDS];
-    int n = split(line, f);
+    int n = tl_csv_split(line, f);
     if (n != nfields)
         return tl_error_set(err, TL_EINVAL, "%s:%zu: row: %d fields, the header has %d", fname,
                             lineno, n, nfields);
@@ -106,7 +80,7 @@ tl_status tl_table_parse(const char *text, size_t len, const char *fname,
         if (next)
             *next++ = '\0';
         lineno++;
-        if (*trim(line) == '\0' || line[0] == '#')
+        if (*tl_csv_trim(line) == '\0' || line[0] == '#')
             continue;
         if (nfields == 0) {
             if ((st = map_header(line, fname, cols, ncols, where, &nfields, err)) != TL_OK)

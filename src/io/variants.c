@@ -1,42 +1,26 @@
 #include "io/variants.h"
 
+#include "io/csv.h"
+
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#define MAX_FIELDS 64
+#define MAX_FIELDS TL_CSV_MAX_FIELDS
 #define MAX_VARIANTS 1000
 
-/* One CSV line split in place at commas (the data pack has no quoting). */
+/* One CSV line split in place at commas. */
 typedef struct csv_line {
     size_t n;
-    char *f[MAX_FIELDS];
+    char *f[TL_CSV_MAX_FIELDS];
 } csv_line;
 
 static int split_line(char *s, csv_line *out)
 {
-    out->n = 0;
-    for (;;) {
-        if (out->n == MAX_FIELDS)
-            return -1;
-        out->f[out->n++] = s;
-        char *c = strchr(s, ',');
-        if (!c)
-            return 0;
-        *c = '\0';
-        s = c + 1;
-    }
-}
-
-static char *trim(char *s)
-{
-    while (*s == ' ' || *s == '\t')
-        s++;
-    size_t n = strlen(s);
-    while (n && (s[n - 1] == ' ' || s[n - 1] == '\t' || s[n - 1] == '\r'))
-        s[--n] = '\0';
-    return s;
+    int n = tl_csv_split(s, out->f);
+    out->n = n < 0 ? 0 : (size_t)n;
+    return n < 0 ? -1 : 0;
 }
 
 /* Next line of the buffer: NUL-terminates it and advances *pos. */
@@ -68,7 +52,7 @@ static tl_status map_header(char *line, const char *fname, const tl_problem *p,
         return tl_error_set(err, TL_EINVAL, "%s:1: header: more than %d columns",
                             fname, MAX_FIELDS);
     for (size_t i = 0; i < h.n; i++)
-        h.f[i] = trim(h.f[i]);
+        h.f[i] = tl_csv_trim(h.f[i]);
     if (strcmp(h.f[0], "variant") != 0)
         return tl_error_set(err, TL_EINVAL,
                             "%s:1: %s: the first column must be \"variant\"",
@@ -103,16 +87,16 @@ static tl_status parse_row(char *line, size_t lineno, size_t expect_variant,
         return tl_error_set(err, TL_EINVAL, "%s:%zu: row: %zu fields, the header has %zu",
                             fname, lineno, r.n, hm->ncols);
     double v;
-    if (tl_parse_number(trim(r.f[0]), &v) != TL_OK || v != (double)expect_variant)
+    if (tl_parse_number(tl_csv_trim(r.f[0]), &v) != TL_OK || v != (double)expect_variant)
         return tl_error_set(err, TL_EINVAL,
                             "%s:%zu: variant: \"%s\" should be %zu (variants are numbered in order)",
-                            fname, lineno, trim(r.f[0]), expect_variant);
+                            fname, lineno, tl_csv_trim(r.f[0]), expect_variant);
     for (size_t k = 0; k < p->nparams; k++) {
         const tl_param_def *d = &p->params[k];
         vals[k] = d->def;
         if (hm->col_of_param[k] < 0)
             continue;
-        const char *cell = trim(r.f[hm->col_of_param[k]]);
+        const char *cell = tl_csv_trim(r.f[hm->col_of_param[k]]);
         if (strchr(cell, ',') || tl_parse_number(cell, &vals[k]) != TL_OK)
             return tl_error_set(err, TL_EINVAL, "%s:%zu: %s: \"%s\" is not a number",
                                 fname, lineno, d->column, cell);
