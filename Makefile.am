@@ -22,12 +22,15 @@ nobase_dist_pkgdata_DATA =
 
 # Every test speaks TAP, so the harness counts each check, not each program.
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
+# Check's per-case timeouts guard against hangs, not slowness: a loaded CI
+# runner or a sanitizer build gets three times as long.
 TESTS_ENVIRONMENT = TRAJLAB_DATA='$(abs_top_srcdir)/share'; export TRAJLAB_DATA; \
 	top_srcdir='$(abs_top_srcdir)'; export top_srcdir; \
 	top_builddir='$(abs_top_builddir)'; export top_builddir; \
 	CK_TAP_LOG_FILE_NAME=-; export CK_TAP_LOG_FILE_NAME; \
 	LSAN_OPTIONS='suppressions=$(abs_top_srcdir)/tests/lsan.supp:print_suppressions=0'; export LSAN_OPTIONS; \
-	LC_ALL=C.UTF-8; export LC_ALL;
+	LC_ALL=C.UTF-8; export LC_ALL; \
+	CK_TIMEOUT_MULTIPLIER=$${CK_TIMEOUT_MULTIPLIER:-3}; export CK_TIMEOUT_MULTIPLIER;
 
 TEST_LIBS = $(CHECK_LIBS)
 TEST_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)

@@ -31,9 +31,7 @@ ui_type 7
 ui_keys Enter
 ui_wait "variant 7 of 20" >/dev/null
 tm resize-window -t ui -x 120 -y 40
-ui_wait "Allowed" >/dev/null
-sleep 0.2
-if ui_wait "variant 7 of 20" && ui_screen_ok 40; then t_ok "a resize to 120 x 40 redraws the form for the new size"
+if ui_wait_layout 40 "variant 7 of 20"; then t_ok "a resize to 120 x 40 redraws the form for the new size"
 else t_not_ok "a resize to 120 x 40 redraws the form for the new size" "$(ui_dump)"; fi
 tm resize-window -t ui -x 60 -y 20
 ui_expect "below 80 x 24 the screen asks to enlarge the window" "enlarge the window"
@@ -41,7 +39,7 @@ if [ "$(wc -l <"$ui_tmp/screen")" -eq 20 ] && ! grep -q "F1 Help" "$ui_tmp/scree
     t_ok "the small window shows only the message"; else t_not_ok "the small window shows only the message" "$(ui_dump)"; fi
 tm resize-window -t ui -x 80 -y 24
 ui_gone "enlarge the window" >/dev/null
-if ui_wait "focal parameter  *25000" && ui_screen_ok 24; then t_ok "back at 80 x 24 the form is whole again"
+if ui_wait_layout 24 "focal parameter  *25000"; then t_ok "back at 80 x 24 the form is whole again"
 else t_not_ok "back at 80 x 24 the form is whole again" "$(ui_dump)"; fi
 
 # help for the current screen, from the key table
@@ -141,11 +139,11 @@ ui_keys Tab
 ui_wait "^\* .*longitude.* 100 " >/dev/null
 pid=$(ui_pid)
 tm kill-server
-n=100
+n=$((100 * ui_scale))
 while [ $n -gt 0 ] && ! grep -q "^set raan 100$" "$sf" 2>/dev/null; do sleep 0.05; n=$((n - 1)); done
 if grep -q "^set raan 100$" "$sf"; then t_ok "a hang-up of the terminal saves the edit"
 else t_not_ok "a hang-up of the terminal saves the edit" "$(cat "$sf")"; fi
-n=100
+n=$((100 * ui_scale))
 while [ $n -gt 0 ] && kill -0 "$pid" 2>/dev/null; do sleep 0.05; n=$((n - 1)); done
 if kill -0 "$pid" 2>/dev/null; then t_not_ok "trajlab exits after the hang-up"; kill -KILL "$pid"
 else t_ok "trajlab exits after the hang-up"; fi

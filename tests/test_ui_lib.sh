@@ -11,7 +11,9 @@ ui_sock="$ui_base-0"
 ui_lang=${ui_lang:-C.UTF-8}
 ui_env=${ui_env:-}
 ui_wrap=${ui_wrap:-}
-ui_scale=${ui_scale:-1}
+# Waits end as soon as the screen is right; the scale only bounds how long
+# a slow machine (a loaded CI runner, a sanitizer build) may take.
+ui_scale=${ui_scale:-3}
 unset TMUX
 mkdir -p "$ui_tmp/home" "$ui_tmp/work"
 ui_state="$ui_tmp/state"
@@ -157,12 +159,25 @@ ui_wait_exit() {
 }
 ui_pid() { ui_pane '#{pane_pid}'; }
 
-# ui_lines N: the pane has N rows and the key line is on the last one.
+# ui_screen_ok N: the pane has N rows, the title on the first and the key
+# line on the last.
 ui_screen_ok() {
     ui_grab
     [ "$(wc -l <"$ui_tmp/screen")" -eq "$1" ] &&
         head -n 1 "$ui_tmp/screen" | grep -q "^ trajlab " &&
         tail -n 1 "$ui_tmp/screen" | grep -q "^F1 Help"
+}
+
+# ui_wait_layout N PATTERN: 0 once the pane shows PATTERN laid out whole
+# for N rows (a redraw after a resize may be seen half done).
+ui_wait_layout() {
+    n=$(( 5 * 20 * ui_scale ))
+    while [ "$n" -gt 0 ]; do
+        ui_screen_ok "$1" && grep -q -- "$2" "$ui_tmp/screen" && return 0
+        sleep 0.05
+        n=$((n - 1))
+    done
+    return 1
 }
 
 # ui_png FILE: the file starts with the PNG signature.

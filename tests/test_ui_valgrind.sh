@@ -28,6 +28,30 @@ vg_check() {
     rm -f "$ui_tmp"/vg.*.log
 }
 
+# The batch run of the same lab first: it has no timing in it, so its
+# memcheck verdict holds on any machine. Its duration also tells whether
+# this machine runs valgrind fast enough for the interactive walk, whose
+# steps wait a bounded time for the screen: where valgrind is much slower
+# than usual (a loaded CI runner, a sandboxed kernel), the walk would fail
+# on time, not on memory, so it is skipped and says why.
+vg_t0=$(date +%s)
+if (cd "$ui_tmp/work" && TRAJLAB_DATA="$TRAJLAB_DATA" HOME="$ui_tmp/home" \
+        timeout 900 $ui_wrap "$tl" run groundtrack --variant 7 --out cli-out >/dev/null 2>&1) &&
+    ui_png "$ui_tmp/work/cli-out/groundtrack-v7-map.png"; then
+    t_ok "valgrind: the batch run writes the map"
+else
+    t_not_ok "valgrind: the batch run writes the map" "$(ls -la "$ui_tmp/work/cli-out" 2>&1)"
+fi
+vg_secs=$(( $(date +%s) - vg_t0 ))
+vg_check "the batch run"
+vg_budget=${TRAJLAB_VALGRIND_BUDGET:-20}
+if [ "$vg_secs" -gt "$vg_budget" ]; then
+    echo "ok $((t_n + 1)) # SKIP the interactive walk: valgrind took $vg_secs s for one batch run here (budget $vg_budget s)"
+    t_n=$((t_n + 1))
+    t_done
+    exit
+fi
+
 ui_walk "valgrind"
 vg_check "the walk"
 
