@@ -577,7 +577,7 @@ START_TEST(invalid_designs_are_refused)
     set(v, "lambda", 0.3); /* = muk1 */
     refused(v, "lambda = 0.3 must be less than muk1 = 0.3");
     set(v, "lambda", 0.4);
-    refused(v, "heavier than the whole first stage at burnout");
+    refused(v, "heavier than the whole vehicle at the end of the stage 1 burn");
     variant(v, 3);
     set(v, "n01", 1.0);
     refused(v, "cannot leave the pad");

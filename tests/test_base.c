@@ -2,6 +2,7 @@
  * every registered problem's descriptor. */
 #include "check_tap.h"
 
+#include <stdio.h>
 #include <string.h>
 
 #include "app/app.h"
@@ -112,6 +113,80 @@ START_TEST(set_edits_are_validated)
 }
 END_TEST
 
+/* A stand-in catalogue: the formats and words it knows, in "Russian". */
+static const char *toy_tr(const char *s)
+{
+    static const char *const pairs[][2] = {
+        {"%s = %.10g is out of range: allowed ", "%s = %.10g вне диапазона: допустимо "},
+        {", a whole number", ", целое число"},
+        {" (%s)", " (%s)"},
+        {"a count of whole things", "число целых вещей"},
+        {"deg", "град"},
+        {"%zu rows, %ld left, %d%% done, mark %c, %8.3f s", "%zu строк, осталось %ld, готово %d%%, метка %c, %8.3f с"},
+        /* a wrong translation: a string where the source has a number */
+        {"stage %d failed", "ступень %s отказала"},
+    };
+    for (size_t i = 0; i < sizeof pairs / sizeof pairs[0]; i++)
+        if (strcmp(s, pairs[i][0]) == 0)
+            return pairs[i][1];
+    return s;
+}
+
+START_TEST(messages_are_said_again_in_another_language)
+{
+    tl_error err;
+    char out[TL_MSG_MAX], want[TL_MSG_MAX];
+    /* every segment translated, the string arguments too */
+    ck_assert_int_eq(tl_param_check(&n_def, 2.5, &err), TL_EINVAL);
+    tl_msg_say(err.msg, &err.parts, toy_tr, out, sizeof out);
+    ck_assert_str_eq(out, "n = 2.5 вне диапазона: допустимо 1 <= n <= 10, целое число "
+                          "(число целых вещей)");
+    /* without a catalogue it is the text itself */
+    tl_msg_say(err.msg, &err.parts, NULL, out, sizeof out);
+    ck_assert_str_eq(out, err.msg);
+    /* the unit is an argument of its own */
+    static const tl_param_def i_def = {"i", "inclination", "i", "deg", 1.0, 10, 0, 180, 0,
+                                       NULL, NULL};
+    ck_assert_int_eq(tl_param_check(&i_def, 181, &err), TL_EINVAL);
+    tl_msg_say(err.msg, &err.parts, toy_tr, out, sizeof out);
+    ck_assert_str_eq(out, "i = 181 вне диапазона: допустимо 0 <= i <= 180 град");
+    /* each conversion formats as printf formats the translated format */
+    tl_error_set(&err, TL_EINVAL, "%zu rows, %ld left, %d%% done, mark %c, %8.3f s",
+                 (size_t)12, -3L, 40, 'x', 2.0 / 3.0);
+    snprintf(want, sizeof want, "%zu строк, осталось %ld, готово %d%%, метка %c, %8.3f с",
+             (size_t)12, -3L, 40, 'x', 2.0 / 3.0);
+    tl_msg_say(err.msg, &err.parts, toy_tr, out, sizeof out);
+    ck_assert_str_eq(out, want);
+    /* a translation whose conversions do not fit keeps the English */
+    tl_error_set(&err, TL_ESOLVER, "stage %d failed", 2);
+    tl_msg_say(err.msg, &err.parts, toy_tr, out, sizeof out);
+    ck_assert_str_eq(out, "stage 2 failed");
+    /* a format it cannot keep (a star width) is said as its text */
+    tl_error_set(&err, TL_ESOLVER, "width %*d", 5, 3);
+    ck_assert_int_lt(err.parts.nsegs, 0);
+    tl_msg_say(err.msg, &err.parts, toy_tr, out, sizeof out);
+    ck_assert_str_eq(out, "width     3");
+    /* string arguments longer than the store: the text, whole */
+    char longs[TL_MSG_MAX];
+    memset(longs, 'a', sizeof longs - 1);
+    longs[sizeof longs - 1] = '\0';
+    tl_error_set(&err, TL_ESOLVER, "%.5s: %s", "abcdefgh", longs);
+    ck_assert_int_lt(err.parts.nsegs, 0);
+    tl_msg_say(err.msg, &err.parts, toy_tr, out, sizeof out);
+    ck_assert_str_eq(out, err.msg);
+    ck_assert_uint_eq(strlen(out), TL_MSG_MAX - 1);
+    /* a failed result keeps the parts of the error it failed with */
+    tl_result r;
+    tl_result_init(&r);
+    ck_assert_int_eq(tl_param_check(&n_def, 0, &err), TL_EINVAL);
+    ck_assert_int_eq(tl_result_fail_error(&r, &err), TL_EINVAL);
+    tl_msg_say(r.message, &r.message_parts, toy_tr, out, sizeof out);
+    ck_assert_str_eq(out, "n = 0 вне диапазона: допустимо 1 <= n <= 10, целое число "
+                          "(число целых вещей)");
+    tl_result_free(&r);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("base");
@@ -121,6 +196,7 @@ static Suite *suite(void)
     tcase_add_test(tc, series_store_si_and_show_units);
     tcase_add_test(tc, every_problem_is_well_formed);
     tcase_add_test(tc, set_edits_are_validated);
+    tcase_add_test(tc, messages_are_said_again_in_another_language);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -145,6 +145,49 @@ if [ -w /dev/full ]; then
     "$tl" list >/dev/full 2>"$tmp/err"; st=$?
     [ "$st" -ne 0 ] && grep -q "write error" "$tmp/err" && t_ok "list > /dev/full fails" || t_not_ok "list > /dev/full fails" "status $st"
 fi
+# Russian: the same run said in the book's language, with the same numbers;
+# --json stays the same machine interface in every language
+export TRAJLAB_LOCALEDIR="$top_builddir/po"
+# Cyrillic in UTF-8: a lead byte 0xD0 or 0xD1 (no locale's ranges needed)
+cyr_re=$(printf '[\320\321]')
+cyr() { LC_ALL=C grep -q "$cyr_re" "$1"; }
+no_cyr_lines() { LC_ALL=C grep -v '^$' | LC_ALL=C grep -vc "$cyr_re"; }
+nums() { grep -o '[-0-9][0-9.e+-]*' "$1" | grep '[0-9]'; }
+run "$tl" --lang ru run groundtrack --set e=1.5
+[ "$st" -eq 2 ] && cyr "$tmp/err" && grep -q "e = 1\.5 .*0 <= e < 1" "$tmp/err" &&
+    t_ok "--lang ru: an out-of-range value is refused in Russian, with the value and the range" ||
+    t_not_ok "--lang ru: an out-of-range value is refused in Russian, with the value and the range" \
+        "status $st" "$(cat "$tmp/err")"
+run "$tl" --lang ru run groundtrack --set i=200
+grep -q "180 град" "$tmp/err" && t_ok "--lang ru: the range has its unit in Russian" ||
+    t_not_ok "--lang ru: the range has its unit in Russian" "$(cat "$tmp/err")"
+run "$tl" --lang ru run groundtrack --set i=x
+[ "$st" -eq 2 ] && cyr "$tmp/err" && grep -q '«x»\|"x"' "$tmp/err" &&
+    t_ok "--lang ru: a value that is not a number is refused in Russian" ||
+    t_not_ok "--lang ru: a value that is not a number is refused in Russian" "$(cat "$tmp/err")"
+run "$tl" run groundtrack --variant 7
+cp "$tmp/out" "$tmp/en"
+run "$tl" --lang ru run groundtrack --variant 7
+cp "$tmp/out" "$tmp/ru"
+if [ "$st" -eq 0 ] && grep -q "Расчет трассы" "$tmp/ru" && [ "$(grep -c . "$tmp/ru")" -eq "$(grep -c . "$tmp/en")" ] &&
+    [ "$(sed 1,2d "$tmp/ru" | no_cyr_lines)" -eq 0 ]; then
+    t_ok "--lang ru: the summary has the book's title and a Russian label on every line"
+else
+    t_not_ok "--lang ru: the summary has the book's title and a Russian label on every line" "$(cat "$tmp/ru")"
+fi
+nums "$tmp/en" >"$tmp/en.n"; nums "$tmp/ru" >"$tmp/ru.n"
+cmp -s "$tmp/en.n" "$tmp/ru.n" && t_ok "--lang ru: the summary has the same numbers as in English" ||
+    t_not_ok "--lang ru: the summary has the same numbers as in English" "$(diff "$tmp/en.n" "$tmp/ru.n")"
+run "$tl" run entry --variant 3 --json
+cp "$tmp/out" "$tmp/en.json"
+run "$tl" --lang ru run entry --variant 3 --json
+cmp -s "$tmp/en.json" "$tmp/out" && t_ok "--lang ru: --json is the same as in English" ||
+    t_not_ok "--lang ru: --json is the same as in English"
+run "$tl" --lang ru show entry --variant 3
+[ "$st" -eq 0 ] && [ "$(sed 1,4d "$tmp/out" | no_cyr_lines)" -eq 0 ] &&
+    t_ok "--lang ru: show labels every parameter in Russian" ||
+    t_not_ok "--lang ru: show labels every parameter in Russian" "$(cat "$tmp/out")"
+unset TRAJLAB_LOCALEDIR
 run "$tl"
 [ "$st" -eq 0 ] && t_ok "trajlab with no arguments does not fail" || t_not_ok "trajlab with no arguments does not fail" "status $st"
 t_done

@@ -16,6 +16,7 @@
  * this test fail.
  */
 #include "check_tap.h"
+#include "l10n_util.h"
 
 #include <locale.h>
 #include <stdio.h>
@@ -52,31 +53,6 @@ static void forget(void)
     for (size_t i = 0; i < nseen; i++)
         free(seen[i]);
     nseen = 0;
-}
-
-static int latin(char c)
-{
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
-}
-
-/* A word (or a unit made of letters) rather than a symbol: a run of two or
- * more ASCII Latin letters that is not a subscript (after '_': "n_max",
- * "T_w" are symbols). */
-static int needs_translation(const char *s)
-{
-    for (size_t i = 0; s[i];) {
-        if (!latin(s[i])) {
-            i++;
-            continue;
-        }
-        size_t j = i;
-        while (latin(s[j]))
-            j++;
-        if (j - i >= 2 && !(i > 0 && s[i - 1] == '_'))
-            return 1;
-        i = j;
-    }
-    return 0;
 }
 
 START_TEST(every_figure_word_is_translated)

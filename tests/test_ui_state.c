@@ -1,6 +1,7 @@
 /* The parts of the terminal interface that need no terminal: the session
  * state file (format, forgiving parser, path, atomic save), the form's
- * model (variants, validation with the reasons, edits, restore), the book's
+ * model (variants, validation with the reasons, edits, restore, the table
+ * input with its session line), the book's
  * table of contents over the registry, and the text helpers (widths,
  * fitting, wrapping, ASCII fallbacks). */
 #include "check_tap.h"
@@ -37,9 +38,11 @@ START_TEST(state_round_trips)
     a.set[0].value = 0.3;
     snprintf(a.set[1].name, sizeof a.set[1].name, "p");
     a.set[1].value = 1.0 / 3.0;
+    snprintf(a.table, sizeof a.table, "/home/student/task 4.4/roll.csv");
     snprintf(a.export_dir, sizeof a.export_dir, "/tmp/my report/out");
     snprintf(a.format, sizeof a.format, "svg");
     size_t n = ui_state_format(&a, buf, sizeof buf);
+    ck_assert(strstr(buf, "\ntable /home/student/task 4.4/roll.csv\n") != NULL);
     ck_assert_uint_lt(n, sizeof buf);
     ck_assert_uint_eq(n, strlen(buf));
     ui_state_init(&b);
@@ -49,7 +52,12 @@ START_TEST(state_round_trips)
     ck_assert_uint_eq(b.nset, 2);
     ck_assert_str_eq(b.set[1].name, "p");
     ck_assert(b.set[0].value == 0.3 && b.set[1].value == 1.0 / 3.0); /* exact */
+    ck_assert_str_eq(b.table, "/home/student/task 4.4/roll.csv"); /* spaces kept */
     ck_assert_str_eq(b.export_dir, "/tmp/my report/out");
+    /* no table: no table line */
+    a.table[0] = '\0';
+    ui_state_format(&a, buf, sizeof buf);
+    ck_assert(strstr(buf, "table") == NULL);
     ck_assert_str_eq(b.format, "svg");
 }
 END_TEST
@@ -91,6 +99,42 @@ START_TEST(state_parser_skips_damage)
     ck_assert(s.set[0].value == 0.25);
     ck_assert_str_eq(s.format, "png");
     ck_assert_str_eq(s.export_dir, "./trajlab-out/");
+}
+END_TEST
+
+START_TEST(state_table_goes_with_its_problem)
+{
+    const char *t = "trajlab-session 1\n"
+                    "table /before/any/problem.csv\n" /* no problem yet: skipped */
+                    "problem entry2d\n"
+                    "table \n"                        /* empty: skipped */
+                    "table /home/s/roll.csv\r\n"      /* CRLF: the CR is not the path's */
+                    "tablex /home/s/other.csv\n"      /* unknown key */
+                    "variant 3\n";
+    ui_state s;
+    ui_state_init(&s);
+    ck_assert_int_eq(ui_state_parse(t, strlen(t), &s), 3);
+    ck_assert_str_eq(s.problem, "entry2d");
+    ck_assert_str_eq(s.table, "/home/s/roll.csv");
+    ck_assert_uint_eq(s.variant, 3);
+    /* a later problem line starts afresh: the table was the other one's */
+    const char *u = "problem groundtrack\n";
+    ck_assert_int_eq(ui_state_parse(u, strlen(u), &s), 0);
+    ck_assert_str_eq(s.table, "");
+    /* a path too long for the state is skipped, not cut */
+    char big[UI_STATE_PATH_MAX + 64];
+    int n = snprintf(big, sizeof big, "problem entry2d\ntable /");
+    memset(big + n, 'a', UI_STATE_PATH_MAX);
+    big[n + UI_STATE_PATH_MAX] = '\n';
+    ui_state_init(&s);
+    ck_assert_int_eq(ui_state_parse(big, (size_t)n + UI_STATE_PATH_MAX + 1, &s), 1);
+    ck_assert_str_eq(s.table, "");
+    /* without a problem the state writes no table */
+    char buf[512];
+    ui_state_init(&s);
+    snprintf(s.table, sizeof s.table, "/x.csv");
+    ui_state_format(&s, buf, sizeof buf);
+    ck_assert(strstr(buf, "table") == NULL);
 }
 END_TEST
 
@@ -301,6 +345,120 @@ START_TEST(model_reports_a_damaged_table)
 }
 END_TEST
 
+static const tl_problem *e2d(void)
+{
+    return tl_problem_find("entry2d");
+}
+
+/* Writes text into dir/name; the path into path. */
+static void write_file(const char *dir, const char *name, const char *text, char *path,
+                       size_t len)
+{
+    snprintf(path, len, "%s/%s", dir, name);
+    FILE *f = fopen(path, "w");
+    ck_assert_ptr_nonnull(f);
+    fputs(text, f);
+    fclose(f);
+}
+
+START_TEST(model_loads_replaces_and_clears_a_table)
+{
+    char dir[] = "/tmp/test_ui_tableXXXXXX", good[600], other[600], bad[600], cmd[700];
+    ck_assert_ptr_nonnull(mkdtemp(dir));
+    write_file(dir, "roll.csv", "t [s],roll [deg]\n0,10\n100,20\n200,30\n", good, sizeof good);
+    write_file(dir, "two.csv", "roll,t\n45,0\n45,1000\n", other, sizeof other);
+    write_file(dir, "bad.csv", "t [s],gamma\n0,1\n", bad, sizeof bad);
+    ui_model m;
+    tl_error err;
+    ui_model_open(&m, e2d(), getenv("TRAJLAB_DATA"));
+    ck_assert_ptr_null(ui_model_table(&m));
+    ck_assert_str_eq(ui_model_table_name(&m), "");
+    ck_assert_msg(ui_model_load_table(&m, good, &err) == TL_OK, "%s", err.msg);
+    const tl_table *t = ui_model_table(&m);
+    ck_assert_ptr_nonnull(t);
+    ck_assert_uint_eq(t->nrows, 3);
+    ck_assert(t->data[2 * 2] == 200.0); /* t of the last row, SI */
+    ck_assert_str_eq(ui_model_table_name(&m), "roll.csv");
+    ck_assert_int_eq(m.table_path[0], '/'); /* absolute (the same as good but for links) */
+    unsigned first = m.table_serial;
+    ck_assert_uint_ne(first, 0);
+    /* a file that does not load: the reason, and the table in use stays */
+    ck_assert_int_ne(ui_model_load_table(&m, bad, &err), TL_OK);
+    ck_assert_msg(strstr(err.msg, "bad.csv:1: roll: missing column") != NULL, "%s", err.msg);
+    ck_assert_int_ne(ui_model_load_table(&m, "/nonexistent/roll.csv", &err), TL_OK);
+    ck_assert_msg(strstr(err.msg, "/nonexistent/roll.csv: ") != NULL, "%s", err.msg);
+    ck_assert_int_ne(ui_model_load_table(&m, dir, &err), TL_OK); /* a directory */
+    ck_assert_msg(strstr(err.msg, "not a regular file") != NULL, "%s", err.msg);
+    ck_assert_uint_eq(ui_model_table(&m)->nrows, 3);
+    ck_assert_uint_eq(m.table_serial, first);
+    /* another file replaces it (columns in any order); a reload is a new table */
+    ck_assert_int_eq(ui_model_load_table(&m, other, &err), TL_OK);
+    ck_assert_uint_eq(ui_model_table(&m)->nrows, 2);
+    ck_assert_str_eq(ui_model_table_name(&m), "two.csv");
+    ck_assert_uint_ne(m.table_serial, first);
+    ui_model_clear_table(&m);
+    ck_assert_ptr_null(ui_model_table(&m));
+    ck_assert_str_eq(m.table_path, "");
+    ck_assert_uint_eq(m.table_serial, 0);
+    ui_model_close(&m);
+    /* a problem without a table input refuses one */
+    ui_model_open(&m, gt(), getenv("TRAJLAB_DATA"));
+    ck_assert_int_eq(ui_model_load_table(&m, good, &err), TL_EINVAL);
+    ck_assert_str_eq(err.msg, "groundtrack takes no table input");
+    ui_model_close(&m);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    ck_assert_int_eq(system(cmd), 0);
+}
+END_TEST
+
+START_TEST(model_keeps_the_table_in_the_session)
+{
+    char dir[] = "/tmp/test_ui_tableXXXXXX", good[600], cwd[600], cmd[700], buf[4096];
+    ck_assert_ptr_nonnull(mkdtemp(dir));
+    write_file(dir, "roll.csv", "t [s],roll [deg]\n0,10\n100,20\n", good, sizeof good);
+    ui_model m, r;
+    ui_state s, back;
+    tl_error err;
+    /* a relative path is read from the working directory, kept absolute */
+    ck_assert_ptr_nonnull(getcwd(cwd, sizeof cwd));
+    ck_assert_int_eq(chdir(dir), 0);
+    ui_model_open(&m, e2d(), getenv("TRAJLAB_DATA"));
+    tl_status st = ui_model_load_table(&m, "roll.csv", &err);
+    ck_assert_int_eq(chdir(cwd), 0);
+    ck_assert_msg(st == TL_OK, "%s", err.msg);
+    ck_assert_int_eq(m.table_path[0], '/');
+    ck_assert_str_eq(ui_model_table_name(&m), "roll.csv");
+    ui_state_init(&s);
+    ui_model_save(&m, &s);
+    ck_assert_str_eq(s.table, m.table_path);
+    /* the round trip through the file text */
+    size_t n = ui_state_format(&s, buf, sizeof buf);
+    ui_state_init(&back);
+    ck_assert_int_eq(ui_state_parse(buf, n, &back), 0);
+    ck_assert_str_eq(back.table, m.table_path);
+    ui_model_open(&r, e2d(), getenv("TRAJLAB_DATA"));
+    ui_model_restore(&r, &back);
+    ck_assert_int_eq(ui_model_restore_table(&r, &back, &err), TL_OK);
+    ck_assert_uint_eq(ui_model_table(&r)->nrows, 2);
+    /* the file has gone: the restore says why and nothing is in use */
+    snprintf(cmd, sizeof cmd, "rm -f '%s'", good);
+    ck_assert_int_eq(system(cmd), 0);
+    ck_assert_int_ne(ui_model_restore_table(&r, &back, &err), TL_OK);
+    ck_assert_msg(strstr(err.msg, "roll.csv: No such file") != NULL, "%s", err.msg);
+    ck_assert_ptr_null(ui_model_table(&r));
+    ui_model_save(&r, &s);
+    ck_assert_str_eq(s.table, "");
+    /* another problem's state brings no table */
+    snprintf(back.problem, sizeof back.problem, "entry");
+    ck_assert_int_eq(ui_model_restore_table(&r, &back, &err), TL_OK);
+    ck_assert_ptr_null(ui_model_table(&r));
+    ui_model_close(&m);
+    ui_model_close(&r);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    ck_assert_int_eq(system(cmd), 0);
+}
+END_TEST
+
 /* ---- the book --------------------------------------------------------- */
 
 START_TEST(book_has_five_chapters_and_every_problem_a_place)
@@ -444,6 +602,7 @@ static Suite *suite(void)
     tcase_add_test(st, state_round_trips);
     tcase_add_test(st, state_format_measures_like_snprintf);
     tcase_add_test(st, state_parser_skips_damage);
+    tcase_add_test(st, state_table_goes_with_its_problem);
     tcase_add_test(st, state_parser_survives_every_byte_mutation);
     tcase_add_test(st, state_path_follows_xdg);
     tcase_add_test(st, state_saves_atomically_and_loads);
@@ -454,6 +613,8 @@ static Suite *suite(void)
     tcase_add_test(mo, model_runs_the_problems_own_check);
     tcase_add_test(mo, model_saves_and_restores_edits);
     tcase_add_test(mo, model_reports_a_damaged_table);
+    tcase_add_test(mo, model_loads_replaces_and_clears_a_table);
+    tcase_add_test(mo, model_keeps_the_table_in_the_session);
     suite_add_tcase(s, mo);
     TCase *bk = tcase_create("book");
     tcase_add_test(bk, book_has_five_chapters_and_every_problem_a_place);

@@ -12,6 +12,7 @@
 
 #include <libintl.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include <unistd.h>
 
@@ -50,4 +51,32 @@ const char *tl_app_tr(const char *s)
         tl_app_lang_init();
     /* dgettext("") would give the catalogue's header */
     return s && s[0] ? dgettext(DOMAIN, s) : s;
+}
+
+const char *tl_app_say_error(const tl_error *err, char *buf, size_t len)
+{
+    tl_msg_say(err->msg, &err->parts, tl_app_tr, buf, len);
+    return buf;
+}
+
+const char *tl_app_say_result(const tl_result *res, char *buf, size_t len)
+{
+    tl_msg_say(res->message, &res->message_parts, tl_app_tr, buf, len);
+    return buf;
+}
+
+void tl_app_range_text(const tl_param_def *def, char *buf, size_t len)
+{
+    tl_param_range_text_in(def, tl_app_tr(def->unit), buf, len);
+}
+
+int tl_app_lang_ru(void)
+{
+    /* TRANSLATORS: the language code of this catalogue ("ru") */
+    return strcmp(tl_app_tr("trajlab-language"), "ru") == 0;
+}
+
+const char *tl_app_problem_title(const tl_problem *p)
+{
+    return tl_app_lang_ru() && p->title_ru && p->title_ru[0] ? p->title_ru : tl_app_tr(p->title);
 }

@@ -80,16 +80,26 @@ tl_status tl_app_set(const tl_problem *p, double *shown, const char *assignment,
                             name, p->id, known);
     }
     double v;
-    if (tl_parse_number(eq + 1, &v) != TL_OK) {
-        char range[96];
-        tl_param_range_text(&p->params[k], range, sizeof range);
-        return tl_error_set(err, TL_EINVAL, "%s = \"%s\" is not a number: allowed %s",
-                            name, eq + 1, range);
-    }
-    if (tl_param_check(&p->params[k], v, err) != TL_OK)
+    if (tl_app_parse_value(&p->params[k], eq + 1, &v, err) != TL_OK)
         return TL_EINVAL;
     shown[k] = v;
     return TL_OK;
+}
+
+tl_status tl_app_parse_value(const tl_param_def *d, const char *text, double *v,
+                             tl_error *err)
+{
+    if (!text[0]) {
+        tl_error_set(err, TL_EINVAL, "%s: enter a value: allowed ", d->name);
+        tl_error_add_range(err, d);
+        return TL_EINVAL;
+    }
+    if (tl_parse_number(text, v) != TL_OK) {
+        tl_error_set(err, TL_EINVAL, "%s = \"%s\" is not a number: allowed ", d->name, text);
+        tl_error_add_range(err, d);
+        return TL_EINVAL;
+    }
+    return tl_param_check(d, *v, err);
 }
 
 void tl_app_basename(const tl_problem *p, size_t n, char *buf, size_t len)

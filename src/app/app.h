@@ -23,6 +23,12 @@ tl_status tl_app_values(const tl_problem *p, const tl_variants *v, size_t n,
 tl_status tl_app_set(const tl_problem *p, double *shown, const char *assignment,
                      tl_error *err);
 
+/* Reads text as a value of d (shown units): a plain decimal in range.
+ * An empty text, a non-number and an out-of-range value each get their
+ * own message naming the field, the text and the allowed range. */
+tl_status tl_app_parse_value(const tl_param_def *d, const char *text, double *v,
+                             tl_error *err);
+
 /* The base of exported file names: "<id>-v<N>", or "<id>-custom" for n == 0. */
 void tl_app_basename(const tl_problem *p, size_t n, char *buf, size_t len);
 
@@ -49,5 +55,20 @@ void tl_app_lang_init(void);
  * empty); binds the catalogue first if tl_app_lang_init() was not called.
  * The figures' translate hook. */
 const char *tl_app_tr(const char *s);
+
+/* The message of err (or of a failed result) in the catalogue's language:
+ * the engine's formats translated, the same arguments (tl_msg_say).
+ * Returns buf. */
+const char *tl_app_say_error(const tl_error *err, char *buf, size_t len);
+const char *tl_app_say_result(const tl_result *res, char *buf, size_t len);
+
+/* The catalogue is Russian (LANGUAGE=ru or a Russian locale, UTF-8). */
+int tl_app_lang_ru(void);
+/* The problem's title in the catalogue's language: the book's own Russian
+ * title under Russian. */
+const char *tl_app_problem_title(const tl_problem *p);
+
+/* The allowed range of a parameter with its unit translated. */
+void tl_app_range_text(const tl_param_def *def, char *buf, size_t len);
 
 #endif

@@ -2,6 +2,7 @@
 #ifndef TL_CLI_H
 #define TL_CLI_H
 
+#include "app/app.h"
 #include "engine/problem.h"
 #include "io/variants.h"
 
@@ -20,7 +21,11 @@ int cmd_variants(int argc, char **argv);
 int cmd_show(int argc, char **argv);
 int cmd_run(int argc, char **argv);
 
-/* Prints "trajlab: message" to stderr and returns status. */
+/* The catalogue's translation (the language of --lang or the locale). */
+#define _(s) tl_app_tr(s)
+
+/* Prints "trajlab: message" to stderr, in the user's language where the
+ * catalogue has the format, and returns status. */
 int cli_fail(int status, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 2, 3)))
@@ -37,6 +42,10 @@ int cli_variants(const tl_problem *p, tl_variants *v);
 /* Parses a variant number; prints an error and returns -1 if it is not a
  * positive whole number. */
 long cli_variant_number(const char *text);
+
+/* Prints s left-aligned in width columns: counts characters, not bytes,
+ * so UTF-8 labels (ω_e·T, φ) and Russian words line up. */
+void cli_print_padded(const char *s, int width);
 
 /* Reports unknown options and missing arguments the getopt way. */
 int cli_usage_error(const char *cmd);

@@ -41,8 +41,10 @@ static int info_args(int argc, char **argv, const char *cmd, int want_id, int *j
     }
     int rest = argc - optind;
     if (rest != (want_id ? 1 : 0)) {
-        cli_fail(EXIT_USAGE, want_id ? "%s: expected one problem ID" : "%s: no arguments expected",
-                 cmd);
+        if (want_id)
+            cli_fail(EXIT_USAGE, "%s: expected one problem ID", cmd);
+        else
+            cli_fail(EXIT_USAGE, "%s: no arguments expected", cmd);
         cli_usage_error(cmd);
         return -1;
     }
@@ -63,7 +65,8 @@ int cmd_list(int argc, char **argv)
     for (size_t i = 0; i < n; i++) {
         const tl_problem *p = all[i];
         if (!json) {
-            printf("%-12s %-8s %-4s %s\n", p->id, p->section, p->kind, p->title);
+            printf("%-12s %-8s %-4s %s\n", p->id, p->section, p->kind,
+                   tl_app_problem_title(p));
             continue;
         }
         fputs(i ? ",\n {" : "{", stdout);
@@ -84,7 +87,7 @@ int cmd_list(int argc, char **argv)
 
 static void print_variants_text(const tl_problem *p, const tl_variants *v)
 {
-    printf("%-7s", "variant");
+    printf("%-7s", _("variant"));
     for (size_t k = 0; k < p->nparams; k++)
         if (p->params[k].column)
             printf(" %10s", p->params[k].name);
@@ -129,7 +132,7 @@ int cmd_variants(int argc, char **argv)
     if (!p || cli_variants(p, &v) != 0)
         return EXIT_USAGE;
     if (v.count == 0)
-        printf(json ? "[]\n" : "%s has no variant table\n", p->id);
+        json ? (void)printf("[]\n") : (void)printf(_("%s has no variant table\n"), p->id);
     else if (json)
         print_variants_json(p, &v);
     else
@@ -140,16 +143,19 @@ int cmd_variants(int argc, char **argv)
 
 static void show_text(const tl_problem *p, long n, const double *shown)
 {
-    printf("%s (section %s, %s): %s\n%s\n", p->id, p->section, p->kind, p->title, p->about);
-    printf(n ? "Variant %ld.\n\n" : "Default values.\n\n", n);
+    printf(_("%s (section %s, %s): %s\n%s\n"), p->id, p->section, _(p->kind),
+           tl_app_problem_title(p), _(p->about));
+    n ? (void)printf(_("Variant %ld.\n\n"), n) : (void)printf("%s", _("Default values.\n\n"));
     for (size_t k = 0; k < p->nparams; k++) {
         const tl_param_def *d = &p->params[k];
-        char range[96];
-        tl_param_range_text(d, range, sizeof range);
-        printf("  %-8s %-12.10g %-4s %s (%s)\n", d->name, shown[k], d->unit, d->label, range);
+        char range[128];
+        tl_app_range_text(d, range, sizeof range);
+        printf("  %-8s %-12.10g ", d->name, shown[k]);
+        cli_print_padded(_(d->unit), 4);
+        printf(" %s (%s)\n", _(d->label), range);
     }
     if (p->table_about)
-        printf("\nTable input (run --table FILE): %s\n", p->table_about);
+        printf(_("\nTable input (run --table FILE): %s\n"), _(p->table_about));
 }
 
 static void show_json(const tl_problem *p, long n, const double *shown)
@@ -196,7 +202,10 @@ int cmd_show(int argc, char **argv)
     tl_error err;
     int st = EXIT_OK;
     if (tl_app_values(p, &v, (size_t)n, shown, &err) != TL_OK)
-        st = cli_fail(EXIT_USAGE, "%s", err.msg);
+    {
+        char said[TL_MSG_MAX];
+        st = cli_fail(EXIT_USAGE, "%s", tl_app_say_error(&err, said, sizeof said));
+    }
     else if (json)
         show_json(p, n, shown);
     else

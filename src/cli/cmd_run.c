@@ -104,45 +104,33 @@ static void print_value(FILE *f, const tl_summary_item *it, int json)
     if (it->kind == TL_VAL_NUMBER)
         json ? json_num(f, it->value / it->scale) : (void)fprintf(f, "%.10g", it->value / it->scale);
     else if (it->kind == TL_VAL_BOOL)
-        fputs(it->value != 0.0 ? (json ? "true" : "yes") : (json ? "false" : "no"), f);
+        fputs(it->value != 0.0 ? (json ? "true" : _("yes")) : (json ? "false" : _("no")), f);
     else
-        json ? json_str(f, it->text) : (void)fputs(it->text ? it->text : "", f);
-}
-
-/* Prints s left-aligned in width columns: counts characters, not bytes,
- * so UTF-8 labels (ω_e·T, φ) line up. */
-static void print_padded(const char *s, int width)
-{
-    int n = 0;
-    for (const unsigned char *p = (const unsigned char *)s; *p; p++)
-        n += (*p & 0xC0) != 0x80;
-    fputs(s, stdout);
-    for (; n < width; n++)
-        fputc(' ', stdout);
+        json ? json_str(f, it->text) : (void)fputs(it->text ? _(it->text) : "", f);
 }
 
 static void print_text(const tl_problem *p, long n, const tl_result *res,
                        const tl_export_list *files)
 {
     if (n)
-        printf("%s, variant %ld: %s\n", p->id, n, p->title);
+        printf(_("%s, variant %ld: %s\n"), p->id, n, tl_app_problem_title(p));
     else
-        printf("%s, default values: %s\n", p->id, p->title);
+        printf(_("%s, default values: %s\n"), p->id, tl_app_problem_title(p));
     if (res->status != TL_OK)
         return;
     if (res->method)
-        printf("method: %s\n", res->method);
+        printf(_("method: %s\n"), _(res->method));
     for (size_t i = 0; i < res->nsummary; i++) {
         const tl_summary_item *it = &res->summary[i];
         fputs("  ", stdout);
-        print_padded(it->label, 44);
+        cli_print_padded(_(it->label), 44);
         fputc(' ', stdout);
         print_value(stdout, it, 0);
         printf("%s%s\n", it->kind == TL_VAL_NUMBER && it->unit[0] ? " " : "",
-               it->kind == TL_VAL_NUMBER ? it->unit : "");
+               it->kind == TL_VAL_NUMBER ? _(it->unit) : "");
     }
     for (size_t i = 0; i < files->count; i++)
-        printf("wrote %s\n", files->paths[i]);
+        printf(_("wrote %s\n"), files->paths[i]);
 }
 
 static void print_json(const tl_problem *p, long n, const double *shown,
@@ -201,7 +189,10 @@ static int build_values(const tl_problem *p, run_args *a, double *shown)
     for (size_t i = 0; st == TL_OK && i < a->nsets; i++)
         st = tl_app_set(p, shown, a->sets[i], &err);
     if (st != TL_OK)
-        return cli_fail(-1, "%s", err.msg);
+    {
+        char said[TL_MSG_MAX];
+        return cli_fail(-1, "%s", tl_app_say_error(&err, said, sizeof said));
+    }
     return 0;
 }
 
@@ -229,7 +220,10 @@ int cmd_run(int argc, char **argv)
         if (!p->table_cols)
             return cli_fail(EXIT_USAGE, "--table: %s takes no table input", p->id);
         if (tl_table_load(a.table, p->table_cols, p->ntable_cols, &table, &err) != TL_OK)
-            return cli_fail(EXIT_USAGE, "%s", err.msg);
+        {
+            char said[TL_MSG_MAX];
+            return cli_fail(EXIT_USAGE, "%s", tl_app_say_error(&err, said, sizeof said));
+        }
         opts.table = &table;
     }
     tl_result res;
@@ -240,14 +234,16 @@ int cmd_run(int argc, char **argv)
         tl_error err;
         st = tl_app_export(p, &res, (size_t)a.variant, shown, a.out, a.format, &files, &err);
         if (st != TL_OK)
-            tl_result_fail(&res, st, "%s", err.msg);
+            tl_result_fail_error(&res, &err);
     }
     if (a.json)
         print_json(p, a.variant, shown, &res, &files);
     else
         print_text(p, a.variant, &res, &files);
-    if (st != TL_OK)
-        cli_fail(0, "%s", res.message);
+    if (st != TL_OK) {
+        char said[TL_MSG_MAX];
+        cli_fail(0, "%s", tl_app_say_result(&res, said, sizeof said));
+    }
     tl_result_free(&res);
     tl_table_free(&table);
     return exit_status(st);

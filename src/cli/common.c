@@ -24,10 +24,21 @@ int cli_variants(const tl_problem *p, tl_variants *v)
 {
     tl_error err;
     if (tl_variants_load(tl_datadir(), p, v, &err) != TL_OK) {
-        cli_fail(EXIT_USAGE, "%s", err.msg);
+        char said[TL_MSG_MAX];
+        cli_fail(EXIT_USAGE, "%s", tl_app_say_error(&err, said, sizeof said));
         return -1;
     }
     return 0;
+}
+
+void cli_print_padded(const char *s, int width)
+{
+    int n = 0;
+    for (const unsigned char *p = (const unsigned char *)s; *p; p++)
+        n += (*p & 0xC0) != 0x80;
+    fputs(s, stdout);
+    for (; n < width; n++)
+        fputc(' ', stdout);
 }
 
 long cli_variant_number(const char *text)

@@ -28,12 +28,14 @@ static const cli_cmd commands[] = {
 
 int cli_fail(int status, const char *fmt, ...)
 {
+    char text[1024], said[1024];
+    tl_msg_parts parts;
     va_list ap;
     va_start(ap, fmt);
-    fputs("trajlab: ", stderr);
-    vfprintf(stderr, fmt, ap);
-    fputc('\n', stderr);
+    tl_msg_vset(text, sizeof text, &parts, fmt, ap);
     va_end(ap);
+    tl_msg_say(text, &parts, tl_app_tr, said, sizeof said);
+    fprintf(stderr, "trajlab: %s\n", said);
     return status;
 }
 

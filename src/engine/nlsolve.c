@@ -627,7 +627,7 @@ static tl_status newton_solve(nl_run *k, double *x, tl_nl_report *rep)
         return TL_OK;
     }
     set_reason(rep, stop);
-    return fail_noconv(k, "Newton", x, rep);
+    return fail_noconv(k, TL_N_("Newton"), x, rep);
 }
 
 /* ------------------------------------------------------------------ */

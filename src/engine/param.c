@@ -7,15 +7,30 @@
 
 void tl_param_range_text(const tl_param_def *def, char *buf, size_t len)
 {
+    tl_param_range_text_in(def, def->unit, buf, len);
+}
+
+void tl_param_range_text_in(const tl_param_def *def, const char *unit, char *buf, size_t len)
+{
     const char *lo = (def->flags & TL_P_MIN_OPEN) ? "<" : "<=";
     const char *hi = (def->flags & TL_P_MAX_OPEN) ? "<" : "<=";
     snprintf(buf, len, "%.10g %s %s %s %.10g%s%s", def->min, lo, def->name, hi,
-             def->max, def->unit[0] ? " " : "", def->unit);
+             def->max, unit[0] ? " " : "", unit);
+}
+
+void tl_error_add_range(tl_error *err, const tl_param_def *def)
+{
+    /* the range and its unit are clauses of their own, so the unit is
+       translated and the rest needs no catalogue entry */
+    const char *lo = (def->flags & TL_P_MIN_OPEN) ? "<" : "<=";
+    const char *hi = (def->flags & TL_P_MAX_OPEN) ? "<" : "<=";
+    tl_error_add(err, "%.10g %s %s %s %.10g", def->min, lo, def->name, hi, def->max);
+    if (def->unit[0])
+        tl_error_add(err, " %s", def->unit);
 }
 
 tl_status tl_param_check(const tl_param_def *def, double v, tl_error *err)
 {
-    char range[96];
     int ok = isfinite(v);
     if (ok)
         ok = (def->flags & TL_P_MIN_OPEN) ? v > def->min : v >= def->min;
@@ -25,11 +40,13 @@ tl_status tl_param_check(const tl_param_def *def, double v, tl_error *err)
         ok = v == floor(v);
     if (ok)
         return TL_OK;
-    tl_param_range_text(def, range, sizeof range);
-    return tl_error_set(err, TL_EINVAL, "%s = %.10g is out of range: allowed %s%s%s%s%s",
-                        def->name, v, range,
-                        (def->flags & TL_P_INTEGER) ? ", a whole number" : "",
-                        def->why ? " (" : "", def->why ? def->why : "", def->why ? ")" : "");
+    tl_error_set(err, TL_EINVAL, "%s = %.10g is out of range: allowed ", def->name, v);
+    tl_error_add_range(err, def);
+    if (def->flags & TL_P_INTEGER)
+        tl_error_add(err, ", a whole number");
+    if (def->why)
+        tl_error_add(err, " (%s)", def->why);
+    return TL_EINVAL;
 }
 
 tl_status tl_params_to_si(const tl_param_def *defs, size_t n,

@@ -40,8 +40,13 @@ typedef struct tl_param_def {
  * reads: "e = 1.5 is out of range: allowed 0 <= e < 1". */
 tl_status tl_param_check(const tl_param_def *def, double shown, tl_error *err);
 
+/* Appends "MIN <= name <= MAX unit" (the allowed range) to err's message. */
+void tl_error_add_range(tl_error *err, const tl_param_def *def);
+
 /* Writes "0 <= e < 1" (the allowed range) into buf. */
 void tl_param_range_text(const tl_param_def *def, char *buf, size_t len);
+/* The same with the unit as given (the edge passes the translated one). */
+void tl_param_range_text_in(const tl_param_def *def, const char *unit, char *buf, size_t len);
 
 /* Checks all values, then converts shown -> SI. */
 tl_status tl_params_to_si(const tl_param_def *defs, size_t n,

@@ -61,7 +61,7 @@ tl_status tl_problem_run(const tl_problem *p, const double *shown,
                               p->id, opts->table->ncols, p->ntable_cols);
     if (tl_params_to_si(p->params, p->nparams, shown, si, &err) != TL_OK ||
         (p->check && p->check(si, &err) != TL_OK))
-        return tl_result_fail(res, err.code, "%s", err.msg);
+        return tl_result_fail_error(res, &err);
     res->status = TL_OK;
     tl_status st = p->run(si, opts, res);
     if (st != TL_OK && res->status == TL_OK)

@@ -94,7 +94,15 @@ tl_status tl_result_fail(tl_result *r, tl_status code, const char *fmt, ...)
     va_list ap;
     va_start(ap, fmt);
     r->status = code;
-    vsnprintf(r->message, sizeof r->message, fmt, ap);
+    tl_msg_vset(r->message, sizeof r->message, &r->message_parts, fmt, ap);
     va_end(ap);
     return code;
+}
+
+tl_status tl_result_fail_error(tl_result *r, const tl_error *err)
+{
+    r->status = err->code;
+    memcpy(r->message, err->msg, sizeof r->message);
+    r->message_parts = err->parts;
+    return err->code;
 }

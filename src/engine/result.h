@@ -36,6 +36,7 @@ typedef struct tl_result {
     size_t nseries;
     tl_series *series[TL_MAX_SERIES]; /* series[0] is the main table */
     tl_series *history;               /* iteration history, or NULL */
+    tl_msg_parts message_parts;       /* message as formats and arguments */
 } tl_result;
 
 void tl_result_init(tl_result *r);
@@ -58,6 +59,9 @@ tl_status tl_result_fail(tl_result *r, tl_status code, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)))
 #endif
     ;
+
+/* Fails r with the code and the whole message (text and parts) of err. */
+tl_status tl_result_fail_error(tl_result *r, const tl_error *err);
 
 const tl_summary_item *tl_result_find(const tl_result *r, const char *name);
 tl_series *tl_result_series(const tl_result *r, const char *name);

@@ -154,7 +154,7 @@ void ui_draw_status(ui *u)
 
 const char *ui_problem_title(const tl_problem *p)
 {
-    return ui_lang_ru() && p->title_ru && p->title_ru[0] ? p->title_ru : _(p->title);
+    return tl_app_problem_title(p);
 }
 
 const char *ui_chapter_title(const ui_chapter *ch)

@@ -194,12 +194,12 @@ static void draw_row(ui *u, form_priv *f, size_t i, int y)
     ui_put(u, stdscr, y, 2, SYM_W, d->symbol[0] ? d->symbol : d->name, UI_R_TITLE);
     ui_put(u, stdscr, y, 2 + SYM_W + 1, f->label_w, _(d->label),
            edited ? UI_R_EDITED : UI_R_NORMAL);
-    ui_put(u, stdscr, y, f->field_x + FIELD_W + 1, UNIT_W, d->unit, UI_R_NORMAL);
+    ui_put(u, stdscr, y, f->field_x + FIELD_W + 1, UNIT_W, _(d->unit), UI_R_NORMAL);
     if (bad) {
         ui_put(u, stdscr, y, f->info_x, f->info_w, short_reason(u, u->m.err[i], f->info_w),
                UI_R_ERROR);
     } else {
-        tl_param_range_text(d, range, sizeof range);
+        tl_app_range_text(d, range, sizeof range);
         ui_put(u, stdscr, y, f->info_x, f->info_w, range, UI_R_DIM);
     }
     set_field_back(f->fields[i], ui_attr(u, field_role(u, i, i == f->cur)));
@@ -223,7 +223,7 @@ static void draw_status(ui *u, form_priv *f)
         ui_put(u, stdscr, LINES - 2, 0, COLS, u->m.cross, UI_R_ERROR);
         return;
     }
-    tl_param_range_text(d, range, sizeof range);
+    tl_app_range_text(d, range, sizeof range);
     snprintf(line, sizeof line, "%s: %s; %s %s", d->name, _(d->label), _("allowed"), range);
     ui_put(u, stdscr, LINES - 2, 0, COLS, line, UI_R_NORMAL);
 }
@@ -246,9 +246,12 @@ static void draw_info(ui *u)
 static void form_draw(ui *u)
 {
     form_priv *f = priv(u);
-    char where[256];
-    snprintf(where, sizeof where, "%s %s  >  %s", ui_problem_kind(u->m.p), u->m.p->section,
-             _("parameters"));
+    char where[256], table[128];
+    /* the header names the table in use: the student sees which roll
+     * program the next run takes */
+    ui_table_text(&u->m, table, sizeof table);
+    snprintf(where, sizeof where, "%s %s  >  %s%s%s", ui_problem_kind(u->m.p), u->m.p->section,
+             _("parameters"), table[0] ? "  |  " : "", table);
     ui_draw_header(u, where);
     draw_info(u);
     if (!f || !f->form)
@@ -320,6 +323,13 @@ static int form_key(ui *u, ui_action a, const ui_key *k)
     case ACT_CLEAR: form_driver(f->form, REQ_CLR_FIELD); f->fresh = 0; break;
     case ACT_METHOD:
         u->method = u->method == TL_METHOD_BOOK ? TL_METHOD_ACCURATE : TL_METHOD_BOOK;
+        break;
+    case ACT_TABLE:
+        commit(u);
+        if (u->m.p->table_cols)
+            ui_push(u, &ui_screen_table);
+        else
+            ui_msg(u, "%s", _("This problem takes no table input."));
         break;
     case ACT_RESULTS:
         commit(u);

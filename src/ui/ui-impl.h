@@ -40,7 +40,7 @@ const char *ui_tr(const char *s);
 
 enum ui_index {
     UI_I_MENU, UI_I_PROBLEM, UI_I_FORM, UI_I_RUN, UI_I_RESULTS,
-    UI_I_PREVIEW, UI_I_EXPORT, UI_I_HELP, UI_I_SMALL, UI_NSCREENS
+    UI_I_PREVIEW, UI_I_EXPORT, UI_I_TABLE, UI_I_HELP, UI_I_SMALL, UI_NSCREENS
 };
 
 enum {
@@ -51,6 +51,7 @@ enum {
     UI_S_RESULTS = 1u << UI_I_RESULTS,
     UI_S_PREVIEW = 1u << UI_I_PREVIEW,
     UI_S_EXPORT = 1u << UI_I_EXPORT,
+    UI_S_TABLE = 1u << UI_I_TABLE,
     UI_S_HELP = 1u << UI_I_HELP,
     UI_S_SMALL = 1u << UI_I_SMALL,
     UI_S_ALL = (1u << UI_NSCREENS) - 1
@@ -67,7 +68,7 @@ typedef enum ui_action {
     ACT_RUN, ACT_RESET, ACT_REVERT, ACT_CLEAR, ACT_RESULTS,
     ACT_CANCEL,
     ACT_EXPORT, ACT_PREVIEW, ACT_FORMAT, ACT_TAB_SUMMARY, ACT_TAB_TABLE, ACT_TAB_FIGURES,
-    ACT_MORE, ACT_LESS, ACT_SERIES, ACT_METHOD,
+    ACT_MORE, ACT_LESS, ACT_SERIES, ACT_METHOD, ACT_TABLE,
     UI_NACTIONS
 } ui_action;
 
@@ -91,7 +92,10 @@ typedef struct ui_binding {
     const char *name;  /* as the key line writes it: "F5" */
     const char *label; /* key-line label, NULL: help only */
     const char *help;  /* what it does, for the help screen */
-    int (*enabled)(const struct ui *u); /* NULL: always */
+    /* NULL: always; > 0: on; 0: dimmed on the key line (not now); < 0: not
+     * on the key line at all (never on this screen for this problem, so it
+     * leaves the room to the others). The help lists the key either way. */
+    int (*enabled)(const struct ui *u);
 } ui_binding;
 
 typedef struct ui_screen {
@@ -129,6 +133,8 @@ typedef struct ui {
     const tl_problem *res_p;
     size_t res_variant;
     double res_val[TL_MAX_PARAMS];
+    unsigned res_table_serial; /* the table input of the run (0: none) */
+    char res_table[128];       /* "table: roll.csv, 3 rows", or "" */
     size_t preview_fig; /* the figure the preview opens with */
 
     const ui_screen *stack[UI_DEPTH];
@@ -186,6 +192,7 @@ void ui_key_help(unsigned screen, void (*fn)(void *ctx, const char *keys, const 
                  void *ctx);
 int ui_can_run(const ui *u);
 int ui_has_results(const ui *u);
+int ui_takes_table(const ui *u); /* 1, or -1: the open problem takes none */
 
 /* ui-draw.c: attributes and text. */
 void ui_colors_init(ui *u);
@@ -224,6 +231,10 @@ const char *ui_problem_kind(const tl_problem *p);
 /* ui-run.c: runs the open problem with a progress screen. */
 void ui_run(ui *u);
 
+/* ui-table.c: the table input of the open problem. */
+/* "table: roll.csv, 3 rows" for the table in use, or "" for none. */
+void ui_table_text(const ui_model *m, char *buf, size_t len);
+
 /* ui-export.c */
 /* Writes the CSV and figures of the last result into dir (format "png",
  * ...); lists the paths in out. */
@@ -231,6 +242,7 @@ tl_status ui_export(ui *u, const char *dir, const char *format, tl_export_list *
                     tl_error *err);
 
 extern const ui_screen ui_screen_menu, ui_screen_problem, ui_screen_form, ui_screen_run,
-    ui_screen_results, ui_screen_preview, ui_screen_export, ui_screen_help, ui_screen_small;
+    ui_screen_results, ui_screen_preview, ui_screen_export, ui_screen_table, ui_screen_help,
+    ui_screen_small;
 
 #endif

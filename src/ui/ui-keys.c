@@ -19,7 +19,9 @@
 #define ESC 27
 
 /* Screens where letters, Home/End and Left/Right edit text. */
-#define TEXT (UI_S_FORM | UI_S_EXPORT)
+#define TEXT (UI_S_FORM | UI_S_EXPORT | UI_S_TABLE)
+/* Screens with one path field: every printable key is text there. */
+#define PATHS (UI_S_EXPORT | UI_S_TABLE)
 #define LISTS (UI_S_MENU | UI_S_PROBLEM | UI_S_RESULTS | UI_S_HELP | UI_S_PREVIEW)
 #define NOT(m) (UI_S_ALL & ~(unsigned)(m))
 
@@ -33,10 +35,15 @@ int ui_has_results(const ui *u)
     return u->has_res;
 }
 
+int ui_takes_table(const ui *u)
+{
+    return u->m.p && u->m.p->table_cols ? 1 : -1;
+}
+
 static const ui_binding bindings[] = {
     {NOT(UI_S_SMALL | UI_S_RUN), 1, KEY_F(1), ACT_HELP, "F1", N_("Help"),
      N_("show the keys of this screen"), NULL},
-    {NOT(UI_S_SMALL | UI_S_RUN | UI_S_EXPORT), 0, '?', ACT_HELP, "?", NULL, N_("help"), NULL},
+    {NOT(UI_S_SMALL | UI_S_RUN | PATHS), 0, '?', ACT_HELP, "?", NULL, N_("help"), NULL},
 
     /* the main menu */
     {UI_S_MENU, 0, '\r', ACT_OPEN, "Enter", N_("Open"), N_("open the highlighted problem"), NULL},
@@ -59,6 +66,11 @@ static const ui_binding bindings[] = {
      N_("set this field back to the variant's value"), NULL},
     {UI_S_FORM, 1, KEY_F(3), ACT_RESET, "F3", N_("Reset"),
      N_("reset all fields to the variant's values"), NULL},
+    /* before F6: on the 80-column key line of a problem with a table input
+     * F4 takes the room of F6 (still in the help and on wider lines) */
+    {UI_S_FORM, 1, KEY_F(4), ACT_TABLE, "F4", N_("Table"),
+     N_("load the problem's table input from a CSV file (task 4.4: the roll program)"),
+     ui_takes_table},
     {UI_S_FORM, 1, KEY_F(6), ACT_RESULTS, "F6", N_("Results"), N_("show the last results again"),
      ui_has_results},
     {UI_S_FORM, 1, KEY_F(7), ACT_METHOD, "F7", NULL,
@@ -86,11 +98,14 @@ static const ui_binding bindings[] = {
     {UI_S_EXPORT, 1, KEY_F(2), ACT_FORMAT, "F2", N_("Format"), N_("switch PNG / SVG / PDF"),
      NULL},
 
+    /* the table input */
+    {UI_S_TABLE, 0, '\r', ACT_OPEN, "Enter", N_("Load"),
+     N_("load the file (an empty path: no table, the parameters alone)"), NULL},
+
     /* moving */
-    {NOT(UI_S_SMALL | UI_S_RUN | UI_S_EXPORT), 1, KEY_UP, ACT_UP, "Up", NULL, N_("move up"),
+    {NOT(UI_S_SMALL | UI_S_RUN | PATHS), 1, KEY_UP, ACT_UP, "Up", NULL, N_("move up"), NULL},
+    {NOT(UI_S_SMALL | UI_S_RUN | PATHS), 1, KEY_DOWN, ACT_DOWN, "Down", NULL, N_("move down"),
      NULL},
-    {NOT(UI_S_SMALL | UI_S_RUN | UI_S_EXPORT), 1, KEY_DOWN, ACT_DOWN, "Down", NULL,
-     N_("move down"), NULL},
     {LISTS | UI_S_FORM, 1, KEY_PPAGE, ACT_PGUP, "PgUp", NULL, N_("page up"), NULL},
     {LISTS | UI_S_FORM, 1, KEY_NPAGE, ACT_PGDN, "PgDn", NULL, N_("page down"), NULL},
     {LISTS, 1, KEY_HOME, ACT_HOME, "Home", NULL, N_("to the top"), NULL},
@@ -106,7 +121,7 @@ static const ui_binding bindings[] = {
      N_("back to the previous screen"), NULL},
     {NOT(UI_S_RUN), 1, KEY_F(10), ACT_QUIT, "F10", N_("Quit"),
      N_("quit trajlab (asks only if edited values were not exported)"), NULL},
-    {NOT(UI_S_RUN | UI_S_EXPORT | UI_S_HELP), 0, 'q', ACT_QUIT, "q", NULL, N_("quit"), NULL},
+    {NOT(UI_S_RUN | PATHS | UI_S_HELP), 0, 'q', ACT_QUIT, "q", NULL, N_("quit"), NULL},
     {UI_S_ALL, 0, CTRL('l'), ACT_REDRAW, "^L", NULL, N_("redraw the screen"), NULL},
 };
 
@@ -151,9 +166,11 @@ static int essential(ui_action a)
     return a == ACT_HELP || a == ACT_BACK || a == ACT_QUIT || a == ACT_CANCEL;
 }
 
-static int shown_on_line(size_t i, unsigned screen)
+static int shown_on_line(const ui *u, size_t i, unsigned screen)
 {
-    return (bindings[i].screens & screen) && bindings[i].label && !seen_before(i, screen);
+    const ui_binding *b = &bindings[i];
+    return (b->screens & screen) && b->label && !seen_before(i, screen) &&
+           (!b->enabled || b->enabled(u) >= 0);
 }
 
 static int item_width(const ui *u, const ui_binding *b)
@@ -167,18 +184,18 @@ void ui_draw_keyline(ui *u, unsigned screen)
 {
     int y = LINES - 1, x = 0, reserved = 0;
     for (size_t i = 0; i < NBIND; i++)
-        if (shown_on_line(i, screen) && essential(bindings[i].action))
+        if (shown_on_line(u, i, screen) && essential(bindings[i].action))
             reserved += item_width(u, &bindings[i]);
     for (size_t i = 0; i < NBIND; i++) {
         const ui_binding *b = &bindings[i];
-        if (!shown_on_line(i, screen))
+        if (!shown_on_line(u, i, screen))
             continue;
         int need = item_width(u, b), ess = essential(b->action);
         if (ess)
             reserved -= need;
         if (x + need + reserved > COLS + 1)
             continue;
-        int on = !b->enabled || b->enabled(u);
+        int on = !b->enabled || b->enabled(u) > 0;
         char lab[128];
         snprintf(lab, sizeof lab, " %s ", _(b->label));
         x += ui_put(u, stdscr, y, x, COLS - x, b->name, on ? UI_R_KEY : UI_R_DIM);
@@ -207,9 +224,9 @@ void ui_key_help(unsigned screen, void (*fn)(void *ctx, const char *keys, const 
     }
 }
 
-/* Line editing inside a form field, shared by the parameter form and the
- * export directory: the first character typed into a fresh field replaces
- * its text (as in a spreadsheet), later ones insert. */
+/* Line editing inside a form field, shared by the parameter form, the
+ * export directory and the table path: the first character typed into a
+ * fresh field replaces its text (as in a spreadsheet), later ones insert. */
 int ui_field_edit_key(FORM *form, int *fresh, const ui_key *k)
 {
     int req = 0;

@@ -216,12 +216,15 @@ void ui_set_result(ui *u, tl_result *res)
     u->res_p = u->m.p;
     u->res_variant = u->m.variant;
     memcpy(u->res_val, u->m.val, sizeof u->res_val);
+    u->res_table_serial = u->m.table_serial;
+    ui_table_text(&u->m, u->res_table, sizeof u->res_table);
 }
 
 int ui_result_current(const ui *u)
 {
     return u->has_res && u->res_p == u->m.p && u->res_variant == u->m.variant &&
-           memcmp(u->res_val, u->m.val, sizeof u->res_val) == 0;
+           memcmp(u->res_val, u->m.val, sizeof u->res_val) == 0 &&
+           u->res_table_serial == u->m.table_serial;
 }
 
 /* ---- quitting and the session state ----------------------------------- */
@@ -249,6 +252,19 @@ void ui_request_quit(ui *u)
     u->quit = 1;
 }
 
+/* The table of the last session: a file that no longer loads (moved,
+ * edited into something else) is dropped with the reason; the session
+ * goes on with the parameters alone. */
+static void restore_table(ui *u)
+{
+    tl_error err;
+    char why[TL_MSG_MAX];
+    if (ui_model_restore_table(&u->m, &u->st, &err) == TL_OK)
+        return;
+    tl_app_say_error(&err, why, sizeof why);
+    ui_error(u, _("Table dropped: %s"), why); /* short: the path is long */
+}
+
 static void load_state(ui *u)
 {
     tl_error err;
@@ -267,6 +283,7 @@ static void load_state(ui *u)
     ui_model_open(&u->m, p, tl_datadir());
     if (u->m.p)
         ui_model_restore(&u->m, &u->st);
+    restore_table(u);
     u->resume = u->m.p != NULL;
 }
 
@@ -277,7 +294,7 @@ static void save_state(ui *u)
         return;
     ui_model_save(&u->m, &u->st);
     if (ui_state_save(u->state_path, &u->st, &err) != TL_OK)
-        snprintf(u->msg, sizeof u->msg, "%s", err.msg); /* shown on stderr at exit */
+        tl_app_say_error(&err, u->msg, sizeof u->msg); /* shown on stderr at exit */
     else
         u->msg[0] = '\0';
 }

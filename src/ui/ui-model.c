@@ -1,10 +1,15 @@
 /* trajlab ui: the open problem, its variant and the values of the form. */
 #include "ui/ui-model.h"
 
+#include <errno.h>
+#include <limits.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "app/app.h"
+#include "io/table.h"
 
 void ui_model_format(double v, char *buf, size_t len)
 {
@@ -22,7 +27,7 @@ static void check_all(ui_model *m)
             return;
     if (tl_params_to_si(m->p->params, m->p->nparams, m->val, si, &err) != TL_OK ||
         (m->p->check && m->p->check(si, &err) != TL_OK))
-        snprintf(m->cross, sizeof m->cross, "%s", err.msg);
+        tl_app_say_error(&err, m->cross, sizeof m->cross);
 }
 
 static void set_field(ui_model *m, size_t i, double v)
@@ -69,7 +74,7 @@ void ui_model_open(ui_model *m, const tl_problem *p, const char *datadir)
         return;
     }
     if (tl_variants_load(datadir, p, &m->vars, &err) != TL_OK) {
-        snprintf(m->load_err, sizeof m->load_err, "%s", err.msg);
+        tl_app_say_error(&err, m->load_err, sizeof m->load_err);
         memset(&m->vars, 0, sizeof m->vars);
     }
     ui_model_variant(m, m->vars.count > 0 ? 1 : 0, &err);
@@ -77,6 +82,7 @@ void ui_model_open(ui_model *m, const tl_problem *p, const char *datadir)
 
 void ui_model_close(ui_model *m)
 {
+    ui_model_clear_table(m);
     if (m->p)
         tl_variants_free(&m->vars);
     memset(m, 0, sizeof *m);
@@ -95,19 +101,13 @@ static void trim(const char *text, char *out, size_t len)
 tl_status ui_model_set_text(ui_model *m, size_t i, const char *text)
 {
     const tl_param_def *d = &m->p->params[i];
-    char t[UI_TEXT_MAX], range[96];
+    char t[UI_TEXT_MAX];
     double v;
     tl_error err;
     trim(text, t, sizeof t);
     snprintf(m->text[i], sizeof m->text[i], "%s", t);
-    tl_param_range_text(d, range, sizeof range);
-    if (!t[0]) {
-        snprintf(m->err[i], sizeof m->err[i], "%s: enter a value: allowed %s", d->name, range);
-    } else if (tl_parse_number(t, &v) != TL_OK) {
-        snprintf(m->err[i], sizeof m->err[i], "%s = \"%s\" is not a number: allowed %s",
-                 d->name, t, range);
-    } else if (tl_param_check(d, v, &err) != TL_OK) {
-        snprintf(m->err[i], sizeof m->err[i], "%s", err.msg);
+    if (tl_app_parse_value(d, t, &v, &err) != TL_OK) {
+        tl_app_say_error(&err, m->err[i], sizeof m->err[i]);
     } else {
         if (v != m->val[i])
             m->dirty = 1;
@@ -143,15 +143,91 @@ const char *ui_model_block(const ui_model *m)
     return m->cross[0] ? m->cross : NULL;
 }
 
+/* ---- the table input ----------------------------------------------------- */
+
+/* Every load gets a serial of its own, so that a result can tell whether
+ * it was computed with the table now in use (a reload of an edited file
+ * is another table, though its path is the same). */
+static unsigned last_serial;
+
+/* tl_table_load reads whatever it is given: a FIFO would block the
+ * interface and a device might never end, so only regular files. */
+static tl_status regular_file(const char *path, tl_error *err)
+{
+    struct stat st;
+    if (stat(path, &st) != 0)
+        return tl_error_set(err, TL_EINVAL, "%s: %s", path, strerror(errno));
+    if (!S_ISREG(st.st_mode))
+        return tl_error_set(err, TL_EINVAL, "%s: not a regular file", path);
+    return TL_OK;
+}
+
+/* The absolute form of path: the session is restored from whatever
+ * directory trajlab is started in next time. */
+static tl_status absolute_path(const char *path, char *out, size_t len, tl_error *err)
+{
+    char full[PATH_MAX];
+    const char *use = realpath(path, full) ? full : path;
+    if (strlen(use) >= len)
+        return tl_error_set(err, TL_EINVAL, "%s: the path is too long (at most %zu bytes)",
+                            path, len - 1);
+    snprintf(out, len, "%s", use);
+    return TL_OK;
+}
+
+tl_status ui_model_load_table(ui_model *m, const char *path, tl_error *err)
+{
+    char full[sizeof m->table_path];
+    tl_table t;
+    if (!m->p || !m->p->table_cols)
+        return tl_error_set(err, TL_EINVAL, "%s takes no table input", m->p ? m->p->id : "-");
+    if (regular_file(path, err) != TL_OK || absolute_path(path, full, sizeof full, err) != TL_OK)
+        return TL_EINVAL;
+    tl_status st = tl_table_load(path, m->p->table_cols, m->p->ntable_cols, &t, err);
+    if (st != TL_OK)
+        return st; /* the table in use stays */
+    ui_model_clear_table(m);
+    m->table = t;
+    snprintf(m->table_path, sizeof m->table_path, "%s", full);
+    if (++last_serial == 0) /* 0 means "no table" */
+        last_serial = 1;
+    m->table_serial = last_serial;
+    return TL_OK;
+}
+
+void ui_model_clear_table(ui_model *m)
+{
+    tl_table_free(&m->table);
+    memset(&m->table, 0, sizeof m->table);
+    m->table_path[0] = '\0';
+    m->table_serial = 0;
+}
+
+const tl_table *ui_model_table(const ui_model *m)
+{
+    return m->table.data ? &m->table : NULL;
+}
+
+const char *ui_model_table_name(const ui_model *m)
+{
+    const char *slash = strrchr(m->table_path, '/');
+    return !m->table.data ? "" : slash ? slash + 1 : m->table_path;
+}
+
+/* ---- the session ------------------------------------------------------- */
+
 void ui_model_save(const ui_model *m, ui_state *s)
 {
     s->problem[0] = '\0';
     s->variant = 0;
     s->nset = 0;
+    s->table[0] = '\0';
     if (!m->p)
         return;
     snprintf(s->problem, sizeof s->problem, "%s", m->p->id);
     s->variant = m->variant;
+    if (m->table.data)
+        snprintf(s->table, sizeof s->table, "%s", m->table_path);
     for (size_t i = 0; i < m->p->nparams; i++) {
         if (m->val[i] == m->base[i])
             continue;
@@ -178,4 +254,12 @@ size_t ui_model_restore(ui_model *m, const ui_state *s)
     }
     check_all(m);
     return applied;
+}
+
+tl_status ui_model_restore_table(ui_model *m, const ui_state *s, tl_error *err)
+{
+    if (!m->p || strcmp(s->problem, m->p->id) != 0 || !s->table[0])
+        return TL_OK;
+    ui_model_clear_table(m);
+    return ui_model_load_table(m, s->table, err);
 }

@@ -5,7 +5,9 @@
  * or the whole set is invalid. Values are in the schema's shown units. A
  * field is "edited" when its value differs from the variant's or its text
  * is invalid. `dirty` tells whether edits were made since the last export
- * (quitting asks only then).
+ * (quitting asks only then). A problem that takes a table input
+ * (p->table_cols) may have one loaded: it is the model's, so it goes with
+ * the problem (freed when another is opened and at close).
  */
 #ifndef TL_UI_MODEL_H
 #define TL_UI_MODEL_H
@@ -29,6 +31,9 @@ typedef struct ui_model {
     char err[TL_MAX_PARAMS][TL_MSG_MAX]; /* "" when the field is valid */
     char cross[TL_MSG_MAX];              /* the problem's own check; "" if ok */
     int dirty;
+    tl_table table;                      /* the table input; data NULL: none */
+    char table_path[UI_STATE_PATH_MAX];  /* where it was read (absolute) */
+    unsigned table_serial;               /* unique per load; 0: none */
 } ui_model;
 
 /* Opens p: reads its variants from datadir (a damaged or missing table is
@@ -60,11 +65,27 @@ const char *ui_model_block(const ui_model *m);
 /* The text of a value as the form shows it ("%.15g"). */
 void ui_model_format(double v, char *buf, size_t len);
 
-/* The session state of the model (problem, variant, edited values). */
+/* Loads the problem's table input from path (relative to the working
+ * directory; kept as an absolute path) and puts it in use in place of the
+ * one before. On error (the problem takes no table, the file does not
+ * read or parse) err says why and the table in use stays. */
+tl_status ui_model_load_table(ui_model *m, const char *path, tl_error *err);
+/* Frees the table: the runs use the parameters alone again. */
+void ui_model_clear_table(ui_model *m);
+/* The table in use, or NULL. */
+const tl_table *ui_model_table(const ui_model *m);
+/* The file name of the table in use (no directory), or "" for none. */
+const char *ui_model_table_name(const ui_model *m);
+
+/* The session state of the model (problem, variant, edited values, the
+ * table's path). */
 void ui_model_save(const ui_model *m, ui_state *s);
 /* Applies the state's variant and values to an open model of the same
  * problem; entries that do not fit the schema are skipped. Returns the
  * number of values applied. */
 size_t ui_model_restore(ui_model *m, const ui_state *s);
+/* Loads the state's table into an open model of the same problem: TL_OK
+ * when it has none; on error nothing is in use and err says why. */
+tl_status ui_model_restore_table(ui_model *m, const ui_state *s, tl_error *err);
 
 #endif

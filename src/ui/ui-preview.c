@@ -51,7 +51,7 @@ static void preview_layout(ui *u)
     v->err[0] = '\0';
     v->text = tl_render_preview(&u->res_p->figures[v->fig], &u->res, cols, rows, u->utf8, &err);
     if (!v->text)
-        snprintf(v->err, sizeof v->err, "%s", err.msg);
+        tl_app_say_error(&err, v->err, sizeof v->err);
 }
 
 static void preview_draw(ui *u)

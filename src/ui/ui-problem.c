@@ -53,7 +53,7 @@ static void column_widths(const ui *u, problem_priv *q)
     for (size_t c = 0; c < q->ncols; c++) {
         const tl_param_def *d = &u->m.p->params[q->col[c]];
         int w = ui_text_width(d->symbol[0] ? d->symbol : d->name, u->utf8);
-        int wu = ui_text_width(d->unit, u->utf8);
+        int wu = ui_text_width(_(d->unit), u->utf8);
         w = w > wu ? w : wu;
         for (size_t r = 0; r < u->m.vars.count; r++) {
             char buf[64];
@@ -203,7 +203,7 @@ static void draw_table_head(ui *u, const problem_priv *q, int y)
     for (size_t c = 0; c < q->ncols; c++) {
         const tl_param_def *d = &u->m.p->params[q->col[c]];
         sym[c] = d->symbol[0] ? d->symbol : d->name;
-        unit[c] = d->unit;
+        unit[c] = _(d->unit);
     }
     table_line(u, q, _("No."), sym, line, sizeof line);
     ui_put(u, stdscr, y, 2, COLS - 3, line, UI_R_TITLE);
@@ -302,7 +302,8 @@ static void choose(ui *u, problem_priv *q)
         if (ne > 0 && !ui_confirm(u, ask))
             return;
         if (ui_model_variant(&u->m, n, &err) != TL_OK) {
-            ui_error(u, "%s", err.msg);
+            char why[TL_MSG_MAX];
+            ui_error(u, "%s", tl_app_say_error(&err, why, sizeof why));
             return;
         }
     }

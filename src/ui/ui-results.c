@@ -66,7 +66,7 @@ static void value_text(const tl_summary_item *it, char *buf, size_t len)
         snprintf(buf, len, "%s", it->value != 0 ? _("yes") : _("no"));
         break;
     case TL_VAL_TEXT:
-        snprintf(buf, len, "%s", it->text ? it->text : "");
+        snprintf(buf, len, "%s", it->text ? _(it->text) : "");
         break;
     }
 }
@@ -89,7 +89,7 @@ static void draw_summary(ui *u, results_priv *r, int y, int h)
         value_text(it, v, sizeof v);
         ui_put(u, stdscr, y + k, 2, lw, _(it->label), UI_R_NORMAL);
         ui_putf(u, stdscr, y + k, 3 + lw, 18, UI_R_TITLE, "%18s", v);
-        ui_put(u, stdscr, y + k, 3 + lw + 19, COLS - lw - 23, it->unit ? it->unit : "",
+        ui_put(u, stdscr, y + k, 3 + lw + 19, COLS - lw - 23, it->unit ? _(it->unit) : "",
                UI_R_NORMAL);
     }
     if (u->res.nsummary == 0)
@@ -101,7 +101,7 @@ static void draw_summary(ui *u, results_priv *r, int y, int h)
 static void col_head(const tl_column *c, char *buf, size_t len)
 {
     if (c->unit && c->unit[0])
-        snprintf(buf, len, "%s [%s]", c->name, c->unit);
+        snprintf(buf, len, "%s [%s]", c->name, _(c->unit));
     else
         snprintf(buf, len, "%s", c->name);
 }
@@ -224,7 +224,7 @@ static void draw_tabs(ui *u, results_priv *r)
     else
         snprintf(var, sizeof var, "%s", _("default values"));
     ui_putf(u, stdscr, 1, x + 1, COLS - x - 2, UI_R_DIM, "%s, %s", var,
-            u->res.method ? u->res.method : "");
+            u->res.method ? _(u->res.method) : "");
 }
 
 static void draw_stacked(ui *u, results_priv *r, int y, int h)
@@ -249,7 +249,11 @@ static void draw_stacked(ui *u, results_priv *r, int y, int h)
 static void results_draw(ui *u)
 {
     results_priv *r = priv(u);
-    ui_draw_header(u, _("results"));
+    char where[192];
+    /* which table the run took (the method line says only that it had one) */
+    snprintf(where, sizeof where, "%s%s%s", _("results"), u->res_table[0] ? "  |  " : "",
+             u->res_table);
+    ui_draw_header(u, where);
     if (!r || !u->has_res)
         return;
     int y = 2;

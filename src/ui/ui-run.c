@@ -115,7 +115,8 @@ void ui_run(ui *u)
     tl_result_init(&res);
     ui_push(u, &ui_screen_run);
     ui_frame(u);
-    tl_run_opts o = {.method = u->method, .progress = progress, .progress_ctx = u};
+    tl_run_opts o = {.method = u->method, .progress = progress, .progress_ctx = u,
+                     .table = ui_model_table(&u->m)};
     double t0 = ui_now_ms();
     tl_problem_run(u->m.p, u->m.val, &o, &res);
     double secs = (ui_now_ms() - t0) / 1e3;
@@ -123,13 +124,17 @@ void ui_run(ui *u)
     if (res.status == TL_OK) {
         ui_set_result(u, &res);
         ui_push(u, &ui_screen_results);
-        ui_msg(u, _("Done in %.2f s (%s)."), secs, res.method ? res.method : "");
+        ui_msg(u, _("Done in %.2f s (%s)."), secs, res.method ? _(res.method) : "");
         return;
     }
     if (res.status == TL_ECANCEL)
         ui_msg(u, "%s", _("The run was cancelled; nothing was changed."));
     else
-        ui_error(u, "%s: %s", _("The computation failed"), res.message);
+    {
+        char why[TL_MSG_MAX];
+        ui_error(u, "%s: %s", _("The computation failed"),
+                 tl_app_say_result(&res, why, sizeof why));
+    }
     tl_result_free(&res);
 }
 

@@ -80,6 +80,16 @@ static int parse_format(const char *v, ui_state *s)
     return 0;
 }
 
+/* The table path: not empty, it fits, and a problem line came first (a
+ * table means nothing without its problem). */
+static int parse_table(const char *v, ui_state *s)
+{
+    if (!s->problem[0] || !v[0] || strlen(v) >= sizeof s->table)
+        return -1;
+    snprintf(s->table, sizeof s->table, "%s", v);
+    return 0;
+}
+
 /* One "key value" line; 0 if taken, -1 if skipped. */
 static int parse_line(const char *key, const char *v, ui_state *s)
 {
@@ -91,12 +101,15 @@ static int parse_line(const char *key, const char *v, ui_state *s)
         snprintf(s->problem, sizeof s->problem, "%s", v);
         s->nset = 0;
         s->variant = 0;
+        s->table[0] = '\0';
         return 0;
     }
     if (strcmp(key, "variant") == 0)
         return parse_count(v, &s->variant);
     if (strcmp(key, "set") == 0)
         return parse_set(v, s);
+    if (strcmp(key, "table") == 0)
+        return parse_table(v, s);
     if (strcmp(key, "export-dir") == 0) {
         if (!v[0] || strlen(v) >= sizeof s->export_dir)
             return -1;
@@ -175,6 +188,8 @@ size_t ui_state_format(const ui_state *s, char *buf, size_t len)
         u = add(buf, len, u, "problem %s\nvariant %zu\n", s->problem, s->variant);
         for (size_t k = 0; k < s->nset; k++)
             u = add(buf, len, u, "set %s %.17g\n", s->set[k].name, s->set[k].value);
+        if (s->table[0] && !strchr(s->table, '\n'))
+            u = add(buf, len, u, "table %s\n", s->table);
     }
     if (s->export_dir[0] && !strchr(s->export_dir, '\n'))
         u = add(buf, len, u, "export-dir %s\n", s->export_dir);

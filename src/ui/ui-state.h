@@ -9,12 +9,18 @@
  *     problem groundtrack
  *     variant 7
  *     set e 0.29999999999999999
+ *     table /home/student/roll.csv
  *     export-dir ./trajlab-out/
  *     format png
  *
  * The parser is forgiving: unknown keys, malformed lines and bad values
  * are skipped (and counted), so a damaged file costs at most the entries
- * on its damaged lines.
+ * on its damaged lines. "variant", "set" and "table" go with the "problem"
+ * line before them (a new "problem" line clears them); a "table" line with
+ * no problem before it is skipped. The table is the problem's
+ * table input (tl_problem.table_cols) as an absolute path (the rest of the
+ * line: spaces are kept); whether it still loads is checked by the
+ * interface when it restores the session, not here.
  */
 #ifndef TL_UI_STATE_H
 #define TL_UI_STATE_H
@@ -37,6 +43,7 @@ typedef struct ui_state {
     size_t variant;            /* 0: the defaults */
     size_t nset;
     ui_state_set set[TL_MAX_PARAMS];
+    char table[UI_STATE_PATH_MAX]; /* the problem's table input; "" when none */
     char export_dir[UI_STATE_PATH_MAX];
     char format[8]; /* "png", "svg" or "pdf" */
 } ui_state;

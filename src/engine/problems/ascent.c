@@ -22,7 +22,7 @@
  * stages here use the component of the gravity vector along the velocity:
  * g sin theta_m in the central field (the default, gmodel = 1), so stage 1
  * and stage 2 are one model and V is continuous in meaning at separation.
- * In the flat-parallel field of L433 (gmodel = 2: g = g0 along -y of the
+ * In the flat-parallel field of section 1.3 (gmodel = 2: g = g0 along -y of the
  * launch frame) that component is exactly the printed g sin theta.
  *
  * Extensions (defaults give the book's lab): rbar, the engine altitude
@@ -93,7 +93,7 @@ static const tl_param_def params[NP] = {
     [P_T1] = {"t1", "end of the vertical flight (1.62)", "t1", "s", 1.0, 8, 0, 1e4, 0, NULL},
     [P_RBAR] = {"rbar", "engine altitude coefficient S_a p0/P_vac (1.16), 0 in the lab", "r̄",
                 "", 1.0, 0, 0, 1, TL_P_MAX_OPEN, NULL},
-    [P_GMODEL] = {"gmodel", "gravity: 1 central (1.54), 2 flat g0 (L433), 0 off", "g", "", 1.0,
+    [P_GMODEL] = {"gmodel", "gravity: 1 central (1.54), 2 flat g0 (1.3), 0 off", "g", "", 1.0,
                   1, 0, 2, TL_P_INTEGER, NULL},
     [P_DTHETA] = {"dtheta", "stage 2 pitch increment (1.66); targeting starts here", "Δϑ",
                   "rad", 1.0, 0.1, -3.2, 3.2, 0, NULL},
@@ -815,7 +815,7 @@ static int newton_from(target_ctx *tc, const double x0[2], target_out *out)
     double x[2] = {x0[0], x0[1]}, F[2];
     tl_status st = tl_nl_solve(&pr, x, &o, &rep, &err);
     if (tc->fatal) {
-        tl_error_set(&tc->err, TL_ESOLVER, "%s", tc->err.msg);
+        tc->err.code = TL_ESOLVER;
         return -1;
     }
     if (st == TL_ECANCEL) {
@@ -855,7 +855,7 @@ static tl_status target(target_ctx *tc, const double x0[2], target_out *out)
     if (r == 0 && !tc->fatal)
         target_search(tc, out);
     if (tc->fatal)
-        return tl_error_set(&tc->err, TL_ESOLVER, "%s", tc->err.msg);
+        return tc->err.code = TL_ESOLVER;
     if (!out->have_F)
         out->kind = TGT_NOVSTAR;
     else if (fnorm_of(out->F) <= FNORM_TOL)
@@ -930,7 +930,7 @@ static const char *target_text(target_kind k)
         return "not reached: the closest approach (least (Δh/10 m)² + (θ_m/0.001°)²) is at "
                "the edge of the programs searched (stage 2 starting straight up, ϑ_k1 + Δϑ = "
                "90°, or |ϑ̇2| = 0.05 rad/s): with the program (1.66) this vehicle cannot reach "
-               "h* with θ_m = 0 at V = V*; a steeper stage 1 (a larger theta_k1) may";
+               "h* with θ_m = 0 at V = V*; a steeper stage 1 (a larger ϑ_k1) may";
     case TGT_MISS_LOCAL:
         return "not reached: the closest approach (least (Δh/10 m)² + (θ_m/0.001°)²) is a "
                "local minimum of the miss; no Δϑ, ϑ̇2 with h = h* and θ_m = 0 at V = V* was "
@@ -1017,8 +1017,8 @@ static tl_status check(const double *si, tl_error *err)
     if (si[P_LAMBDA] >= si[P_MUK1])
         return tl_error_set(err, TL_EINVAL,
                             "lambda = %g must be less than muk1 = %g: stage 2 (λ m01 = %.6g t) "
-                            "would be heavier than the whole first stage at burnout "
-                            "(μ_k1 m01 = %.6g t)",
+                            "would be heavier than the whole vehicle at the end of the stage 1 "
+                            "burn (μ_k1 m01 = %.6g t)",
                             si[P_LAMBDA], si[P_MUK1], d.m02 / 1e3, d.mk1 / 1e3);
     double tw = si[P_N01] * (1.0 - si[P_RBAR]);
     if (tw <= 1.0)
@@ -1036,7 +1036,10 @@ static tl_status check(const double *si, tl_error *err)
 
 static tl_status fail_err(tl_result *res, const tl_error *err)
 {
-    return tl_result_fail(res, err->code ? err->code : TL_ESOLVER, "%s", err->msg);
+    tl_error e = *err;
+    if (!e.code)
+        e.code = TL_ESOLVER;
+    return tl_result_fail_error(res, &e);
 }
 
 static tl_status do_target(const design *d, const stage1_end *e1, const integ *in,
@@ -1231,7 +1234,7 @@ const tl_problem tl_problem_ascent = {
              "cutoff where V = V* = sqrt(μ/(R + h*)) (1.59), found as an event. Gravity term: "
              "(1.63) prints g sin θ; here both stages use the gravity component along the "
              "velocity, g sin θ_m with θ_m = θ + β (as in (1.57) and (1.58)); gmodel = 2 (flat "
-             "field, L433) gives the printed g sin θ. Targeting (target = 1) solves for Δϑ "
+             "field of section 1.3) gives the printed g sin θ. Targeting (target = 1) solves for Δϑ "
              "and ϑ̇2 so that h = h* and θ_m = 0 at V = V* (1.60) to 10 m and 0.001°, by "
              "Newton from the entered values and then a search beyond the guide ranges "
              "(Δϑ -0.1...0.3 rad, ϑ̇2 0.001...0.003 rad/s); when it cannot, the closest "

@@ -528,8 +528,9 @@ const tl_problem tl_problem_deorbit = {
     .title = "Deorbit burn and the entry conditions (tasks 4.1-4.2)",
     .title_ru = "Расчет внеатмосферного участка траектории",
     .about = "From the initial orbit (p, e), the burn point η and the braking impulse ΔV at the "
-             "angle χ from -V0: the state after the burn (4.10), (4.4)-(4.5), the entry speed "
-             "and angle at the boundary h_атм (4.6)-(4.9), and the flight time and central "
+             "angle χ from -V0: the state before the burn (4.10) and after it (4.4)-(4.5), "
+             "the entry speed and angle at the boundary h_атм (4.6)-(4.9), and the flight "
+             "time and central "
              "angle of the arc (two-body relations). The steepest entry (4.11) over χ (task "
              "4.1) and over η, and the inverse task 4.2 (the impulse for a required entry "
              "angle), are found numerically. Sign convention: θ < 0 is descent everywhere "

@@ -39,7 +39,7 @@ static tl_status run_with_table(const double *si, const tl_run_opts *opts, tl_re
     tl_error err;
     tl_status st;
     if (tl_roll_table_check(&tab, &err) != TL_OK) {
-        st = tl_result_fail(res, err.code, "%s", err.msg);
+        st = tl_result_fail_error(res, &err);
     } else {
         tl_entry_case c;
         tl_entry_case_from_params(si, opts, 1, &c);
@@ -69,7 +69,7 @@ tl_status tl_entry2d_run_table(const double *shown, const tl_roll_table *tab,
         opts = &defaults;
     if (tl_params_to_si(tl_entry_params, TL_EP_COUNT, shown, si, &err) != TL_OK ||
         tl_entry_check(si, &err) != TL_OK || tl_roll_table_check(tab, &err) != TL_OK)
-        return tl_result_fail(res, err.code, "%s", err.msg);
+        return tl_result_fail_error(res, &err);
     res->status = TL_OK;
     tl_entry_case c;
     tl_entry_case_from_params(si, opts, 1, &c);

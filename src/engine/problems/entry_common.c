@@ -485,7 +485,7 @@ static tl_status finish(const sim_ctx *x, const tl_ode_report *rep, tl_status st
         return tl_error_set(err, TL_EINFEASIBLE,
                             "the trajectory became vertical (|θ| = 90°)%s at t = %.6g s, "
                             "where the equations (4.25) are singular",
-                            c->planar ? "" : " or reached a pole", x->t_sing);
+                            c->planar ? "" : TL_N_(" or reached a pole"), x->t_sing);
     if (st != TL_OK)
         return st;
     if (rep->stop_event == EV_SKIP) {
@@ -723,7 +723,9 @@ tl_status tl_entry_run(const tl_entry_case *c, int compare, tl_result *res)
     /* a failed flight keeps what it computed up to the failure */
     summary_main(c, &o, res);
     tl_result_bool(res, "skip_out", "skip-out: left the atmosphere again", o.skip_out);
-    if (st != TL_OK)
-        return tl_result_fail(res, st, "%s", err.msg);
+    if (st != TL_OK) {
+        err.code = st;
+        return tl_result_fail_error(res, &err);
+    }
     return compare ? run_other(c, &o, res) : TL_OK;
 }

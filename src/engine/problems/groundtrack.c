@@ -160,7 +160,7 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     for (long k = 0; k < o.npoints; k++) {
         double t = (double)k * o.dt, row[NC], xyz[3];
         if (eccentric_at(&o, t, E, opts->method, &E, &err) != TL_OK)
-            return tl_result_fail(res, err.code, "%s", err.msg);
+            return tl_result_fail_error(res, &err);
         double eta = tl_true_from_eccentric(E, o.e);        /* (2.42) */
         double r = o.p / (1.0 + o.e * cos(eta));             /* (2.16) */
         earth_fixed(&o, r, o.argp + eta, t, xyz);            /* (2.52) */

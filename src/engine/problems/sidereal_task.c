@@ -84,7 +84,7 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     tl_error err;
     date_of(si, &y, &m, &d);
     if (tl_julian_date0(y, m, d, &jd, &err) != TL_OK) /* (1.14) */
-        return tl_result_fail(res, err.code, "%s", err.msg);
+        return tl_result_fail_error(res, &err);
     double t_ut = si[P_HOUR] + si[P_MIN] + si[P_SEC];
     double T = tl_julian_centuries(jd);
     double S0 = tl_gmst0(T);      /* (1.15) */

@@ -1,0 +1,33 @@
+/* trajlab tests: which strings of the interface need a translation.
+ * One rule for tests/test_figure_text.c and tests/test_l10n.c. */
+#ifndef TL_L10N_UTIL_H
+#define TL_L10N_UTIL_H
+
+#include <stddef.h>
+
+static inline int latin(char c)
+{
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+}
+
+/* A word (or a unit made of letters) rather than a symbol: a run of two or
+ * more ASCII Latin letters that is not a subscript (after '_': "n_max",
+ * "T_w" are symbols). */
+static inline int needs_translation(const char *s)
+{
+    for (size_t i = 0; s[i];) {
+        if (!latin(s[i])) {
+            i++;
+            continue;
+        }
+        size_t j = i;
+        while (latin(s[j]))
+            j++;
+        if (j - i >= 2 && !(i > 0 && s[i - 1] == '_'))
+            return 1;
+        i = j;
+    }
+    return 0;
+}
+
+#endif
