@@ -3,7 +3,25 @@
 #ifndef TL_L10N_UTIL_H
 #define TL_L10N_UTIL_H
 
+#include <locale.h>
 #include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "app/app.h"
+
+/* Binds the build tree's Russian catalogue ($top_builddir/po), as an
+ * uninstalled trajlab run with LANGUAGE=ru would read it. */
+static inline void l10n_use_build_catalogue(void)
+{
+    static char localedir[4096];
+    const char *top = getenv("top_builddir");
+    snprintf(localedir, sizeof localedir, "%s/po", top && top[0] ? top : ".");
+    setenv("TRAJLAB_LOCALEDIR", localedir, 1);
+    setenv("LANGUAGE", "ru", 1);
+    setlocale(LC_ALL, "");
+    tl_app_lang_init();
+}
 
 static inline int latin(char c)
 {

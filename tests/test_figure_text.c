@@ -57,13 +57,7 @@ static void forget(void)
 
 START_TEST(every_figure_word_is_translated)
 {
-    const char *top = getenv("top_builddir");
-    char localedir[4096];
-    snprintf(localedir, sizeof localedir, "%s/po", top && top[0] ? top : ".");
-    setenv("TRAJLAB_LOCALEDIR", localedir, 1);
-    setenv("LANGUAGE", "ru", 1);
-    setlocale(LC_ALL, "");
-    tl_app_lang_init();
+    l10n_use_build_catalogue();
     /* the catalogue is there and read */
     ck_assert_str_eq(tl_app_tr("trajlab-language"), "ru");
 

@@ -21,9 +21,7 @@ typedef struct export_priv {
     tl_export_list list; /* the files written by the last export */
     char shown[16][PATH_MAX];
     int fresh;
-    FORM *form;
-    FIELD *fields[2];
-    WINDOW *win;
+    ui_line_field lf;
 } export_priv;
 
 static export_priv *priv(ui *u)
@@ -60,19 +58,8 @@ static void export_enter(ui *u)
 static void export_unlayout(ui *u)
 {
     export_priv *e = priv(u);
-    if (!e)
-        return;
-    if (e->form) {
-        unpost_form(e->form);
-        free_form(e->form);
-    }
-    if (e->fields[0])
-        free_field(e->fields[0]);
-    if (e->win)
-        delwin(e->win);
-    e->form = NULL;
-    e->fields[0] = NULL;
-    e->win = NULL;
+    if (e)
+        ui_line_field_close(&e->lf);
 }
 
 static void export_leave(ui *u)
@@ -85,44 +72,16 @@ static void export_leave(ui *u)
 static void export_layout(ui *u)
 {
     export_priv *e = priv(u);
-    if (!e)
-        return;
-    int w = COLS - LABEL_W - 3;
-    e->fields[0] = new_field(1, w, 0, 0, 0, 0);
-    e->fields[1] = NULL;
-    e->win = newwin(1, w, 3, LABEL_W + 2);
-    if (!e->fields[0] || !e->win) {
-        export_unlayout(u);
-        return;
-    }
-    field_opts_off(e->fields[0], O_AUTOSKIP | O_BLANK | O_STATIC);
-    set_max_field(e->fields[0], (int)sizeof e->dir - 1);
-    set_field_buffer(e->fields[0], 0, e->dir);
-    set_field_back(e->fields[0], ui_attr(u, UI_R_FIELD_CUR));
-    if (!(e->form = new_form(e->fields))) {
-        export_unlayout(u);
-        return;
-    }
-    set_form_win(e->form, e->win);
-    set_form_sub(e->form, e->win);
-    post_form(e->form);
-    form_driver(e->form, REQ_END_FIELD);
-    e->fresh = 1;
+    if (e && ui_line_field_open(u, &e->lf, 3, LABEL_W + 2, COLS - LABEL_W - 3, e->dir,
+                                (int)sizeof e->dir - 1) == 0)
+        e->fresh = 1;
 }
 
 /* The field's text, trimmed, into e->dir and the session state. */
 static void take_dir(ui *u, export_priv *e)
 {
-    if (!e->form)
+    if (!ui_line_field_text(&e->lf, e->dir, sizeof e->dir))
         return;
-    form_driver(e->form, REQ_VALIDATION);
-    const char *b = field_buffer(e->fields[0], 0);
-    while (b && *b == ' ')
-        b++;
-    snprintf(e->dir, sizeof e->dir, "%s", b ? b : "");
-    size_t n = strlen(e->dir);
-    while (n > 0 && e->dir[n - 1] == ' ')
-        e->dir[--n] = '\0';
     if (e->dir[0])
         snprintf(u->st.export_dir, sizeof u->st.export_dir, "%s", e->dir);
     snprintf(u->st.format, sizeof u->st.format, "%s", formats[e->format]);
@@ -187,11 +146,11 @@ static void export_draw(ui *u)
 static void export_refresh(ui *u)
 {
     export_priv *e = priv(u);
-    if (!e || !e->form)
+    if (!e || !e->lf.form)
         return;
-    pos_form_cursor(e->form);
-    touchwin(e->win); /* stdscr was drawn over it */
-    wnoutrefresh(e->win);
+    pos_form_cursor(e->lf.form);
+    touchwin(e->lf.win); /* stdscr was drawn over it */
+    wnoutrefresh(e->lf.win);
     u->cursor = 1;
 }
 
@@ -199,14 +158,14 @@ static void export_refresh(ui *u)
 static int export_key(ui *u, ui_action a, const ui_key *k)
 {
     export_priv *e = priv(u);
-    if (!e || !e->form)
+    if (!e || !e->lf.form)
         return 0;
     switch (a) {
     case ACT_OPEN: write_files(u, e); break;
     case ACT_FORMAT: e->format = (e->format + 1) % NFORMATS; take_dir(u, e); break;
-    case ACT_CLEAR: form_driver(e->form, REQ_CLR_FIELD); e->fresh = 0; break;
+    case ACT_CLEAR: form_driver(e->lf.form, REQ_CLR_FIELD); e->fresh = 0; break;
     case ACT_BACK: case ACT_QUIT: case ACT_HELP: take_dir(u, e); return 0;
-    case ACT_NONE: return ui_field_edit_key(e->form, &e->fresh, k);
+    case ACT_NONE: return ui_field_edit_key(e->lf.form, &e->fresh, k);
     default: return 0;
     }
     return UI_HANDLED;

@@ -235,6 +235,20 @@ void ui_run(ui *u);
 /* "table: roll.csv, 3 rows" for the table in use, or "" for none. */
 void ui_table_text(const ui_model *m, char *buf, size_t len);
 
+/* ui-linefield.c: a one-line text field (a path) in a window of its own. */
+typedef struct ui_line_field {
+    struct formnode *form;
+    struct fieldnode *fields[2];
+    WINDOW *win;
+} ui_line_field;
+/* Posts the field at (y, x), w columns wide, holding text (at most max
+ * bytes), the cursor at its end: 0, or -1 with nothing left allocated. */
+int ui_line_field_open(ui *u, ui_line_field *lf, int y, int x, int w, const char *text,
+                       int max);
+void ui_line_field_close(ui_line_field *lf);
+/* The field's text, trimmed, into buf: 1, or 0 when the field is not open. */
+int ui_line_field_text(ui_line_field *lf, char *buf, size_t len);
+
 /* ui-export.c */
 /* Writes the CSV and figures of the last result into dir (format "png",
  * ...); lists the paths in out. */

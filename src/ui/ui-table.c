@@ -22,9 +22,7 @@ typedef struct table_priv {
     char path[UI_STATE_PATH_MAX]; /* the field's text, trimmed */
     char err[TL_MSG_MAX];         /* why the last Enter loaded nothing; "" */
     int fresh;
-    FORM *form;
-    FIELD *fields[2];
-    WINDOW *win;
+    ui_line_field lf;
 } table_priv;
 
 static table_priv *priv(ui *u)
@@ -69,17 +67,7 @@ static void table_unlayout(ui *u)
     if (!t)
         return;
     take_path(t); /* what was typed survives a resize */
-    if (t->form) {
-        unpost_form(t->form);
-        free_form(t->form);
-    }
-    if (t->fields[0])
-        free_field(t->fields[0]);
-    if (t->win)
-        delwin(t->win);
-    t->form = NULL;
-    t->fields[0] = NULL;
-    t->win = NULL;
+    ui_line_field_close(&t->lf);
 }
 
 static void table_leave(ui *u)
@@ -92,44 +80,15 @@ static void table_leave(ui *u)
 static void table_layout(ui *u)
 {
     table_priv *t = priv(u);
-    if (!t)
-        return;
-    int w = COLS - LABEL_W - 3;
-    t->fields[0] = new_field(1, w, 0, 0, 0, 0);
-    t->fields[1] = NULL;
-    t->win = newwin(1, w, FIELD_Y, LABEL_W + 2);
-    if (!t->fields[0] || !t->win) {
-        table_unlayout(u);
-        return;
-    }
-    field_opts_off(t->fields[0], O_AUTOSKIP | O_BLANK | O_STATIC);
-    set_max_field(t->fields[0], (int)sizeof t->path - 1);
-    set_field_buffer(t->fields[0], 0, t->path);
-    set_field_back(t->fields[0], ui_attr(u, UI_R_FIELD_CUR));
-    if (!(t->form = new_form(t->fields))) {
-        table_unlayout(u);
-        return;
-    }
-    set_form_win(t->form, t->win);
-    set_form_sub(t->form, t->win);
-    post_form(t->form);
-    form_driver(t->form, REQ_END_FIELD);
-    t->fresh = 1;
+    if (t && ui_line_field_open(u, &t->lf, FIELD_Y, LABEL_W + 2, COLS - LABEL_W - 3, t->path,
+                                (int)sizeof t->path - 1) == 0)
+        t->fresh = 1;
 }
 
 /* The field's text, trimmed, into t->path (kept across a resize). */
 static void take_path(table_priv *t)
 {
-    if (!t->form)
-        return;
-    form_driver(t->form, REQ_VALIDATION);
-    const char *b = field_buffer(t->fields[0], 0);
-    while (b && *b == ' ')
-        b++;
-    snprintf(t->path, sizeof t->path, "%s", b ? b : "");
-    size_t n = strlen(t->path);
-    while (n > 0 && t->path[n - 1] == ' ')
-        t->path[--n] = '\0';
+    ui_line_field_text(&t->lf, t->path, sizeof t->path);
 }
 
 /* Enter: an empty path clears the table; a file that loads replaces it and
@@ -199,23 +158,23 @@ static void table_draw(ui *u)
 static void table_refresh(ui *u)
 {
     table_priv *t = priv(u);
-    if (!t || !t->form)
+    if (!t || !t->lf.form)
         return;
-    pos_form_cursor(t->form);
-    touchwin(t->win); /* stdscr was drawn over it */
-    wnoutrefresh(t->win);
+    pos_form_cursor(t->lf.form);
+    touchwin(t->lf.win); /* stdscr was drawn over it */
+    wnoutrefresh(t->lf.win);
     u->cursor = 1;
 }
 
 static int table_key(ui *u, ui_action a, const ui_key *k)
 {
     table_priv *t = priv(u);
-    if (!t || !t->form)
+    if (!t || !t->lf.form)
         return 0;
     switch (a) {
     case ACT_OPEN: load(u, t); break;
-    case ACT_CLEAR: form_driver(t->form, REQ_CLR_FIELD); t->fresh = 0; break;
-    case ACT_NONE: return ui_field_edit_key(t->form, &t->fresh, k);
+    case ACT_CLEAR: form_driver(t->lf.form, REQ_CLR_FIELD); t->fresh = 0; break;
+    case ACT_NONE: return ui_field_edit_key(t->lf.form, &t->fresh, k);
     default: return 0; /* Esc, F1, F10: the main loop; the table in use stays */
     }
     return UI_HANDLED;

@@ -1,0 +1,62 @@
+/* trajlab ui: a one-line editable text field (a path), the piece the export
+ * and the table-input screens share: posted in a window of its own, its
+ * text read back trimmed, and taken down again on every relayout. */
+#include "ui/ui-impl.h"
+
+#include <form.h>
+#include <stdio.h>
+#include <string.h>
+
+int ui_line_field_open(ui *u, ui_line_field *lf, int y, int x, int w, const char *text,
+                       int max)
+{
+    memset(lf, 0, sizeof *lf);
+    FIELD *f = new_field(1, w, 0, 0, 0, 0);
+    lf->fields[0] = f;
+    lf->win = newwin(1, w, y, x);
+    if (!f || !lf->win) {
+        ui_line_field_close(lf);
+        return -1;
+    }
+    field_opts_off(f, O_AUTOSKIP | O_BLANK | O_STATIC);
+    set_max_field(f, max);
+    set_field_buffer(f, 0, text);
+    set_field_back(f, ui_attr(u, UI_R_FIELD_CUR));
+    if (!(lf->form = new_form(lf->fields))) {
+        ui_line_field_close(lf);
+        return -1;
+    }
+    set_form_win(lf->form, lf->win);
+    set_form_sub(lf->form, lf->win);
+    post_form(lf->form);
+    form_driver(lf->form, REQ_END_FIELD);
+    return 0;
+}
+
+void ui_line_field_close(ui_line_field *lf)
+{
+    if (lf->form) {
+        unpost_form(lf->form);
+        free_form(lf->form);
+    }
+    if (lf->fields[0])
+        free_field(lf->fields[0]);
+    if (lf->win)
+        delwin(lf->win);
+    memset(lf, 0, sizeof *lf);
+}
+
+int ui_line_field_text(ui_line_field *lf, char *buf, size_t len)
+{
+    if (!lf->form)
+        return 0;
+    form_driver(lf->form, REQ_VALIDATION); /* the edit in progress goes into the buffer */
+    const char *b = field_buffer(lf->fields[0], 0);
+    while (b && *b == ' ')
+        b++;
+    snprintf(buf, len, "%s", b ? b : "");
+    size_t n = strlen(buf);
+    while (n > 0 && buf[n - 1] == ' ')
+        buf[--n] = '\0';
+    return 1;
+}
