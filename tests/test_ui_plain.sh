@@ -56,7 +56,21 @@ ui_expect "ru: the problem screen is Russian" "Вариантов: 20"
 ui_type 7
 ui_keys Enter
 ui_expect "ru: the form is Russian" "вариант 7 из 20"
+ui_expect "ru: the parameters have Russian labels and units" "фокальный параметр  *25000  *км"
+ui_field e >/dev/null
+ui_type 1.5
+ui_keys Enter
+ui_expect "ru: an out-of-range value is refused in Russian, with the value and the range" \
+    "e = 1\.5 вне пределов: допустимо 0 <= e < 1"
+ui_type 0.3
+ui_keys Enter
+ui_gone "вне пределов" >/dev/null
+ui_keys F5
+ui_expect "ru: the summary has Russian labels and units" "радиус перигея r_p  *19230\.769  *км" 20
+ui_expect "ru: the same run gives the same period" "период обращения T  *12\.587997  *ч"
 ui_keys F10
+ui_wait "Выйти" >/dev/null
+ui_keys y
 ui_wait_exit 5 >/dev/null
 ui_lang=C
 rm -rf "$ui_state"
