@@ -126,6 +126,24 @@ printf 't,roll\n0,0\n150,90\n' >"$tmp/rollv.csv"
 run "$tl" run entry2d --variant 3 --table "$tmp/rollv.csv" --json
 [ "$st" -eq 0 ] && ! grep -q "$want" "$tmp/out" && t_ok "a varying roll table changes the result" ||
     t_not_ok "a varying roll table changes the result" "status $st"
+# the export of a run with a table: its own file names, the table in the
+# PNG's metadata, row by row as the file gave it
+run "$tl" run entry2d --variant 3 --table "$tmp/rollv.csv" --out "$tmp/tab"
+png="$tmp/tab/entry2d-v3-table-roll.png"
+[ "$st" -eq 0 ] && [ -s "$png" ] && [ -s "$tmp/tab/entry2d-v3-table.csv" ] && [ ! -e "$tmp/tab/entry2d-v3.csv" ] &&
+    t_ok "an export with a table names its files <id>-v<N>-table" ||
+    t_not_ok "an export with a table names its files <id>-v<N>-table" "$(ls "$tmp/tab" 2>&1)"
+LC_ALL=C grep -aq "trajlab:table.t \[s\], roll \[deg\]: 0 0; 150 90" "$png" &&
+    t_ok "the PNG's metadata has the table in the file's units" ||
+    t_not_ok "the PNG's metadata has the table in the file's units" "$(LC_ALL=C strings "$png" | grep -a -A1 trajlab:table)"
+run "$tl" run entry2d --variant 3 --out "$tmp/notab"
+! LC_ALL=C grep -aq "trajlab:table" "$tmp/notab/entry2d-v3-roll.png" && t_ok "without a table the PNG has no table entry" ||
+    t_not_ok "without a table the PNG has no table entry"
+awk 'BEGIN { print "t,roll"; for (i = 0; i < 3000; i++) print i, ",", i % 90 }' | tr -d ' ' >"$tmp/long.csv"
+run "$tl" run entry2d --variant 3 --table "$tmp/long.csv" --out "$tmp/long"
+LC_ALL=C grep -aq "; 1 1; 2 2; .* \.\.\. (3000 rows in all)" "$tmp/long/entry2d-v3-table-roll.png" &&
+    t_ok "a long table's metadata ends with its row count" ||
+    t_not_ok "a long table's metadata ends with its row count" "status $st"
 expect 2 "entry takes no table input" "a table for a problem without one is refused" \
     "$tl" run entry --table "$tmp/roll30.csv"
 printf 't,rol\n0,1\n' >"$tmp/bad.csv"

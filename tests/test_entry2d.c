@@ -6,9 +6,14 @@
  * down, and the two integrators agree. */
 #include "check_tap.h"
 
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
+#include "app/app.h"
 #include "constants.h"
+#include "io/table.h"
 #include "problem.h"
 #include "problems/entry2d.h"
 
@@ -240,6 +245,61 @@ START_TEST(bad_tables_and_values_are_refused)
 }
 END_TEST
 
+/* A table input (SI: t [s], roll [rad]) as a front end passes it. */
+static tl_table input(const double *rows, size_t nrows)
+{
+    tl_table tb = {nrows, 2, rows};
+    return tb;
+}
+
+START_TEST(a_table_that_a_run_refuses_is_refused_when_loaded)
+{
+    const tl_problem *p = tl_problem_find("entry2d");
+    ck_assert_ptr_nonnull(p);
+    ck_assert(p->table_check != NULL);
+    const char *why = "roll table: node 2: t = 5 s is not after t = 5 s of node 1 "
+                      "(times must increase)";
+    /* the problem's own check and a run say the same */
+    static const double rep[] = {5, 0.1, 5, 0.2};
+    tl_table bad = input(rep, 2);
+    tl_error err;
+    ck_assert_int_eq(p->table_check(&bad, &err), TL_EINVAL);
+    ck_assert_str_eq(err.msg, why);
+    double shown[TL_MAX_PARAMS];
+    values(shown);
+    tl_run_opts o = {.table = &bad};
+    tl_result r;
+    tl_result_init(&r);
+    ck_assert_int_eq(tl_problem_run(p, shown, &o, &r), TL_EINVAL);
+    ck_assert_str_eq(r.message, why);
+    tl_result_free(&r);
+    /* loading the same rows from a file is refused with it too */
+    char path[] = "/tmp/trajlab-roll-XXXXXX";
+    int fd = mkstemp(path);
+    ck_assert_int_ge(fd, 0);
+    FILE *f = fdopen(fd, "w");
+    ck_assert_ptr_nonnull(f);
+    fputs("t,roll\n5,5.729577951\n5,11.4591559\n", f);
+    ck_assert_int_eq(fclose(f), 0);
+    tl_table t;
+    ck_assert_int_eq(tl_app_table_load(p, path, &t, &err), TL_EINVAL);
+    ck_assert_str_eq(err.msg, why);
+    /* a good file loads, in SI */
+    f = fopen(path, "w");
+    ck_assert_ptr_nonnull(f);
+    fputs("t,roll\n0,30\n100,60\n", f);
+    ck_assert_int_eq(fclose(f), 0);
+    ck_assert_int_eq(tl_app_table_load(p, path, &t, &err), TL_OK);
+    ck_assert_uint_eq(t.nrows, 2);
+    TL_ASSERT_NEAR(t.data[3], 60 * TL_DEG2RAD, 1e-15);
+    tl_table_free(&t);
+    unlink(path);
+    /* a problem without a table input refuses any */
+    ck_assert_int_eq(tl_app_table_load(tl_problem_find("entry"), path, &t, &err), TL_EINVAL);
+    ck_assert_str_eq(err.msg, "entry takes no table input");
+}
+END_TEST
+
 START_TEST(a_planar_skip_out_is_reported)
 {
     double shown[TL_MAX_PARAMS];
@@ -269,6 +329,7 @@ static Suite *suite(void)
     tcase_add_test(tc, lift_up_flies_farther_and_softer_than_lift_down);
     tcase_add_test(tc, the_integrators_agree_with_a_table);
     tcase_add_test(tc, bad_tables_and_values_are_refused);
+    tcase_add_test(tc, a_table_that_a_run_refuses_is_refused_when_loaded);
     tcase_add_test(tc, a_planar_skip_out_is_reported);
     suite_add_tcase(s, tc);
     return s;

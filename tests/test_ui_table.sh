@@ -21,6 +21,7 @@ work="$ui_tmp/work"
 sf="$ui_state/trajlab/session"
 printf 't [s],roll [deg]\n0,45\n1000,45\n' >"$work/roll45.csv"
 printf '# a bank reversal program\nt [s],roll [deg]\n0,0\n120,60\n400,90\n' >"$work/ramp.csv"
+printf 't [s],roll [deg]\n5,10\n5,20\n' >"$work/repeat.csv"
 
 # nmax: the maximum load factor on the results screen now.
 nmax() {
@@ -142,6 +143,17 @@ cli=$(cd "$work" && LC_ALL=C.UTF-8 LANGUAGE= "$tl" run entry2d --variant 1 --tab
     sed -n 's/^ *maximum load factor n_max (4\.2)  *\([-+0-9.e]*\).*/\1/p')
 if close "$nramp" "$cli"; then t_ok "(b) n_max is the batch command's for the same table ($cli)"
 else t_not_ok "(b) n_max is the batch command's for the same table" "interface '$nramp', batch '$cli'"; fi
+# the export of that result: its own file names and the table in the PNG
+ui_type e
+ui_expect "the export names the files of a run with a table" "(entry2d-v1-table\.csv)"
+ui_keys Enter
+ui_expect "the export writes them" "trajlab-out/entry2d-v1-table-roll\.png" 30
+if LC_ALL=C grep -aq "trajlab:table.t \[s\], roll \[deg\]: 0 0; 120 60; 400 90" \
+    "$work/trajlab-out/entry2d-v1-table-roll.png" 2>/dev/null; then
+    t_ok "the exported PNG carries the table the run used"
+else t_not_ok "the exported PNG carries the table the run used" "$(ls "$work/trajlab-out" 2>&1)"; fi
+ui_keys Escape
+ui_wait "^ trajlab .*results" >/dev/null
 
 # a file that does not load keeps the table in use
 back_to_form
@@ -149,6 +161,12 @@ open_table
 ui_type missing.csv
 ui_keys Enter
 ui_wait "missing\.csv: No such file" >/dev/null
+# a table that a run would refuse is refused at once, with the run's reason
+ui_keys C-u
+ui_type repeat.csv
+ui_keys Enter
+ui_expect "a table with repeated times is refused when loaded" \
+    "roll table: node 2: t = 5 s is not after t = 5 s of node 1 (times must"
 ui_keys Escape
 ui_expect "after a refused file the old table is still in use" "^ trajlab .*parameters  |  table: ramp\.csv, 3 rows"
 

@@ -1,6 +1,7 @@
 #include <config.h>
 
 #include "app/app.h"
+#include "io/table.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -102,12 +103,23 @@ tl_status tl_app_parse_value(const tl_param_def *d, const char *text, double *v,
     return tl_param_check(d, *v, err);
 }
 
-void tl_app_basename(const tl_problem *p, size_t n, char *buf, size_t len)
+tl_status tl_app_table_load(const tl_problem *p, const char *path, tl_table *out,
+                            tl_error *err)
+{
+    if (!p->table_cols)
+        return tl_error_set(err, TL_EINVAL, "%s takes no table input", p->id);
+    tl_status st = tl_table_load(path, p->table_cols, p->ntable_cols, out, err);
+    if (st == TL_OK && p->table_check && (st = p->table_check(out, err)) != TL_OK)
+        tl_table_free(out);
+    return st;
+}
+
+void tl_app_basename(const tl_problem *p, size_t n, int with_table, char *buf, size_t len)
 {
     if (n)
-        snprintf(buf, len, "%s-v%zu", p->id, n);
+        snprintf(buf, len, "%s-v%zu%s", p->id, n, with_table ? "-table" : "");
     else
-        snprintf(buf, len, "%s-custom", p->id);
+        snprintf(buf, len, "%s-custom%s", p->id, with_table ? "-table" : "");
 }
 
 static void csv_header_cell(FILE *f, const tl_column *c, int first)
@@ -135,14 +147,48 @@ tl_status tl_write_series_csv(const tl_series *s, const char *path, tl_error *er
     return TL_OK;
 }
 
-/* PNG metadata: problem, variant, every parameter, the version. */
+/* PNG metadata: problem, variant, every parameter, the version, and the
+ * table input when there was one. */
 typedef struct meta_buf {
-    tl_meta items[4];
+    tl_meta items[5];
+    size_t count;
     char variant[32];
     char params[2048];
+    char table[8192];
 } meta_buf;
 
-static void build_meta(const tl_problem *p, size_t n, const double *shown, meta_buf *m)
+/* "t [s], roll [deg]: 0 0; 120 60; ..." in shown units; a table too long
+ * for the buffer ends with its row count instead of its last rows. */
+static void table_meta(const tl_problem *p, const tl_table *t, char *buf, size_t len)
+{
+    char tail[64];
+    snprintf(tail, sizeof tail, " ... (%zu rows in all)", t->nrows);
+    size_t room = len - strlen(tail) - 1, used = 0;
+    buf[0] = '\0';
+    for (size_t c = 0; c < p->ntable_cols; c++) {
+        const tl_column *col = &p->table_cols[c];
+        char head[128];
+        snprintf(head, sizeof head, "%s%s%s%s%s", c ? ", " : "", col->name,
+                 col->unit[0] ? " [" : "", col->unit, col->unit[0] ? "]" : "");
+        if (used + strlen(head) < room)
+            used += (size_t)snprintf(buf + used, len - used, "%s", head);
+    }
+    for (size_t r = 0; r < t->nrows; r++) {
+        char row[256];
+        size_t w = (size_t)snprintf(row, sizeof row, "%s", r ? ";" : ":");
+        for (size_t c = 0; c < t->ncols && c < p->ntable_cols && w < sizeof row; c++)
+            w += (size_t)snprintf(row + w, sizeof row - w, " %.10g",
+                                  t->data[r * t->ncols + c] / p->table_cols[c].scale);
+        if (w >= sizeof row || used + w >= room) {
+            snprintf(buf + used, len - used, "%s", tail);
+            return;
+        }
+        used += (size_t)snprintf(buf + used, len - used, "%s", row);
+    }
+}
+
+static void build_meta(const tl_problem *p, size_t n, const double *shown,
+                       const tl_table *table, meta_buf *m)
 {
     size_t used = 0;
     m->params[0] = '\0';
@@ -158,10 +204,16 @@ static void build_meta(const tl_problem *p, size_t n, const double *shown, meta_
     m->items[1] = (tl_meta){"trajlab:problem", p->id};
     m->items[2] = (tl_meta){"trajlab:variant", n ? m->variant : "custom"};
     m->items[3] = (tl_meta){"trajlab:parameters", m->params};
+    m->count = 4;
+    if (table && p->table_cols) {
+        table_meta(p, table, m->table, sizeof m->table);
+        m->items[m->count++] = (tl_meta){"trajlab:table", m->table};
+    }
 }
 
 static tl_status export_figures(const tl_problem *p, const tl_result *res, size_t n,
-                                const double *shown, const char *dir, const char *base,
+                                const double *shown, const tl_table *table,
+                                const char *dir, const char *base,
                                 const char *format, tl_export_list *out, tl_error *err)
 {
     tl_render_opts ro;
@@ -177,9 +229,9 @@ static tl_status export_figures(const tl_problem *p, const tl_result *res, size_
     /* the words of the figure (titles, labels, units): the catalogue's */
     ro.translate = tl_app_tr;
     meta_buf meta;
-    build_meta(p, n, shown, &meta);
+    build_meta(p, n, shown, table, &meta);
     ro.meta = meta.items;
-    ro.nmeta = 4;
+    ro.nmeta = meta.count;
     tl_polylines coast = {0};
     int have_coast = 0;
     tl_status st = TL_OK;
@@ -208,15 +260,15 @@ static tl_status export_figures(const tl_problem *p, const tl_result *res, size_
 }
 
 tl_status tl_app_export(const tl_problem *p, const tl_result *res, size_t n,
-                        const double *shown, const char *dir, const char *format,
-                        tl_export_list *out, tl_error *err)
+                        const double *shown, const tl_table *table, const char *dir,
+                        const char *format, tl_export_list *out, tl_error *err)
 {
     char base[128];
     out->count = 0;
     if (tl_mkdir_p(dir) != 0)
         return tl_error_set(err, TL_EINFEASIBLE, "%s: cannot create the directory: %s",
                             dir, strerror(errno));
-    tl_app_basename(p, n, base, sizeof base);
+    tl_app_basename(p, n, table != NULL, base, sizeof base);
     if (res->nseries > 0) {
         char *path = out->paths[out->count];
         snprintf(path, sizeof out->paths[0], "%s/%s.csv", dir, base);
@@ -225,5 +277,5 @@ tl_status tl_app_export(const tl_problem *p, const tl_result *res, size_t n,
             return st;
         out->count++;
     }
-    return export_figures(p, res, n, shown, dir, base, format, out, err);
+    return export_figures(p, res, n, shown, table, dir, base, format, out, err);
 }

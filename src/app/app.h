@@ -29,8 +29,16 @@ tl_status tl_app_set(const tl_problem *p, double *shown, const char *assignment,
 tl_status tl_app_parse_value(const tl_param_def *d, const char *text, double *v,
                              tl_error *err);
 
-/* The base of exported file names: "<id>-v<N>", or "<id>-custom" for n == 0. */
-void tl_app_basename(const tl_problem *p, size_t n, char *buf, size_t len);
+/* Reads the table input of p from the CSV at path (its columns, then the
+ * problem's own rules, table_check): a table that a run would refuse is
+ * refused here, with the same message. */
+tl_status tl_app_table_load(const tl_problem *p, const char *path, tl_table *out,
+                            tl_error *err);
+
+/* The base of exported file names: "<id>-v<N>", or "<id>-custom" for
+ * n == 0; "-table" follows when a table input was used, so such files do
+ * not replace those of the same variant without one. */
+void tl_app_basename(const tl_problem *p, size_t n, int with_table, char *buf, size_t len);
 
 typedef struct tl_export_list {
     size_t count;
@@ -39,10 +47,12 @@ typedef struct tl_export_list {
 
 /* Writes dir/<base>.csv (main series, names and units in the header) and
  * dir/<base>-<figure>.<fmt> for every figure. Each file is written whole
- * or not at all. format is "png", "svg" or "pdf". */
+ * or not at all. format is "png", "svg" or "pdf". table: the table input
+ * of the run (SI, p->table_cols), or NULL; a PNG's metadata carries it,
+ * row by row in shown units, with the parameters. */
 tl_status tl_app_export(const tl_problem *p, const tl_result *res, size_t n,
-                        const double *shown, const char *dir, const char *format,
-                        tl_export_list *out, tl_error *err);
+                        const double *shown, const tl_table *table, const char *dir,
+                        const char *format, tl_export_list *out, tl_error *err);
 
 /* Writes one series as CSV (shown units) through an atomic file. */
 tl_status tl_write_series_csv(const tl_series *s, const char *path, tl_error *err);

@@ -219,7 +219,7 @@ int cmd_run(int argc, char **argv)
         tl_error err;
         if (!p->table_cols)
             return cli_fail(EXIT_USAGE, "--table: %s takes no table input", p->id);
-        if (tl_table_load(a.table, p->table_cols, p->ntable_cols, &table, &err) != TL_OK)
+        if (tl_app_table_load(p, a.table, &table, &err) != TL_OK)
         {
             char said[TL_MSG_MAX];
             return cli_fail(EXIT_USAGE, "%s", tl_app_say_error(&err, said, sizeof said));
@@ -232,7 +232,8 @@ int cmd_run(int argc, char **argv)
     tl_export_list files = {0};
     if (st == TL_OK && a.out) {
         tl_error err;
-        st = tl_app_export(p, &res, (size_t)a.variant, shown, a.out, a.format, &files, &err);
+        st = tl_app_export(p, &res, (size_t)a.variant, shown, a.table ? &table : NULL, a.out,
+                           a.format, &files, &err);
         if (st != TL_OK)
             tl_result_fail_error(&res, &err);
     }

@@ -66,6 +66,10 @@ typedef struct tl_problem {
     const tl_column *table_cols;
     size_t ntable_cols;
     const char *table_about;
+    /* The table's own rules beyond its columns (times increasing, values
+     * in range), or NULL: checked before every run and by the front ends
+     * as soon as a table is loaded, so a bad file is refused at once. */
+    tl_status (*table_check)(const tl_table *t, tl_error *err);
 } tl_problem;
 
 /* The registry: all problems, in book order. */

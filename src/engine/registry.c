@@ -59,6 +59,8 @@ tl_status tl_problem_run(const tl_problem *p, const double *shown,
     if (opts->table && opts->table->ncols != p->ntable_cols)
         return tl_result_fail(res, TL_EINVAL, "%s: the table has %zu columns, %zu expected",
                               p->id, opts->table->ncols, p->ntable_cols);
+    if (opts->table && p->table_check && p->table_check(opts->table, &err) != TL_OK)
+        return tl_result_fail_error(res, &err);
     if (tl_params_to_si(p->params, p->nparams, shown, si, &err) != TL_OK ||
         (p->check && p->check(si, &err) != TL_OK))
         return tl_result_fail_error(res, &err);

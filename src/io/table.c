@@ -133,6 +133,20 @@ tl_status tl_table_load(const char *path, const tl_column *cols, size_t ncols, t
     return st;
 }
 
+tl_status tl_table_copy(const tl_table *src, tl_table *dst)
+{
+    *dst = (tl_table){0};
+    if (!src || !src->data)
+        return TL_OK;
+    size_t n = src->nrows * src->ncols;
+    double *d = malloc((n ? n : 1) * sizeof *d);
+    if (!d)
+        return TL_ENOMEM;
+    memcpy(d, src->data, n * sizeof *d);
+    *dst = (tl_table){src->nrows, src->ncols, d};
+    return TL_OK;
+}
+
 void tl_table_free(tl_table *t)
 {
     free((void *)t->data);

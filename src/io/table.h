@@ -22,5 +22,8 @@ tl_status tl_table_parse(const char *text, size_t len, const char *fname,
 tl_status tl_table_load(const char *path, const tl_column *cols, size_t ncols,
                         tl_table *out, tl_error *err);
 void tl_table_free(tl_table *t);
+/* A copy of src with data of its own (an empty table for an empty src):
+ * TL_OK, or TL_ENOMEM with dst empty. */
+tl_status tl_table_copy(const tl_table *src, tl_table *dst);
 
 #endif

@@ -135,6 +135,7 @@ typedef struct ui {
     double res_val[TL_MAX_PARAMS];
     unsigned res_table_serial; /* the table input of the run (0: none) */
     char res_table[128];       /* "table: roll.csv, 3 rows", or "" */
+    tl_table res_tab;          /* a copy of that table (data NULL: none), for the export */
     size_t preview_fig; /* the figure the preview opens with */
 
     const ui_screen *stack[UI_DEPTH];

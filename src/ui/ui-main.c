@@ -3,6 +3,7 @@
 
 #include "ui/ui.h"
 #include "ui/ui-impl.h"
+#include "io/table.h"
 #include "render/render.h"
 
 #include <langinfo.h>
@@ -205,6 +206,7 @@ void ui_drop_result(ui *u)
 {
     if (u->has_res)
         tl_result_free(&u->res);
+    tl_table_free(&u->res_tab);
     u->has_res = 0;
 }
 
@@ -218,6 +220,10 @@ void ui_set_result(ui *u, tl_result *res)
     memcpy(u->res_val, u->m.val, sizeof u->res_val);
     u->res_table_serial = u->m.table_serial;
     ui_table_text(&u->m, u->res_table, sizeof u->res_table);
+    /* the run's own table: a later load must not change what is exported
+       (without memory the export says nothing of it, and the result stays) */
+    if (u->m.table.data && tl_table_copy(&u->m.table, &u->res_tab) != TL_OK)
+        u->res_tab = (tl_table){0};
 }
 
 int ui_result_current(const ui *u)

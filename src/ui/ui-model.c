@@ -183,7 +183,7 @@ tl_status ui_model_load_table(ui_model *m, const char *path, tl_error *err)
         return tl_error_set(err, TL_EINVAL, "%s takes no table input", m->p ? m->p->id : "-");
     if (regular_file(path, err) != TL_OK || absolute_path(path, full, sizeof full, err) != TL_OK)
         return TL_EINVAL;
-    tl_status st = tl_table_load(path, m->p->table_cols, m->p->ntable_cols, &t, err);
+    tl_status st = tl_app_table_load(m->p, path, &t, err);
     if (st != TL_OK)
         return st; /* the table in use stays */
     ui_model_clear_table(m);

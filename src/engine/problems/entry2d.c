@@ -24,28 +24,43 @@ static const tl_column table_cols[] = {
     {"roll", "roll angle γ", "deg", TL_DEG2RAD},
 };
 
-/* A roll program from the run's table (columns t, roll; SI). */
+/* The roll program of a table (columns t, roll; SI) as the model reads
+ * it; *buf (freed by the caller) holds its nodes. */
+static tl_status roll_view(const tl_table *tb, double **buf, tl_roll_table *tab)
+{
+    *buf = malloc((tb->nrows ? 2 * tb->nrows : 1) * sizeof **buf);
+    if (!*buf)
+        return TL_ENOMEM;
+    for (size_t k = 0; k < tb->nrows; k++) {
+        (*buf)[k] = tb->data[k * tb->ncols];
+        (*buf)[tb->nrows + k] = tb->data[k * tb->ncols + 1];
+    }
+    *tab = (tl_roll_table){tb->nrows, *buf, *buf + tb->nrows};
+    return TL_OK;
+}
+
+static tl_status check_table(const tl_table *tb, tl_error *err)
+{
+    double *buf;
+    tl_roll_table tab;
+    if (roll_view(tb, &buf, &tab) != TL_OK)
+        return tl_error_set(err, TL_ENOMEM, "out of memory");
+    tl_status st = tl_roll_table_check(&tab, err);
+    free(buf);
+    return st;
+}
+
+/* A roll program from the run's table, checked by tl_problem_run. */
 static tl_status run_with_table(const double *si, const tl_run_opts *opts, tl_result *res)
 {
-    const tl_table *tb = opts->table;
-    double *buf = malloc((tb->nrows ? 2 * tb->nrows : 1) * sizeof *buf);
-    if (!buf)
+    double *buf;
+    tl_roll_table tab;
+    if (roll_view(opts->table, &buf, &tab) != TL_OK)
         return tl_result_fail(res, TL_ENOMEM, "out of memory");
-    for (size_t k = 0; k < tb->nrows; k++) {
-        buf[k] = tb->data[k * tb->ncols];
-        buf[tb->nrows + k] = tb->data[k * tb->ncols + 1];
-    }
-    tl_roll_table tab = {tb->nrows, buf, buf + tb->nrows};
-    tl_error err;
-    tl_status st;
-    if (tl_roll_table_check(&tab, &err) != TL_OK) {
-        st = tl_result_fail_error(res, &err);
-    } else {
-        tl_entry_case c;
-        tl_entry_case_from_params(si, opts, 1, &c);
-        c.table = &tab;
-        st = tl_entry_run(&c, si[TL_EP_CMP] != 0.0, res);
-    }
+    tl_entry_case c;
+    tl_entry_case_from_params(si, opts, 1, &c);
+    c.table = &tab;
+    tl_status st = tl_entry_run(&c, si[TL_EP_CMP] != 0.0, res);
     free(buf);
     return st;
 }
@@ -131,4 +146,5 @@ const tl_problem tl_problem_entry2d = {
     .ntable_cols = 2,
     .table_about = "roll program γ(t): columns t [s] and roll [deg], linear between the "
                    "nodes and held at both ends (replaces the parameter roll)",
+    .table_check = check_table,
 };
