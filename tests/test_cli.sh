@@ -205,6 +205,19 @@ run "$tl" --lang ru show entry --variant 3
 [ "$st" -eq 0 ] && [ "$(sed 1,4d "$tmp/out" | no_cyr_lines)" -eq 0 ] &&
     t_ok "--lang ru: show labels every parameter in Russian" ||
     t_not_ok "--lang ru: show labels every parameter in Russian" "$(cat "$tmp/out")"
+# the help in Russian lists the same options as in English
+opts() { grep -o -- '-[a-zA-Z], --[a-z]*\|--lang' "$1" | sort -u; }
+for c in "" run; do
+    run "$tl" $c --help
+    opts "$tmp/out" >"$tmp/o.en"
+    run "$tl" --lang ru $c --help
+    opts "$tmp/out" >"$tmp/o.ru"
+    if [ "$st" -eq 0 ] && cyr "$tmp/out" && [ -s "$tmp/o.en" ] && cmp -s "$tmp/o.en" "$tmp/o.ru"; then
+        t_ok "--lang ru: '$c --help' is Russian with every option of the English"
+    else
+        t_not_ok "--lang ru: '$c --help' is Russian with every option of the English" "$(diff "$tmp/o.en" "$tmp/o.ru")"
+    fi
+done
 unset TRAJLAB_LOCALEDIR
 run "$tl"
 [ "$st" -eq 0 ] && t_ok "trajlab with no arguments does not fail" || t_not_ok "trajlab with no arguments does not fail" "status $st"

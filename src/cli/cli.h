@@ -23,6 +23,7 @@ int cmd_run(int argc, char **argv);
 
 /* The catalogue's translation (the language of --lang or the locale). */
 #define _(s) tl_app_tr(s)
+#define N_(s) s
 
 /* Prints "trajlab: message" to stderr, in the user's language where the
  * catalogue has the format, and returns status. */

@@ -33,7 +33,7 @@ static int info_args(int argc, char **argv, const char *cmd, int want_id, int *j
                 return -1;
             break;
         case 'h':
-            printf("Usage: trajlab %s%s [--json]%s\n", cmd, want_id ? " ID" : "",
+            printf(_("Usage: trajlab %s%s [--json]%s\n"), cmd, want_id ? " ID" : "",
                    variant ? " [--variant N]" : "");
             return 1;
         default: cli_usage_error(cmd); return -1;

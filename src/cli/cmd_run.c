@@ -24,7 +24,7 @@ typedef struct run_args {
 
 static int run_help(void)
 {
-    printf("Usage: trajlab run ID [OPTION]...\n"
+    fputs(_("Usage: trajlab run ID [OPTION]...\n"
            "Run problem ID with the values of a variant and the edits given.\n\n"
            "  -v, --variant N        take the values of variant N (default 1, if the\n"
            "                         problem has a variant table)\n"
@@ -36,7 +36,7 @@ static int run_help(void)
            "  -t, --table FILE       a table input (CSV with a header), for the problems\n"
            "                         that take one (entry2d: a roll program t [s], roll [deg])\n"
            "  -j, --json             print one JSON object instead of the summary\n"
-           "  -h, --help             display this help and exit\n");
+           "  -h, --help             display this help and exit\n"), stdout);
     return 1;
 }
 

@@ -16,14 +16,14 @@
 static int cmd_help(int argc, char **argv);
 
 static const cli_cmd commands[] = {
-    {"list", "[--json]", "list the problems (lab works and computer tasks)", cmd_list},
-    {"variants", "ID [--json]", "list the variants of a problem", cmd_variants},
-    {"show", "ID [--variant N] [--json]", "show a problem's parameters with values and units",
+    {"list", "[--json]", N_("list the problems (lab works and computer tasks)"), cmd_list},
+    {"variants", "ID [--json]", N_("list the variants of a problem"), cmd_variants},
+    {"show", "ID [--variant N] [--json]", N_("show a problem's parameters with values and units"),
      cmd_show},
     {"run", "ID [--variant N] [--set NAME=VALUE]... [--method book|accurate] [--out DIR] "
-            "[--format png|svg|pdf] [--json]",
-     "run a problem; print the summary; write CSV and figures with --out", cmd_run},
-    {"help", "", "show this help", cmd_help},
+            "[--format png|svg|pdf] [--table FILE] [--json]",
+     N_("run a problem; print the summary; write CSV and figures with --out"), cmd_run},
+    {"help", "", N_("show this help"), cmd_help},
 };
 
 int cli_fail(int status, const char *fmt, ...)
@@ -41,27 +41,27 @@ int cli_fail(int status, const char *fmt, ...)
 
 int cli_usage_error(const char *cmd)
 {
-    fprintf(stderr, "Try 'trajlab %s --help' for more information.\n", cmd);
+    fprintf(stderr, _("Try 'trajlab %s --help' for more information.\n"), cmd);
     return EXIT_USAGE;
 }
 
 static void usage(FILE *f)
 {
-    fprintf(f, "Usage: trajlab [COMMAND [ARGS]...]\n"
-               "Spacecraft trajectory labs of Savinov (2007): computations and figures.\n"
-               "With no command, start the terminal interface.\n\nCommands:\n");
+    fputs(_("Usage: trajlab [COMMAND [ARGS]...]\n"
+            "Spacecraft trajectory labs of Savinov (2007): computations and figures.\n"
+            "With no command, start the terminal interface.\n\nCommands:\n"), f);
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         fprintf(f, "  %-9s %s\n            %s\n", commands[i].name, commands[i].args,
-                commands[i].summary);
-    fprintf(f, "\nOptions:\n"
-               "  --lang LANG    language of the interface and figures: en, ru\n"
-               "                 (before the command; LANGUAGE=ru works too)\n"
+                _(commands[i].summary));
+    fprintf(f, _("\nOptions:\n"
+               "  --lang LANG    language of the interface, the output and the figures:\n"
+               "                 en, ru (before the command; LANGUAGE=ru works too)\n"
                "  -h, --help     display this help and exit\n"
                "  -V, --version  output version information and exit\n\n"
                "Environment:\n"
                "  TRAJLAB_DATA   directory of the data (variants/, maps/); default %s\n\n"
                "Exit status: 0 success, 1 the computation cannot be done, "
-               "2 usage error or invalid parameter.\n",
+               "2 usage error or invalid parameter.\n"),
             TL_DATADIR);
 }
 
@@ -87,7 +87,7 @@ static int version(void)
 static int close_stdout(int status)
 {
     if (fflush(stdout) != 0 || ferror(stdout)) {
-        fprintf(stderr, "trajlab: write error on standard output\n");
+        fprintf(stderr, "%s", _("trajlab: write error on standard output\n"));
         return status == EXIT_OK ? EXIT_COMPUTE : status;
     }
     return status;
@@ -99,12 +99,12 @@ static int no_command(void)
      * bare command shows what there is and how to run it. */
     if (isatty(STDIN_FILENO) && isatty(STDOUT_FILENO))
         return tl_ui_main();
-    printf("trajlab %s: the terminal interface needs a terminal; the batch commands work.\n\n",
+    printf(_("trajlab %s: the terminal interface needs a terminal; the batch commands work.\n\n"),
            PACKAGE_VERSION);
     char *argv[] = {"list", NULL};
     int st = cmd_list(1, argv);
-    printf("\nExample: trajlab run groundtrack --variant 7 --out trajlab-out\n"
-           "More: trajlab --help\n");
+    fputs(_("\nExample: trajlab run groundtrack --variant 7 --out trajlab-out\n"
+            "More: trajlab --help\n"), stdout);
     return st;
 }
 
