@@ -155,6 +155,31 @@ ui_expect "a damaged state file still starts the menu" "Chapter 2\." 10
 ui_keys F10
 ui_wait_exit 5 >/dev/null
 
+# a directory typed in the export screen survives a resize
+rm -rf "$ui_state"
+ui_start
+ui_wait "Chapter 2\." 10 >/dev/null
+ui_select "Lab  *Ground track of an Earth satellite" >/dev/null
+ui_keys Enter
+ui_wait "No\." >/dev/null
+ui_keys Enter
+ui_wait "variant 1 of 20" >/dev/null
+ui_keys F5
+ui_wait "perigee radius" 20 >/dev/null
+ui_type e
+ui_wait "Directory" >/dev/null
+ui_keys C-u
+ui_type "my-report/"
+ui_wait "Directory  *my-report/" >/dev/null
+tm resize-window -t ui -x 100 -y 30
+if ui_wait_layout 30 "Directory  *my-report/"; then t_ok "the typed export directory survives a resize"
+else t_not_ok "the typed export directory survives a resize" "$(ui_dump)"; fi
+tm resize-window -t ui -x 80 -y 24
+ui_keys Escape
+ui_keys F10
+ui_wait "Quit" >/dev/null && ui_keys y
+ui_wait_exit 5 >/dev/null
+
 # not a terminal: the batch fallback text
 "$tl" </dev/null >"$ui_tmp/out" 2>&1
 if grep -q "needs a terminal" "$ui_tmp/out"; then t_ok "without a terminal trajlab prints the batch help"

@@ -59,8 +59,10 @@ static void export_enter(ui *u)
 static void export_unlayout(ui *u)
 {
     export_priv *e = priv(u);
-    if (e)
-        ui_line_field_close(&e->lf);
+    if (!e)
+        return;
+    ui_line_field_text(&e->lf, e->dir, sizeof e->dir); /* what was typed survives a resize */
+    ui_line_field_close(&e->lf);
 }
 
 static void export_leave(ui *u)
