@@ -77,9 +77,10 @@ static void help_draw(ui *u)
     ui_key_help(1u << s->index, key_line, &c);
     help_line(&c, NULL, "", UI_R_NORMAL);
     help_text(&c,
-              _("Your session (the problem, the variant and your edited values) is saved when "
-                "you quit and also when the connection drops; trajlab starts where you left "
-                "off. The batch commands do the same from a script: trajlab --help."),
+              _("Your session (the problem, the variant, your edited values and a loaded "
+                "table) is saved when you quit and also when the connection drops; trajlab "
+                "starts where you left off. The batch commands do the same from a script: "
+                "trajlab --help."),
               UI_R_DIM);
     h->nlines = c.line;
 }
