@@ -3,7 +3,6 @@
  * (default ./trajlab-out/); the files written are listed by full path. */
 #include "ui/ui-impl.h"
 
-#include <form.h>
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,7 +19,6 @@ typedef struct export_priv {
     size_t format;
     tl_export_list list; /* the files written by the last export */
     char shown[16][PATH_MAX];
-    int fresh;
     ui_line_field lf;
 } export_priv;
 
@@ -75,9 +73,9 @@ static void export_leave(ui *u)
 static void export_layout(ui *u)
 {
     export_priv *e = priv(u);
-    if (e && ui_line_field_open(u, &e->lf, 3, LABEL_W + 2, COLS - LABEL_W - 3, e->dir,
-                                (int)sizeof e->dir - 1) == 0)
-        e->fresh = 1;
+    if (e)
+        ui_line_field_open(u, &e->lf, 3, LABEL_W + 2, COLS - LABEL_W - 3, e->dir,
+                           (int)sizeof e->dir - 1);
 }
 
 /* The field's text, trimmed, into e->dir and the session state. */
@@ -149,12 +147,8 @@ static void export_draw(ui *u)
 static void export_refresh(ui *u)
 {
     export_priv *e = priv(u);
-    if (!e || !e->lf.form)
-        return;
-    pos_form_cursor(e->lf.form);
-    touchwin(e->lf.win); /* stdscr was drawn over it */
-    wnoutrefresh(e->lf.win);
-    u->cursor = 1;
+    if (e)
+        ui_line_field_show(u, &e->lf);
 }
 
 
@@ -166,9 +160,8 @@ static int export_key(ui *u, ui_action a, const ui_key *k)
     switch (a) {
     case ACT_OPEN: write_files(u, e); break;
     case ACT_FORMAT: e->format = (e->format + 1) % NFORMATS; take_dir(u, e); break;
-    case ACT_CLEAR: form_driver(e->lf.form, REQ_CLR_FIELD); e->fresh = 0; break;
     case ACT_BACK: case ACT_QUIT: case ACT_HELP: take_dir(u, e); return 0;
-    case ACT_NONE: return ui_field_edit_key(e->lf.form, &e->fresh, k);
+    case ACT_CLEAR: case ACT_NONE: return ui_line_field_key(&e->lf, a, k);
     default: return 0;
     }
     return UI_HANDLED;

@@ -241,14 +241,20 @@ typedef struct ui_line_field {
     struct formnode *form;
     struct fieldnode *fields[2];
     WINDOW *win;
+    int fresh; /* the next character replaces the text (ui_field_edit_key) */
 } ui_line_field;
 /* Posts the field at (y, x), w columns wide, holding text (at most max
- * bytes), the cursor at its end: 0, or -1 with nothing left allocated. */
+ * bytes), the cursor at its end, fresh: 0, or -1 with nothing left
+ * allocated. */
 int ui_line_field_open(ui *u, ui_line_field *lf, int y, int x, int w, const char *text,
                        int max);
 void ui_line_field_close(ui_line_field *lf);
 /* The field's text, trimmed, into buf: 1, or 0 when the field is not open. */
 int ui_line_field_text(ui_line_field *lf, char *buf, size_t len);
+/* Puts the field over the screen just drawn, with the cursor in it. */
+void ui_line_field_show(ui *u, ui_line_field *lf);
+/* The editing keys (characters, arrows, Backspace, ^U): UI_HANDLED or 0. */
+int ui_line_field_key(ui_line_field *lf, ui_action a, const ui_key *k);
 
 /* ui-export.c */
 /* Writes the CSV and figures of the last result into dir (format "png",

@@ -30,6 +30,7 @@ int ui_line_field_open(ui *u, ui_line_field *lf, int y, int x, int w, const char
     set_form_sub(lf->form, lf->win);
     post_form(lf->form);
     form_driver(lf->form, REQ_END_FIELD);
+    lf->fresh = 1;
     return 0;
 }
 
@@ -59,4 +60,26 @@ int ui_line_field_text(ui_line_field *lf, char *buf, size_t len)
     while (n > 0 && buf[n - 1] == ' ')
         buf[--n] = '\0';
     return 1;
+}
+
+void ui_line_field_show(ui *u, ui_line_field *lf)
+{
+    if (!lf->form)
+        return;
+    pos_form_cursor(lf->form);
+    touchwin(lf->win); /* stdscr was drawn over it */
+    wnoutrefresh(lf->win);
+    u->cursor = 1;
+}
+
+int ui_line_field_key(ui_line_field *lf, ui_action a, const ui_key *k)
+{
+    if (!lf->form)
+        return 0;
+    if (a == ACT_CLEAR) {
+        form_driver(lf->form, REQ_CLR_FIELD);
+        lf->fresh = 0;
+        return UI_HANDLED;
+    }
+    return a == ACT_NONE ? ui_field_edit_key(lf->form, &lf->fresh, k) : 0;
 }

@@ -8,7 +8,6 @@
  */
 #include "ui/ui-impl.h"
 
-#include <form.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -21,7 +20,6 @@
 typedef struct table_priv {
     char path[UI_STATE_PATH_MAX]; /* the field's text, trimmed */
     char err[TL_MSG_MAX];         /* why the last Enter loaded nothing; "" */
-    int fresh;
     ui_line_field lf;
 } table_priv;
 
@@ -80,9 +78,9 @@ static void table_leave(ui *u)
 static void table_layout(ui *u)
 {
     table_priv *t = priv(u);
-    if (t && ui_line_field_open(u, &t->lf, FIELD_Y, LABEL_W + 2, COLS - LABEL_W - 3, t->path,
-                                (int)sizeof t->path - 1) == 0)
-        t->fresh = 1;
+    if (t)
+        ui_line_field_open(u, &t->lf, FIELD_Y, LABEL_W + 2, COLS - LABEL_W - 3, t->path,
+                           (int)sizeof t->path - 1);
 }
 
 /* The field's text, trimmed, into t->path (kept across a resize). */
@@ -106,7 +104,7 @@ static void load(ui *u, table_priv *t)
     }
     if (ui_model_load_table(&u->m, t->path, &err) != TL_OK) {
         tl_app_say_error(&err, t->err, sizeof t->err);
-        t->fresh = 1; /* typing replaces the refused path */
+        t->lf.fresh = 1; /* typing replaces the refused path */
         return;
     }
     rows_text(u->m.table.nrows, rows, sizeof rows);
@@ -158,12 +156,8 @@ static void table_draw(ui *u)
 static void table_refresh(ui *u)
 {
     table_priv *t = priv(u);
-    if (!t || !t->lf.form)
-        return;
-    pos_form_cursor(t->lf.form);
-    touchwin(t->lf.win); /* stdscr was drawn over it */
-    wnoutrefresh(t->lf.win);
-    u->cursor = 1;
+    if (t)
+        ui_line_field_show(u, &t->lf);
 }
 
 static int table_key(ui *u, ui_action a, const ui_key *k)
@@ -173,8 +167,7 @@ static int table_key(ui *u, ui_action a, const ui_key *k)
         return 0;
     switch (a) {
     case ACT_OPEN: load(u, t); break;
-    case ACT_CLEAR: form_driver(t->lf.form, REQ_CLR_FIELD); t->fresh = 0; break;
-    case ACT_NONE: return ui_field_edit_key(t->lf.form, &t->fresh, k);
+    case ACT_CLEAR: case ACT_NONE: return ui_line_field_key(&t->lf, a, k);
     default: return 0; /* Esc, F1, F10: the main loop; the table in use stays */
     }
     return UI_HANDLED;
