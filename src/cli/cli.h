@@ -33,6 +33,9 @@ int cli_fail(int status, const char *fmt, ...)
 #endif
     ;
 
+/* cli_fail with err's message, said in the user's language. */
+int cli_fail_error(int status, const tl_error *err);
+
 /* The problem called id, or NULL after printing the known ids. */
 const tl_problem *cli_problem(const char *id);
 

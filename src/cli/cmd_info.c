@@ -202,10 +202,7 @@ int cmd_show(int argc, char **argv)
     tl_error err;
     int st = EXIT_OK;
     if (tl_app_values(p, &v, (size_t)n, shown, &err) != TL_OK)
-    {
-        char said[TL_MSG_MAX];
-        st = cli_fail(EXIT_USAGE, "%s", tl_app_say_error(&err, said, sizeof said));
-    }
+        st = cli_fail_error(EXIT_USAGE, &err);
     else if (json)
         show_json(p, n, shown);
     else

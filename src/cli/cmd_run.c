@@ -189,10 +189,7 @@ static int build_values(const tl_problem *p, run_args *a, double *shown)
     for (size_t i = 0; st == TL_OK && i < a->nsets; i++)
         st = tl_app_set(p, shown, a->sets[i], &err);
     if (st != TL_OK)
-    {
-        char said[TL_MSG_MAX];
-        return cli_fail(-1, "%s", tl_app_say_error(&err, said, sizeof said));
-    }
+        return cli_fail_error(-1, &err);
     return 0;
 }
 
@@ -217,13 +214,8 @@ int cmd_run(int argc, char **argv)
     tl_run_opts opts = {.method = a.method};
     if (a.table) {
         tl_error err;
-        if (!p->table_cols)
-            return cli_fail(EXIT_USAGE, "--table: %s takes no table input", p->id);
         if (tl_app_table_load(p, a.table, &table, &err) != TL_OK)
-        {
-            char said[TL_MSG_MAX];
-            return cli_fail(EXIT_USAGE, "%s", tl_app_say_error(&err, said, sizeof said));
-        }
+            return cli_fail_error(EXIT_USAGE, &err);
         opts.table = &table;
     }
     tl_result res;

@@ -24,8 +24,7 @@ int cli_variants(const tl_problem *p, tl_variants *v)
 {
     tl_error err;
     if (tl_variants_load(tl_datadir(), p, v, &err) != TL_OK) {
-        char said[TL_MSG_MAX];
-        cli_fail(EXIT_USAGE, "%s", tl_app_say_error(&err, said, sizeof said));
+        cli_fail_error(EXIT_USAGE, &err);
         return -1;
     }
     return 0;

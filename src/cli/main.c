@@ -39,6 +39,13 @@ int cli_fail(int status, const char *fmt, ...)
     return status;
 }
 
+int cli_fail_error(int status, const tl_error *err)
+{
+    char said[TL_MSG_MAX];
+    fprintf(stderr, "trajlab: %s\n", tl_app_say_error(err, said, sizeof said));
+    return status;
+}
+
 int cli_usage_error(const char *cmd)
 {
     fprintf(stderr, _("Try 'trajlab %s --help' for more information.\n"), cmd);
