@@ -72,8 +72,9 @@ void tl_app_range_text(const tl_param_def *def, char *buf, size_t len)
 
 int tl_app_lang_ru(void)
 {
-    /* TRANSLATORS: the language code of this catalogue ("ru") */
-    return strcmp(tl_app_tr("trajlab-language"), "ru") == 0;
+    /* TRANSLATORS: the language code of this catalogue ("ru"); trajlab
+     * takes the Russian titles of the book when it reads "ru". */
+    return strcmp(tl_app_tr(TL_N_("trajlab-language")), "ru") == 0;
 }
 
 const char *tl_app_problem_title(const tl_problem *p)

@@ -224,7 +224,7 @@ static tl_status export_figures(const tl_problem *p, const tl_result *res, size_
      * catalogue's marker reads "ru" under a Russian LC_MESSAGES, too) */
     const char *language = getenv("LANGUAGE");
     if ((language && strncmp(language, "ru", 2) == 0) ||
-        strcmp(tl_app_tr("trajlab-language"), "ru") == 0)
+        tl_app_lang_ru())
         ro.lang = "ru";
     /* the words of the figure (titles, labels, units): the catalogue's */
     ro.translate = tl_app_tr;

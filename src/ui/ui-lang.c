@@ -22,10 +22,6 @@
 
 #define DOMAIN "trajlab"
 
-/* TRANSLATORS: the language code of this catalogue ("ru"); the interface
- * takes the Russian titles of the book when it reads "ru". */
-#define MARKER N_("trajlab-language")
-
 static int ready, russian;
 
 void tl_ui_set_lang(const char *lang)
@@ -38,7 +34,7 @@ void ui_lang_init(void)
 {
     tl_app_lang_init(); /* src/app/app-lang.c: one binding for all */
     ready = 1;
-    russian = strcmp(dgettext(DOMAIN, MARKER), "ru") == 0;
+    russian = tl_app_lang_ru();
 }
 
 int ui_lang_ru(void)
