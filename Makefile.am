@@ -40,6 +40,7 @@ include $(srcdir)/src/engine/core.am
 include $(srcdir)/src/engine/ode.am
 include $(srcdir)/src/engine/problems.am
 include $(srcdir)/src/engine/problems/ch1.am
+include $(srcdir)/src/engine/problems/ch2.am
 include $(srcdir)/src/engine/problems/ch4.am
 include $(srcdir)/src/io/io.am
 include $(srcdir)/src/app/app.am
