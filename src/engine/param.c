@@ -5,11 +5,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-void tl_param_range_text(const tl_param_def *def, char *buf, size_t len)
-{
-    tl_param_range_text_in(def, def->unit, buf, len);
-}
-
 void tl_param_range_text_in(const tl_param_def *def, const char *unit, char *buf, size_t len)
 {
     const char *lo = (def->flags & TL_P_MIN_OPEN) ? "<" : "<=";
@@ -29,8 +24,66 @@ void tl_error_add_range(tl_error *err, const tl_param_def *def)
         tl_error_add(err, " %s", def->unit);
 }
 
+tl_param_kind tl_param_kind_of(const tl_param_def *def)
+{
+    if (def->kind == TL_PK_NUMBER && (def->flags & TL_P_INTEGER))
+        return TL_PK_WHOLE;
+    return def->kind;
+}
+
+const tl_choice *tl_param_option_of(const tl_param_def *def, double v)
+{
+    for (size_t i = 0; i < def->noptions; i++)
+        if (def->options[i].value == v)
+            return &def->options[i];
+    return NULL;
+}
+
+const tl_choice *tl_param_option_parse(const tl_param_def *def, const char *text)
+{
+    for (size_t i = 0; i < def->noptions; i++)
+        if (strcmp(def->options[i].name, text) == 0)
+            return &def->options[i];
+    double v;
+    if (tl_parse_number(text, &v) == TL_OK)
+        return tl_param_option_of(def, v);
+    return NULL;
+}
+
+void tl_param_options_text(const tl_param_def *def, char *buf, size_t len)
+{
+    size_t at = 0;
+    if (len)
+        buf[0] = '\0';
+    for (size_t i = 0; i < def->noptions && at < len; i++) {
+        int n = snprintf(buf + at, len - at, "%s%s", i ? ", " : "", def->options[i].name);
+        if (n < 0)
+            break;
+        at += (size_t)n;
+    }
+}
+
+/* A choice or a switch: the value must be one of its options. */
+static tl_status check_option(const tl_param_def *def, double v, tl_error *err)
+{
+    if (def->kind == TL_PK_SWITCH) {
+        if (v == 0.0 || v == 1.0)
+            return TL_OK;
+        return tl_error_set(err, TL_EINVAL, "%s = %.10g is out of range: allowed off (0) or on (1)",
+                            def->name, v);
+    }
+    if (tl_param_option_of(def, v))
+        return TL_OK;
+    char names[256];
+    tl_param_options_text(def, names, sizeof names);
+    return tl_error_set(err, TL_EINVAL, "%s = %.10g is not one of the options: %s", def->name,
+                        v, names);
+}
+
 tl_status tl_param_check(const tl_param_def *def, double v, tl_error *err)
 {
+    if (def->kind == TL_PK_CHOICE || def->kind == TL_PK_SWITCH)
+        return check_option(def, v, err);
     int ok = isfinite(v);
     if (ok)
         ok = (def->flags & TL_P_MIN_OPEN) ? v > def->min : v >= def->min;
@@ -56,6 +109,10 @@ tl_status tl_params_to_si(const tl_param_def *defs, size_t n,
         tl_status st = tl_param_check(&defs[i], shown[i], err);
         if (st != TL_OK)
             return st;
+        if (defs[i].kind == TL_PK_INTERVAL_END && i > 0 && shown[i] < shown[i - 1])
+            return tl_error_set(err, TL_EINVAL,
+                                "%s = %.10g..%.10g: the interval's lower end is above its upper end",
+                                defs[i - 1].name, shown[i - 1], shown[i]);
         si[i] = shown[i] * defs[i].scale;
     }
     return TL_OK;

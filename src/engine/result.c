@@ -1,7 +1,9 @@
 #include "result.h"
 
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h> /* vsnprintf into memory only */
+#include <stdlib.h>
 #include <string.h>
 
 void tl_result_init(tl_result *r)
@@ -14,51 +16,75 @@ void tl_result_free(tl_result *r)
     for (size_t i = 0; i < r->nseries; i++)
         tl_series_free(r->series[i]);
     tl_series_free(r->history);
+    free(r->summary);
     tl_result_init(r);
 }
 
-static tl_summary_item *next_item(tl_result *r, const char *name, const char *label)
+tl_status tl_result_bind(tl_result *r, const tl_output_def *defs, size_t n)
 {
-    if (r->nsummary >= TL_MAX_SUMMARY)
+    free(r->summary);
+    r->summary = NULL;
+    r->nsummary = 0;
+    if (n == 0)
+        return TL_OK;
+    r->summary = calloc(n, sizeof *r->summary);
+    if (!r->summary)
+        return TL_ENOMEM;
+    for (size_t i = 0; i < n; i++) {
+        tl_summary_item *it = &r->summary[i];
+        it->name = defs[i].name;
+        it->label = defs[i].label;
+        it->unit = defs[i].unit ? defs[i].unit : "";
+        it->scale = defs[i].scale != 0.0 ? defs[i].scale : 1.0;
+        it->kind = defs[i].kind;
+        it->value = NAN;
+    }
+    r->nsummary = n;
+    return TL_OK;
+}
+
+static tl_summary_item *item(tl_result *r, size_t idx, tl_value_kind kind)
+{
+    if (idx >= r->nsummary || r->summary[idx].kind != kind)
         return NULL;
-    tl_summary_item *it = &r->summary[r->nsummary++];
-    memset(it, 0, sizeof *it);
-    it->name = name;
-    it->label = label;
-    it->unit = "";
-    it->scale = 1.0;
-    return it;
+    return &r->summary[idx];
 }
 
-void tl_result_number(tl_result *r, const char *name, const char *label,
-                      const char *unit, double scale, double value_si)
+void tl_result_set(tl_result *r, size_t idx, double value_si)
 {
-    tl_summary_item *it = next_item(r, name, label);
+    tl_summary_item *it = item(r, idx, TL_VAL_NUMBER);
     if (it) {
-        it->kind = TL_VAL_NUMBER;
-        it->unit = unit;
-        it->scale = scale;
         it->value = value_si;
+        it->set = 1;
     }
 }
 
-void tl_result_bool(tl_result *r, const char *name, const char *label, int v)
+void tl_result_set_bool(tl_result *r, size_t idx, int v)
 {
-    tl_summary_item *it = next_item(r, name, label);
+    tl_summary_item *it = item(r, idx, TL_VAL_BOOL);
     if (it) {
-        it->kind = TL_VAL_BOOL;
         it->value = v ? 1.0 : 0.0;
+        it->set = 1;
     }
 }
 
-void tl_result_text(tl_result *r, const char *name, const char *label,
-                    const char *text)
+void tl_result_set_text(tl_result *r, size_t idx, const char *text)
 {
-    tl_summary_item *it = next_item(r, name, label);
-    if (it) {
-        it->kind = TL_VAL_TEXT;
+    tl_summary_item *it = item(r, idx, TL_VAL_TEXT);
+    if (it && text) {
         it->text = text;
+        it->set = 1;
     }
+}
+
+int tl_result_is_set(const tl_result *r, size_t idx)
+{
+    return idx < r->nsummary && r->summary[idx].set;
+}
+
+double tl_result_get(const tl_result *r, size_t idx)
+{
+    return tl_result_is_set(r, idx) ? r->summary[idx].value : NAN;
 }
 
 tl_status tl_result_add_series(tl_result *r, tl_series *s)
@@ -105,4 +131,52 @@ tl_status tl_result_fail_error(tl_result *r, const tl_error *err)
     memcpy(r->message, err->msg, sizeof r->message);
     r->message_parts = err->parts;
     return err->code;
+}
+
+/* LEGACY (removed once every problem declares its outputs): appends an
+ * undeclared item. */
+static tl_summary_item *legacy_item(tl_result *r, const char *name, const char *label)
+{
+    tl_summary_item *grown = realloc(r->summary, (r->nsummary + 1) * sizeof *grown);
+    if (!grown)
+        return NULL;
+    r->summary = grown;
+    tl_summary_item *it = &r->summary[r->nsummary++];
+    memset(it, 0, sizeof *it);
+    it->name = name;
+    it->label = label;
+    it->unit = "";
+    it->scale = 1.0;
+    it->set = 1;
+    return it;
+}
+
+void tl_result_number(tl_result *r, const char *name, const char *label,
+                      const char *unit, double scale, double value_si)
+{
+    tl_summary_item *it = legacy_item(r, name, label);
+    if (it) {
+        it->kind = TL_VAL_NUMBER;
+        it->unit = unit;
+        it->scale = scale;
+        it->value = value_si;
+    }
+}
+
+void tl_result_bool(tl_result *r, const char *name, const char *label, int v)
+{
+    tl_summary_item *it = legacy_item(r, name, label);
+    if (it) {
+        it->kind = TL_VAL_BOOL;
+        it->value = v ? 1.0 : 0.0;
+    }
+}
+
+void tl_result_text(tl_result *r, const char *name, const char *label, const char *text)
+{
+    tl_summary_item *it = legacy_item(r, name, label);
+    if (it) {
+        it->kind = TL_VAL_TEXT;
+        it->text = text;
+    }
 }

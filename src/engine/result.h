@@ -14,17 +14,28 @@ typedef enum tl_value_kind {
     TL_VAL_TEXT    /* text: a static string */
 } tl_value_kind;
 
-typedef struct tl_summary_item {
+/* One declared output of a problem (a static table in its file): the
+ * summary items a run can set, by index into that table. */
+typedef struct tl_output_def {
     const char *name;  /* JSON name, e.g. "period_s" */
     const char *label; /* human label */
-    const char *unit;  /* shown unit */
-    double scale;      /* SI value of one shown unit */
+    const char *unit;  /* shown unit ("" if none) */
+    double scale;      /* SI value of one shown unit (0 is read as 1) */
     tl_value_kind kind;
+} tl_output_def;
+
+/* A declared output and what the run made of it. */
+typedef struct tl_summary_item {
+    const char *name;
+    const char *label;
+    const char *unit;
+    double scale;
+    tl_value_kind kind;
+    int set;           /* 0: not computed by this run (shown so, never as 0) */
     double value;      /* SI */
     const char *text;  /* TL_VAL_TEXT only */
 } tl_summary_item;
 
-#define TL_MAX_SUMMARY 64
 #define TL_MAX_SERIES 8
 
 typedef struct tl_result {
@@ -32,7 +43,7 @@ typedef struct tl_result {
     char message[TL_MSG_MAX];
     const char *method; /* "accurate (Newton, CVODE)" or "book (...)" */
     size_t nsummary;
-    tl_summary_item summary[TL_MAX_SUMMARY];
+    tl_summary_item *summary; /* one per declared output, in their order */
     size_t nseries;
     tl_series *series[TL_MAX_SERIES]; /* series[0] is the main table */
     tl_series *history;               /* iteration history, or NULL */
@@ -42,13 +53,20 @@ typedef struct tl_result {
 void tl_result_init(tl_result *r);
 void tl_result_free(tl_result *r);
 
-/* Adds a summary item; silently ignores overflow beyond TL_MAX_SUMMARY
- * (the tables are static and sized in tests). */
-void tl_result_number(tl_result *r, const char *name, const char *label,
-                      const char *unit, double scale, double value_si);
-void tl_result_bool(tl_result *r, const char *name, const char *label, int v);
-void tl_result_text(tl_result *r, const char *name, const char *label,
-                    const char *text);
+/* Gives r one unset summary item per declared output (tl_problem_run
+ * does it before the run). TL_ENOMEM if they cannot be allocated. */
+tl_status tl_result_bind(tl_result *r, const tl_output_def *defs, size_t n);
+
+/* Set output number idx (its index in the declared table). An index out
+ * of the table, or a kind that does not match, is ignored here and
+ * caught by the tests that run every problem (tl_result_unset_count). */
+void tl_result_set(tl_result *r, size_t idx, double value_si);
+void tl_result_set_bool(tl_result *r, size_t idx, int v);
+void tl_result_set_text(tl_result *r, size_t idx, const char *text);
+
+/* Whether output idx was set, and its SI value (NAN when it was not). */
+int tl_result_is_set(const tl_result *r, size_t idx);
+double tl_result_get(const tl_result *r, size_t idx);
 
 /* Takes ownership of s. TL_ENOMEM (and frees s) if the table is full. */
 tl_status tl_result_add_series(tl_result *r, tl_series *s);
@@ -63,7 +81,15 @@ tl_status tl_result_fail(tl_result *r, tl_status code, const char *fmt, ...)
 /* Fails r with the code and the whole message (text and parts) of err. */
 tl_status tl_result_fail_error(tl_result *r, const tl_error *err);
 
+/* The declared output called name (set or not), or NULL. */
 const tl_summary_item *tl_result_find(const tl_result *r, const char *name);
 tl_series *tl_result_series(const tl_result *r, const char *name);
+
+/* LEGACY, removed once every problem declares its outputs: append an
+ * undeclared item. Do not use in new code. */
+void tl_result_number(tl_result *r, const char *name, const char *label,
+                      const char *unit, double scale, double value_si);
+void tl_result_bool(tl_result *r, const char *name, const char *label, int v);
+void tl_result_text(tl_result *r, const char *name, const char *label, const char *text);
 
 #endif

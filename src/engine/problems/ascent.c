@@ -1247,6 +1247,7 @@ const tl_problem tl_problem_ascent = {
     .variant_file = "ascent.csv",
     .check = check,
     .run = run,
+    TL_METHODS_STANDARD,
     .figures = figures,
     .nfigures = sizeof figures / sizeof figures[0],
 };

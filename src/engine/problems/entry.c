@@ -60,6 +60,7 @@ const tl_problem tl_problem_entry = {
     .variant_file = "entry.csv",
     .check = tl_entry_check,
     .run = run,
+    TL_METHODS_STANDARD,
     .figures = figures,
     .nfigures = sizeof figures / sizeof figures[0],
 };

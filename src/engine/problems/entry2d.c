@@ -140,6 +140,7 @@ const tl_problem tl_problem_entry2d = {
     .variant_file = "entry.csv",
     .check = tl_entry_check,
     .run = run,
+    TL_METHODS_STANDARD,
     .figures = figures,
     .nfigures = sizeof figures / sizeof figures[0],
     .table_cols = table_cols,

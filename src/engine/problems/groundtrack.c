@@ -214,6 +214,7 @@ const tl_problem tl_problem_groundtrack = {
     .variant_file = "groundtrack.csv",
     .check = check,
     .run = run,
+    TL_METHODS_STANDARD,
     .figures = figures,
     .nfigures = sizeof figures / sizeof figures[0],
 };
