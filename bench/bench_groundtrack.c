@@ -24,7 +24,7 @@ static int run_one(const tl_problem *p, const tl_variants *v, size_t n, const ch
               tl_problem_run(p, shown, NULL, &r) != TL_OK;
     tl_export_list files;
     if (!bad && out)
-        bad = tl_app_export(p, &r, n, shown, NULL, out, "png", &files, &err) != TL_OK;
+        bad = tl_app_export(p, &r, &(tl_app_origin){.variant = n}, shown, NULL, out, "png", &files, &err) != TL_OK;
     if (bad)
         fprintf(stderr, "variant %zu: %s %s\n", n, r.message, err.msg);
     tl_result_free(&r);

@@ -70,7 +70,7 @@ static void check_variant(const tl_problem *p, const tl_variants *v, size_t n, c
     ck_assert_int_eq(tl_app_values(p, v, n, shown, &err), TL_OK);
     ck_assert_msg(tl_problem_run(p, shown, NULL, &res) == TL_OK, "%s", res.message);
     tl_export_list files;
-    ck_assert_msg(tl_app_export(p, &res, n, shown, NULL, dir, "png", &files, &err) == TL_OK, "%s", err.msg);
+    ck_assert_msg(tl_app_export(p, &res, &(tl_app_origin){.variant = n}, shown, NULL, dir, "png", &files, &err) == TL_OK, "%s", err.msg);
     char path[4200];
     snprintf(path, sizeof path, "%s/groundtrack-v%zu-map.png", dir, n);
     img im;

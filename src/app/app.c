@@ -80,11 +80,27 @@ tl_status tl_app_set(const tl_problem *p, double *shown, const char *assignment,
         return tl_error_set(err, TL_EINVAL, "unknown parameter \"%s\" for %s; known: %s",
                             name, p->id, known);
     }
+    return tl_app_parse_param(p, (size_t)k, eq + 1, shown, err);
+}
+
+tl_status tl_app_parse_param(const tl_problem *p, size_t i, const char *text, double *shown,
+                             tl_error *err)
+{
+    /* TODO(edges): choice names, switches, intervals */
     double v;
-    if (tl_app_parse_value(&p->params[k], eq + 1, &v, err) != TL_OK)
+    if (tl_app_parse_value(&p->params[i], text, &v, err) != TL_OK)
         return TL_EINVAL;
-    shown[k] = v;
+    shown[i] = v;
     return TL_OK;
+}
+
+const char *tl_app_value_text(const tl_problem *p, const double *shown, size_t i, char *buf,
+                              size_t len)
+{
+    /* TODO(edges): choice names, switches, intervals */
+    snprintf(buf, len, "%.10g", shown[i]);
+    (void)p;
+    return buf;
 }
 
 tl_status tl_app_parse_value(const tl_param_def *d, const char *text, double *v,
@@ -114,12 +130,56 @@ tl_status tl_app_table_load(const tl_problem *p, const char *path, tl_table *out
     return st;
 }
 
-void tl_app_basename(const tl_problem *p, size_t n, int with_table, char *buf, size_t len)
+void tl_app_basename(const tl_problem *p, const tl_app_origin *o, char *buf, size_t len)
 {
-    if (n)
-        snprintf(buf, len, "%s-v%zu%s", p->id, n, with_table ? "-table" : "");
+    size_t nm;
+    const tl_method_def *m = tl_problem_methods(p, &nm);
+    int at;
+    if (o->task)
+        at = snprintf(buf, len, "%s-t%s", p->id, o->task->id);
+    else if (o->variant)
+        at = snprintf(buf, len, "%s-v%zu", p->id, o->variant);
     else
-        snprintf(buf, len, "%s-custom%s", p->id, with_table ? "-table" : "");
+        at = snprintf(buf, len, "%s-custom", p->id);
+    if (at < 0 || (size_t)at >= len)
+        return;
+    snprintf(buf + at, len - (size_t)at, "%s%s%s%s",
+             o->method > 0 && o->method < nm ? "-" : "",
+             o->method > 0 && o->method < nm ? m[o->method].id : "",
+             o->edited ? "-edited" : "", o->with_table ? "-table" : "");
+}
+
+tl_status tl_app_preset_values(const tl_problem *p, const tl_preset *t, double *shown,
+                               tl_error *err)
+{
+    tl_app_values(p, NULL, 0, shown, err);
+    const char *s = t->values;
+    while (*s) {
+        while (*s == ' ')
+            s++;
+        size_t len = strcspn(s, " ");
+        if (len == 0)
+            break;
+        char one[256];
+        if (len >= sizeof one)
+            return tl_error_set(err, TL_EINVAL, "task %s: an assignment is too long", t->id);
+        memcpy(one, s, len);
+        one[len] = '\0';
+        if (tl_app_set(p, shown, one, err) != TL_OK)
+            return TL_EINVAL;
+        s += len;
+    }
+    return TL_OK;
+}
+
+int tl_app_is_edited(const tl_problem *p, const tl_variants *v, const tl_app_origin *o,
+                     const double *shown)
+{
+    double base[TL_MAX_PARAMS];
+    tl_error err;
+    tl_status st = o->task ? tl_app_preset_values(p, o->task, base, &err)
+                           : tl_app_values(p, v, o->variant, base, &err);
+    return st != TL_OK || memcmp(base, shown, p->nparams * sizeof *shown) != 0;
 }
 
 static void csv_header_cell(FILE *f, const tl_column *c, int first)
@@ -259,16 +319,27 @@ static tl_status export_figures(const tl_problem *p, const tl_result *res, size_
     return st;
 }
 
-tl_status tl_app_export(const tl_problem *p, const tl_result *res, size_t n,
+tl_status tl_app_export_conflicts(const tl_problem *p, const tl_result *res,
+                                  const tl_app_origin *o, const double *shown,
+                                  const tl_table *table, const char *dir,
+                                  tl_export_list *out, tl_error *err)
+{
+    (void)p, (void)res, (void)o, (void)shown, (void)table, (void)dir, (void)err;
+    out->count = 0; /* TODO(edges): read the values an existing export was made from */
+    return TL_OK;
+}
+
+tl_status tl_app_export(const tl_problem *p, const tl_result *res, const tl_app_origin *o,
                         const double *shown, const tl_table *table, const char *dir,
                         const char *format, tl_export_list *out, tl_error *err)
 {
+    size_t n = o->variant;
     char base[128];
     out->count = 0;
     if (tl_mkdir_p(dir) != 0)
         return tl_error_set(err, TL_EINFEASIBLE, "%s: cannot create the directory: %s",
                             dir, strerror(errno));
-    tl_app_basename(p, n, table != NULL, base, sizeof base);
+    tl_app_basename(p, o, base, sizeof base);
     if (res->nseries > 0) {
         char *path = out->paths[out->count];
         snprintf(path, sizeof out->paths[0], "%s/%s.csv", dir, base);

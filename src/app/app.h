@@ -19,7 +19,12 @@ const char *tl_datadir(void);
 tl_status tl_app_values(const tl_problem *p, const tl_variants *v, size_t n,
                         double *shown, tl_error *err);
 
-/* Applies one "NAME=VALUE" edit (shown units) with full validation. */
+/* Shown values of task preset t: the schema defaults, then t->values. */
+tl_status tl_app_preset_values(const tl_problem *p, const tl_preset *t, double *shown,
+                               tl_error *err);
+
+/* Applies one "NAME=VALUE" edit (shown units) with full validation; VALUE
+ * is read by the parameter's kind (tl_app_parse_param). */
 tl_status tl_app_set(const tl_problem *p, double *shown, const char *assignment,
                      tl_error *err);
 
@@ -29,20 +34,49 @@ tl_status tl_app_set(const tl_problem *p, double *shown, const char *assignment,
 tl_status tl_app_parse_value(const tl_param_def *d, const char *text, double *v,
                              tl_error *err);
 
+/* Reads text as the value of parameter i of p, by its kind: a number; a
+ * choice's option name or value; a switch as on/off, yes/no, 1/0; an
+ * interval as "lo..hi" or one number (lo = hi), writing shown[i] and
+ * shown[i + 1]. Messages as tl_app_parse_value's, naming the options of
+ * a choice. Nothing is written on failure. */
+tl_status tl_app_parse_param(const tl_problem *p, size_t i, const char *text, double *shown,
+                             tl_error *err);
+
+/* The text of parameter i's value as the edges show it and take it back:
+ * "%.10g", a choice's option name, "on"/"off", an interval "lo..hi"; ""
+ * for an interval's end entry (shown with its interval). Returns buf. */
+const char *tl_app_value_text(const tl_problem *p, const double *shown, size_t i, char *buf,
+                              size_t len);
+
+/* Where a run's values came from, for file names and metadata. */
+typedef struct tl_app_origin {
+    size_t variant;        /* 1.. a lab variant; 0: none */
+    const tl_preset *task; /* a task preset, or NULL */
+    tl_method method;      /* index into the problem's methods */
+    int edited;            /* values differ from the variant's, task's or defaults */
+    int with_table;        /* a table input was used */
+} tl_app_origin;
+
+/* Whether shown differs from the values that origin o starts from. */
+int tl_app_is_edited(const tl_problem *p, const tl_variants *v, const tl_app_origin *o,
+                     const double *shown);
+
 /* Reads the table input of p from the CSV at path (its columns, then the
  * problem's own rules, table_check): a table that a run would refuse is
  * refused here, with the same message. */
 tl_status tl_app_table_load(const tl_problem *p, const char *path, tl_table *out,
                             tl_error *err);
 
-/* The base of exported file names: "<id>-v<N>", or "<id>-custom" for
- * n == 0; "-table" follows when a table input was used, so such files do
- * not replace those of the same variant without one. */
-void tl_app_basename(const tl_problem *p, size_t n, int with_table, char *buf, size_t len);
+/* The base of exported file names, saying what made them, so that no run
+ * replaces the files of another: "<id>-v<N>", "<id>-t<task>" or
+ * "<id>-custom", then "-<method id>" for a method other than the
+ * default, "-edited" for edited values, "-table" for a table input. */
+void tl_app_basename(const tl_problem *p, const tl_app_origin *o, char *buf, size_t len);
 
+#define TL_EXPORT_MAX 40
 typedef struct tl_export_list {
     size_t count;
-    char paths[16][4096];
+    char paths[TL_EXPORT_MAX][4096];
 } tl_export_list;
 
 /* Writes dir/<base>.csv (main series, names and units in the header) and
@@ -50,9 +84,17 @@ typedef struct tl_export_list {
  * or not at all. format is "png", "svg" or "pdf". table: the table input
  * of the run (SI, p->table_cols), or NULL; a PNG's metadata carries it,
  * row by row in shown units, with the parameters. */
-tl_status tl_app_export(const tl_problem *p, const tl_result *res, size_t n,
+tl_status tl_app_export(const tl_problem *p, const tl_result *res, const tl_app_origin *o,
                         const double *shown, const tl_table *table, const char *dir,
                         const char *format, tl_export_list *out, tl_error *err);
+
+/* The files of an export into dir that exist already and were made from
+ * other values (another variant, edits, method or table): the interface
+ * asks before it replaces them. Fills out (count 0: none). */
+tl_status tl_app_export_conflicts(const tl_problem *p, const tl_result *res,
+                                  const tl_app_origin *o, const double *shown,
+                                  const tl_table *table, const char *dir,
+                                  tl_export_list *out, tl_error *err);
 
 /* Writes one series as CSV (shown units) through an atomic file. */
 tl_status tl_write_series_csv(const tl_series *s, const char *path, tl_error *err);

@@ -224,7 +224,9 @@ int cmd_run(int argc, char **argv)
     tl_export_list files = {0};
     if (st == TL_OK && a.out) {
         tl_error err;
-        st = tl_app_export(p, &res, (size_t)a.variant, shown, a.table ? &table : NULL, a.out,
+        tl_app_origin origin = {.variant = (size_t)a.variant, .method = a.method,
+                                .edited = a.nsets > 0, .with_table = a.table != NULL};
+        st = tl_app_export(p, &res, &origin, shown, a.table ? &table : NULL, a.out,
                            a.format, &files, &err);
         if (st != TL_OK)
             tl_result_fail_error(&res, &err);

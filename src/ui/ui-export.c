@@ -34,7 +34,8 @@ tl_status ui_export(ui *u, const char *dir, const char *format, tl_export_list *
     if (!u->has_res)
         return tl_error_set(err, TL_EINVAL, "%s", _("nothing to export: run the problem first"));
     u->rendered = 1;
-    tl_status st = tl_app_export(u->res_p, &u->res, u->res_variant, u->res_val,
+    tl_app_origin o = ui_result_origin(u);
+    tl_status st = tl_app_export(u->res_p, &u->res, &o, u->res_val,
                                  u->res_tab.data ? &u->res_tab : NULL, dir, format,
                                  out, err);
     if (st == TL_OK && ui_result_current(u))
@@ -118,7 +119,8 @@ static void export_draw(ui *u)
     ui_draw_header(u, _("export"));
     if (!e || !u->has_res)
         return;
-    tl_app_basename(u->res_p, u->res_variant, u->res_tab.data != NULL, base, sizeof base);
+    tl_app_origin o = ui_result_origin(u);
+    tl_app_basename(u->res_p, &o, base, sizeof base);
     snprintf(line, sizeof line, _("The table (%s.csv) and the figures of %s, into the directory:"),
              base, ui_problem_title(u->res_p));
     ui_put(u, stdscr, 1, 1, COLS - 2, line, UI_R_TITLE);

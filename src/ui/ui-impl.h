@@ -132,6 +132,8 @@ typedef struct ui {
     int has_res;
     const tl_problem *res_p;
     size_t res_variant;
+    tl_method res_method;
+    int res_edited; /* the run's values differ from its variant's */
     double res_val[TL_MAX_PARAMS];
     unsigned res_table_serial; /* the table input of the run (0: none) */
     char res_table[128];       /* "table: roll.csv, 3 rows", or "" */
@@ -184,6 +186,8 @@ void ui_set_result(ui *u, tl_result *res); /* takes ownership */
 void ui_drop_result(ui *u);
 /* Are the results from the values now in the form? */
 int ui_result_current(const ui *u);
+/* Where the shown result came from (file names of its export). */
+tl_app_origin ui_result_origin(const ui *u);
 
 /* ui-keys.c: the one key table. */
 const ui_binding *ui_key_find(unsigned screen, const ui_key *k);
