@@ -9,9 +9,9 @@
 #include "problem.h"
 
 static const tl_param_def e_def = {"e", "eccentricity", "e", "", 1.0, 0.1, 0, 1,
-                                   TL_P_MAX_OPEN, "e", NULL};
+                                   TL_P_MAX_OPEN, "e", NULL, TL_PK_NUMBER, NULL, 0};
 static const tl_param_def n_def = {"n", "count", "n", "", 1.0, 3, 1, 10, TL_P_INTEGER, NULL,
-                                   "a count of whole things"};
+                                   "a count of whole things", TL_PK_WHOLE, NULL, 0};
 
 START_TEST(param_ranges_open_and_closed)
 {
@@ -146,7 +146,7 @@ START_TEST(messages_are_said_again_in_another_language)
     ck_assert_str_eq(out, err.msg);
     /* the unit is an argument of its own */
     static const tl_param_def i_def = {"i", "inclination", "i", "deg", 1.0, 10, 0, 180, 0,
-                                       NULL, NULL};
+                                       NULL, NULL, TL_PK_NUMBER, NULL, 0};
     ck_assert_int_eq(tl_param_check(&i_def, 181, &err), TL_EINVAL);
     tl_msg_say(err.msg, &err.parts, toy_tr, out, sizeof out);
     ck_assert_str_eq(out, "i = 181 вне диапазона: допустимо 0 <= i <= 180 град");
