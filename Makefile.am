@@ -38,6 +38,8 @@ TEST_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 include $(srcdir)/src/engine/base.am
 include $(srcdir)/src/engine/core.am
 include $(srcdir)/src/engine/ode.am
+include $(srcdir)/src/engine/models/models.am
+include $(srcdir)/src/engine/optim/optim.am
 include $(srcdir)/src/engine/problems.am
 include $(srcdir)/src/engine/problems/ch1.am
 include $(srcdir)/src/engine/problems/ch2.am

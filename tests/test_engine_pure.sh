@@ -4,7 +4,7 @@
 # abort() below main). Checked on the symbols the objects import.
 . "$top_srcdir/tests/tap.sh"
 forbidden='^(fopen|fdopen|freopen|fclose|fread|fwrite|fprintf|printf|vprintf|vfprintf|puts|fputs|fputc|putc|putchar|perror|getenv|setenv|exit|_exit|abort|__assert_fail|system|remove|rename|open|close|read|write|unlink|time|clock|clock_gettime|gettimeofday|rand|srand|random)$'
-for lib in libtlbase.a libtlcore.a libtlode.a libtlproblems.a; do
+for lib in libtlbase.a libtlcore.a libtlode.a libtlmodels.a libtloptim.a libtlproblems.a; do
     bad=$(nm -u "$top_builddir/$lib" 2>/dev/null | awk '{ print $2 }' | grep -E "$forbidden" | sort -u | tr '\n' ' ')
     if [ ! -f "$top_builddir/$lib" ]; then t_not_ok "$lib exists" "not built"
     elif [ -z "$bad" ]; then t_ok "$lib does no I/O and never exits"
