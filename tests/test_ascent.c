@@ -17,7 +17,9 @@
 #include <string.h>
 
 #include "io/variants.h"
+#include "models/ascent_model.h"
 #include "problem.h"
+#include "problem_test.h"
 
 /* Independent constants, as printed in the book (L433, L439, L435, L851). */
 #define G0 9.81
@@ -68,47 +70,45 @@ static const struct {
 
 static const tl_problem *asc(void)
 {
-    const tl_problem *p = tl_problem_find("ascent");
-    ck_assert_ptr_nonnull(p);
-    return p;
+    return pt_problem("ascent");
 }
 
 static void set(double *v, const char *name, double x)
 {
+    pt_set(asc(), v, name, x);
+}
+
+/* A choice parameter set by its option's name, as the CLI takes it. */
+static void set_option(double *v, const char *name, const char *option)
+{
     int k = tl_param_find(asc()->params, asc()->nparams, name);
     ck_assert_msg(k >= 0, "no parameter %s", name);
-    v[k] = x;
+    const tl_choice *c = tl_param_option_parse(&asc()->params[k], option);
+    ck_assert_msg(c != NULL, "%s has no option %s", name, option);
+    v[k] = c->value;
 }
 
 static double get(const double *v, const char *name)
 {
-    int k = tl_param_find(asc()->params, asc()->nparams, name);
-    ck_assert_msg(k >= 0, "no parameter %s", name);
-    return v[k];
+    return pt_get(asc(), v, name);
 }
 
 /* Schema defaults, then the book's row of variant n (1-based). */
 static void variant(double *v, int n)
 {
-    for (size_t i = 0; i < asc()->nparams; i++)
-        v[i] = asc()->params[i].def;
+    pt_defaults(asc(), v);
     for (int k = 0; k < 9; k++)
         set(v, book_names[k], book[n - 1][k]);
 }
 
 static void run_ok(const double *v, tl_method m, tl_result *r)
 {
-    tl_run_opts o = {.method = m};
-    tl_result_init(r);
-    tl_status st = tl_problem_run(asc(), v, &o, r);
-    ck_assert_msg(st == TL_OK, "run failed: %s", r->message);
+    pt_run_ok(asc(), v, m == TL_METHOD_BOOK ? "book" : "accurate", r);
 }
 
 static double sval(const tl_result *r, const char *name)
 {
-    const tl_summary_item *it = tl_result_find(r, name);
-    ck_assert_msg(it != NULL, "no summary value %s", name);
-    return it->value;
+    return pt_out(r, name);
 }
 
 static const tl_series *traj(const tl_result *r)
@@ -417,7 +417,7 @@ START_TEST(stage1_without_drag_and_gravity_is_tsiolkovsky)
     int n = vs[_i / 2];
     double v[TL_MAX_PARAMS];
     variant(v, n);
-    set(v, "gmodel", 0);
+    set_option(v, "gmodel", "off");
     set(v, "cx", 0);
     set(v, "target", 0);
     tl_result r;
@@ -457,7 +457,7 @@ START_TEST(stage2_without_gravity_is_ideal_minus_steering)
     int n = vs[_i];
     double v[TL_MAX_PARAMS];
     variant(v, n);
-    set(v, "gmodel", 0);
+    set_option(v, "gmodel", "off");
     set(v, "target", 0);
     set(v, "dtheta", 0.3);
     set(v, "rate2", 0.003);
@@ -496,7 +496,7 @@ START_TEST(vertical_flight_constant_gravity_is_second_formula)
     int n = vs[_i / 2];
     double v[TL_MAX_PARAMS];
     variant(v, n);
-    set(v, "gmodel", 2);
+    set_option(v, "gmodel", "flat");
     set(v, "cx", 0);
     set(v, "theta_k1", 90);
     set(v, "target", 0);
@@ -593,8 +593,8 @@ START_TEST(invalid_designs_are_refused)
     set(v, "muk1", 1.0);
     refused(v, "muk1 = 1 is out of range");
     variant(v, 3);
-    set(v, "target", 0.5);
-    refused(v, "a whole number");
+    set(v, "target", 0.5); /* a switch is off (0) or on (1) */
+    refused(v, "target = 0.5 is out of range: allowed off (0) or on (1)");
 }
 END_TEST
 
@@ -665,6 +665,295 @@ START_TEST(figures_name_existing_data)
 }
 END_TEST
 
+/* ---- parameter kinds ------------------------------------------------- */
+
+static const tl_param_def *param(const char *name)
+{
+    int k = tl_param_find(asc()->params, asc()->nparams, name);
+    ck_assert_msg(k >= 0, "no parameter %s", name);
+    return &asc()->params[k];
+}
+
+START_TEST(gmodel_is_a_choice_keeping_the_old_numbers)
+{
+    /* the options' names stand for the numbers gmodel took before: old
+     * sessions and variant files (1 central, 2 flat, 0 off) mean the same */
+    const tl_param_def *g = param("gmodel");
+    static const struct { const char *name, *number; double value; } opt[] = {
+        {"central", "1", 1.0}, {"flat", "2", 2.0}, {"off", "0", 0.0}};
+    ck_assert_int_eq(g->kind, TL_PK_CHOICE);
+    ck_assert_uint_eq(g->noptions, 3);
+    for (size_t i = 0; i < 3; i++) {
+        const tl_choice *by_name = tl_param_option_parse(g, opt[i].name);
+        ck_assert_ptr_nonnull(by_name);
+        ck_assert_ptr_eq(by_name, tl_param_option_parse(g, opt[i].number));
+        ck_assert(by_name->value == opt[i].value);
+    }
+    ck_assert(tl_param_option_of(g, g->def) == tl_param_option_parse(g, "central"));
+    ck_assert_msg(strstr(g->label, "1:") == NULL && strstr(g->label, "0 off") == NULL,
+                  "the options are no longer coded in the label: %s", g->label);
+    const tl_param_def *t = param("target");
+    ck_assert_int_eq(t->kind, TL_PK_SWITCH);
+    ck_assert(t->def == 1.0); /* targeting on by default, as before */
+    ck_assert_msg(strstr(t->label, "1:") == NULL && strstr(t->label, "0:") == NULL, "%s",
+                  t->label);
+}
+END_TEST
+
+START_TEST(gmodel_flat_is_the_old_gmodel_2)
+{
+    /* a run with gmodel = flat is the run with the old number 2, value for
+     * value, and the flat field is g0 along -y: the gravity column is g0
+     * everywhere (the central field's falls with height) */
+    double a[TL_MAX_PARAMS], b[TL_MAX_PARAMS];
+    variant(a, 12);
+    variant(b, 12);
+    set_option(a, "gmodel", "flat");
+    set(b, "gmodel", 2);
+    tl_result ra, rb;
+    run_ok(a, TL_METHOD_ACCURATE, &ra);
+    run_ok(b, TL_METHOD_ACCURATE, &rb);
+    ck_assert_uint_eq(ra.nsummary, rb.nsummary);
+    for (size_t k = 0; k < ra.nsummary; k++) {
+        ck_assert_int_eq(ra.summary[k].set, rb.summary[k].set);
+        if (ra.summary[k].set && ra.summary[k].kind != TL_VAL_TEXT)
+            ck_assert_msg(ra.summary[k].value == rb.summary[k].value, "%s",
+                          ra.summary[k].name);
+    }
+    const tl_series *s = traj(&ra);
+    for (size_t r = 0; r < s->nrows; r++)
+        TL_ASSERT_NEAR(col(s, r, "g"), G0, 0);
+    tl_result_free(&ra);
+    tl_result_free(&rb);
+}
+END_TEST
+
+START_TEST(invalid_choice_is_refused_listing_the_options)
+{
+    double v[TL_MAX_PARAMS];
+    variant(v, 3);
+    ck_assert_ptr_null(tl_param_option_parse(param("gmodel"), "round"));
+    ck_assert_ptr_null(tl_param_option_parse(param("gmodel"), "3"));
+    set(v, "gmodel", 3);
+    refused(v, "gmodel = 3 is not one of the options: central, flat, off");
+    set(v, "gmodel", 1.5);
+    refused(v, "central, flat, off");
+}
+END_TEST
+
+/* ---- progress and cancel --------------------------------------------- */
+
+typedef struct counter {
+    long calls, stop_at;     /* answer 1 from call stop_at on (0: never) */
+    long after;              /* calls after the first 1 */
+    int bad_fraction;        /* a fraction outside [0, 1] and not -1 */
+    double last_fraction;
+    int backwards;           /* the fraction went down (target off only) */
+    long max_iteration;
+    double last_functional;
+} counter;
+
+static int count_progress(void *ctx, double fraction, long iteration, double functional)
+{
+    counter *c = ctx;
+    c->calls++;
+    if (c->stop_at && c->calls > c->stop_at)
+        c->after++;
+    if (!(fraction == -1.0 || (fraction >= 0.0 && fraction <= 1.0)))
+        c->bad_fraction = 1;
+    if (fraction < c->last_fraction)
+        c->backwards = 1;
+    c->last_fraction = fraction;
+    if (iteration > c->max_iteration)
+        c->max_iteration = iteration;
+    c->last_functional = functional;
+    return c->stop_at && c->calls >= c->stop_at;
+}
+
+static tl_status run_counted(const double *v, const char *method, counter *c, tl_result *r)
+{
+    tl_run_opts o = {.method = (tl_method)tl_problem_method_find(asc(), method),
+                     .progress = count_progress, .progress_ctx = c};
+    tl_result_init(r);
+    return tl_problem_run(asc(), v, &o, r);
+}
+
+START_TEST(cancel_stops_at_once)
+{
+    /* the issue's slow run: the book's RK4 with dt = 1e-5 s (tens of
+     * millions of steps, minutes of targeting); a callback that answers 1
+     * from call N on ends it with TL_ECANCEL after no further call, at any
+     * N: in stage 1, in the first stage-2 runs of the targeting, later.
+     * Counted in calls, not time: with a report every 100 RK4 steps a
+     * cancel at call N has cost at most 100 N steps. */
+    static const long at[] = {1, 30, 3000, 9000};
+    static const char *const method[] = {"book", "accurate"};
+    double v[TL_MAX_PARAMS];
+    variant(v, 3);
+    if (_i < 4)
+        set(v, "dt", 1e-5);
+    counter c = {.stop_at = at[_i % 4]};
+    tl_result r;
+    if (_i >= 4 && _i % 4 >= 2) {
+        /* CVODE's run is short: cancel halfway and at the last call */
+        counter all = {0};
+        ck_assert_int_eq(run_counted(v, "accurate", &all, &r), TL_OK);
+        tl_result_free(&r);
+        c.stop_at = _i % 4 == 2 ? all.calls / 2 : all.calls;
+    }
+    ck_assert_int_eq(run_counted(v, method[_i / 4], &c, &r), TL_ECANCEL);
+    ck_assert_int_eq(c.calls, c.stop_at);
+    ck_assert_int_eq(c.after, 0);
+    ck_assert_int_eq(r.status, TL_ECANCEL);
+    tl_result_free(&r);
+}
+END_TEST
+
+START_TEST(rk4_reports_every_hundred_steps)
+{
+    /* without targeting the run's length is known: the fraction rises
+     * from stage 1 (first half) to V = V* (1), never backwards; and the
+     * RK4 steps between two reports are at most 100 (t_k2/dt steps in all,
+     * counted here from the run's own end time) */
+    double v[TL_MAX_PARAMS];
+    variant(v, 7);
+    set(v, "target", 0);
+    set(v, "dt", 0.01);
+    counter c = {.last_fraction = 0.0};
+    tl_result r;
+    ck_assert_int_eq(run_counted(v, "book", &c, &r), TL_OK);
+    double steps = sval(&r, "t_k2") / 0.01;
+    ck_assert_msg(c.calls >= steps / 100 - 2, "%ld calls for %.0f steps", c.calls, steps);
+    ck_assert(!c.bad_fraction);
+    ck_assert(!c.backwards);
+    ck_assert_msg(c.last_fraction > 0.99, "the last report says %g", c.last_fraction);
+    tl_result_free(&r);
+}
+END_TEST
+
+START_TEST(cvode_reports_and_targeting_counts_iterations)
+{
+    /* CVODE reports on every right-hand-side evaluation, so at least as
+     * often as it samples; during the targeting the iteration number
+     * reaches the number of history rows and the functional is the miss */
+    double v[TL_MAX_PARAMS];
+    variant(v, 5);
+    counter c = {.last_fraction = -1.0};
+    tl_result r;
+    ck_assert_int_eq(run_counted(v, "accurate", &c, &r), TL_OK);
+    ck_assert(!c.bad_fraction);
+    ck_assert_uint_ge((size_t)c.calls, traj(&r)->nrows);
+    ck_assert_ptr_nonnull(r.history);
+    ck_assert_int_eq(c.max_iteration, (long)r.history->nrows);
+    ck_assert(isfinite(c.last_functional) && c.last_functional <= 0.01);
+    tl_result_free(&r);
+}
+END_TEST
+
+/* ---- the iteration history ------------------------------------------- */
+
+START_TEST(history_is_the_targeting)
+{
+    /* one history row per iteration: numbered 0.., as many as the
+     * summary's iteration count and the targeting table's rows; the
+     * functional is the miss max(|dh|/10 m, |theta_m|/0.001 deg), computed
+     * here from the table's dh and theta_m; a hit ends below 1/100 of the
+     * tolerance */
+    static const int vs[] = {1, 9, 16};
+    int n = vs[_i / 2];
+    double v[TL_MAX_PARAMS];
+    variant(v, n);
+    tl_result r;
+    run_ok(v, _i % 2 ? TL_METHOD_BOOK : TL_METHOD_ACCURATE, &r);
+    const tl_series *h = r.history, *t = tl_result_series(&r, "targeting");
+    ck_assert_ptr_nonnull(h);
+    ck_assert_ptr_nonnull(t);
+    ck_assert_str_eq(h->name, "history");
+    ck_assert_uint_ge(h->nrows, 1);
+    ck_assert_uint_eq(h->nrows, t->nrows);
+    TL_ASSERT_NEAR(sval(&r, "iterations"), (double)h->nrows, 0);
+    for (size_t k = 0; k < h->nrows; k++) {
+        TL_ASSERT_NEAR(col(h, k, "iter"), (double)k, 0);
+        double miss = fmax(fabs(col(t, k, "dh")) / 10.0, fabs(col(t, k, "theta_m")) / (0.001 * DEG));
+        TL_ASSERT_NEAR(col(h, k, "functional"), miss, 1e-9 * (1 + miss));
+        TL_ASSERT_NEAR(col(h, k, "violation"), 0.0, 0); /* iterates stay in the box */
+        ck_assert(col(h, k, "step") >= 0.0);
+    }
+    double last = col(h, h->nrows - 1, "functional");
+    if (n != 16) {
+        ck_assert_msg(last <= 0.01, "variant %d ends at a miss of %g", n, last);
+        ck_assert(sval(&r, "hit") != 0);
+    } else {
+        ck_assert(last > 1.0); /* variant 16 cannot be hit (see above) */
+    }
+    /* declared: the problem lists both series with these columns */
+    int found = 0;
+    for (size_t k = 0; k < asc()->nseries; k++)
+        found += (strcmp(asc()->series[k].name, "history") == 0 &&
+                  asc()->series[k].cols == h->cols) +
+                 (strcmp(asc()->series[k].name, "targeting") == 0 &&
+                  asc()->series[k].cols == t->cols);
+    ck_assert_int_eq(found, 2);
+    tl_error err;
+    ck_assert_msg(tl_problem_validate(asc(), &err) == TL_OK, "%s", err.msg);
+    tl_result_free(&r);
+}
+END_TEST
+
+/* ---- the model ----------------------------------------------------- */
+
+START_TEST(model_derivatives_by_hand)
+{
+    /* the equations of motion of models/ at one state of each stage,
+     * against the formulas written out here: (1.62), (1.63), (1.64),
+     * (1.54), (1.53), (1.55) on stage 1; (1.58), (1.66), (1.67), (1.71),
+     * (1.73) on stage 2 */
+    tl_asc_design d = {.n01 = 1.6, .m01 = 100e3, .isp1 = 3500, .muk1 = 0.3, .lambda = 0.22,
+                       .n02 = 0.9, .isp2 = 3500, .h_star = 250e3, .S = 8, .cx = 1,
+                       .thk1 = 15 * DEG, .t1 = 8, .rbar = 0.05,
+                       .gravity = TL_ASC_GRAV_CENTRAL};
+    tl_asc_vehicle veh;
+    tl_asc_vehicle_init(&veh, &d);
+    double tk1 = 3500 * 0.7 / (1.6 * G0), P1 = 1.6 * G0 * 100e3, mdot1 = P1 / 3500;
+    TL_ASSERT_NEAR(veh.tk1, tk1, 1e-9);
+    /* stage 1 at t = 60 s */
+    double t = 60, y[TL_ASC_S1_N] = {700, 8e3, 15e3, 0, 0, 0}, yd[TL_ASC_S1_N];
+    tl_asc_deriv1(&veh, t, y, yd);
+    double m = 100e3 - mdot1 * t;
+    double u = (tk1 - t) / (tk1 - 8), pitch = (90 * DEG - 15 * DEG) * u * u + 15 * DEG;
+    double r = sqrt((RE + 15e3) * (RE + 15e3) + 8e3 * 8e3), h = r - RE;
+    double beta = atan2(8e3, RE + 15e3), g = G0 * (RE / r) * (RE / r);
+    double rho = RHO0 * exp(-h / HN), X = 1 * rho * 700 * 700 / 2 * 8;
+    double P = P1 * (1 - 0.05 * rho / RHO0);
+    TL_ASSERT_NEAR(yd[TL_ASC_S1_V], (P - X) / m - g * sin(pitch + beta), 1e-10);
+    TL_ASSERT_NEAR(yd[TL_ASC_S1_X], 700 * cos(pitch), 1e-10);
+    TL_ASSERT_NEAR(yd[TL_ASC_S1_Y], 700 * sin(pitch), 1e-10);
+    TL_ASSERT_NEAR(yd[TL_ASC_S1_JG], g * sin(pitch + beta), 1e-12);
+    TL_ASSERT_NEAR(yd[TL_ASC_S1_JX], X / m, 1e-12);
+    TL_ASSERT_NEAR(yd[TL_ASC_S1_JP], P1 * 0.05 * rho / RHO0 / m, 1e-12);
+    /* stage 2 at t = t_k1 + 100 s */
+    tl_asc_program pr = {0.1, 0.002};
+    double t2 = tk1 + 100, z[TL_ASC_S2_N] = {3000, 400, 150e3, 60e3, 0, 0}, zd[TL_ASC_S2_N];
+    tl_asc_deriv2(&veh, &pr, t2, z, zd);
+    double m02 = 0.22 * 100e3, P2 = 0.9 * G0 * m02, m2 = m02 - P2 / 3500 * 100;
+    double pitch2 = 15 * DEG + 0.1 - 0.002 * 100, theta = atan2(400, 3000);
+    double r2 = sqrt((RE + 60e3) * (RE + 60e3) + 150e3 * 150e3), b2 = atan2(150e3, RE + 60e3);
+    double g2 = G0 * (RE / r2) * (RE / r2);
+    TL_ASSERT_NEAR(zd[TL_ASC_S2_VX], P2 / m2 * cos(pitch2) - g2 * sin(b2), 1e-10);
+    TL_ASSERT_NEAR(zd[TL_ASC_S2_VY], P2 / m2 * sin(pitch2) - g2 * cos(b2), 1e-10);
+    TL_ASSERT_NEAR(zd[TL_ASC_S2_X], 3000, 0);
+    TL_ASSERT_NEAR(zd[TL_ASC_S2_Y], 400, 0);
+    TL_ASSERT_NEAR(zd[TL_ASC_S2_JG], g2 * sin(theta + b2), 1e-12);
+    TL_ASSERT_NEAR(zd[TL_ASC_S2_JA], P2 / m2 * (1 - cos(pitch2 - theta)), 1e-12);
+    /* the flat field: g0 along -y, so the gravity loss is g0 sin theta */
+    d.gravity = TL_ASC_GRAV_FLAT;
+    tl_asc_vehicle_init(&veh, &d);
+    tl_asc_deriv2(&veh, &pr, t2, z, zd);
+    TL_ASSERT_NEAR(zd[TL_ASC_S2_VY], P2 / m2 * sin(pitch2) - G0, 1e-10);
+    TL_ASSERT_NEAR(zd[TL_ASC_S2_JG], G0 * sin(theta), 1e-12);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("ascent");
@@ -686,6 +975,14 @@ static Suite *suite(void)
     tcase_add_test(tc, targeting_can_be_cancelled);
     tcase_add_test(tc, csv_table_is_the_book_table);
     tcase_add_test(tc, figures_name_existing_data);
+    tcase_add_test(tc, gmodel_is_a_choice_keeping_the_old_numbers);
+    tcase_add_test(tc, gmodel_flat_is_the_old_gmodel_2);
+    tcase_add_test(tc, invalid_choice_is_refused_listing_the_options);
+    tcase_add_loop_test(tc, cancel_stops_at_once, 0, 8);
+    tcase_add_test(tc, rk4_reports_every_hundred_steps);
+    tcase_add_test(tc, cvode_reports_and_targeting_counts_iterations);
+    tcase_add_loop_test(tc, history_is_the_targeting, 0, 6);
+    tcase_add_test(tc, model_derivatives_by_hand);
     suite_add_tcase(s, tc);
     return s;
 }
