@@ -63,4 +63,8 @@ const tl_problem tl_problem_entry = {
     TL_METHODS_STANDARD,
     .figures = figures,
     .nfigures = sizeof figures / sizeof figures[0],
+    .outputs = tl_entry_outputs3,
+    .noutputs = TL_EO_COUNT,
+    .series = tl_entry_series3,
+    .nseries = TL_ES_COUNT,
 };

@@ -95,6 +95,23 @@ tl_status tl_entry2d_run_table(const double *shown, const tl_roll_table *tab,
     return res->status;
 }
 
+/* Task 4.4 gives no numbers: it flies "the given vehicle" with "the
+ * given" program and entry point. Its preset is the vehicle, the roll and
+ * the entry of the lab's variant 1 (L3188) with the lab's fixed inputs
+ * (h_вх = 120 km, h_k = 9 km, r_н = 3 m, L3179-L3185). */
+static const tl_preset presets[] = {
+    {.id = "4.4",
+     .title = "Planar entry trajectory with a roll program",
+     .statement = "Program the planar equations of motion in the atmosphere (4.27) with a roll "
+                  "program γ(t) and fly the capsule from the entry point at 120 km down to 9 km. "
+                  "Tabulate V, θ, h, L, n and f_k against time, and find a figure of merit to "
+                  "compare trajectories: the peak load factor n_max, the peak heat flux f_k,max, "
+                  "the total heat Q at the stagnation point or the ablated thickness δ.",
+     .values = "sigma_x=0.0002 K=0.2 roll=30 v0=7500 theta0=-2 t_abl=1500 h_abl=700 eps=0.7 "
+               "rho_m=1100 h0=120 hk=9 rn=3",
+     .method = NULL},
+};
+
 static const tl_figure_def figures[] = {
     TL_ENTRY_FIG_LOAD,
     TL_ENTRY_FIG_HEAT,
@@ -148,4 +165,10 @@ const tl_problem tl_problem_entry2d = {
     .table_about = "roll program γ(t): columns t [s] and roll [deg], linear between the "
                    "nodes and held at both ends (replaces the parameter roll)",
     .table_check = check_table,
+    .outputs = tl_entry_outputs2,
+    .noutputs = TL_EO_COUNT_2D,
+    .series = tl_entry_series2,
+    .nseries = TL_ES_COUNT,
+    .presets = presets,
+    .npresets = sizeof presets / sizeof presets[0],
 };

@@ -10,26 +10,10 @@
 
 #include <stddef.h>
 
+#include "models/entry_model.h"
 #include "problem.h"
 
-/* A roll program gamma(t): n nodes, times t[] in s strictly increasing,
- * roll angles gamma[] in rad, |gamma| <= 2 pi. Between nodes the roll is
- * interpolated linearly; before the first node and after the last it is
- * held at the first and the last value. Not owned by the engine. */
-typedef struct tl_roll_table {
-    size_t n;
-    const double *t;
-    const double *gamma;
-} tl_roll_table;
-
-#define TL_ROLL_TABLE_MAX 100000
-
-/* Checks a table: 1 <= n <= TL_ROLL_TABLE_MAX, finite values, strictly
- * increasing times, |gamma| <= 2 pi. TL_EINVAL names the node and value. */
-tl_status tl_roll_table_check(const tl_roll_table *tab, tl_error *err);
-
-/* gamma(t) of a valid table (linear interpolation, held at the ends). */
-double tl_roll_table_at(const tl_roll_table *tab, double t);
+/* The roll program tl_roll_table and its checks: models/entry_model.h. */
 
 /* Runs entry2d with the roll program tab instead of the constant roll
  * parameter, exactly as tl_problem_run() does for the constant program:

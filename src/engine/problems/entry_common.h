@@ -1,17 +1,8 @@
 /* entry_common: what the chapter-4 entry problems share (private to
- * src/engine/problems/ and the tests).
- *
- * The model of section 4.3 (Savinov 2007): the 3-D equations of motion
- * (4.24)-(4.25) and their planar case (4.27), with the exponential
- * atmosphere (1.64), the inverse-square gravity (1.54), the load factors
- * (4.2), and the stagnation-point heating and ablation of section 4.4,
- * (4.28)-(4.35). One integrator serves `entry` (3-D) and `entry2d`
- * (planar), with the accurate (CVODE) or the book's (RK4) method.
- *
- * Sign convention (the lab's, L3188): the flight-path angle theta is
- * measured from the local horizon, theta < 0 is descent. Heading psi is
- * measured from the local parallel (east), psi > 0 turns north; a positive
- * roll gamma turns the vehicle to the right (for psi = 0: to the south).
+ * src/engine/problems/ and the tests): the parameter schema, the declared
+ * outputs and series, the run and the figures of `entry` (3-D) and
+ * `entry2d` (planar). The capsule itself (equations of motion, heating,
+ * ablation, the integration) is models/entry_model.h.
  *
  * All values SI: m, s, rad, kg, K, J.
  */
@@ -20,104 +11,9 @@
 
 #include <stddef.h>
 
-#include "ode.h"
+#include "models/entry_model.h"
 #include "problem.h"
 #include "problems/entry2d.h"
-
-/* The environment and the empirical constants. tl_entry_model_book()
- * gives the book's: the core's (1.64) tl_atm_density and (1.54)
- * tl_grav_height. Tests put in their own (constant density, no gravity). */
-typedef struct tl_entry_model {
-    double R;                       /* planet radius R_З, m (r = R + h) */
-    double (*density)(double h);    /* rho(h), kg/m^3 */
-    double hn;                      /* -1/(d ln rho/dh), m (INFINITY: constant
-                                       density); used to locate the maxima */
-    double (*gravity)(double h);    /* g(h), m/s^2 */
-    double g0;                      /* weight unit of sigma_x and n (4.1)-(4.2) */
-    double fk_coef;                 /* (4.28) coefficient, SI */
-    double fk_exp;                  /* (4.28) exponent of V */
-    double sigma_sb;                /* (4.30) Stefan-Boltzmann, W/(m^2 K^4) */
-} tl_entry_model;
-
-/* The book's model: R = 6371 km, (1.64) with rho0 = 1.225 kg/m^3 and
- * h_н = 7100 m, (1.54) with g0 = 9.81 m/s^2, f_k = 2.6e-5 sqrt(rho/r_н)
- * V^3.25, sigma = 5.67e-8. */
-void tl_entry_model_book(tl_entry_model *m);
-
-/* The vehicle and its heat shield (the lab's variant table, L3188). */
-typedef struct tl_entry_vehicle {
-    double sigma_x; /* (4.1) ballistic parameter C_x S/(m g0), m^2/N */
-    double K;       /* lift-to-drag ratio C_y/C_x */
-    double rn;      /* nose radius r_н, m */
-    double eps;     /* emissivity ε, (0, 1] */
-    double T_abl;   /* destruction temperature T_р, K */
-    double H_abl;   /* effective heat of ablation H_м, J/kg */
-    double rho_m;   /* heat-shield density ρ_м, kg/m^3 */
-} tl_entry_vehicle;
-
-/* (4.2) load factors at dynamic pressure q (Pa): n_x = sigma_x q,
- * n_y = K sigma_x q, n = sqrt(1 + K^2) sigma_x q (in units of g0). */
-void tl_entry_load_factors(double sigma_x, double K, double q, double *nx,
-                           double *ny, double *n);
-
-/* (4.28) convective stagnation-point heat flux, W/m^2, at density rho
- * (kg/m^3), nose radius rn (m) and speed V (m/s). */
-double tl_entry_heat_flux(const tl_entry_model *m, double rho, double rn,
-                          double V);
-
-/* (4.31) radiative-equilibrium wall temperature for heat flux fk (W/m^2)
- * and emissivity eps, K: (fk/(eps sigma))^(1/4). The wall of (4.32) is
- * min(this, T_р). */
-double tl_entry_equilibrium_temperature(const tl_entry_model *m, double fk,
-                                        double eps);
-
-/* (4.33)-(4.34) ablation rate, m/s: f_р/(ρ_м H_м) with
- * f_р = fk - eps sigma T_р^4, zero while f_р <= 0 (wall below T_р). */
-double tl_entry_ablation_rate(const tl_entry_model *m,
-                              const tl_entry_vehicle *v, double fk);
-
-/* One trajectory to compute. psi = lambda = phi = 0 at t = 0 (L3185). */
-typedef struct tl_entry_case {
-    int planar;                 /* 1: (4.27); 0: (4.24)-(4.25) */
-    tl_entry_model model;
-    tl_entry_vehicle veh;
-    double roll;                /* constant roll gamma, rad */
-    const tl_roll_table *table; /* roll program gamma(t), or NULL: constant */
-    double V0, theta0;          /* entry speed (m/s) and angle (rad, < 0 down) */
-    double h0, hk;              /* entry and end heights, m (hk < h0) */
-    double tmax;                /* give up after this flight time, s */
-    double dt;                  /* RK4 step and step of the full series, s */
-    double print_dt;            /* print interval, s (a multiple of dt) */
-    tl_ode_method method;       /* TL_ODE_CVODE or TL_ODE_RK4 */
-    tl_progress_fn progress;    /* may be NULL */
-    void *progress_ctx;
-} tl_entry_case;
-
-/* Summary of a trajectory (SI; NaN where an event did not happen). */
-typedef struct tl_entry_out {
-    double n_max, t_n_max, nx_max, q_max;
-    double fk_max, t_fk_max, Teq_max, Tw_max;
-    double Q;       /* (4.29) total heat, J/m^2 */
-    double delta;   /* (4.35) ablated thickness, m */
-    double t1, t2;  /* first start and last end of ablation, s (NaN: none) */
-    int nabl;       /* number of ablation intervals */
-    double t_end, V_end, theta_end, psi_end, h_end, lambda_end, phi_end;
-    double L, Lc;   /* downrange lambda R and crossrange phi R, m (L3236) */
-    double V_exit;  /* skip-out: speed when leaving the atmosphere */
-    int skip_out;   /* 1: left the atmosphere again (status TL_EINFEASIBLE) */
-    long nsteps, nrhs;
-} tl_entry_out;
-
-/* Columns of the series: 3-D or planar. */
-const tl_column *tl_entry_columns(int planar, size_t *ncols);
-
-/* Integrates from h0 down to hk (an event). Appends rows to print (every
- * print_dt and the end; may be NULL) and full (every dt and every event:
- * ablation start/end, the n and f_k maxima; may be NULL). TL_EINFEASIBLE
- * for a skip-out (out->skip_out set), for tmax reached, or for a vertical
- * flight where (4.25) is singular; the rows up to there are kept. */
-tl_status tl_entry_simulate(const tl_entry_case *c, tl_series *print,
-                            tl_series *full, tl_entry_out *out, tl_error *err);
 
 /* The parameter schema shared by entry and entry2d (the columns of
  * share/variants/entry.csv first), in shown units. */
@@ -136,8 +32,73 @@ tl_status tl_entry_check(const double *si, tl_error *err);
 void tl_entry_case_from_params(const double *si, const tl_run_opts *opts, int planar,
                                tl_entry_case *c);
 
+
+/* The declared outputs: X(id, name, label, unit, scale, kind) in the
+ * summary's order; X3 marks those of the 3-D problem only. */
+#define TL_ENTRY_OUTPUTS(X, X3)                                                              \
+    X(TL_EO_N_MAX, "n_max", "maximum load factor n_max (4.2)", "", 1.0, TL_VAL_NUMBER)       \
+    X(TL_EO_T_N_MAX, "t_n_max", "time of n_max", "s", 1.0, TL_VAL_NUMBER)                    \
+    X(TL_EO_NX_MAX, "nx_max", "maximum longitudinal load factor n_x", "", 1.0, TL_VAL_NUMBER) \
+    X(TL_EO_Q_MAX, "q_max", "maximum dynamic pressure q", "kPa", 1e3, TL_VAL_NUMBER)         \
+    X(TL_EO_FK_MAX, "fk_max", "maximum heat flux f_k,max (4.28)", "kW/m²", 1e3, TL_VAL_NUMBER) \
+    X(TL_EO_T_FK_MAX, "t_fk_max", "time of f_k,max", "s", 1.0, TL_VAL_NUMBER)                \
+    X(TL_EO_Q, "Q", "total heat Q (4.29)", "MJ/m²", 1e6, TL_VAL_NUMBER)                      \
+    X(TL_EO_TEQ_MAX, "Teq_max", "highest equilibrium temperature (4.31)", "K", 1.0,          \
+      TL_VAL_NUMBER)                                                                         \
+    X(TL_EO_TW_MAX, "Tw_max", "highest wall temperature T_w (4.32)", "K", 1.0, TL_VAL_NUMBER) \
+    X(TL_EO_ABLATION, "ablation", "the wall reaches T_р: ablation (4.32)", "", 1.0,          \
+      TL_VAL_BOOL)                                                                           \
+    X(TL_EO_T1, "t1", "ablation starts t1", "s", 1.0, TL_VAL_NUMBER)                         \
+    X(TL_EO_T2, "t2", "ablation ends t2", "s", 1.0, TL_VAL_NUMBER)                           \
+    X(TL_EO_NABL, "n_ablation", "number of ablation intervals", "", 1.0, TL_VAL_NUMBER)      \
+    X(TL_EO_DELTA, "delta", "ablated thickness δ (4.35)", "mm", 1e-3, TL_VAL_NUMBER)         \
+    X(TL_EO_T_F, "t_f", "flight time to h_k", "s", 1.0, TL_VAL_NUMBER)                       \
+    X(TL_EO_V_F, "V_f", "final speed", "m/s", 1.0, TL_VAL_NUMBER)                            \
+    X(TL_EO_THETA_F, "theta_f", "final flight-path angle θ", "deg", TL_DEG2RAD, TL_VAL_NUMBER) \
+    X(TL_EO_H_F, "h_f", "final height", "km", 1e3, TL_VAL_NUMBER)                            \
+    X(TL_EO_L, "L", "downrange L = λR", "km", 1e3, TL_VAL_NUMBER)                            \
+    X3(TL_EO_LC, "Lc", "crossrange L_бок = φR (north +)", "km", 1e3, TL_VAL_NUMBER)          \
+    X3(TL_EO_LAMBDA_F, "lambda_f", "final longitude λ", "deg", TL_DEG2RAD, TL_VAL_NUMBER)    \
+    X3(TL_EO_PHI_F, "phi_f", "final latitude φ", "deg", TL_DEG2RAD, TL_VAL_NUMBER)           \
+    X3(TL_EO_PSI_F, "psi_f", "final heading ψ", "deg", TL_DEG2RAD, TL_VAL_NUMBER)            \
+    X(TL_EO_STEPS, "steps", "integration steps", "", 1.0, TL_VAL_NUMBER)                     \
+    X(TL_EO_SKIP_OUT, "skip_out", "skip-out: left the atmosphere again", "", 1.0, TL_VAL_BOOL) \
+    X(TL_EO_CMP_METHOD, "cmp_method", "compared with", "", 1.0, TL_VAL_TEXT)                 \
+    X(TL_EO_CMP_N_MAX, "cmp_n_max", "n_max, other method", "", 1.0, TL_VAL_NUMBER)          \
+    X(TL_EO_CMP_Q, "cmp_Q", "Q, other method", "MJ/m²", 1e6, TL_VAL_NUMBER)                 \
+    X(TL_EO_CMP_DELTA, "cmp_delta", "δ, other method", "mm", 1e-3, TL_VAL_NUMBER)           \
+    X(TL_EO_CMP_T_F, "cmp_t_f", "flight time, other method", "s", 1.0, TL_VAL_NUMBER)       \
+    X(TL_EO_CMP_L, "cmp_L", "downrange, other method", "km", 1e3, TL_VAL_NUMBER)            \
+    X(TL_EO_DIFF_N_MAX, "diff_n_max", "n_max difference (this - other)", "%", 1.0,          \
+      TL_VAL_NUMBER)                                                                         \
+    X(TL_EO_DIFF_Q, "diff_Q", "Q difference (this - other)", "%", 1.0, TL_VAL_NUMBER)       \
+    X(TL_EO_DIFF_T_F, "diff_t_f", "flight-time difference (this - other)", "s", 1.0,        \
+      TL_VAL_NUMBER)                                                                         \
+    X(TL_EO_DIFF_L, "diff_L", "downrange difference (this - other)", "km", 1e3,             \
+      TL_VAL_NUMBER)                                                                         \
+    X(TL_EO_DIFF_V_F, "diff_V_f", "final-speed difference (this - other)", "m/s", 1.0,      \
+      TL_VAL_NUMBER)
+
+#define TL_EO_ENUM(id, ...) id,
+enum { TL_ENTRY_OUTPUTS(TL_EO_ENUM, TL_EO_ENUM) TL_EO_COUNT };
+#define TL_EO_ENUM2(id, ...) id##_2D,
+#define TL_EO_NONE(...)
+/* the planar problem's indices: the same names with _2D */
+enum { TL_ENTRY_OUTPUTS(TL_EO_ENUM2, TL_EO_NONE) TL_EO_COUNT_2D };
+
+/* The outputs of entry (3-D: all) and of entry2d (planar: without X3). */
+extern const tl_output_def tl_entry_outputs3[TL_EO_COUNT];
+extern const tl_output_def tl_entry_outputs2[TL_EO_COUNT_2D];
+
+/* The series of a run: "print" (every print interval and the end), "full"
+ * (every dt and every event) and, with compare on, "other" (the other
+ * integrator's full series): 3-D and planar columns. */
+enum { TL_ES_PRINT, TL_ES_FULL, TL_ES_OTHER, TL_ES_COUNT };
+extern const tl_series_def tl_entry_series3[TL_ES_COUNT];
+extern const tl_series_def tl_entry_series2[TL_ES_COUNT];
+
 /* The whole run of a problem: series "print" (series[0]) and "full",
- * the summary, the method text; with compare = 1 also the other method's
+ * the summary, the method text; with compare on also the other method's
  * full series "other" and its results with the differences. */
 tl_status tl_entry_run(const tl_entry_case *c, int compare, tl_result *res);
 
