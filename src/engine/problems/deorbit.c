@@ -52,6 +52,107 @@ static const tl_param_def params[NP] = {
                  "deg", TL_DEG2RAD, -2, -89, 0, TL_P_MAX_OPEN, NULL},
 };
 
+/* The declared outputs (the summary, in its order). */
+enum {
+    O_R0,
+    O_H_BURN,
+    O_V0,
+    O_THETA0,
+    O_V1,
+    O_DTHETA,
+    O_THETA1,
+    O_P1,
+    O_E1,
+    O_HP1,
+    O_R_ATM,
+    O_V_IN,
+    O_THETA_IN,
+    O_ARC,
+    O_T_ARC,
+    O_T_ARC_MIN,
+    O_CHI_OPT,
+    O_THETA_IN_OPT,
+    O_ETA_BEST,
+    O_CHI_BEST,
+    O_THETA_IN_BEST,
+    O_DV_RETRO,
+    O_V_IN_RETRO,
+    O_DV_MIN,
+    O_CHI_DV_MIN,
+    O_ETA_DV_MIN,
+    O_BURN_X,
+    O_BURN_Y,
+    O_ENTRY_X,
+    O_ENTRY_Y,
+    O_R,
+    NOUT
+};
+
+static const tl_output_def outputs[NOUT] = {
+    [O_R0] = {"r0", "radius of the burn point r0 (4.10)", "km", 1e3, TL_VAL_NUMBER},
+    [O_H_BURN] = {"h_burn", "height of the burn point", "km", 1e3, TL_VAL_NUMBER},
+    [O_V0] = {"V0", "speed before the burn V0 (4.10)", "m/s", 1.0, TL_VAL_NUMBER},
+    [O_THETA0] = {"theta0", "flight-path angle before the burn θ0",
+                  "deg", TL_DEG2RAD, TL_VAL_NUMBER},
+    [O_V1] = {"V1", "speed after the burn V1 (4.4)", "m/s", 1.0, TL_VAL_NUMBER},
+    [O_DTHETA] = {"dtheta", "change of the flight-path angle Δθ (4.5)",
+                  "deg", TL_DEG2RAD, TL_VAL_NUMBER},
+    [O_THETA1] = {"theta1", "flight-path angle after the burn θ1",
+                  "deg", TL_DEG2RAD, TL_VAL_NUMBER},
+    [O_P1] = {"p1", "focal parameter after the burn", "km", 1e3, TL_VAL_NUMBER},
+    [O_E1] = {"e1", "eccentricity after the burn", "", 1.0, TL_VAL_NUMBER},
+    [O_HP1] = {"hp1", "perigee height after the burn", "km", 1e3, TL_VAL_NUMBER},
+    [O_R_ATM] = {"r_atm", "radius of the boundary r_атм", "km", 1e3, TL_VAL_NUMBER},
+    [O_V_IN] = {"V_in", "entry speed V_вх (4.6)", "m/s", 1.0, TL_VAL_NUMBER},
+    [O_THETA_IN] = {"theta_in", "entry angle θ_вх (4.8)-(4.9), < 0 descending",
+                    "deg", TL_DEG2RAD, TL_VAL_NUMBER},
+    [O_ARC] = {"arc", "central angle of the exo-atmospheric arc", "deg", TL_DEG2RAD, TL_VAL_NUMBER},
+    [O_T_ARC] = {"t_arc", "flight time to the boundary", "s", 1.0, TL_VAL_NUMBER},
+    [O_T_ARC_MIN] = {"t_arc_min", "flight time to the boundary", "min", 60.0, TL_VAL_NUMBER},
+    [O_CHI_OPT] = {"chi_opt", "steepest entry at this η and ΔV: χ (4.11), task 4.1",
+                   "deg", TL_DEG2RAD, TL_VAL_NUMBER},
+    [O_THETA_IN_OPT] = {"theta_in_opt", "its entry angle θ_вх", "deg", TL_DEG2RAD, TL_VAL_NUMBER},
+    [O_ETA_BEST] = {"eta_best", "steepest entry over η and χ at this ΔV: η (4.11)",
+                    "deg", TL_DEG2RAD, TL_VAL_NUMBER},
+    [O_CHI_BEST] = {"chi_best", "... and χ", "deg", TL_DEG2RAD, TL_VAL_NUMBER},
+    [O_THETA_IN_BEST] = {"theta_in_best", "... its entry angle θ_вх",
+                         "deg", TL_DEG2RAD, TL_VAL_NUMBER},
+    [O_DV_RETRO] = {"dv_retro", "task 4.2: retro impulse (χ = 0) giving θ_req",
+                    "m/s", 1.0, TL_VAL_NUMBER},
+    [O_V_IN_RETRO] = {"V_in_retro", "task 4.2: its entry speed V_вх", "m/s", 1.0, TL_VAL_NUMBER},
+    [O_DV_MIN] = {"dv_min", "smallest impulse over χ and η giving θ_req",
+                  "m/s", 1.0, TL_VAL_NUMBER},
+    [O_CHI_DV_MIN] = {"chi_dv_min", "... its χ", "deg", TL_DEG2RAD, TL_VAL_NUMBER},
+    [O_ETA_DV_MIN] = {"eta_dv_min", "... its η", "deg", TL_DEG2RAD, TL_VAL_NUMBER},
+    [O_BURN_X] = {"burn_x", "burn point x", "km", 1e3, TL_VAL_NUMBER},
+    [O_BURN_Y] = {"burn_y", "burn point y", "km", 1e3, TL_VAL_NUMBER},
+    [O_ENTRY_X] = {"entry_x", "entry point x", "km", 1e3, TL_VAL_NUMBER},
+    [O_ENTRY_Y] = {"entry_y", "entry point y", "km", 1e3, TL_VAL_NUMBER},
+    [O_R] = {"R", "radius of the Earth", "km", 1e3, TL_VAL_NUMBER},
+};
+
+static const tl_column sweep_cols[] = {
+    {"chi", "impulse angle χ", "deg", TL_DEG2RAD},
+    {"th_1", "θ_вх at ΔV", "deg", TL_DEG2RAD},
+    {"th_1_5", "θ_вх at 1.5 ΔV", "deg", TL_DEG2RAD},
+    {"th_2", "θ_вх at 2 ΔV", "deg", TL_DEG2RAD},
+    {"th_3", "θ_вх at 3 ΔV", "deg", TL_DEG2RAD},
+};
+static const tl_column xy_cols[] = {
+    {"x", "x", "km", 1e3},
+    {"y", "y", "km", 1e3},
+};
+
+
+/* The declared series. */
+enum { S_SWEEP, S_ORBIT, S_DESCENT, S_BOUNDARY, NSERIES };
+static const tl_series_def series[NSERIES] = {
+    [S_SWEEP] = {"sweep", "entry angle against χ for 1, 1.5, 2 and 3 ΔV (4.9)", sweep_cols, 5},
+    [S_ORBIT] = {"orbit", "the initial orbit", xy_cols, 2},
+    [S_DESCENT] = {"descent", "the descent arc to the atmosphere boundary", xy_cols, 2},
+    [S_BOUNDARY] = {"boundary", "the atmosphere boundary", xy_cols, 2},
+};
+
 /* ---- the book's relations -------------------------------------------- */
 
 /* Motion at the burn point (4.10): radius, speed, flight-path angle in
@@ -332,18 +433,6 @@ static tl_status not_reaching(const double *si, const arc *c, tl_result *res)
     return res->status;
 }
 
-static const tl_column sweep_cols[] = {
-    {"chi", "impulse angle χ", "deg", TL_DEG2RAD},
-    {"th_1", "θ_вх at ΔV", "deg", TL_DEG2RAD},
-    {"th_1_5", "θ_вх at 1.5 ΔV", "deg", TL_DEG2RAD},
-    {"th_2", "θ_вх at 2 ΔV", "deg", TL_DEG2RAD},
-    {"th_3", "θ_вх at 3 ΔV", "deg", TL_DEG2RAD},
-};
-static const tl_column xy_cols[] = {
-    {"x", "x", "km", 1e3},
-    {"y", "y", "km", 1e3},
-};
-
 /* Entry angle (shown convention, < 0) at (dv, chi), NaN if not reaching. */
 static double theta_in_shown(const burn_point *b, double r_atm, double dv, double chi)
 {
@@ -357,8 +446,8 @@ static double theta_in_shown(const burn_point *b, double r_atm, double dv, doubl
 static tl_status sweep(const double *si, const burn_point *b, tl_result *res)
 {
     static const double mult[] = {1.0, 1.5, 2.0, 3.0};
-    tl_series *s = tl_series_new("sweep", sweep_cols, 5);
-    if (tl_result_add_series(res, s) != TL_OK)
+    tl_series *s = tl_result_new_series(res, &series[S_SWEEP]);
+    if (!s)
         return TL_ENOMEM;
     double r_atm = TL_R_EARTH + si[P_HATM], given = si[P_CHI];
     int done = 0;
@@ -379,11 +468,11 @@ static tl_status sweep(const double *si, const burn_point *b, tl_result *res)
 }
 
 /* Points of the conic (p, e, omega) for true anomalies nu0..nu1. */
-static tl_status conic_series(const char *name, double p, double e, double omega, double nu0,
+static tl_status conic_series(size_t which, double p, double e, double omega, double nu0,
                               double nu1, int n, tl_result *res)
 {
-    tl_series *s = tl_series_new(name, xy_cols, 2);
-    if (tl_result_add_series(res, s) != TL_OK)
+    tl_series *s = tl_result_new_series(res, &series[which]);
+    if (!s)
         return TL_ENOMEM;
     for (int i = 0; i < n; i++) {
         double nu = nu0 + (nu1 - nu0) * i / (n - 1), r = tl_conic_radius(p, e, nu);
@@ -398,28 +487,22 @@ static tl_status conic_series(const char *name, double p, double e, double omega
 static void summary_burn(const double *si, const burn_point *b, const after_burn *a,
                          const arc *c, tl_result *r)
 {
-    tl_result_number(r, "r0", "radius of the burn point r0 (4.10)", "km", 1e3, b->r0);
-    tl_result_number(r, "h_burn", "height of the burn point", "km", 1e3, b->r0 - TL_R_EARTH);
-    tl_result_number(r, "V0", "speed before the burn V0 (4.10)", "m/s", 1.0, b->V0);
-    tl_result_number(r, "theta0", "flight-path angle before the burn θ0", "deg", TL_DEG2RAD,
-                     0.0 - b->th0_d);
-    tl_result_number(r, "V1", "speed after the burn V1 (4.4)", "m/s", 1.0, a->V1);
-    tl_result_number(r, "dtheta", "change of the flight-path angle Δθ (4.5)", "deg", TL_DEG2RAD,
-                     0.0 - a->dth_d);
-    tl_result_number(r, "theta1", "flight-path angle after the burn θ1", "deg", TL_DEG2RAD,
-                     0.0 - a->th1_d);
-    tl_result_number(r, "p1", "focal parameter after the burn", "km", 1e3, c->p);
-    tl_result_number(r, "e1", "eccentricity after the burn", "", 1.0, c->e);
-    tl_result_number(r, "hp1", "perigee height after the burn", "km", 1e3, c->rp - TL_R_EARTH);
-    tl_result_number(r, "r_atm", "radius of the boundary r_атм", "km", 1e3,
-                     TL_R_EARTH + si[P_HATM]);
-    tl_result_number(r, "V_in", "entry speed V_вх (4.6)", "m/s", 1.0, a->V_in);
-    tl_result_number(r, "theta_in", "entry angle θ_вх (4.8)-(4.9), < 0 descending", "deg",
-                     TL_DEG2RAD, -acos(a->cos_in));
-    tl_result_number(r, "arc", "central angle of the exo-atmospheric arc", "deg", TL_DEG2RAD,
-                     c->nu_in - c->nu0);
-    tl_result_number(r, "t_arc", "flight time to the boundary", "s", 1.0, c->time);
-    tl_result_number(r, "t_arc_min", "flight time to the boundary", "min", 60.0, c->time);
+    tl_result_set(r, O_R0, b->r0);
+    tl_result_set(r, O_H_BURN, b->r0 - TL_R_EARTH);
+    tl_result_set(r, O_V0, b->V0);
+    tl_result_set(r, O_THETA0, 0.0 - b->th0_d);
+    tl_result_set(r, O_V1, a->V1);
+    tl_result_set(r, O_DTHETA, 0.0 - a->dth_d);
+    tl_result_set(r, O_THETA1, 0.0 - a->th1_d);
+    tl_result_set(r, O_P1, c->p);
+    tl_result_set(r, O_E1, c->e);
+    tl_result_set(r, O_HP1, c->rp - TL_R_EARTH);
+    tl_result_set(r, O_R_ATM, TL_R_EARTH + si[P_HATM]);
+    tl_result_set(r, O_V_IN, a->V_in);
+    tl_result_set(r, O_THETA_IN, -acos(a->cos_in));
+    tl_result_set(r, O_ARC, c->nu_in - c->nu0);
+    tl_result_set(r, O_T_ARC, c->time);
+    tl_result_set(r, O_T_ARC_MIN, c->time);
 }
 
 static void summary_optimum(const double *si, const burn_point *b, tl_result *r)
@@ -429,15 +512,11 @@ static void summary_optimum(const double *si, const burn_point *b, tl_result *r)
     double chi = best_chi(&o), chi2, eta2;
     best_chi_eta(&o, &chi2, &eta2);
     burn_point b2 = point_on_orbit(si[P_P], si[P_E], eta2);
-    tl_result_number(r, "chi_opt", "steepest entry at this η and ΔV: χ (4.11), task 4.1", "deg",
-                     TL_DEG2RAD, chi);
-    tl_result_number(r, "theta_in_opt", "its entry angle θ_вх", "deg", TL_DEG2RAD,
-                     theta_in_shown(b, r_atm, si[P_DV], chi));
-    tl_result_number(r, "eta_best", "steepest entry over η and χ at this ΔV: η (4.11)", "deg",
-                     TL_DEG2RAD, eta2);
-    tl_result_number(r, "chi_best", "... and χ", "deg", TL_DEG2RAD, chi2);
-    tl_result_number(r, "theta_in_best", "... its entry angle θ_вх", "deg", TL_DEG2RAD,
-                     theta_in_shown(&b2, r_atm, si[P_DV], chi2));
+    tl_result_set(r, O_CHI_OPT, chi);
+    tl_result_set(r, O_THETA_IN_OPT, theta_in_shown(b, r_atm, si[P_DV], chi));
+    tl_result_set(r, O_ETA_BEST, eta2);
+    tl_result_set(r, O_CHI_BEST, chi2);
+    tl_result_set(r, O_THETA_IN_BEST, theta_in_shown(&b2, r_atm, si[P_DV], chi2));
 }
 
 static void summary_inverse(const double *si, const burn_point *b, tl_result *r)
@@ -447,31 +526,30 @@ static void summary_inverse(const double *si, const burn_point *b, tl_result *r)
     /* retro (chi = 0): cos theta_вх falls from its dv = 0 value to 0 as dv -> V0 */
     double dv = bisect_down(cos_retro, &o, 0.0, b->V0 * (1.0 - 1e-12), target, 1e-7);
     after_burn a = apply_burn(b, r_atm, dv, 0.0);
-    tl_result_number(r, "dv_retro", "task 4.2: retro impulse (χ = 0) giving θ_req", "m/s", 1.0,
-                     dv);
-    tl_result_number(r, "V_in_retro", "task 4.2: its entry speed V_вх", "m/s", 1.0, a.V_in);
+    tl_result_set(r, O_DV_RETRO, dv);
+    tl_result_set(r, O_V_IN_RETRO, a.V_in);
     double dvm = bisect_down(cos_best, &o, 0.0, dv, target, 1e-4), chi, eta;
     o.dv = dvm;
     best_chi_eta(&o, &chi, &eta);
-    tl_result_number(r, "dv_min", "smallest impulse over χ and η giving θ_req", "m/s", 1.0, dvm);
-    tl_result_number(r, "chi_dv_min", "... its χ", "deg", TL_DEG2RAD, chi);
-    tl_result_number(r, "eta_dv_min", "... its η", "deg", TL_DEG2RAD, eta);
+    tl_result_set(r, O_DV_MIN, dvm);
+    tl_result_set(r, O_CHI_DV_MIN, chi);
+    tl_result_set(r, O_ETA_DV_MIN, eta);
 }
 
 static void summary_points(const burn_point *b, const arc *c, double eta, double r_atm,
                            tl_result *r)
 {
     double ang = c->omega + c->nu_in;
-    tl_result_number(r, "burn_x", "burn point x", "km", 1e3, b->r0 * cos(eta));
-    tl_result_number(r, "burn_y", "burn point y", "km", 1e3, b->r0 * sin(eta));
-    tl_result_number(r, "entry_x", "entry point x", "km", 1e3, r_atm * cos(ang));
-    tl_result_number(r, "entry_y", "entry point y", "km", 1e3, r_atm * sin(ang));
-    tl_result_number(r, "R", "radius of the Earth", "km", 1e3, TL_R_EARTH);
+    tl_result_set(r, O_BURN_X, b->r0 * cos(eta));
+    tl_result_set(r, O_BURN_Y, b->r0 * sin(eta));
+    tl_result_set(r, O_ENTRY_X, r_atm * cos(ang));
+    tl_result_set(r, O_ENTRY_Y, r_atm * sin(ang));
+    tl_result_set(r, O_R, TL_R_EARTH);
 }
 
 static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
 {
-    (void)opts; /* closed-form relations: both methods are the same */
+    (void)opts; /* closed-form relations: one method */
     res->method = "closed form (4.4)-(4.10), two-body arc; (4.11) and task 4.2 by grid "
                   "scan, golden section and bisection";
     double r_atm = TL_R_EARTH + si[P_HATM];
@@ -485,9 +563,9 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     summary_inverse(si, &b, res);
     summary_points(&b, &c, si[P_ETA], r_atm, res);
     if (sweep(si, &b, res) != TL_OK ||
-        conic_series("orbit", si[P_P], si[P_E], 0.0, 0.0, TL_TWO_PI, 361, res) != TL_OK ||
-        conic_series("descent", c.p, c.e, c.omega, c.nu0, c.nu_in, 181, res) != TL_OK ||
-        conic_series("boundary", r_atm, 0.0, 0.0, 0.0, TL_TWO_PI, 361, res) != TL_OK)
+        conic_series(S_ORBIT, si[P_P], si[P_E], 0.0, 0.0, TL_TWO_PI, 361, res) != TL_OK ||
+        conic_series(S_DESCENT, c.p, c.e, c.omega, c.nu0, c.nu_in, 181, res) != TL_OK ||
+        conic_series(S_BOUNDARY, r_atm, 0.0, 0.0, 0.0, TL_TWO_PI, 361, res) != TL_OK)
         return tl_result_fail(res, TL_ENOMEM, "out of memory");
     return TL_OK;
 }
@@ -520,6 +598,29 @@ static const tl_figure_def figures[] = {
      .body_label = "Earth"},
 };
 
+/* The book prints no numbers for tasks 4.1-4.2 (L2981-L2983): the presets
+ * fly a 300 km circular orbit with the boundary at 120 km (L2849), and for
+ * task 4.1 an impulse large enough that the steepest entry is not the
+ * pure retro burn (below about 455 m/s it is: chi = 0). */
+static const tl_preset presets[] = {
+    {.id = "4.1",
+     .title = "The impulse angle of the steepest entry from a circular orbit",
+     .statement = "A capsule on a circular orbit of radius r0 brakes with an impulse ΔV at the "
+                  "angle χ from the direction opposite to its velocity. For given ΔV and r_атм, "
+                  "find the angle χ that gives the steepest entry, the largest |θ_вх| (4.9), "
+                  "(4.11). Here: a 300 km orbit, ΔV = 500 m/s, the boundary at 120 km.",
+     .values = "p=6671 e=0 eta=180 dv=500 chi=0 h_atm=120",
+     .method = NULL},
+    {.id = "4.2",
+     .title = "The retro impulse for a required entry angle",
+     .statement = "From a circular orbit of radius r0, with r̃ = r0/r_атм known, find the "
+                  "braking impulse ΔV directed against the velocity (χ = 0) that gives a "
+                  "required entry angle θ_вх, and the entry speed V_вх. Here: a 300 km orbit, "
+                  "the boundary at 120 km (r̃ = 1.0277), θ_вх = -2°.",
+     .values = "p=6671 e=0 eta=180 chi=0 h_atm=120 theta_req=-2",
+     .method = NULL},
+};
+
 const tl_problem tl_problem_deorbit = {
     .id = "deorbit",
     .chapter = 4,
@@ -544,4 +645,10 @@ const tl_problem tl_problem_deorbit = {
     .run = run,
     .figures = figures,
     .nfigures = sizeof figures / sizeof figures[0],
+    .outputs = outputs,
+    .noutputs = NOUT,
+    .series = series,
+    .nseries = NSERIES,
+    .presets = presets,
+    .npresets = sizeof presets / sizeof presets[0],
 };

@@ -21,7 +21,9 @@ enum { P_RIX, P_RIY, P_RIZ, P_RKX, P_RKY, P_RKZ, P_NX, P_NY, P_NZ, NP };
     {nm, lab, sym, "km", 1e3, def, -1e6, 1e6, TL_P_KEY, NULL}
 #define NORMAL(nm, lab, sym, def) {nm, lab, sym, "", 1.0, def, -1e3, 1e3, TL_P_KEY, NULL}
 
-/* The defaults are the data of task 4.3 (L3116-L3118). */
+/* The defaults are the data of task 4.3 (L3116-L3118), which its preset
+ * gives too (a task's data live in its preset; the defaults stay so that
+ * a plain run is the book's case). */
 static const tl_param_def params[NP] = {
     [P_RIX] = COORD("rin_x", "entry point r_вх, x", "x_вх", 1936),
     [P_RIY] = COORD("rin_y", "entry point r_вх, y", "y_вх", 3090),
@@ -32,6 +34,25 @@ static const tl_param_def params[NP] = {
     [P_NX] = NORMAL("n_x", "normal to the initial plane, x", "n_x", 0),
     [P_NY] = NORMAL("n_y", "normal to the initial plane, y", "n_y", -0.86602540378443865),
     [P_NZ] = NORMAL("n_z", "normal to the initial plane, z", "n_z", 0.5),
+};
+
+/* The declared outputs (the summary, in its order). */
+enum { O_L, O_LC, O_DLAMBDA, O_DPSI, O_TOTAL, O_H_IN, O_H_K, O_OFF_IN, O_RBAR_X, O_RBAR_Y,
+       O_RBAR_Z, NOUT };
+
+static const tl_output_def outputs[NOUT] = {
+    [O_L] = {"L", "downrange L = Δλ R_З", "km", 1e3, TL_VAL_NUMBER},
+    [O_LC] = {"Lc", "crossrange L_бок = Δψ R_З (+ to the side of n)", "km", 1e3, TL_VAL_NUMBER},
+    [O_DLAMBDA] = {"dlambda", "downrange angle Δλ", "deg", TL_DEG2RAD, TL_VAL_NUMBER},
+    [O_DPSI] = {"dpsi", "crossrange angle Δψ", "deg", TL_DEG2RAD, TL_VAL_NUMBER},
+    [O_TOTAL] = {"total", "central angle between r_вх and r_k", "deg", TL_DEG2RAD,
+                 TL_VAL_NUMBER},
+    [O_H_IN] = {"h_in", "entry height |r_вх| - R_З", "km", 1e3, TL_VAL_NUMBER},
+    [O_H_K] = {"h_k", "end height |r_k| - R_З", "km", 1e3, TL_VAL_NUMBER},
+    [O_OFF_IN] = {"off_in", "angle of r_вх out of the plane", "deg", TL_DEG2RAD, TL_VAL_NUMBER},
+    [O_RBAR_X] = {"rbar_x", "projection r̄_k, x", "km", 1e3, TL_VAL_NUMBER},
+    [O_RBAR_Y] = {"rbar_y", "projection r̄_k, y", "km", 1e3, TL_VAL_NUMBER},
+    [O_RBAR_Z] = {"rbar_z", "projection r̄_k, z", "km", 1e3, TL_VAL_NUMBER},
 };
 
 #define IN_PLANE_TOL 0.01 /* |r_вх·n|/|r_вх| allowed (0.57 deg) */
@@ -95,12 +116,19 @@ static const tl_column xy_cols[] = {
     {"Lc", "crossrange", "km", 1e3},
 };
 
-static tl_status sketch(const char *name, double x0, double y0, double x1, double y1,
+/* The declared series: two segments of the sketch of Fig. 4.4. */
+enum { S_PLANE, S_OFFSET, NSERIES };
+static const tl_series_def series[NSERIES] = {
+    [S_PLANE] = {"plane", "trace of the initial plane A'B'", xy_cols, 2},
+    [S_OFFSET] = {"offset", "lateral offset B'K'", xy_cols, 2},
+};
+
+static tl_status sketch(size_t which, double x0, double y0, double x1, double y1,
                         tl_result *res)
 {
-    tl_series *s = tl_series_new(name, xy_cols, 2);
+    tl_series *s = tl_result_new_series(res, &series[which]);
     double a[2] = {x0, y0}, b[2] = {x1, y1};
-    if (tl_result_add_series(res, s) != TL_OK || tl_series_append(s, a) != TL_OK ||
+    if (!s || tl_series_append(s, a) != TL_OK ||
         tl_series_append(s, b) != TL_OK)
         return TL_ENOMEM;
     return TL_OK;
@@ -114,22 +142,19 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     ranges r = compute(&g);
     double R = TL_R_EARTH, L = r.dlam * R, Lc = r.dpsi * R;
     res->method = "geometry of Fig. 4.4: projection on the initial plane";
-    tl_result_number(res, "L", "downrange L = Δλ R_З", "km", 1e3, L);
-    tl_result_number(res, "Lc", "crossrange L_бок = Δψ R_З (+ to the side of n)", "km", 1e3,
-                     Lc);
-    tl_result_number(res, "dlambda", "downrange angle Δλ", "deg", TL_DEG2RAD, r.dlam);
-    tl_result_number(res, "dpsi", "crossrange angle Δψ", "deg", TL_DEG2RAD, r.dpsi);
-    tl_result_number(res, "total", "central angle between r_вх and r_k", "deg", TL_DEG2RAD,
-                     r.total);
-    tl_result_number(res, "h_in", "entry height |r_вх| - R_З", "km", 1e3, tl_vnorm(g.rin) - R);
-    tl_result_number(res, "h_k", "end height |r_k| - R_З", "km", 1e3, tl_vnorm(g.rk) - R);
-    tl_result_number(res, "off_in", "angle of r_вх out of the plane", "deg", TL_DEG2RAD,
-                     r.off_in);
-    tl_result_number(res, "rbar_x", "projection r̄_k, x", "km", 1e3, r.rbar_k[0]);
-    tl_result_number(res, "rbar_y", "projection r̄_k, y", "km", 1e3, r.rbar_k[1]);
-    tl_result_number(res, "rbar_z", "projection r̄_k, z", "km", 1e3, r.rbar_k[2]);
-    if (sketch("plane", 0.0, 0.0, L, 0.0, res) != TL_OK ||
-        sketch("offset", L, 0.0, L, Lc, res) != TL_OK)
+    tl_result_set(res, O_L, L);
+    tl_result_set(res, O_LC, Lc);
+    tl_result_set(res, O_DLAMBDA, r.dlam);
+    tl_result_set(res, O_DPSI, r.dpsi);
+    tl_result_set(res, O_TOTAL, r.total);
+    tl_result_set(res, O_H_IN, tl_vnorm(g.rin) - R);
+    tl_result_set(res, O_H_K, tl_vnorm(g.rk) - R);
+    tl_result_set(res, O_OFF_IN, r.off_in);
+    tl_result_set(res, O_RBAR_X, r.rbar_k[0]);
+    tl_result_set(res, O_RBAR_Y, r.rbar_k[1]);
+    tl_result_set(res, O_RBAR_Z, r.rbar_k[2]);
+    if (sketch(S_PLANE, 0.0, 0.0, L, 0.0, res) != TL_OK ||
+        sketch(S_OFFSET, L, 0.0, L, Lc, res) != TL_OK)
         return tl_result_fail(res, TL_ENOMEM, "out of memory");
     return TL_OK;
 }
@@ -145,6 +170,18 @@ static const tl_figure_def figures[] = {
                 {"offset", "L", "Lc", "lateral offset B'K'", 0}},
      .nmarks = 2,
      .marks = {{NULL, "A' (entry)"}, {"L", "K' (end)", "Lc"}}},
+};
+
+static const tl_preset presets[] = {
+    {.id = "4.3",
+     .title = "Downrange and crossrange of the atmospheric segment",
+     .statement = "In the geocentric frame the entry point r_вх = (1936, 3090, 5349) km, the end "
+                  "of the atmospheric segment r_k = (0, 3060, 5600) km and the normal to the "
+                  "initial plane of motion n = (0, -√3/2, 1/2) are given. Find the downrange "
+                  "and the crossrange of the segment (Fig. 4.4).",
+     .values = "rin_x=1936 rin_y=3090 rin_z=5349 rk_x=0 rk_y=3060 rk_z=5600 n_x=0 "
+               "n_y=-0.86602540378443865 n_z=0.5",
+     .method = NULL},
 };
 
 const tl_problem tl_problem_entryranges = {
@@ -167,4 +204,10 @@ const tl_problem tl_problem_entryranges = {
     .run = run,
     .figures = figures,
     .nfigures = sizeof figures / sizeof figures[0],
+    .outputs = outputs,
+    .noutputs = NOUT,
+    .series = series,
+    .nseries = NSERIES,
+    .presets = presets,
+    .npresets = sizeof presets / sizeof presets[0],
 };
