@@ -12,24 +12,36 @@
 #include "constants.h"
 #include "ode.h"
 #include "problem.h"
+#include "problem_test.h"
 
 #define MU 3.986e14
 #define RE 6371e3
 
-enum { P_P, P_E, P_ETA, P_DV, P_CHI, P_HATM, P_THREQ, NPAR };
+#define NPAR TL_MAX_PARAMS
 
 static const tl_problem *deorbit(void)
 {
-    const tl_problem *p = tl_problem_find("deorbit");
-    ck_assert_ptr_nonnull(p);
-    return p;
+    return pt_problem("deorbit");
 }
 
+/* The parameters by name (shown units: km, deg, m/s). */
 static void values(double *v, double p_km, double e, double eta, double dv, double chi,
                    double hatm, double threq)
 {
-    double d[NPAR] = {p_km, e, eta, dv, chi, hatm, threq};
-    memcpy(v, d, sizeof d);
+    const tl_problem *p = deorbit();
+    pt_defaults(p, v);
+    pt_set(p, v, "p", p_km);
+    pt_set(p, v, "e", e);
+    pt_set(p, v, "eta", eta);
+    pt_set(p, v, "dv", dv);
+    pt_set(p, v, "chi", chi);
+    pt_set(p, v, "h_atm", hatm);
+    pt_set(p, v, "theta_req", threq);
+}
+
+static double par(const double *v, const char *name)
+{
+    return pt_get(deorbit(), v, name);
 }
 
 static tl_status run(const double *v, tl_result *r)
@@ -46,9 +58,7 @@ static void run_ok(const double *v, tl_result *r)
 
 static double sv(const tl_result *r, const char *name)
 {
-    const tl_summary_item *it = tl_result_find(r, name);
-    ck_assert_msg(it != NULL, "no summary value %s", name);
-    return it->value;
+    return pt_out(r, name);
 }
 
 /* ---- the two-body problem, numerically ----------------------------------- */
@@ -108,8 +118,8 @@ static void against_two_body(const double *v)
 {
     tl_result r;
     run_ok(v, &r);
-    arrival a = propagate(v[P_P] * 1e3, v[P_E], v[P_ETA] * TL_DEG2RAD, v[P_DV],
-                          v[P_CHI] * TL_DEG2RAD, RE + v[P_HATM] * 1e3);
+    arrival a = propagate(par(v, "p") * 1e3, par(v, "e"), par(v, "eta") * TL_DEG2RAD,
+                          par(v, "dv"), par(v, "chi") * TL_DEG2RAD, RE + par(v, "h_atm") * 1e3);
     TL_ASSERT_NEAR(sv(&r, "V_in"), a.V, 1e-5);
     TL_ASSERT_NEAR(sv(&r, "theta_in"), a.theta, 1e-8);
     TL_ASSERT_NEAR(sv(&r, "t_arc"), a.t, 1e-4);
@@ -130,7 +140,7 @@ START_TEST(retro_burn_from_a_circular_orbit_matches_two_body)
     tl_result r;
     run_ok(v, &r);
     TL_ASSERT_NEAR(sv(&r, "dtheta"), 0.0, 0);
-    TL_ASSERT_NEAR(sv(&r, "V1"), sqrt(MU / (v[P_P] * 1e3)) - v[P_DV], 1e-9);
+    TL_ASSERT_NEAR(sv(&r, "V1"), sqrt(MU / (par(v, "p") * 1e3)) - par(v, "dv"), 1e-9);
     tl_result_free(&r);
 }
 END_TEST
@@ -318,6 +328,93 @@ START_TEST(the_figure_curves_follow_the_entry_angle)
 }
 END_TEST
 
+/* ---- the book's tasks by their presets ------------------------------------ */
+
+/* The circular orbit of a task preset: r0, V0, r_атм, r~ and xi of (4.8). */
+typedef struct circ {
+    double r0, V0, ra, rt, xi;
+} circ;
+
+static circ circular(const double *v)
+{
+    circ c;
+    ck_assert(par(v, "e") == 0.0);
+    c.r0 = par(v, "p") * 1e3;
+    c.V0 = sqrt(MU / c.r0);
+    c.ra = RE + par(v, "h_atm") * 1e3;
+    c.rt = c.r0 / c.ra;
+    c.xi = 2 * MU / c.r0 * (c.rt - 1);
+    return c;
+}
+
+START_TEST(task_4_1_by_its_preset)
+{
+    double v[NPAR];
+    pt_task(deorbit(), "4.1", v);
+    circ c = circular(v);
+    double dv = par(v, "dv");
+    /* by hand from (4.9) with theta0 = 0: cos theta_вх is least at
+     * cos chi* = (dv^2 + xi)/(V0 dv), and there cos theta_вх =
+     * r~ sqrt(V0^2 - dv^2 - xi)/V0 */
+    double cchi = (dv * dv + c.xi) / (c.V0 * dv);
+    ck_assert_msg(cchi < 1.0, "the preset's impulse is too small to tilt: cos chi* = %g", cchi);
+    tl_result r;
+    pt_run_ok(deorbit(), v, NULL, &r);
+    pt_near(sv(&r, "chi_opt"), acos(cchi), 1e-5, "chi*");
+    double cth = c.rt * sqrt(c.V0 * c.V0 - dv * dv - c.xi) / c.V0;
+    pt_near(sv(&r, "theta_in_opt"), -acos(cth), 1e-8, "theta_вх at chi*");
+    /* the two-body problem flown with chi* enters at that angle, and the
+     * retro burn with the same impulse enters flatter */
+    arrival a = propagate(c.r0, 0, TL_PI, dv, acos(cchi), c.ra);
+    pt_near(a.theta, -acos(cth), 1e-7, "two-body theta_вх at chi*");
+    ck_assert(sv(&r, "theta_in_opt") < sv(&r, "theta_in"));
+    tl_result_free(&r);
+}
+END_TEST
+
+START_TEST(task_4_2_by_its_preset)
+{
+    double v[NPAR];
+    pt_task(deorbit(), "4.2", v);
+    circ c = circular(v);
+    ck_assert(par(v, "chi") == 0.0);
+    double th = par(v, "theta_req") * TL_DEG2RAD, k = cos(th);
+    /* by hand: u = V0 - dv with cos theta = r~ u/sqrt(u^2 + xi) (4.8) */
+    double u = k * sqrt(c.xi / (c.rt * c.rt - k * k));
+    tl_result r;
+    pt_run_ok(deorbit(), v, NULL, &r);
+    double dv = sv(&r, "dv_retro"), vin = sv(&r, "V_in_retro");
+    pt_near(dv, c.V0 - u, 1e-5, "retro dv");
+    /* V_вх from the energy (vis-viva) and the angular momentum: both hold */
+    double V1 = c.V0 - dv;
+    pt_near(vin, sqrt(V1 * V1 + 2 * MU * (1 / c.ra - 1 / c.r0)), 1e-6, "V_вх, vis-viva");
+    pt_near(V1 * c.r0, vin * c.ra * cos(th), 1e-9 * V1 * c.r0, "V1 r0 = V_вх r_атм cos θ");
+    /* more than the Hohmann-like burn that only grazes r_атм (theta = 0):
+     * V1 = sqrt(2 mu r_атм/(r0 (r0 + r_атм))) by vis-viva at the apsides */
+    double graze = c.V0 - sqrt(2 * MU * c.ra / (c.r0 * (c.r0 + c.ra)));
+    ck_assert_msg(dv > graze, "dv %g <= grazing %g", dv, graze);
+    tl_result_free(&r);
+    /* and the grazing limit: theta_req -> 0 gives the Hohmann-like burn */
+    pt_set(deorbit(), v, "theta_req", -1e-3);
+    pt_run_ok(deorbit(), v, NULL, &r);
+    pt_near(sv(&r, "dv_retro"), graze, 1e-3, "grazing dv (vis-viva)");
+    tl_result_free(&r);
+}
+END_TEST
+
+START_TEST(one_method_and_both_tasks_declared)
+{
+    const tl_problem *p = deorbit();
+    size_t n;
+    tl_problem_methods(p, &n);
+    ck_assert_uint_eq(n, 1); /* closed forms and a search: nothing to choose */
+    ck_assert_ptr_nonnull(tl_problem_preset(p, "4.1"));
+    ck_assert_ptr_nonnull(tl_problem_preset(p, "4.2"));
+    tl_error err;
+    ck_assert_msg(tl_problem_validate(p, &err) == TL_OK, "%s", err.msg);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("deorbit");
@@ -332,6 +429,9 @@ static Suite *suite(void)
     tcase_add_test(tc, a_burn_that_does_not_reach_the_atmosphere_is_reported);
     tcase_add_test(tc, invalid_burns_are_refused);
     tcase_add_test(tc, the_figure_curves_follow_the_entry_angle);
+    tcase_add_test(tc, task_4_1_by_its_preset);
+    tcase_add_test(tc, task_4_2_by_its_preset);
+    tcase_add_test(tc, one_method_and_both_tasks_declared);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -1,9 +1,9 @@
-/* entry (LAB 5, sections 4.3-4.4) and entryranges (task 4.3) against
- * independent truth: the book's variant table, closed forms (straight-line
- * deceleration at constant density without gravity), the planar model,
- * mirror symmetry, the other integrator, quadrature of the printed series,
- * the heating formulas (4.28)-(4.34) applied to the series by hand, and
- * spherical geometry. No number here comes from the program's output. */
+/* entry (LAB 5, sections 4.3-4.4) against independent truth: the book's
+ * variant table, closed forms (straight-line deceleration at constant
+ * density without gravity), the planar model, mirror symmetry, the other
+ * integrator, quadrature of the printed series and the heating formulas
+ * (4.28)-(4.34) applied to the series by hand. No number here comes from
+ * the program's output. Parameters are set by name (problem_test.h). */
 #include "check_tap.h"
 
 #include <stdio.h>
@@ -12,6 +12,7 @@
 #include "app/app.h"
 #include "constants.h"
 #include "problem.h"
+#include "problem_test.h"
 #include "problems/entry_common.h"
 
 /* The book's variant table (L3188-L3208): sigma_x, K, gamma, V, theta,
@@ -39,20 +40,22 @@ static const double book[20][9] = {
     {4e-4, 0.5, 60, 7900, -4, 2000, 1000, 0.75, 1400},
 };
 
+/* The columns of the variant table, in the order of book[][]. */
+static const char *const book_cols[9] = {"sigma_x", "K",     "roll", "v0",   "theta0",
+                                         "t_abl",   "h_abl", "eps",  "rho_m"};
+
 static const tl_problem *prob(const char *id)
 {
-    const tl_problem *p = tl_problem_find(id);
-    ck_assert_ptr_nonnull(p);
-    return p;
+    return pt_problem(id);
 }
 
 /* Shown values of book variant v (1-based) with the lab's fixed inputs. */
 static void variant_values(int v, double *shown)
 {
     const tl_problem *p = prob("entry");
-    for (size_t k = 0; k < p->nparams; k++)
-        shown[k] = p->params[k].def;
-    memcpy(shown, book[v - 1], sizeof book[0]);
+    pt_defaults(p, shown);
+    for (size_t k = 0; k < 9; k++)
+        pt_set(p, shown, book_cols[k], book[v - 1][k]);
 }
 
 static int idx(const char *id, const char *name)
@@ -63,24 +66,30 @@ static int idx(const char *id, const char *name)
     return k;
 }
 
+static const char *method_id(tl_method m)
+{
+    return m == TL_METHOD_BOOK ? "book" : "accurate";
+}
+
 static tl_status run_as(const char *id, const double *shown, tl_method m, tl_result *res)
 {
-    tl_run_opts o = {.method = m};
+    const tl_problem *p = prob(id);
+    int k = tl_problem_method_find(p, method_id(m));
+    ck_assert_int_ge(k, 0);
+    tl_run_opts o = {.method = (tl_method)k};
     tl_result_init(res);
-    return tl_problem_run(prob(id), shown, &o, res);
+    return tl_problem_run(p, shown, &o, res);
 }
 
 static void run_ok(const char *id, const double *shown, tl_method m, tl_result *res)
 {
-    tl_status st = run_as(id, shown, m, res);
-    ck_assert_msg(st == TL_OK, "%s failed: %s", id, res->message);
+    pt_run_ok(prob(id), shown, method_id(m), res);
 }
 
+/* A summary value the run must have set. */
 static double sv(const tl_result *r, const char *name)
 {
-    const tl_summary_item *it = tl_result_find(r, name);
-    ck_assert_msg(it != NULL, "no summary value %s", name);
-    return it->value;
+    return pt_out(r, name);
 }
 
 static int col(const tl_series *s, const char *name)
@@ -124,7 +133,8 @@ START_TEST(installed_variants_are_the_books_table)
         double shown[TL_MAX_PARAMS];
         ck_assert_int_eq(tl_app_values(p, &v, n, shown, &err), TL_OK);
         for (size_t k = 0; k < 9; k++)
-            TL_ASSERT_NEAR(shown[k], book[n - 1][k], 1e-12 * fabs(book[n - 1][k]));
+            TL_ASSERT_NEAR(pt_get(p, shown, book_cols[k]), book[n - 1][k],
+                           1e-12 * fabs(book[n - 1][k]));
         TL_ASSERT_NEAR(shown[idx("entry", "h0")], 120, 0);  /* L3179 */
         TL_ASSERT_NEAR(shown[idx("entry", "hk")], 9, 0);    /* L3179 */
         TL_ASSERT_NEAR(shown[idx("entry", "rn")], 3, 0);    /* L3185 */
@@ -315,7 +325,8 @@ START_TEST(no_ablation_below_the_destruction_temperature)
     ck_assert_msg(Teq < 4000, "T_eq = %g", Teq);
     ck_assert(sv(&r, "ablation") == 0.0);
     ck_assert(sv(&r, "n_ablation") == 0.0);
-    ck_assert(isnan(sv(&r, "t1")) && isnan(sv(&r, "t2")));
+    /* no interval: t1 and t2 are not computed (shown so, never as 0) */
+    ck_assert(!tl_result_find(&r, "t1")->set && !tl_result_find(&r, "t2")->set);
     TL_ASSERT_NEAR(sv(&r, "delta"), 0.0, 0);
     TL_ASSERT_NEAR(sv(&r, "Tw_max"), Teq, 1e-9 * Teq);
     const tl_series *full = series(&r, "full");
@@ -547,8 +558,7 @@ START_TEST(invalid_inputs_are_refused_with_the_reason)
                    "hk = 120 km is out of range: allowed 0 <= hk < h0 = 120 km "
                    "(the end height must be below the entry height)");
     expect_refused("print", 2.5, "print = 2.5 s must be a whole multiple of dt = 1 s");
-    expect_refused("compare", 0.5,
-                   "compare = 0.5 is out of range: allowed 0 <= compare <= 1, a whole number");
+    expect_refused("compare", 0.5, "compare = 0.5 is out of range: allowed off (0) or on (1)");
 }
 END_TEST
 
@@ -597,25 +607,82 @@ START_TEST(a_flight_longer_than_tmax_is_reported)
 }
 END_TEST
 
-static int stop_at_half(void *ctx, double fraction, long it, double f)
+/* Counts the progress calls, checks the fraction and stops after stop_at
+ * calls (never when stop_at is 0). */
+typedef struct progress_log {
+    long calls, stop_at;
+    double last, first_after_half;
+    int backwards;
+} progress_log;
+
+static int count_progress(void *ctx, double fraction, long it, double f)
 {
     (void)it, (void)f;
-    int *calls = ctx;
-    (*calls)++;
-    return fraction > 0.05;
+    progress_log *g = ctx;
+    g->calls++;
+    if (fraction < g->last - 1e-12 || fraction < 0.0 || fraction > 1.0)
+        g->backwards = 1;
+    g->last = fraction;
+    return g->stop_at > 0 && g->calls >= g->stop_at;
 }
 
-START_TEST(progress_can_stop_the_run)
+static tl_status run_logged(const char *method, int compare, progress_log *g, tl_result *r)
 {
+    const tl_problem *p = prob("entry");
     double shown[TL_MAX_PARAMS];
     variant_values(3, shown);
-    int calls = 0;
-    tl_run_opts o = {.method = TL_METHOD_ACCURATE, .progress = stop_at_half,
-                     .progress_ctx = &calls};
+    pt_set(p, shown, "compare", compare);
+    tl_run_opts o = {.method = (tl_method)tl_problem_method_find(p, method),
+                     .progress = count_progress, .progress_ctx = g};
+    tl_result_init(r);
+    return tl_problem_run(p, shown, &o, r);
+}
+
+START_TEST(progress_is_the_height_lost_and_reported_every_step)
+{
+    static const char *methods[] = {"accurate", "book"};
+    for (size_t m = 0; m < 2; m++) {
+        progress_log g = {0};
+        tl_result r;
+        ck_assert_int_eq(run_logged(methods[m], 0, &g, &r), TL_OK);
+        /* one report per sample at least: every dt = 1 s of flight (the
+         * RK4 step; CVODE samples there too), from 0 to the whole way */
+        ck_assert_msg(g.calls >= (long)floor(sv(&r, "t_f")), "%ld calls for %g s", g.calls,
+                      sv(&r, "t_f"));
+        ck_assert(!g.backwards);
+        TL_ASSERT_NEAR(g.last, 1.0, 1e-12); /* at h_k: (h0 - hk)/(h0 - hk) */
+        tl_result_free(&r);
+    }
+}
+END_TEST
+
+START_TEST(progress_stops_the_run_at_once)
+{
+    static const char *methods[] = {"accurate", "book"};
+    for (size_t m = 0; m < 2; m++) {
+        progress_log g = {.stop_at = 37};
+        tl_result r;
+        ck_assert_int_eq(run_logged(methods[m], 0, &g, &r), TL_ECANCEL);
+        ck_assert_int_eq(g.calls, 37); /* no call after the one that said stop */
+        ck_assert(g.last > 0.0 && g.last < 1.0);
+        tl_result_free(&r);
+    }
+}
+END_TEST
+
+START_TEST(progress_covers_both_flights_of_a_comparison)
+{
+    progress_log all = {0};
     tl_result r;
-    tl_result_init(&r);
-    ck_assert_int_eq(tl_problem_run(prob("entry"), shown, &o, &r), TL_ECANCEL);
-    ck_assert_int_ge(calls, 1);
+    ck_assert_int_eq(run_logged("accurate", 1, &all, &r), TL_OK);
+    ck_assert(!all.backwards);
+    TL_ASSERT_NEAR(all.last, 1.0, 1e-12);
+    tl_result_free(&r);
+    /* stopped in the second (comparison) flight, after more than half */
+    progress_log g = {.stop_at = all.calls - 5};
+    ck_assert_int_eq(run_logged("accurate", 1, &g, &r), TL_ECANCEL);
+    ck_assert_int_eq(g.calls, all.calls - 5);
+    ck_assert(g.last > 0.5 && g.last < 1.0);
     tl_result_free(&r);
 }
 END_TEST
@@ -646,75 +713,6 @@ START_TEST(every_figure_has_its_data)
 }
 END_TEST
 
-/* ---- entryranges (task 4.3, Fig. 4.4) ------------------------------------ */
-
-START_TEST(task_4_3_by_hand)
-{
-    const tl_problem *p = prob("entryranges");
-    double shown[TL_MAX_PARAMS];
-    for (size_t k = 0; k < p->nparams; k++)
-        shown[k] = p->params[k].def;
-    tl_result r;
-    run_ok("entryranges", shown, TL_METHOD_ACCURATE, &r);
-    /* by hand: r_k.n = -3060 sqrt(3)/2 + 5600/2 = 149.97 km; |r_k| = 6381.5 km,
-     * so Δψ = asin(0.023501) and L_бок = 6371 Δψ = 149.7 km; the projection
-     * (0, 3189.87, 5525.02) km makes 17.40 deg with r_вх: L = 1934.9 km */
-    double rk = sqrt(3060.0 * 3060 + 5600.0 * 5600);
-    double dot = -3060 * sqrt(3) / 2 + 5600 / 2.0;
-    TL_ASSERT_NEAR(sv(&r, "Lc") / 1e3, 6371 * asin(dot / rk), 1e-6);
-    TL_ASSERT_NEAR(sv(&r, "Lc") / 1e3, 149.7, 0.1);
-    TL_ASSERT_NEAR(sv(&r, "L") / 1e3, 1934.9, 0.2);
-    /* a right spherical triangle A'B'K': cos A'K' = cos A'B' cos B'K' */
-    double rin[3] = {1936, 3090, 5349}, rkv[3] = {0, 3060, 5600};
-    double c = acos((rin[0] * rkv[0] + rin[1] * rkv[1] + rin[2] * rkv[2]) /
-                    (sqrt(rin[0] * rin[0] + rin[1] * rin[1] + rin[2] * rin[2]) * rk));
-    TL_ASSERT_NEAR(cos(c), cos(sv(&r, "dlambda")) * cos(sv(&r, "dpsi")), 2e-4);
-    TL_ASSERT_NEAR(sv(&r, "h_k") / 1e3, rk - 6371, 1e-9);
-    tl_result_free(&r);
-}
-END_TEST
-
-START_TEST(ranges_of_a_lab_trajectory)
-{
-    /* the lab starts on the equator heading east: the initial plane is the
-     * equator (n = z), so the geometry of Fig. 4.4 gives L = λR, L_бок = φR */
-    double shown[TL_MAX_PARAMS];
-    variant_values(1 + _i, shown);
-    tl_result e;
-    run_ok("entry", shown, TL_METHOD_ACCURATE, &e);
-    double lam = sv(&e, "lambda_f"), phi = sv(&e, "phi_f"), R = 6371.0 + 9.0;
-    double g[9] = {6491, 0, 0, R * cos(phi) * cos(lam), R * cos(phi) * sin(lam), R * sin(phi),
-                   0, 0, 1};
-    tl_result r;
-    run_ok("entryranges", g, TL_METHOD_ACCURATE, &r);
-    TL_ASSERT_NEAR(sv(&r, "L"), sv(&e, "L"), 1e-6 * fabs(sv(&e, "L")));
-    TL_ASSERT_NEAR(sv(&r, "Lc"), sv(&e, "Lc"), 1e-6 * fabs(sv(&e, "Lc")) + 1e-6);
-    tl_result_free(&e);
-    tl_result_free(&r);
-}
-END_TEST
-
-START_TEST(entryranges_refuses_bad_geometry)
-{
-    const tl_problem *p = prob("entryranges");
-    double shown[TL_MAX_PARAMS];
-    tl_result r;
-    for (size_t k = 0; k < p->nparams; k++)
-        shown[k] = p->params[k].def;
-    shown[6] = shown[7] = shown[8] = 0;
-    ck_assert_int_eq(run_as("entryranges", shown, TL_METHOD_ACCURATE, &r), TL_EINVAL);
-    ck_assert_str_eq(r.message, "n = (0, 0, 0): the normal must not be zero");
-    tl_result_free(&r);
-    for (size_t k = 0; k < p->nparams; k++)
-        shown[k] = p->params[k].def;
-    shown[6] = 1, shown[7] = 0, shown[8] = 0; /* r_вх far out of the plane x = 0 */
-    ck_assert_int_eq(run_as("entryranges", shown, TL_METHOD_ACCURATE, &r), TL_EINVAL);
-    ck_assert_msg(strstr(r.message, "r_in is not in the plane normal to n") != NULL, "%s",
-                  r.message);
-    tl_result_free(&r);
-}
-END_TEST
-
 static Suite *suite(void)
 {
     Suite *s = suite_create("entry");
@@ -736,14 +734,11 @@ static Suite *suite(void)
     tcase_add_test(tc, invalid_inputs_are_refused_with_the_reason);
     tcase_add_test(tc, a_skip_out_is_reported_not_run_forever);
     tcase_add_test(tc, a_flight_longer_than_tmax_is_reported);
-    tcase_add_test(tc, progress_can_stop_the_run);
+    tcase_add_test(tc, progress_is_the_height_lost_and_reported_every_step);
+    tcase_add_test(tc, progress_stops_the_run_at_once);
+    tcase_add_test(tc, progress_covers_both_flights_of_a_comparison);
     tcase_add_test(tc, every_figure_has_its_data);
     suite_add_tcase(s, tc);
-    TCase *tr = tcase_create("ranges");
-    tcase_add_test(tr, task_4_3_by_hand);
-    tcase_add_loop_test(tr, ranges_of_a_lab_trajectory, 0, 20);
-    tcase_add_test(tr, entryranges_refuses_bad_geometry);
-    suite_add_tcase(s, tr);
     return s;
 }
 

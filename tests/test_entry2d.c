@@ -15,13 +15,12 @@
 #include "constants.h"
 #include "io/table.h"
 #include "problem.h"
+#include "problem_test.h"
 #include "problems/entry2d.h"
 
 static const tl_problem *e2d(void)
 {
-    const tl_problem *p = tl_problem_find("entry2d");
-    ck_assert_ptr_nonnull(p);
-    return p;
+    return pt_problem("entry2d");
 }
 
 static int idx(const char *name)
@@ -35,26 +34,22 @@ static int idx(const char *name)
  * V 7600 m/s, theta -3 deg, T_р 2100 K, H_м 1000 kJ/kg, eps 0.75, rho_м 1400. */
 static void values(double *shown)
 {
-    const tl_problem *p = e2d();
+    static const char *const names[] = {"sigma_x", "K",     "roll", "v0",   "theta0",
+                                        "t_abl",   "h_abl", "eps",  "rho_m"};
     static const double v14[] = {3.5e-4, 0.3, 70, 7600, -3, 2100, 1000, 0.75, 1400};
-    for (size_t k = 0; k < p->nparams; k++)
-        shown[k] = p->params[k].def;
-    memcpy(shown, v14, sizeof v14);
+    pt_defaults(e2d(), shown);
+    for (size_t k = 0; k < 9; k++)
+        pt_set(e2d(), shown, names[k], v14[k]);
 }
 
 static double sv(const tl_result *r, const char *name)
 {
-    const tl_summary_item *it = tl_result_find(r, name);
-    ck_assert_msg(it != NULL, "no summary value %s", name);
-    return it->value;
+    return pt_out(r, name);
 }
 
 static void run_const(const double *shown, tl_method m, tl_result *r)
 {
-    tl_run_opts o = {.method = m};
-    tl_result_init(r);
-    tl_status st = tl_problem_run(e2d(), shown, &o, r);
-    ck_assert_msg(st == TL_OK, "entry2d failed: %s", r->message);
+    pt_run_ok(e2d(), shown, m == TL_METHOD_BOOK ? "book" : "accurate", r);
 }
 
 static void run_table(const double *shown, const tl_roll_table *tab, tl_method m, tl_result *r)
@@ -318,6 +313,72 @@ START_TEST(a_planar_skip_out_is_reported)
 }
 END_TEST
 
+/* ---- task 4.4 by its preset ------------------------------------------------ */
+
+static double col_at(const tl_series *s, size_t r, const char *name)
+{
+    int c = tl_series_col(s, name);
+    ck_assert_msg(c >= 0, "no column %s", name);
+    return tl_series_get(s, r, (size_t)c);
+}
+
+/* What task 4.4 asks for (L3164-L3169), recomputed by hand from the
+ * flight's V, theta and h with the book's formulas: the load factor (4.2),
+ * the heat flux (4.28), the heat (4.29) and the ablation (4.33)-(4.35) by
+ * the trapezoidal rule, and the energy law: drag alone does work, so
+ * V^2/2 - g0 R^2/r falls by the integral of sigma_x g0 q V. */
+static void task_4_4_answers(const char *method, double tol)
+{
+    const tl_problem *p = e2d();
+    double v[TL_MAX_PARAMS];
+    pt_task(p, "4.4", v);
+    /* the vehicle, roll and entry of the lab's variant 1 (L3188), h 120 -> 9 km */
+    static const char *const names[] = {"sigma_x", "K",   "roll",  "v0",    "theta0", "t_abl",
+                                        "h_abl",   "eps", "rho_m", "h0",    "hk",     "rn"};
+    static const double want[] = {2e-4, 0.2, 30, 7500, -2, 1500, 700, 0.7, 1100, 120, 9, 3};
+    for (size_t k = 0; k < sizeof want / sizeof want[0]; k++)
+        pt_near(pt_get(p, v, names[k]), want[k], 0, names[k]);
+    tl_result r;
+    pt_run_ok(p, v, method, &r);
+    const tl_series *f = tl_result_series(&r, "full");
+    ck_assert_ptr_nonnull(f);
+    const double sig = 2e-4, K = 0.2, g0 = 9.81, R = 6371e3, hn = 7100, rn = 3;
+    const double thr = 0.7 * 5.67e-8 * pow(1500.0, 4), rhoH = 1100 * 700e3;
+    double nmax = 0, Q = 0, delta = 0, work = 0, fk_prev = 0, dd_prev = 0, w_prev = 0;
+    for (size_t k = 0; k < f->nrows; k++) {
+        double V = col_at(f, k, "V"), h = col_at(f, k, "h");
+        double rho = 1.225 * exp(-h / hn), q = rho * V * V / 2;      /* (1.64) */
+        double n = sqrt(1 + K * K) * sig * q;                        /* (4.2) */
+        double fk = 2.6e-5 * sqrt(rho / rn) * pow(V, 3.25);          /* (4.28) */
+        double dd = fk > thr ? (fk - thr) / rhoH : 0.0;              /* (4.33)-(4.34) */
+        double w = sig * g0 * q * V;                                 /* drag power / m */
+        nmax = fmax(nmax, n);
+        if (k > 0) {
+            double dt = col_at(f, k, "t") - col_at(f, k - 1, "t");
+            Q += 0.5 * (fk + fk_prev) * dt;                          /* (4.29) */
+            delta += 0.5 * (dd + dd_prev) * dt;                      /* (4.35) */
+            work += 0.5 * (w + w_prev) * dt;
+        }
+        fk_prev = fk, dd_prev = dd, w_prev = w;
+    }
+    pt_near(sv(&r, "n_max"), nmax, 1e-9 * nmax, "n_max (4.2)");
+    pt_near(sv(&r, "Q"), Q, tol * Q, "Q (4.29)");
+    pt_near(sv(&r, "delta"), delta, 5 * tol * delta, "δ (4.35)");
+    size_t e = f->nrows - 1;
+    double V0 = 7500, Ve = col_at(f, e, "V"), he = col_at(f, e, "h");
+    double E0 = V0 * V0 / 2 - g0 * R * R / (R + 120e3), Ee = Ve * Ve / 2 - g0 * R * R / (R + he);
+    pt_near(E0 - Ee, work, tol * work, "energy lost = drag work");
+    pt_near(sv(&r, "h_f"), 9e3, 1e-3, "h_k");
+    tl_result_free(&r);
+}
+
+START_TEST(task_4_4_by_its_preset)
+{
+    task_4_4_answers("accurate", 2e-4);
+    task_4_4_answers("book", 2e-4);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("entry2d");
@@ -331,6 +392,7 @@ static Suite *suite(void)
     tcase_add_test(tc, bad_tables_and_values_are_refused);
     tcase_add_test(tc, a_table_that_a_run_refuses_is_refused_when_loaded);
     tcase_add_test(tc, a_planar_skip_out_is_reported);
+    tcase_add_test(tc, task_4_4_by_its_preset);
     suite_add_tcase(s, tc);
     return s;
 }

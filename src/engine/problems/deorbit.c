@@ -147,10 +147,10 @@ static const tl_column xy_cols[] = {
 /* The declared series. */
 enum { S_SWEEP, S_ORBIT, S_DESCENT, S_BOUNDARY, NSERIES };
 static const tl_series_def series[NSERIES] = {
-    [S_SWEEP] = {"sweep", "entry angle against χ for 1, 1.5, 2 and 3 ΔV (4.9)", sweep_cols, 5},
-    [S_ORBIT] = {"orbit", "the initial orbit", xy_cols, 2},
-    [S_DESCENT] = {"descent", "the descent arc to the atmosphere boundary", xy_cols, 2},
-    [S_BOUNDARY] = {"boundary", "the atmosphere boundary", xy_cols, 2},
+    [S_SWEEP] = {"sweep", "Entry angle θ_вх against the impulse angle χ (4.9)", sweep_cols, 5},
+    [S_ORBIT] = {"orbit", "initial orbit", xy_cols, 2},
+    [S_DESCENT] = {"descent", "descent arc", xy_cols, 2},
+    [S_BOUNDARY] = {"boundary", "atmosphere boundary", xy_cols, 2},
 };
 
 /* ---- the book's relations -------------------------------------------- */

@@ -82,6 +82,8 @@ tl_status tl_entry2d_run_table(const double *shown, const tl_roll_table *tab,
     tl_run_opts defaults = {0};
     if (!opts)
         opts = &defaults;
+    if (tl_result_bind(res, tl_entry_outputs2, TL_EO_COUNT_2D) != TL_OK)
+        return tl_result_fail(res, TL_ENOMEM, "out of memory");
     if (tl_params_to_si(tl_entry_params, TL_EP_COUNT, shown, si, &err) != TL_OK ||
         tl_entry_check(si, &err) != TL_OK || tl_roll_table_check(tab, &err) != TL_OK)
         return tl_result_fail_error(res, &err);
