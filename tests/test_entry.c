@@ -713,6 +713,63 @@ START_TEST(every_figure_has_its_data)
 }
 END_TEST
 
+/* The model's equations of motion (4.24)-(4.25) at one state, by hand:
+ * what chapter 5 integrates with its own methods. */
+START_TEST(the_equations_of_motion_are_the_books)
+{
+    tl_entry_case c = {0};
+    tl_entry_model_book(&c.model);
+    c.veh = (tl_entry_vehicle){3e-4, 0.35, 3.0, 0.9, 1600, 900e3, 1100};
+    c.roll = 40 * TL_DEG2RAD;
+    double V = 6500, th = -3 * TL_DEG2RAD, psi = 10 * TL_DEG2RAD, h = 60e3;
+    double lam = 0.2, phi = 0.1;
+    double y[TL_EY_N3] = {[TL_EY_V] = V, [TL_EY_THETA] = th, [TL_EY_PSI] = psi,
+                          [TL_EY_H] = h, [TL_EY_LAMBDA] = lam, [TL_EY_PHI] = phi};
+    double d[TL_EY_N3];
+    ck_assert_int_eq(tl_entry_rates(&c, 0.0, y, d), 0);
+    double r = 6371e3 + h, g = 9.81 * pow(6371e3 / r, 2), rho = 1.225 * exp(-h / 7100.0);
+    double q = rho * V * V / 2, X = 3e-4 * 9.81 * q, Y = 0.35 * X;
+    TL_ASSERT_NEAR(d[TL_EY_V], -X - g * sin(th), 1e-12 * X);
+    TL_ASSERT_NEAR(d[TL_EY_THETA], (Y * cos(c.roll) - g * cos(th)) / V + V * cos(th) / r,
+                   1e-12);
+    TL_ASSERT_NEAR(d[TL_EY_PSI],
+                   -Y * sin(c.roll) / (V * cos(th)) - V * cos(th) / r * cos(psi) * tan(phi),
+                   1e-12);
+    TL_ASSERT_NEAR(d[TL_EY_H], V * sin(th), 1e-9);
+    TL_ASSERT_NEAR(d[TL_EY_LAMBDA], V * cos(th) * cos(psi) / (r * cos(phi)), 1e-15);
+    TL_ASSERT_NEAR(d[TL_EY_PHI], V * cos(th) * sin(psi) / r, 1e-15);
+    double fk = 2.6e-5 * sqrt(rho / 3.0) * pow(V, 3.25);
+    TL_ASSERT_NEAR(d[TL_EY_Q], fk, 1e-12 * fk);
+    double fp = fk - 0.9 * 5.67e-8 * pow(1600.0, 4);
+    TL_ASSERT_NEAR(d[TL_EY_DELTA], fp > 0 ? fp / (1100 * 900e3) : 0.0, 1e-18);
+    /* the planar case (4.27): the same V', theta', h' and L' = V cos theta/r R */
+    c.planar = 1;
+    double y2[TL_EY_N2] = {[TL_EY2_V] = V, [TL_EY2_THETA] = th, [TL_EY2_H] = h};
+    double d2[TL_EY_N2];
+    ck_assert_int_eq(tl_entry_rates(&c, 0.0, y2, d2), 0);
+    TL_ASSERT_NEAR(d2[TL_EY2_V], d[TL_EY_V], 1e-12 * X);
+    TL_ASSERT_NEAR(d2[TL_EY2_THETA], d[TL_EY_THETA], 1e-15);
+    TL_ASSERT_NEAR(d2[TL_EY2_LAMBDA] * 6371e3, V * cos(th) / r * 6371e3, 1e-9);
+    /* vertical flight: (4.25) is singular */
+    y2[TL_EY2_THETA] = -TL_PI / 2;
+    ck_assert_int_ne(tl_entry_rates(&c, 0.0, y2, d2), 0);
+}
+END_TEST
+
+START_TEST(the_descriptors_validate)
+{
+    static const char *ids[] = {"entry", "entry2d"};
+    for (size_t i = 0; i < 2; i++) {
+        tl_error err;
+        ck_assert_msg(tl_problem_validate(prob(ids[i]), &err) == TL_OK, "%s: %s", ids[i],
+                      err.msg);
+    }
+    ck_assert_uint_eq(prob("entry2d")->npresets, 1);
+    const tl_param_def *cmp = &prob("entry")->params[idx("entry", "compare")];
+    ck_assert_int_eq(tl_param_kind_of(cmp), TL_PK_SWITCH);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("entry");
@@ -738,6 +795,8 @@ static Suite *suite(void)
     tcase_add_test(tc, progress_stops_the_run_at_once);
     tcase_add_test(tc, progress_covers_both_flights_of_a_comparison);
     tcase_add_test(tc, every_figure_has_its_data);
+    tcase_add_test(tc, the_equations_of_motion_are_the_books);
+    tcase_add_test(tc, the_descriptors_validate);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -122,10 +122,16 @@ static double roll_at(const tl_entry_case *c, double t)
 
 /* ---- the state and the point quantities ------------------------------ */
 
-/* 3-D state: V, theta, psi, h, lambda, phi, Q, delta (8);
- * planar state: V, theta, h, lambda, Q, delta (6): L = lambda R. */
-enum { Y_V, Y_TH, Y_PSI, Y_H, Y_LAM, Y_PHI, Y_Q, Y_DEL, NY3 };
-enum { Y2_V, Y2_TH, Y2_H, Y2_LAM, Y2_Q, Y2_DEL, NY2 };
+/* The state layouts of the header (TL_EY_*, TL_EY2_*), by short names. */
+enum {
+    Y_V = TL_EY_V, Y_TH = TL_EY_THETA, Y_PSI = TL_EY_PSI, Y_H = TL_EY_H,
+    Y_LAM = TL_EY_LAMBDA, Y_PHI = TL_EY_PHI, Y_Q = TL_EY_Q, Y_DEL = TL_EY_DELTA,
+    NY3 = TL_EY_N3
+};
+enum {
+    Y2_V = TL_EY2_V, Y2_TH = TL_EY2_THETA, Y2_H = TL_EY2_H, Y2_LAM = TL_EY2_LAMBDA,
+    Y2_Q = TL_EY2_Q, Y2_DEL = TL_EY2_DELTA, NY2 = TL_EY_N2
+};
 
 typedef struct ent_state {
     double V, theta, psi, h, lambda, phi, Q, delta;
@@ -187,9 +193,8 @@ typedef struct sim_ctx {
 } sim_ctx;
 
 /* (4.24)-(4.25) or (4.27): the derivatives of the state at t. */
-static int derivs(const sim_ctx *x, double t, const ent_state *s, ent_state *d)
+static int derivs(const tl_entry_case *c, double t, const ent_state *s, ent_state *d)
 {
-    const tl_entry_case *c = x->c;
     ent_point p;
     point_at(c, t, s, &p);
     double ct = cos(s->theta), st = sin(s->theta);
@@ -214,12 +219,23 @@ static int derivs(const sim_ctx *x, double t, const ent_state *s, ent_state *d)
     return 0;
 }
 
+/* (4.24)-(4.25) or (4.27), with (4.29) and (4.35) */
+int tl_entry_rates(const tl_entry_case *c, double t, const double *y, double *ydot)
+{
+    ent_state s, d;
+    unpack(c->planar, y, &s);
+    if (derivs(c, t, &s, &d) != 0)
+        return -1;
+    pack(c->planar, &d, ydot);
+    return 0;
+}
+
 static int rhs(double t, const double *y, double *yd, void *u)
 {
     sim_ctx *x = u;
     ent_state s, d;
     unpack(x->c->planar, y, &s);
-    if (derivs(x, t, &s, &d) != 0) {
+    if (derivs(x->c, t, &s, &d) != 0) {
         /* recoverable: CVODE retries a smaller step; RK4 stops */
         x->singular = 1;
         x->t_sing = t;
@@ -272,7 +288,7 @@ static double dlog(const sim_ctx *x, double t, const double *y, double kv, doubl
 {
     ent_state s, d;
     unpack(x->c->planar, y, &s);
-    if (derivs(x, t, &s, &d) != 0)
+    if (derivs(x->c, t, &s, &d) != 0)
         return 1.0; /* the rhs reports the failure */
     return -krho * d.h / x->c->model.hn + kv * d.V / s.V;
 }

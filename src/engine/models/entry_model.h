@@ -119,6 +119,21 @@ typedef struct tl_entry_case {
     double progress_from, progress_to;
 } tl_entry_case;
 
+/* The state of the integration: 3-D V, theta, psi, h, lambda, phi, Q,
+ * delta (8); planar V, theta, h, lambda, Q, delta (6), with L = lambda R.
+ * Q (4.29) and delta (4.35) are integrated with the motion. */
+enum {
+    TL_EY_V, TL_EY_THETA, TL_EY_PSI, TL_EY_H, TL_EY_LAMBDA, TL_EY_PHI, TL_EY_Q, TL_EY_DELTA,
+    TL_EY_N3
+};
+enum { TL_EY2_V, TL_EY2_THETA, TL_EY2_H, TL_EY2_LAMBDA, TL_EY2_Q, TL_EY2_DELTA, TL_EY_N2 };
+
+/* The equations of motion (4.24)-(4.25), or (4.27) for c->planar, with
+ * (4.29) and (4.35): ydot = dy/dt at t under the case's roll program (the
+ * layout above). Nonzero where (4.25) is singular: V <= 0, a vertical
+ * flight, a pole. */
+int tl_entry_rates(const tl_entry_case *c, double t, const double *y, double *ydot);
+
 /* Summary of a trajectory (SI; NaN where an event did not happen). */
 typedef struct tl_entry_out {
     double n_max, t_n_max, nx_max, q_max;
