@@ -15,8 +15,9 @@
  *     them satisfy the task's sign condition (a31 > 0 in the book).
  *
  * The entries given in task 1.1 are garbled in the OCR (L197-L201); the
- * default reading is a11 = a12 = a21 = 1/2 with a31 > 0. The known entries
- * are chosen by the 9-digit pattern `known` (rows a11..a33, 1 = given).
+ * default reading is a11 = a12 = a21 = 1/2 with a31 > 0. The given entries
+ * are nine switches a11_given..a33_given, the sign condition a choice of
+ * one entry (or none). The book's data of tasks 1.1-1.3 are the presets.
  */
 #include <math.h>
 
@@ -30,12 +31,25 @@ enum {
     P_LAT, P_LON, P_AZ, P_S, P_YAW, P_PITCH, P_ROLL, P_ALPHA, P_BETA,
     P_VX, P_VY, P_VZ,
     P_A11, P_A12, P_A13, P_A21, P_A22, P_A23, P_A31, P_A32, P_A33,
-    P_KNOWN, P_POS, NP
+    P_G11, P_G12, P_G13, P_G21, P_G22, P_G23, P_G31, P_G32, P_G33,
+    P_POS, NP
 };
 
 #define ANGLE(nm, lab, sym, def, lo, hi) \
     {nm, lab, sym, "deg", TL_DEG2RAD, def, lo, hi, 0, NULL}
 #define ENTRY(nm, def) {nm, "task 1.1: entry " nm, nm, "", 1.0, def, -1, 1, 0, NULL}
+#define GIVEN(nm, def)                                                                  \
+    {nm "_given", "task 1.1: entry " nm " is given", "", "", 1.0, def, 0, 1, 0, NULL,   \
+     NULL, TL_PK_SWITCH, NULL, 0}
+
+/* The sign condition of task 1.1: an entry that must be > 0, or none. The
+ * value ij (row i, column j) is the code the run reads. */
+static const tl_choice positive_options[] = {
+    {"none", "no sign condition", 0},
+    {"a11", "a11 > 0", 11}, {"a12", "a12 > 0", 12}, {"a13", "a13 > 0", 13},
+    {"a21", "a21 > 0", 21}, {"a22", "a22 > 0", 22}, {"a23", "a23 > 0", 23},
+    {"a31", "a31 > 0", 31}, {"a32", "a32 > 0", 32}, {"a33", "a33 > 0", 33},
+};
 
 static const tl_param_def params[NP] = {
     [P_LAT] = ANGLE("lat", "latitude of the launch point", "φ", 45.6, -90, 90),
@@ -58,10 +72,12 @@ static const tl_param_def params[NP] = {
     [P_A11] = ENTRY("a11", 0.5), [P_A12] = ENTRY("a12", 0.5), [P_A13] = ENTRY("a13", 0),
     [P_A21] = ENTRY("a21", 0.5), [P_A22] = ENTRY("a22", 0), [P_A23] = ENTRY("a23", 0),
     [P_A31] = ENTRY("a31", 0), [P_A32] = ENTRY("a32", 0), [P_A33] = ENTRY("a33", 0),
-    [P_KNOWN] = {"known", "task 1.1: given entries, 9 digits a11..a33 (1 = given)", "", "",
-                 1.0, 110100000, 0, 111111111, TL_P_INTEGER, NULL},
-    [P_POS] = {"positive", "task 1.1: entry required > 0 (ij, 0 = none)", "", "", 1.0, 31,
-               0, 33, TL_P_INTEGER, NULL},
+    [P_G11] = GIVEN("a11", 1), [P_G12] = GIVEN("a12", 1), [P_G13] = GIVEN("a13", 0),
+    [P_G21] = GIVEN("a21", 1), [P_G22] = GIVEN("a22", 0), [P_G23] = GIVEN("a23", 0),
+    [P_G31] = GIVEN("a31", 0), [P_G32] = GIVEN("a32", 0), [P_G33] = GIVEN("a33", 0),
+    [P_POS] = {"positive", "task 1.1: entry required to be > 0", "", "", 1.0, 31, 0, 33, 0,
+               NULL, NULL, TL_PK_CHOICE, positive_options,
+               sizeof positive_options / sizeof positive_options[0]},
 };
 
 static const tl_column mat_cols[] = {
@@ -87,6 +103,53 @@ static const tl_column comp_cols[] = {
 };
 enum { K_N, K_A11, K_DET = K_A11 + 9, K_ORTH, K_RESID, K_COND, K_NC };
 
+enum { S_MATRICES, S_COMPLETIONS, NS };
+static const tl_series_def series_defs[NS] = {
+    [S_MATRICES] = {"matrices", "transition matrices of sections 1.1-1.2 and tasks 1.2-1.3",
+                    mat_cols, M_NC},
+    [S_COMPLETIONS] = {"completions", "task 1.1: right-handed completions", comp_cols, K_NC},
+};
+
+/* The summary: the matrices' checks, tasks 1.2 and 1.3 with their
+ * matrices entry by entry, task 1.1's counts and its first two
+ * completions with the sign condition (all of them are the series). */
+enum {
+    O_ORTH, O_DET_MIN, O_DET_MAX, O_V, O_ALPHA, O_BETA,
+    O_T12, O_ALPHA_N = O_T12 + 9, O_GAMMA_A, O_GDEF,
+    O_T13, O_C11_STATUS = O_T13 + 9, O_C11_COUNT, O_C11_COUNT_COND,
+    O_C1, O_C2 = O_C1 + 9, NO = O_C2 + 9
+};
+
+#define OUT_NUM(nm, lab) {nm, lab, "", 1.0, TL_VAL_NUMBER}
+#define OUT_DEG(nm, lab) {nm, lab, "deg", TL_DEG2RAD, TL_VAL_NUMBER}
+#define OUT_MATRIX(pfx, lab)                                                             \
+    OUT_NUM(pfx "a11", lab "a11"), OUT_NUM(pfx "a12", lab "a12"),                        \
+    OUT_NUM(pfx "a13", lab "a13"), OUT_NUM(pfx "a21", lab "a21"),                        \
+    OUT_NUM(pfx "a22", lab "a22"), OUT_NUM(pfx "a23", lab "a23"),                        \
+    OUT_NUM(pfx "a31", lab "a31"), OUT_NUM(pfx "a32", lab "a32"),                        \
+    OUT_NUM(pfx "a33", lab "a33")
+
+static const tl_output_def outputs[NO] = {
+    [O_ORTH] = OUT_NUM("orth_max", "largest |A A^T - E| of the matrices (1.2)"),
+    [O_DET_MIN] = OUT_NUM("det_min", "smallest det A"),
+    [O_DET_MAX] = OUT_NUM("det_max", "largest det A"),
+    [O_V] = {"V", "tasks 1.2-1.3: speed |V|", "m/s", 1.0, TL_VAL_NUMBER},
+    [O_ALPHA] = OUT_DEG("alpha", "task 1.2: angle of attack α"),
+    [O_BETA] = OUT_DEG("beta", "task 1.2: sideslip β"),
+    [O_T12] = OUT_MATRIX("t12_", "task 1.2: velocity -> body (1.12), "),
+    [O_ALPHA_N] = OUT_DEG("alpha_n", "task 1.3: total angle of attack α_n"),
+    [O_GAMMA_A] = OUT_DEG("gamma_a", "task 1.3: aerodynamic roll γ_a"),
+    [O_GDEF] = {"gamma_a_defined", "task 1.3: γ_a defined (V off the body axis)", "", 1.0,
+                TL_VAL_BOOL},
+    [O_T13] = OUT_MATRIX("t13_", "task 1.3: modified velocity -> body, "),
+    [O_C11_STATUS] = {"c11_status", "task 1.1: completions", "", 1.0, TL_VAL_TEXT},
+    [O_C11_COUNT] = OUT_NUM("c11_count", "task 1.1: right-handed completions"),
+    [O_C11_COUNT_COND] = OUT_NUM("c11_count_cond",
+                                 "task 1.1: completions with the sign condition (listed below)"),
+    [O_C1] = OUT_MATRIX("c1_", "task 1.1: first completion, "),
+    [O_C2] = OUT_MATRIX("c2_", "task 1.1: second completion, "),
+};
+
 /* ---- task 1.1: completion of a partly given rotation matrix ---------- */
 
 #define C11_MAX 16      /* distinct completions kept (generically <= 8) */
@@ -107,18 +170,17 @@ typedef struct c11_output {
     double A[C11_MAX][3][3];
 } c11_output;
 
-/* The digit of entry k (0..8, row-major) in the 9-digit pattern. */
-static int pattern_digit(double pattern, int k)
+/* Whether entry k (0..8, row-major) is given: its switch. */
+static int entry_given(const double *si, int k)
 {
-    double p = pow(10.0, 8 - k);
-    return (int)fmod(floor(pattern / p + 1e-9), 10.0);
+    return si[P_G11 + k] != 0.0;
 }
 
 static void c11_from_params(const double *si, c11_input *in)
 {
     in->n = 0;
     for (int k = 0; k < 9; k++)
-        if (pattern_digit(si[P_KNOWN], k) == 1) {
+        if (entry_given(si, k)) {
             in->row[in->n] = k / 3;
             in->col[in->n] = k % 3;
             in->val[in->n] = si[P_A11 + k];
@@ -326,24 +388,13 @@ static int total_alpha(const double v[3], double *alpha_n, double *gamma_a, doub
 static tl_status check(const double *si, tl_error *err)
 {
     int given = 0;
-    for (int k = 0; k < 9; k++) {
-        int d = pattern_digit(si[P_KNOWN], k);
-        if (d > 1)
-            return tl_error_set(err, TL_EINVAL,
-                                "known = %.0f: every digit must be 0 or 1 (digit %d is %d)",
-                                si[P_KNOWN], k + 1, d);
-        given += d;
-    }
+    for (int k = 0; k < 9; k++)
+        given += entry_given(si, k);
     if (given < 3)
         return tl_error_set(err, TL_EINVAL,
-                            "known = %09.0f gives %d entries: task 1.1 needs at least 3 "
-                            "(fewer leave a continuum of matrices)",
-                            si[P_KNOWN], given);
-    int pos = (int)si[P_POS];
-    if (pos != 0 && (pos / 10 < 1 || pos / 10 > 3 || pos % 10 < 1 || pos % 10 > 3))
-        return tl_error_set(err, TL_EINVAL,
-                            "positive = %d: allowed 0 (no condition) or ij with i, j in 1..3",
-                            pos);
+                            "a11_given..a33_given: %d entries are given: task 1.1 needs at "
+                            "least 3 of the 9 (fewer leave a continuum of matrices)",
+                            given);
     double v[3] = {si[P_VX], si[P_VY], si[P_VZ]};
     if (!(tl_vnorm(v) > 0))
         return tl_error_set(err, TL_EINVAL,
@@ -363,23 +414,11 @@ static tl_status add_matrix(tl_series *s, int n, double eq, double A[3][3])
     return tl_series_append(s, row);
 }
 
-#define ENTRY_TEXTS(t) \
-    {t "a11", t "a12", t "a13", t "a21", t "a22", t "a23", t "a31", t "a32", t "a33"}
-
-static const char *const t12_names[9] = ENTRY_TEXTS("t12_");
-static const char *const t12_labels[9] = ENTRY_TEXTS("task 1.2: velocity -> body (1.12), ");
-static const char *const t13_names[9] = ENTRY_TEXTS("t13_");
-static const char *const t13_labels[9] = ENTRY_TEXTS("task 1.3: modified velocity -> body, ");
-static const char *const c1_names[9] = ENTRY_TEXTS("c1_");
-static const char *const c1_labels[9] = ENTRY_TEXTS("task 1.1: first completion, ");
-static const char *const c2_names[9] = ENTRY_TEXTS("c2_");
-static const char *const c2_labels[9] = ENTRY_TEXTS("task 1.1: second completion, ");
-
-static void add_entries(tl_result *res, const char *const names[9],
-                        const char *const labels[9], double A[3][3])
+/* Sets the nine outputs from first (a11, a12, ..., a33) to A. */
+static void set_entries(tl_result *res, size_t first, double A[3][3])
 {
-    for (int k = 0; k < 9; k++)
-        tl_result_number(res, names[k], labels[k], "", 1.0, A[k / 3][k % 3]);
+    for (size_t k = 0; k < 9; k++)
+        tl_result_set(res, first + k, A[k / 3][k % 3]);
 }
 
 /* Builds the matrices of section 1.2 from the angles; returns the largest
@@ -442,28 +481,23 @@ static tl_status task11(const double *si, tl_result *res, tl_series *s)
         if (tl_series_append(s, row) != TL_OK)
             return TL_ENOMEM;
     }
-    tl_result_text(res, "c11_status", "task 1.1: completions", c11_text(&out));
-    tl_result_number(res, "c11_count", "task 1.1: right-handed completions", "", 1.0,
-                     out.count);
-    tl_result_number(res, "c11_count_cond",
-                     "task 1.1: completions with the sign condition (listed below)",
-                     "", 1.0, ncond);
+    tl_result_set_text(res, O_C11_STATUS, c11_text(&out));
+    tl_result_set(res, O_C11_COUNT, out.count);
+    tl_result_set(res, O_C11_COUNT_COND, ncond);
     if (ncond > 0)
-        add_entries(res, c1_names, c1_labels, first[0]);
+        set_entries(res, O_C1, first[0]);
     if (ncond > 1)
-        add_entries(res, c2_names, c2_labels, first[1]);
+        set_entries(res, O_C2, first[1]);
     return TL_OK;
 }
 
 static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
 {
     (void)opts;
-    tl_series *m = tl_series_new("matrices", mat_cols, M_NC);
-    if (tl_result_add_series(res, m) != TL_OK)
-        return tl_result_fail(res, TL_ENOMEM, "out of memory");
-    tl_series *c = tl_series_new("completions", comp_cols, K_NC);
-    if (tl_result_add_series(res, c) != TL_OK)
-        return tl_result_fail(res, TL_ENOMEM, "out of memory");
+    tl_series *m = tl_result_new_series(res, &series_defs[S_MATRICES]);
+    tl_series *c = m ? tl_result_new_series(res, &series_defs[S_COMPLETIONS]) : NULL;
+    if (!c)
+        return res->status;
     res->method = "closed forms; task 1.1 by Levenberg-Marquardt on SO(3) from 729 starts";
     double orth, dmin, dmax;
     if (section_matrices(si, m, &orth, &dmin, &dmax) != TL_OK)
@@ -480,24 +514,46 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     dmin = fmin(dmin, fmin(tl_mdet(A12), tl_mdet(A13)));
     dmax = fmax(dmax, fmax(tl_mdet(A12), tl_mdet(A13)));
 
-    tl_result_number(res, "orth_max", "largest |A A^T - E| of the matrices (1.2)", "", 1.0,
-                     orth);
-    tl_result_number(res, "det_min", "smallest det A", "", 1.0, dmin);
-    tl_result_number(res, "det_max", "largest det A", "", 1.0, dmax);
-    tl_result_number(res, "V", "tasks 1.2-1.3: speed |V|", "m/s", 1.0, V);
-    tl_result_number(res, "alpha", "task 1.2: angle of attack α", "deg", TL_DEG2RAD, alpha);
-    tl_result_number(res, "beta", "task 1.2: sideslip β", "deg", TL_DEG2RAD, beta);
-    add_entries(res, t12_names, t12_labels, A12);
-    tl_result_number(res, "alpha_n", "task 1.3: total angle of attack α_n", "deg",
-                     TL_DEG2RAD, alpha_n);
-    tl_result_number(res, "gamma_a", "task 1.3: aerodynamic roll γ_a", "deg", TL_DEG2RAD,
-                     gamma_a);
-    tl_result_bool(res, "gamma_a_defined", "task 1.3: γ_a defined (V off the body axis)", gdef);
-    add_entries(res, t13_names, t13_labels, A13);
+    tl_result_set(res, O_ORTH, orth);
+    tl_result_set(res, O_DET_MIN, dmin);
+    tl_result_set(res, O_DET_MAX, dmax);
+    tl_result_set(res, O_V, V);
+    tl_result_set(res, O_ALPHA, alpha);
+    tl_result_set(res, O_BETA, beta);
+    set_entries(res, O_T12, A12);
+    tl_result_set(res, O_ALPHA_N, alpha_n);
+    tl_result_set(res, O_GAMMA_A, gamma_a);
+    tl_result_set_bool(res, O_GDEF, gdef);
+    set_entries(res, O_T13, A13);
     if (task11(si, res, c) != TL_OK)
         return tl_result_fail(res, TL_ENOMEM, "out of memory");
     return TL_OK;
 }
+
+/* The book's tasks (L197-L201, L368, L370). The OCR of task 1.1's matrix
+ * is garbled; its reading a11 = a12 = a21 = 1/2 is explained in the
+ * statement. Task 1.3 gives no numbers: it takes the velocity of task 1.2
+ * (V = 100 m/s for the scale V of the book). */
+#define TASK12_VELOCITY "vx=86.602540378443865 vy=-43.301270189221932 vz=25"
+static const tl_preset presets[] = {
+    {"1.1", "Completing a partly given transition matrix",
+     "Some entries of a transition matrix A are given: the garbled print is read as "
+     "a11 = a12 = a21 = 1/2. Find every value of the missing entries for which both "
+     "frames are right-handed (A A^T = E, det A = +1), and which of them have a31 > 0.",
+     "a11=0.5 a12=0.5 a21=0.5 a11_given=1 a12_given=1 a13_given=0 a21_given=1 a22_given=0 "
+     "a23_given=0 a31_given=0 a32_given=0 a33_given=0 positive=31",
+     NULL},
+    {"1.2", "Angles of attack and sideslip from the body velocity",
+     "The velocity of the centre of mass in body axes is V_c = [√3/2 V; -√3/4 V; V/4] with "
+     "the scale V (here 100 m/s). Find the angle of attack α, the sideslip β and the matrix "
+     "(1.12) from the velocity frame to the body frame.",
+     TASK12_VELOCITY, NULL},
+    {"1.3", "Total angle of attack and aerodynamic roll",
+     "The velocity is given by its body components [v_x; v_y; v_z] (the book gives no "
+     "numbers: those of task 1.2 are taken). Find the matrix from the modified velocity frame "
+     "to the body frame, the total angle of attack α_n and the aerodynamic roll γ_a.",
+     TASK12_VELOCITY, NULL},
+};
 
 const tl_problem tl_problem_frames = {
     .id = "frames",
@@ -514,8 +570,8 @@ const tl_problem tl_problem_frames = {
              "lost). Each with det A and |A A^T - E| (1.2). Task 1.2: α = atan2(-v_y, v_x), "
              "β = asin(v_z/V). Task 1.3: α_n = angle between V and the body axis, γ_a = "
              "atan2(v_z, -v_y). Task 1.1: every rotation matrix (det +1, both frames "
-             "right-handed) with the entries marked in `known` (9 digits a11..a33), and which "
-             "have a_ij > 0 for ij = `positive` (series 'completions').",
+             "right-handed) with the entries switched on in a11_given..a33_given, and which "
+             "have the entry chosen in `positive` > 0 (series 'completions').",
     .params = params,
     .nparams = NP,
     .variant_file = NULL,
@@ -523,4 +579,10 @@ const tl_problem tl_problem_frames = {
     .run = run,
     .figures = NULL,
     .nfigures = 0,
+    .outputs = outputs,
+    .noutputs = NO,
+    .series = series_defs,
+    .nseries = NS,
+    .presets = presets,
+    .npresets = sizeof presets / sizeof presets[0],
 };

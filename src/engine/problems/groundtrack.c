@@ -56,6 +56,31 @@ static const tl_column track_cols[] = {
 };
 enum { C_T, C_E, C_ETA, C_R, C_X, C_Y, C_Z, C_LAT, C_LON, C_REV, NC };
 
+enum { S_TRACK, NS };
+static const tl_series_def series_defs[NS] = {
+    [S_TRACK] = {"track", "sub-satellite points", track_cols, NC},
+};
+
+enum {
+    O_RP, O_RA, O_A, O_T_S, O_T_H, O_HP, O_SHIFT_WEST, O_SHIFT, O_LAT_MIN, O_LAT_MAX,
+    O_HITS_EARTH, NO
+};
+#define OUT(nm, lab, unit, scale) {nm, lab, unit, scale, TL_VAL_NUMBER}
+static const tl_output_def outputs[NO] = {
+    [O_RP] = OUT("rp", "perigee radius r_p", "km", 1e3),
+    [O_RA] = OUT("ra", "apogee radius r_a", "km", 1e3),
+    [O_A] = OUT("a", "semi-major axis a", "km", 1e3),
+    [O_T_S] = OUT("T_s", "period T", "s", 1.0),
+    [O_T_H] = OUT("T_h", "period T", "h", TL_HOUR_S),
+    [O_HP] = OUT("hp", "perigee height h_p = r_p - R", "km", 1e3),
+    [O_SHIFT_WEST] = OUT("shift_west", "westward shift per revolution ω_e·T", "deg",
+                         TL_DEG2RAD),
+    [O_SHIFT] = OUT("shift", "longitude change per revolution (east +)", "deg", TL_DEG2RAD),
+    [O_LAT_MIN] = OUT("lat_min", "lowest latitude", "deg", TL_DEG2RAD),
+    [O_LAT_MAX] = OUT("lat_max", "highest latitude", "deg", TL_DEG2RAD),
+    [O_HITS_EARTH] = {"hits_earth", "the orbit hits the Earth (r_p < R)", "", 1.0, TL_VAL_BOOL},
+};
+
 /* The orbit and the observation grid, all SI. */
 typedef struct orbit {
     double raan, incl, argp, p, e, eta0, s0_angle;
@@ -128,29 +153,27 @@ static void summarise(const orbit *o, double lat_min, double lat_max, tl_result 
     double shift_west = TL_OMEGA_EARTH * o->T;
     /* the same shift as an eastward longitude change in (-180, 180] deg */
     double shift = remainder(-shift_west, TL_TWO_PI);
-    tl_result_number(res, "rp", "perigee radius r_p", "km", 1e3, o->rp);
-    tl_result_number(res, "ra", "apogee radius r_a", "km", 1e3, o->ra);
-    tl_result_number(res, "a", "semi-major axis a", "km", 1e3, o->a);
-    tl_result_number(res, "T_s", "period T", "s", 1.0, o->T);
-    tl_result_number(res, "T_h", "period T", "h", TL_HOUR_S, o->T);
-    tl_result_number(res, "hp", "perigee height h_p = r_p - R", "km", 1e3, o->rp - TL_R_EARTH);
-    tl_result_number(res, "shift_west", "westward shift per revolution ω_e·T", "deg",
-                     TL_DEG2RAD, shift_west);
-    tl_result_number(res, "shift", "longitude change per revolution (east +)", "deg",
-                     TL_DEG2RAD, shift);
-    tl_result_number(res, "lat_min", "lowest latitude", "deg", TL_DEG2RAD, lat_min);
-    tl_result_number(res, "lat_max", "highest latitude", "deg", TL_DEG2RAD, lat_max);
-    tl_result_bool(res, "hits_earth", "the orbit hits the Earth (r_p < R)",
-                   o->rp < TL_R_EARTH);
+    tl_result_set(res, O_RP, o->rp);
+    tl_result_set(res, O_RA, o->ra);
+    tl_result_set(res, O_A, o->a);
+    tl_result_set(res, O_T_S, o->T);
+    tl_result_set(res, O_T_H, o->T);
+    tl_result_set(res, O_HP, o->rp - TL_R_EARTH);
+    tl_result_set(res, O_SHIFT_WEST, shift_west);
+    tl_result_set(res, O_SHIFT, shift);
+    tl_result_set(res, O_LAT_MIN, lat_min);
+    tl_result_set(res, O_LAT_MAX, lat_max);
+    tl_result_set_bool(res, O_HITS_EARTH, o->rp < TL_R_EARTH);
 }
 
 static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
 {
     orbit o;
     orbit_from_params(si, &o);
-    tl_series *s = tl_series_new("track", track_cols, NC);
-    if (tl_result_add_series(res, s) != TL_OK)
-        return tl_result_fail(res, TL_ENOMEM, "out of memory");
+    tl_series *s = tl_result_new_series(res, &series_defs[S_TRACK]);
+    tl_progress progress = {opts->progress, opts->progress_ctx};
+    if (!s)
+        return res->status;
     res->method = opts->method == TL_METHOD_BOOK
                       ? "book: fixed-point Kepler iteration, tolerance 1e-3"
                       : "accurate: Newton on Kepler's equation, tolerance 1e-12";
@@ -178,8 +201,9 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
         if (row[C_LAT] > lat_max) lat_max = row[C_LAT];
         if (tl_series_append(s, row) != TL_OK)
             return tl_result_fail(res, TL_ENOMEM, "out of memory");
-        if (opts->progress && k % 1000 == 0 &&
-            opts->progress(opts->progress_ctx, (double)k / (double)o.npoints, k, NAN))
+        /* the end is known: the fraction of the points computed */
+        if (k % 1000 == 0 &&
+            tl_progress_report(&progress, (double)k / (double)o.npoints, k, NAN))
             return tl_result_fail(res, TL_ECANCEL, "cancelled");
     }
     summarise(&o, lat_min, lat_max, res);
@@ -217,4 +241,8 @@ const tl_problem tl_problem_groundtrack = {
     TL_METHODS_STANDARD,
     .figures = figures,
     .nfigures = sizeof figures / sizeof figures[0],
+    .outputs = outputs,
+    .noutputs = NO,
+    .series = series_defs,
+    .nseries = NS,
 };

@@ -9,7 +9,7 @@
  *   4. S = S0 + omega_c t, omega_c = 1.00273790935 (L392, read as the
  *      ratio of sidereal to solar time).
  *
- * Results are numbers (a summary item holds a static text only): S0 and S
+ * Results are declared numbers (a summary item holds a static text only): S0 and S
  * in seconds, in hours and in degrees, and each split into its h, m, s
  * components (the components are stored in SI seconds with the shown units
  * h, min and s, so "6 h 39 min 52.27 s" reads off three items).
@@ -54,30 +54,46 @@ static tl_status check(const double *si, tl_error *err)
     return tl_date_check(y, m, d, err);
 }
 
-/* One time of day (s) as seconds, hours, degrees and h/m/s components. */
-static void add_time(tl_result *res, double s, const char *names[6], const char *labels[6])
+/* The summary: the Julian date and T, then S0 and S, each as seconds,
+ * hours, degrees and h/m/s components (SI seconds, shown in h, min, s). */
+enum {
+    O_JD, O_JD_T, O_T, O_T_UT,
+    O_S0, O_S = O_S0 + 6, NO = O_S + 6
+};
+enum { T_S, T_HOURS, T_DEG, T_H, T_M, T_SEC }; /* offsets in a time's six */
+
+#define OUT(nm, lab, unit, scale) {nm, lab, unit, scale, TL_VAL_NUMBER}
+#define OUT_TIME(p, lab)                                                                 \
+    OUT(p "_s", lab, "s", 1.0), OUT(p "_hours", p " in hours", "h", TL_HOUR_S),         \
+    OUT(p "_deg", p " as an angle", "deg", TL_DEG2RAD),                                  \
+    OUT(p "_h", p " h:m:s - hours", "h", TL_HOUR_S),                                     \
+    OUT(p "_m", p " h:m:s - minutes", "min", 60.0), OUT(p "_sec", p " h:m:s - seconds", "s", 1.0)
+
+static const tl_output_def outputs[NO] = {
+    [O_JD] = OUT("JD", "Julian date at 0h UT (1.14)", "d", 1.0),
+    [O_JD_T] = OUT("JD_t", "Julian date at the given UT", "d", 1.0),
+    [O_T] = OUT("T", "T = (JD - 2451545)/36525", "cy", 1.0),
+    [O_T_UT] = OUT("t_ut", "universal time t", "s", 1.0),
+    [O_S0] = OUT_TIME("S0", "S0, sidereal time at 0h UT (1.15)"),
+    [O_S] = OUT_TIME("S", "S = S0 + 1.00273790935 t, Greenwich sidereal time"),
+};
+
+/* One time of day (s) into the six outputs from first. */
+static void set_time(tl_result *res, size_t first, double s)
 {
     int h, m;
     double sec;
     tl_hms_split(s, 2, &h, &m, &sec);
-    tl_result_number(res, names[0], labels[0], "s", 1.0, s);
-    tl_result_number(res, names[1], labels[1], "h", TL_HOUR_S, s);
-    tl_result_number(res, names[2], labels[2], "deg", TL_DEG2RAD, tl_sidereal_angle(s));
-    tl_result_number(res, names[3], labels[3], "h", TL_HOUR_S, h * TL_HOUR_S);
-    tl_result_number(res, names[4], labels[4], "min", 60.0, m * 60.0);
-    tl_result_number(res, names[5], labels[5], "s", 1.0, sec);
+    tl_result_set(res, first + T_S, s);
+    tl_result_set(res, first + T_HOURS, s);
+    tl_result_set(res, first + T_DEG, tl_sidereal_angle(s));
+    tl_result_set(res, first + T_H, h * TL_HOUR_S);
+    tl_result_set(res, first + T_M, m * 60.0);
+    tl_result_set(res, first + T_SEC, sec);
 }
 
 static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
 {
-    static const char *s0_names[6] = {"S0_s", "S0_hours", "S0_deg", "S0_h", "S0_m", "S0_sec"};
-    static const char *s0_labels[6] = {
-        "S0, sidereal time at 0h UT (1.15)", "S0 in hours", "S0 as an angle",
-        "S0 h:m:s - hours", "S0 h:m:s - minutes", "S0 h:m:s - seconds"};
-    static const char *s_names[6] = {"S_s", "S_hours", "S_deg", "S_h", "S_m", "S_sec"};
-    static const char *s_labels[6] = {
-        "S = S0 + 1.00273790935 t, Greenwich sidereal time", "S in hours", "S as an angle",
-        "S h:m:s - hours", "S h:m:s - minutes", "S h:m:s - seconds"};
     (void)opts;
     int y, m, d;
     double jd;
@@ -89,15 +105,27 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     double T = tl_julian_centuries(jd);
     double S0 = tl_gmst0(T);      /* (1.15) */
     double S = tl_gmst(S0, t_ut); /* step 4 */
-    res->method = "the book's algorithm (1.14)-(1.15) (both methods)";
-    tl_result_number(res, "JD", "Julian date at 0h UT (1.14)", "d", 1.0, jd);
-    tl_result_number(res, "JD_t", "Julian date at the given UT", "d", 1.0, jd + t_ut / TL_DAY_S);
-    tl_result_number(res, "T", "T = (JD - 2451545)/36525", "cy", 1.0, T);
-    tl_result_number(res, "t_ut", "universal time t", "s", 1.0, t_ut);
-    add_time(res, S0, s0_names, s0_labels);
-    add_time(res, S, s_names, s_labels);
+    res->method = "the book's algorithm (1.14)-(1.15)";
+    tl_result_set(res, O_JD, jd);
+    tl_result_set(res, O_JD_T, jd + t_ut / TL_DAY_S);
+    tl_result_set(res, O_T, T);
+    tl_result_set(res, O_T_UT, t_ut);
+    set_time(res, O_S0, S0);
+    set_time(res, O_S, S);
     return TL_OK;
 }
+
+/* The book gives the algorithm, not a date: the task's date is the
+ * inventory's check of (1.14) (1 January 2007, JD 2454101.5), at a UT
+ * that exercises step 4. */
+static const tl_preset presets[] = {
+    {"1.4", "Greenwich sidereal time of a date and a universal time",
+     "Write a program for the Greenwich sidereal time S. From a calendar date after 1 "
+     "January 2000 find the Julian date (1.14) and T in Julian centuries, the sidereal time "
+     "S0 at 0h UT (1.15) less whole days, then S = S0 + ω_c t for the universal time t. "
+     "Here: 1 January 2007, 12:30:00 UT.",
+     "year=2007 month=1 day=1 ut_h=12 ut_min=30 ut_s=0", NULL},
+};
 
 const tl_problem tl_problem_sidereal = {
     .id = "sidereal",
@@ -118,4 +146,8 @@ const tl_problem tl_problem_sidereal = {
     .run = run,
     .figures = NULL,
     .nfigures = 0,
+    .outputs = outputs,
+    .noutputs = NO,
+    .presets = presets,
+    .npresets = sizeof presets / sizeof presets[0],
 };

@@ -24,7 +24,17 @@
 #include "constants.h"
 #include "problem.h"
 
-enum { P_ISP, P_MUK, P_N0, P_TH0, P_THK, P_G, P_ALPHA, P_RBAR, P_PBAR, P_CXQ, P_PM, NP };
+enum {
+    P_ISP, P_MUK, P_N0, P_TH0, P_THK, P_G, P_ALPHA, P_RBAR, P_PBAR, P_CXQ, P_PM,
+    P_SPAN, P_SPAN_END, P_NPTS, NP
+};
+
+/* The curve ΔV(μ_k): 99 points from 0.01 to 0.99 unless the user sweeps
+ * another span; the whole open range (0, 1) of μ_k may be swept. */
+#define SPAN_LO 0.01
+#define SPAN_HI 0.99
+#define SPAN_POINTS 99
+#define MAX_POINTS 100000
 
 static const tl_param_def params[NP] = {
     [P_ISP] = {"isp", "specific impulse (vacuum)", "I_уд", "m/s", 1.0, 3300, 0, 5e5,
@@ -47,6 +57,13 @@ static const tl_param_def params[NP] = {
                0, 0, 1e4, 0, NULL},
     [P_PM] = {"pm", "midsection load p_м = g0 m0/S", "p_м", "kPa", 1e3, 300, 0, 1e6,
               TL_P_MIN_OPEN, NULL},
+    [P_SPAN] = {"muk_span", "the curve ΔV(μ_k): swept μ_k from..to", "μ_k", "", 1.0, SPAN_LO,
+                0, 1, TL_P_MIN_OPEN | TL_P_MAX_OPEN, NULL, NULL, TL_PK_INTERVAL, NULL, 0},
+    [P_SPAN_END] = {"muk_span_end", "the curve ΔV(μ_k): last swept μ_k", "μ_k", "", 1.0,
+                    SPAN_HI, 0, 1, TL_P_MIN_OPEN | TL_P_MAX_OPEN, NULL, NULL,
+                    TL_PK_INTERVAL_END, NULL, 0},
+    [P_NPTS] = {"muk_points", "the curve ΔV(μ_k): number of points", "", "", 1.0, SPAN_POINTS,
+                1, MAX_POINTS, TL_P_INTEGER, NULL, NULL, TL_PK_WHOLE, NULL, 0},
 };
 
 static const tl_column curve_cols[] = {
@@ -57,6 +74,34 @@ static const tl_column curve_cols[] = {
     {"t_burn", "burn time Δt", "s", 1.0},
 };
 enum { K_MUK, K_DV, K_IDEAL, K_GRAV, K_T, KNC };
+
+enum { S_ESTIMATE, NS };
+static const tl_series_def series_defs[NS] = {
+    [S_ESTIMATE] = {"estimate", "the estimate against μ_k over the swept span", curve_cols,
+                    KNC},
+};
+
+enum {
+    O_MUK, O_IDEAL, O_T_BURN, O_SIN_AVG, O_GRAV, O_STEER, O_THRUST, O_AERO, O_DV, O_DV_VERT,
+    O_D_MUK, O_D_ISP, O_D_N0, O_DV_POSITIVE, NO
+};
+#define OUT(nm, lab, unit) {nm, lab, unit, 1.0, TL_VAL_NUMBER}
+static const tl_output_def outputs[NO] = {
+    [O_MUK] = OUT("muk", "relative final mass μ_k", ""),
+    [O_IDEAL] = OUT("dv_ideal", "ideal velocity I ln(1/μ_k) (1.70)", "m/s"),
+    [O_T_BURN] = OUT("t_burn", "burn time I (1 - μ_k)/(n0 g0)", "s"),
+    [O_SIN_AVG] = OUT("sin_theta_avg", "(sin θ)_avg over the burn", ""),
+    [O_GRAV] = OUT("dv_grav", "gravity loss (g sin θ)_avg Δt (1.73)", "m/s"),
+    [O_STEER] = OUT("dv_steer", "steering loss (1 - cos α) ΔV_id (1.71)", "m/s"),
+    [O_THRUST] = OUT("dv_thrust", "thrust-altitude loss r̄ p̄ ΔV_id (1.72)", "m/s"),
+    [O_AERO] = OUT("dv_aero", "drag loss (C_x q)/(n0 p_м) ΔV_id (1.74)", "m/s"),
+    [O_DV] = OUT("dv", "velocity gained ΔV (1.75)", "m/s"),
+    [O_DV_VERT] = OUT("dv_vertical", "vertical flight, gravity only (1.76)", "m/s"),
+    [O_D_MUK] = OUT("d_dv_d_muk", "sensitivity ∂ΔV/∂μ_k", "m/s"),
+    [O_D_ISP] = OUT("d_dv_d_isp", "sensitivity ∂ΔV/∂I_уд", ""),
+    [O_D_N0] = OUT("d_dv_d_n0", "sensitivity ∂ΔV/∂n0", "m/s"),
+    [O_DV_POSITIVE] = {"dv_positive", "the stage gains speed (ΔV > 0)", "", 1.0, TL_VAL_BOOL},
+};
 
 typedef struct estimate {
     double ideal, t_burn, sin_avg, grav, steer, thrust, aero, dv, dv_vert;
@@ -96,45 +141,53 @@ static void estimate_of(const double *si, double muk, estimate *e)
     e->d_n0 = e->ideal * f_aero / n0 + gs * I * (1.0 - muk) / n0;
 }
 
-static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
+/* Point j of n over the swept span [lo, hi]: the ends exactly. */
+static double span_point(double lo, double hi, long j, long n)
 {
-    (void)opts;
-    estimate e;
-    estimate_of(si, si[P_MUK], &e);
-    res->method = "closed forms (1.70)-(1.76) (both methods)";
-    tl_result_number(res, "muk", "relative final mass μ_k", "", 1.0, si[P_MUK]);
-    tl_result_number(res, "dv_ideal", "ideal velocity I ln(1/μ_k) (1.70)", "m/s", 1.0,
-                     e.ideal);
-    tl_result_number(res, "t_burn", "burn time I (1 - μ_k)/(n0 g0)", "s", 1.0, e.t_burn);
-    tl_result_number(res, "sin_theta_avg", "(sin θ)_avg over the burn", "", 1.0, e.sin_avg);
-    tl_result_number(res, "dv_grav", "gravity loss (g sin θ)_avg Δt (1.73)", "m/s", 1.0,
-                     e.grav);
-    tl_result_number(res, "dv_steer", "steering loss (1 - cos α) ΔV_id (1.71)", "m/s", 1.0,
-                     e.steer);
-    tl_result_number(res, "dv_thrust", "thrust-altitude loss r̄ p̄ ΔV_id (1.72)", "m/s", 1.0,
-                     e.thrust);
-    tl_result_number(res, "dv_aero", "drag loss (C_x q)/(n0 p_м) ΔV_id (1.74)", "m/s", 1.0,
-                     e.aero);
-    tl_result_number(res, "dv", "velocity gained ΔV (1.75)", "m/s", 1.0, e.dv);
-    tl_result_number(res, "dv_vertical", "vertical flight, gravity only (1.76)", "m/s", 1.0,
-                     e.dv_vert);
-    tl_result_number(res, "d_dv_d_muk", "sensitivity ∂ΔV/∂μ_k", "m/s", 1.0, e.d_muk);
-    tl_result_number(res, "d_dv_d_isp", "sensitivity ∂ΔV/∂I_уд", "", 1.0, e.d_isp);
-    tl_result_number(res, "d_dv_d_n0", "sensitivity ∂ΔV/∂n0", "m/s", 1.0, e.d_n0);
-    tl_result_bool(res, "dv_positive", "the stage gains speed (ΔV > 0)", e.dv > 0);
+    if (n < 2)
+        return lo;
+    return j == n - 1 ? hi : lo + (hi - lo) * (double)j / (double)(n - 1);
+}
 
-    tl_series *s = tl_series_new("estimate", curve_cols, KNC);
-    if (tl_result_add_series(res, s) != TL_OK)
-        return tl_result_fail(res, TL_ENOMEM, "out of memory");
-    for (int k = 1; k <= 99; k++) {
+/* The series ΔV(μ_k) of (1.75) over the span the user sweeps. */
+static tl_status sweep(const double *si, tl_result *res)
+{
+    tl_series *s = tl_result_new_series(res, &series_defs[S_ESTIMATE]);
+    if (!s)
+        return res->status;
+    long n = (long)si[P_NPTS];
+    for (long j = 0; j < n; j++) {
         estimate c;
-        double mu = k / 100.0;
+        double mu = span_point(si[P_SPAN], si[P_SPAN_END], j, n);
         estimate_of(si, mu, &c);
         double row[KNC] = {mu, c.dv, c.ideal, c.grav, c.t_burn};
         if (tl_series_append(s, row) != TL_OK)
             return tl_result_fail(res, TL_ENOMEM, "out of memory");
     }
     return TL_OK;
+}
+
+static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
+{
+    (void)opts;
+    estimate e;
+    estimate_of(si, si[P_MUK], &e);
+    res->method = "closed forms (1.70)-(1.76)";
+    tl_result_set(res, O_MUK, si[P_MUK]);
+    tl_result_set(res, O_IDEAL, e.ideal);
+    tl_result_set(res, O_T_BURN, e.t_burn);
+    tl_result_set(res, O_SIN_AVG, e.sin_avg);
+    tl_result_set(res, O_GRAV, e.grav);
+    tl_result_set(res, O_STEER, e.steer);
+    tl_result_set(res, O_THRUST, e.thrust);
+    tl_result_set(res, O_AERO, e.aero);
+    tl_result_set(res, O_DV, e.dv);
+    tl_result_set(res, O_DV_VERT, e.dv_vert);
+    tl_result_set(res, O_D_MUK, e.d_muk);
+    tl_result_set(res, O_D_ISP, e.d_isp);
+    tl_result_set(res, O_D_N0, e.d_n0);
+    tl_result_set_bool(res, O_DV_POSITIVE, e.dv > 0);
+    return sweep(si, res);
 }
 
 static tl_status check(const double *si, tl_error *err)
@@ -167,6 +220,27 @@ static const tl_figure_def figures[] = {
      .marks = {{"muk", "μ_k", NULL, NULL, NULL, 0}}},
 };
 
+/* The book's tasks (L974-L987). Fig. 1.10 with the law theta(t) of task
+ * 1.5 is lost, and so are its stage data; the stage of task 1.6 (its only
+ * printed data) is taken, with theta falling linearly from 90 deg to the
+ * 15 deg that ends LAB 1's first-stage pitch program (L836; alpha = 0, so
+ * the pitch is the path angle). Task 1.6 is read as the vertical flight of
+ * (1.76) (its statement is lost, the data survive). */
+#define TASK_STAGE "isp=3300 muk=0.3 n0=1.5 g=9.81"
+#define ONLY_GRAVITY "alpha=0 rbar=0 pbar=0 cxq=0"
+static const tl_preset presets[] = {
+    {"1.5", "Stage velocity with gravity losses only",
+     "For known design parameters of a stage find the velocity it gains, counting only the "
+     "gravity loss, with the path angle θ(t) of Fig. 1.10 (lost: θ is taken linear in time "
+     "from 90° to 15°) and g = const. The stage is that of task 1.6.",
+     TASK_STAGE " theta0=90 thetak=15 " ONLY_GRAVITY, NULL},
+    {"1.6", "Sensitivity of the stage velocity to μ_k",
+     "Find the velocity gained by a stage in vertical flight (1.76) and its derivative "
+     "∂ΔV/∂μ_k, for I_уд = 3300 m/s, μ_k = 0.3 and n0 = 1.5 (the rest of the statement is "
+     "lost).",
+     TASK_STAGE " theta0=90 thetak=90 " ONLY_GRAVITY, NULL},
+};
+
 const tl_problem tl_problem_tsiolkovsky = {
     .id = "tsiolkovsky",
     .chapter = 1,
@@ -178,7 +252,8 @@ const tl_problem tl_problem_tsiolkovsky = {
              "of (1.75) from averages: gravity (g sin θ)_avg Δt (1.73) with θ linear in time "
              "from θ0 to θ_k, steering (1 - cos α) ΔV_id (1.71), thrust-altitude r̄ p̄ ΔV_id "
              "(1.72), drag (C_x q)_avg/(n0 p_м) ΔV_id (1.74); the second formula (1.76) for "
-             "vertical flight; the sensitivities ∂ΔV/∂μ_k, ∂ΔV/∂I, ∂ΔV/∂n0; ΔV against μ_k.",
+             "vertical flight; the sensitivities ∂ΔV/∂μ_k, ∂ΔV/∂I, ∂ΔV/∂n0; ΔV against μ_k "
+             "over the swept span muk_span (muk_points points).",
     .params = params,
     .nparams = NP,
     .variant_file = NULL,
@@ -186,4 +261,10 @@ const tl_problem tl_problem_tsiolkovsky = {
     .run = run,
     .figures = figures,
     .nfigures = sizeof figures / sizeof figures[0],
+    .outputs = outputs,
+    .noutputs = NO,
+    .series = series_defs,
+    .nseries = NS,
+    .presets = presets,
+    .npresets = sizeof presets / sizeof presets[0],
 };
