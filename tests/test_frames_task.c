@@ -6,44 +6,36 @@
  * checked on rotations whose entries are known. */
 #include "check_tap.h"
 
+#include <stdio.h>
 #include <string.h>
 
-#include "problem.h"
+#include "problem_test.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
 
 static const tl_problem *fr(void)
 {
-    const tl_problem *p = tl_problem_find("frames");
-    ck_assert_ptr_nonnull(p);
-    return p;
+    return pt_problem("frames");
 }
 
 static void defaults(double *v)
 {
-    for (size_t i = 0; i < fr()->nparams; i++)
-        v[i] = fr()->params[i].def;
+    pt_defaults(fr(), v);
 }
 
 static void set(double *v, const char *name, double x)
 {
-    int k = tl_param_find(fr()->params, fr()->nparams, name);
-    ck_assert_msg(k >= 0, "no parameter %s", name);
-    v[k] = x;
+    pt_set(fr(), v, name, x);
 }
 
 static void run_ok(const double *v, tl_result *r)
 {
-    tl_result_init(r);
-    tl_status st = tl_problem_run(fr(), v, NULL, r);
-    ck_assert_msg(st == TL_OK, "run failed: %s", r->message);
+    pt_run_ok(fr(), v, NULL, r);
 }
 
 static double sval(const tl_result *r, const char *name)
 {
-    const tl_summary_item *it = tl_result_find(r, name);
-    ck_assert_msg(it != NULL, "no summary value %s", name);
-    return it->value;
+    return pt_out(r, name);
 }
 
 typedef double mat[3][3];
@@ -200,7 +192,7 @@ START_TEST(task_1_2_book_values)
 {
     /* V_c = [sqrt3/2; -sqrt3/4; 1/4] V: sin b = 1/4, tg a = 1/2 */
     double v[TL_MAX_PARAMS];
-    defaults(v);
+    pt_task(fr(), "1.2", v);
     tl_result r;
     run_ok(v, &r);
     double a = atan(0.5), b = asin(0.25);
@@ -213,9 +205,50 @@ START_TEST(task_1_2_book_values)
     TL_ASSERT_NEAR(sval(&r, "t12_a31"), 0.25, 1e-12);
     TL_ASSERT_NEAR(sval(&r, "t12_a12"), sin(a), 1e-12);
     TL_ASSERT_NEAR(sval(&r, "t12_a32"), 0.0, 1e-15);
-    /* task 1.3 on the same velocity: cos a_n = cos a cos b */
-    TL_ASSERT_NEAR(cos(sval(&r, "alpha_n")), cos(a) * cos(b), 1e-12);
-    TL_ASSERT_NEAR(sval(&r, "gamma_a"), 30 * DEG, 1e-12); /* tg = (1/4)/(sqrt3/4) */
+    /* the whole matrix (1.12) written out from a and b, and a rotation */
+    mat W = {{cos(a) * cos(b), sin(a), -cos(a) * sin(b)},
+             {-sin(a) * cos(b), cos(a), sin(a) * sin(b)},
+             {sin(b), 0, cos(b)}}, A;
+    for (int k = 0; k < 9; k++)
+        A[k / 3][k % 3] = sval(&r, (const char *[]){"t12_a11", "t12_a12", "t12_a13", "t12_a21",
+                                                    "t12_a22", "t12_a23", "t12_a31", "t12_a32",
+                                                    "t12_a33"}[k]);
+    assert_mat(A, W, 1e-12, "task 1.2 (1.12)");
+    assert_rotation(A, 1e-12);
+    /* its first column is the velocity's direction: V_body = A [V; 0; 0] */
+    double V = 100.0, vb[3] = {sqrt(3.0) / 2 * V, -sqrt(3.0) / 4 * V, V / 4};
+    for (int i = 0; i < 3; i++)
+        TL_ASSERT_NEAR(A[i][0] * V, vb[i], 1e-10);
+    tl_result_free(&r);
+}
+END_TEST
+
+START_TEST(task_1_3_by_its_preset)
+{
+    /* the velocity of task 1.2: cos a_n = v_x/V = sqrt3/2, so a_n = 30 deg;
+     * tg g_a = v_z/(-v_y) = (1/4)/(sqrt3/4), so g_a = 30 deg */
+    double v[TL_MAX_PARAMS];
+    pt_task(fr(), "1.3", v);
+    tl_result r;
+    run_ok(v, &r);
+    TL_ASSERT_NEAR(sval(&r, "alpha_n"), 30 * DEG, 1e-12);
+    TL_ASSERT_NEAR(sval(&r, "gamma_a"), 30 * DEG, 1e-12);
+    ck_assert(sval(&r, "gamma_a_defined") == 1.0);
+    /* the matrix Rx(g_a) Rz(a_n) of the elementary rotations of (1.1),
+     * written out here: rows (ca, sa, 0), (-sa cg, ca cg, sg), (sa sg, -ca sg, cg) */
+    double ca = cos(30 * DEG), sa = sin(30 * DEG), cg = cos(30 * DEG), sg = sin(30 * DEG);
+    mat W = {{ca, sa, 0}, {-sa * cg, ca * cg, sg}, {sa * sg, -ca * sg, cg}}, A;
+    const tl_series *s = tl_result_series(&r, "matrices");
+    ck_assert_ptr_nonnull(s);
+    row_matrix(s, 7, A);
+    assert_mat(A, W, 1e-12, "task 1.3 modified velocity -> body");
+    assert_rotation(A, 1e-12);
+    TL_ASSERT_NEAR(sval(&r, "t13_a21"), -sa * cg, 1e-12);
+    TL_ASSERT_NEAR(sval(&r, "t13_a33"), cg, 1e-12);
+    /* x_n is along V: the first column is V/|V| */
+    double vb[3] = {sqrt(3.0) / 2, -sqrt(3.0) / 4, 0.25};
+    for (int i = 0; i < 3; i++)
+        TL_ASSERT_NEAR(A[i][0], vb[i], 1e-12);
     tl_result_free(&r);
 }
 END_TEST
@@ -293,10 +326,10 @@ static int find_in(const tl_series *s, mat W)
     return -1;
 }
 
-START_TEST(task_1_1_default_reading)
+START_TEST(task_1_1_by_its_preset)
 {
     double v[TL_MAX_PARAMS];
-    defaults(v); /* a11 = a12 = a21 = 1/2, a31 > 0 */
+    pt_task(fr(), "1.1", v); /* a11 = a12 = a21 = 1/2, a31 > 0 */
     tl_result r;
     run_ok(v, &r);
     const tl_series *s = tl_result_series(&r, "completions");
@@ -314,6 +347,15 @@ START_TEST(task_1_1_default_reading)
             ck_assert_msg(k >= 0, "hand completion s1 = %d, s3 = %d not found", s1, s3);
             TL_ASSERT_NEAR(tl_series_get(s, (size_t)k, (size_t)cc), s3 > 0, 0);
         }
+    /* every listed completion: a rotation (checked here) with the given entries */
+    for (size_t k = 0; k < s->nrows; k++) {
+        mat A;
+        row_matrix(s, k, A);
+        assert_rotation(A, 1e-10);
+        TL_ASSERT_NEAR(A[0][0], 0.5, 1e-10);
+        TL_ASSERT_NEAR(A[0][1], 0.5, 1e-10);
+        TL_ASSERT_NEAR(A[1][0], 0.5, 1e-10);
+    }
     /* the two with a31 > 0 are in the summary */
     TL_ASSERT_NEAR(sval(&r, "c1_a31"), sqrt(0.5), 1e-12);
     TL_ASSERT_NEAR(sval(&r, "c2_a31"), sqrt(0.5), 1e-12);
@@ -324,6 +366,16 @@ END_TEST
 
 static const char *const entry_names[9] = {"a11", "a12", "a13", "a21", "a22",
                                            "a23", "a31", "a32", "a33"};
+
+/* The given entries of task 1.1 from a pattern "110100000" (a11..a33). */
+static void set_given(double *v, const char *pat)
+{
+    for (int k = 0; k < 9; k++) {
+        char name[16];
+        snprintf(name, sizeof name, "%s_given", entry_names[k]);
+        set(v, name, pat[k] == '1');
+    }
+}
 
 /* patterns with isolated completions */
 static const char *const patterns[] = {"110100000", "100010001", "011001100", "000110001",
@@ -342,8 +394,8 @@ START_TEST(task_1_1_every_completion_of_a_known_rotation)
     mul(E3, R, R);
     double v[TL_MAX_PARAMS];
     defaults(v);
-    set(v, "known", atof(pat));
-    set(v, "positive", 0);
+    set_given(v, pat);
+    set(v, "positive", 0); /* the option "none" */
     for (int k = 0; k < 9; k++)
         set(v, entry_names[k], pat[k] == '1' ? R[k / 3][k % 3] : 0.0);
     tl_result r;
@@ -371,7 +423,7 @@ START_TEST(task_1_1_continuum_and_no_solution)
     tl_result r;
     /* a whole row given: rotations about it form a continuum */
     defaults(v);
-    set(v, "known", 111000000);
+    set_given(v, "111000000");
     set(v, "a11", 0.6);
     set(v, "a12", 0.8);
     set(v, "a13", 0.0);
@@ -385,6 +437,11 @@ START_TEST(task_1_1_continuum_and_no_solution)
     ck_assert_str_eq(tl_result_find(&r, "c11_status")->text,
                      "no rotation matrix has these entries");
     TL_ASSERT_NEAR(sval(&r, "c11_count"), 0, 0);
+    /* no completion: the completions' entries are not computed (not 0) */
+    const tl_summary_item *c1 = tl_result_find(&r, "c1_a11");
+    ck_assert_ptr_nonnull(c1);
+    ck_assert_int_eq(c1->set, 0);
+    ck_assert(isnan(c1->value));
     tl_result_free(&r);
 }
 END_TEST
@@ -403,13 +460,14 @@ START_TEST(invalid_inputs_are_refused)
 {
     double v[TL_MAX_PARAMS];
     defaults(v);
-    set(v, "known", 110000000);
-    refused(v, "needs at least 3");
-    set(v, "known", 110100002);
-    refused(v, "every digit must be 0 or 1");
+    set_given(v, "110000000");
+    refused(v, "a11_given..a33_given: 2 entries are given: task 1.1 needs at least 3");
+    defaults(v);
+    set(v, "a22_given", 2);
+    refused(v, "a22_given = 2 is out of range: allowed off (0) or on (1)");
     defaults(v);
     set(v, "positive", 14);
-    refused(v, "positive = 14");
+    refused(v, "positive = 14 is not one of the options: none, a11, a12");
     defaults(v);
     set(v, "vx", 0);
     set(v, "vy", 0);
@@ -421,6 +479,54 @@ START_TEST(invalid_inputs_are_refused)
 }
 END_TEST
 
+START_TEST(tasks_and_kinds_are_declared)
+{
+    tl_error err;
+    ck_assert_msg(tl_problem_validate(fr(), &err) == TL_OK, "%s", err.msg);
+    ck_assert_ptr_nonnull(tl_problem_preset(fr(), "1.1"));
+    ck_assert_ptr_nonnull(tl_problem_preset(fr(), "1.2"));
+    ck_assert_ptr_nonnull(tl_problem_preset(fr(), "1.3"));
+    int g = tl_param_find(fr()->params, fr()->nparams, "a32_given");
+    ck_assert_int_ge(g, 0);
+    ck_assert_int_eq(fr()->params[g].kind, TL_PK_SWITCH);
+    ck_assert_int_lt(tl_param_find(fr()->params, fr()->nparams, "known"), 0);
+    int k = tl_param_find(fr()->params, fr()->nparams, "positive");
+    ck_assert_int_ge(k, 0);
+    const tl_param_def *d = &fr()->params[k];
+    ck_assert_int_eq(d->kind, TL_PK_CHOICE);
+    /* the options are "none" and the nine entries, each holding its ij */
+    ck_assert_uint_eq(d->noptions, 10);
+    TL_ASSERT_NEAR(tl_param_option_parse(d, "none")->value, 0, 0);
+    for (int i = 1; i <= 3; i++)
+        for (int j = 1; j <= 3; j++) {
+            char name[8];
+            snprintf(name, sizeof name, "a%d%d", i, j);
+            const tl_choice *c = tl_param_option_parse(d, name);
+            ck_assert_msg(c != NULL, "no option %s", name);
+            TL_ASSERT_NEAR(c->value, 10 * i + j, 0);
+        }
+    TL_ASSERT_NEAR(d->def, 31, 0); /* a31 > 0, as the book asks */
+}
+END_TEST
+
+START_TEST(the_sign_condition_picks_the_completions)
+{
+    /* positive = a13 (value 13): of the four completions of the book's
+     * entries, those with a13 > 0 (s1 = +1 in the hand solution) */
+    double v[TL_MAX_PARAMS];
+    pt_task(fr(), "1.1", v);
+    const tl_param_def *d = &fr()->params[tl_param_find(fr()->params, fr()->nparams,
+                                                         "positive")];
+    set(v, "positive", tl_param_option_parse(d, "a13")->value);
+    tl_result r;
+    run_ok(v, &r);
+    TL_ASSERT_NEAR(sval(&r, "c11_count_cond"), 2, 0);
+    TL_ASSERT_NEAR(sval(&r, "c1_a13"), sqrt(0.5), 1e-12);
+    TL_ASSERT_NEAR(sval(&r, "c2_a13"), sqrt(0.5), 1e-12);
+    tl_result_free(&r);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("frames_task");
@@ -429,7 +535,10 @@ static Suite *suite(void)
     tcase_add_loop_test(tc, section_matrices_are_the_book_s, 0, 4);
     tcase_add_test(tc, task_1_2_book_values);
     tcase_add_loop_test(tc, task_1_2_and_1_3_round_trip, 0, 12);
-    tcase_add_test(tc, task_1_1_default_reading);
+    tcase_add_test(tc, task_1_3_by_its_preset);
+    tcase_add_test(tc, task_1_1_by_its_preset);
+    tcase_add_test(tc, tasks_and_kinds_are_declared);
+    tcase_add_test(tc, the_sign_condition_picks_the_completions);
     tcase_add_loop_test(tc, task_1_1_every_completion_of_a_known_rotation, 0, 12);
     tcase_add_test(tc, task_1_1_continuum_and_no_solution);
     tcase_add_test(tc, invalid_inputs_are_refused);

@@ -9,38 +9,44 @@
 
 #include "constants.h"
 #include "ode.h"
-#include "problem.h"
-
-enum { P_RAAN, P_INCL, P_ARGP, P_P, P_E, P_NU0, P_S0, P_PERIODS, P_STEP };
+#include "problem_test.h"
 
 static const tl_problem *gt(void)
 {
-    const tl_problem *p = tl_problem_find("groundtrack");
-    ck_assert_ptr_nonnull(p);
-    return p;
+    return pt_problem("groundtrack");
 }
 
-/* Runs with shown values; fails the test on error. */
-static void run_gt(const double *shown, tl_method m, tl_result *res)
+/* Runs with shown values and the method called method ("accurate",
+ * "book"); fails the test on error. */
+static void run_gt(const double *shown, const char *method, tl_result *res)
 {
-    tl_run_opts o = {.method = m};
-    tl_result_init(res);
-    tl_status st = tl_problem_run(gt(), shown, &o, res);
-    ck_assert_msg(st == TL_OK, "run failed: %s", res->message);
+    pt_run_ok(gt(), shown, method, res);
 }
 
 static double summary(const tl_result *r, const char *name)
 {
-    const tl_summary_item *it = tl_result_find(r, name);
-    ck_assert_msg(it != NULL, "no summary value %s", name);
-    return it->value;
+    return pt_out(r, name);
 }
 
+static double get(const double *v, const char *name)
+{
+    return pt_get(gt(), v, name);
+}
+
+/* The lab's values (shown units) over 3 periods with the step 0.01 T. */
 static void book_values(double *v, double raan, double incl, double argp, double p_km,
                         double e, double nu0, double s0)
 {
-    double d[] = {raan, incl, argp, p_km, e, nu0, s0, 3, 0.01};
-    memcpy(v, d, sizeof d);
+    pt_defaults(gt(), v);
+    pt_set(gt(), v, "raan", raan);
+    pt_set(gt(), v, "i", incl);
+    pt_set(gt(), v, "argp", argp);
+    pt_set(gt(), v, "p", p_km);
+    pt_set(gt(), v, "e", e);
+    pt_set(gt(), v, "eta0", nu0);
+    pt_set(gt(), v, "s0", s0);
+    pt_set(gt(), v, "periods", 3);
+    pt_set(gt(), v, "step", 0.01);
 }
 
 /* The radius of a circular orbit with period T (Kepler's third law). */
@@ -69,11 +75,11 @@ START_TEST(book_example_shift_and_latitudes)
 {
     /* L1375: T = 90 min, i = 60 deg, e = 0: shift 22.5 deg per revolution,
      * latitudes within [-60, 60] deg (Fig. 2.6a) */
-    double v[9], T = 90 * 60.0;
+    double v[TL_MAX_PARAMS], T = 90 * 60.0;
     book_values(v, 0, 60, 0, radius_for_period(T) / 1e3, 0, 0, 0);
-    v[P_STEP] = 0.001;
+    pt_set(gt(), v, "step", 0.001);
     tl_result r;
-    run_gt(v, TL_METHOD_ACCURATE, &r);
+    run_gt(v, "accurate", &r);
     TL_ASSERT_NEAR(summary(&r, "T_s"), T, 1e-6);
     TL_ASSERT_NEAR(summary(&r, "shift_west") * TL_RAD2DEG, 22.5, 0.1);
     TL_ASSERT_NEAR(summary(&r, "lat_max") * TL_RAD2DEG, 60.0, 0.01);
@@ -93,10 +99,10 @@ START_TEST(book_eastward_example)
     /* L1379/L1386: T = 17 h, i = 65 deg, e = 0.5, omega = 270 deg: the
      * track shifts east by omega_e (T_e - T), about 105 deg per revolution */
     double T = 17 * 3600.0, a = radius_for_period(T), e = 0.5;
-    double v[9];
+    double v[TL_MAX_PARAMS];
     book_values(v, 0, 65, 270, a * (1 - e * e) / 1e3, e, 0, 0);
     tl_result r;
-    run_gt(v, TL_METHOD_ACCURATE, &r);
+    run_gt(v, "accurate", &r);
     TL_ASSERT_NEAR(summary(&r, "shift") * TL_RAD2DEG, 105.0, 1.0);
     tl_result_free(&r);
 }
@@ -150,9 +156,9 @@ static int compare_sample(double t, const double *y, int ev, void *c_)
  * of section 2.4, written out here independently of the engine. */
 static void initial_state(const double *v, double y0[6])
 {
-    double raan = v[P_RAAN] * TL_DEG2RAD, inc = v[P_INCL] * TL_DEG2RAD;
-    double p = v[P_P] * 1e3, e = v[P_E], eta = v[P_NU0] * TL_DEG2RAD;
-    double u = v[P_ARGP] * TL_DEG2RAD + eta, r = p / (1 + e * cos(eta));
+    double raan = get(v, "raan") * TL_DEG2RAD, inc = get(v, "i") * TL_DEG2RAD;
+    double p = get(v, "p") * 1e3, e = get(v, "e"), eta = get(v, "eta0") * TL_DEG2RAD;
+    double u = get(v, "argp") * TL_DEG2RAD + eta, r = p / (1 + e * cos(eta));
     double vr = sqrt(TL_MU_EARTH / p) * e * sin(eta), vt = sqrt(TL_MU_EARTH / p) * (1 + e * cos(eta));
     double P[3] = {cos(raan) * cos(u) - sin(raan) * sin(u) * cos(inc),
                    sin(raan) * cos(u) + cos(raan) * sin(u) * cos(inc), sin(u) * sin(inc)};
@@ -164,7 +170,7 @@ static void initial_state(const double *v, double y0[6])
     }
 }
 
-static void against_integration(int variant_row, tl_method m, double tol_angle, double tol_r)
+static void against_integration(int variant_row, const char *m, double tol_angle, double tol_r)
 {
     static const double rows[][7] = {
         {120, 28, 30, 8000, 0.18, 10, 21}, /* variant 1 */
@@ -173,14 +179,14 @@ static void against_integration(int variant_row, tl_method m, double tol_angle, 
         {150, 28, 75, 12000, 0.1, 50, 1.5}, /* variant 20 */
     };
     const double *w = rows[variant_row];
-    double v[9];
+    double v[TL_MAX_PARAMS];
     book_values(v, w[0], w[1], w[2], w[3], w[4], w[5], w[6]);
     tl_result r;
     run_gt(v, m, &r);
     const tl_series *s = r.series[0];
     double y0[6];
     initial_state(v, y0);
-    compare_ctx c = {.s = s, .s0_angle = v[P_S0] * 15.0 * TL_DEG2RAD};
+    compare_ctx c = {.s = s, .s0_angle = get(v, "s0") * 15.0 * TL_DEG2RAD};
     tl_ode_problem prob = {.n = 6, .t0 = 0, .tmax = tl_series_get(s, s->nrows - 1, 0),
                            .y0 = y0, .rhs = two_body, .sample = compare_sample, .sample_ctx = &c};
     tl_ode_opts o;
@@ -200,23 +206,23 @@ static void against_integration(int variant_row, tl_method m, double tol_angle, 
 
 START_TEST(accurate_matches_two_body_integration)
 {
-    against_integration(_i, TL_METHOD_ACCURATE, 1e-6, 10.0);
+    against_integration(_i, "accurate", 1e-6, 10.0);
 }
 END_TEST
 
 START_TEST(book_method_close_to_two_body_integration)
 {
     /* the book stops Kepler's iteration at |dE| < 1e-3 */
-    against_integration(_i, TL_METHOD_BOOK, 1e-2, 1e5);
+    against_integration(_i, "book", 1e-2, 1e5);
 }
 END_TEST
 
 START_TEST(geometry_identities)
 {
-    double v[9];
+    double v[TL_MAX_PARAMS];
     book_values(v, 60, 60, 90, 17000, 0.7, 30, 12);
     tl_result r;
-    run_gt(v, TL_METHOD_ACCURATE, &r);
+    run_gt(v, "accurate", &r);
     const tl_series *s = r.series[0];
     double p = 17000e3, e = 0.7, rp = p / (1 + e), ra = p / (1 - e);
     TL_ASSERT_NEAR(summary(&r, "rp"), rp, 1e-6);
@@ -241,11 +247,11 @@ END_TEST
 
 START_TEST(book_and_accurate_agree_to_the_book_tolerance)
 {
-    double v[9];
+    double v[TL_MAX_PARAMS];
     book_values(v, 30, 52, 180, 21000, 0.6, 20, 4);
     tl_result a, b;
-    run_gt(v, TL_METHOD_ACCURATE, &a);
-    run_gt(v, TL_METHOD_BOOK, &b);
+    run_gt(v, "accurate", &a);
+    run_gt(v, "book", &b);
     ck_assert_uint_eq(a.series[0]->nrows, b.series[0]->nrows);
     for (size_t k = 0; k < a.series[0]->nrows; k++)
         TL_ASSERT_NEAR(tl_series_get(b.series[0], k, 1), tl_series_get(a.series[0], k, 1), 2e-3);
@@ -256,10 +262,10 @@ END_TEST
 
 START_TEST(low_orbit_hits_the_earth)
 {
-    double v[9];
+    double v[TL_MAX_PARAMS];
     book_values(v, 0, 45, 0, 7000, 0.2, 0, 0); /* r_p = 5833 km < R */
     tl_result r;
-    run_gt(v, TL_METHOD_ACCURATE, &r);
+    run_gt(v, "accurate", &r);
     ck_assert(summary(&r, "hits_earth") == 1.0);
     tl_result_free(&r);
 }
@@ -267,13 +273,77 @@ END_TEST
 
 START_TEST(invalid_values_are_refused_before_running)
 {
-    double v[9];
+    double v[TL_MAX_PARAMS];
     book_values(v, 0, 45, 0, 7000, 1.0, 0, 0);
     tl_result r;
     tl_result_init(&r);
     ck_assert_int_eq(tl_problem_run(gt(), v, NULL, &r), TL_EINVAL);
     ck_assert_str_eq(r.message, "e = 1 is out of range: allowed 0 <= e < 1");
     ck_assert_uint_eq(r.nseries, 0);
+    tl_result_free(&r);
+}
+END_TEST
+
+/* What the progress callback saw. */
+typedef struct seen {
+    int calls;
+    double last;   /* the last fraction */
+    int monotone;  /* fractions never went down */
+    int stop_at;   /* ask to stop at this call (0: never) */
+} seen;
+
+static int watch(void *ctx, double fraction, long iteration, double functional)
+{
+    seen *w = ctx;
+    (void)iteration;
+    (void)functional;
+    if (fraction < w->last || fraction < 0 || fraction > 1)
+        w->monotone = 0;
+    w->last = fraction;
+    w->calls++;
+    return w->stop_at && w->calls >= w->stop_at;
+}
+
+START_TEST(progress_is_reported_and_a_run_can_be_cancelled)
+{
+    /* 100 periods at 0.01 T: 10001 points, a report every 1000 */
+    double v[TL_MAX_PARAMS];
+    book_values(v, 120, 28, 30, 8000, 0.18, 10, 21);
+    pt_set(gt(), v, "periods", 100);
+    seen w = {.last = 0, .monotone = 1};
+    tl_run_opts o = {.method = 0, .progress = watch, .progress_ctx = &w};
+    tl_result r;
+    tl_result_init(&r);
+    ck_assert_int_eq(tl_problem_run(gt(), v, &o, &r), TL_OK);
+    ck_assert_int_eq(w.calls, 11);
+    ck_assert(w.monotone);
+    TL_ASSERT_NEAR(w.last, 10000.0 / 10001.0, 1e-12);
+    ck_assert_uint_eq(tl_result_series(&r, "track")->nrows, 10001);
+    tl_result_free(&r);
+    /* asked to stop at the third report: cancelled, not a result */
+    seen c = {.last = 0, .monotone = 1, .stop_at = 3};
+    o.progress_ctx = &c;
+    tl_result_init(&r);
+    ck_assert_int_eq(tl_problem_run(gt(), v, &o, &r), TL_ECANCEL);
+    ck_assert_int_eq(c.calls, 3);
+    tl_result_free(&r);
+}
+END_TEST
+
+START_TEST(outputs_and_series_are_declared)
+{
+    tl_error err;
+    ck_assert_msg(tl_problem_validate(gt(), &err) == TL_OK, "%s", err.msg);
+    double v[TL_MAX_PARAMS];
+    pt_defaults(gt(), v);
+    tl_result r;
+    run_gt(v, "book", &r);
+    /* every declared output is computed by a run that succeeds */
+    ck_assert_uint_eq(r.nsummary, gt()->noutputs);
+    for (size_t k = 0; k < r.nsummary; k++)
+        ck_assert_msg(r.summary[k].set, "%s not computed", r.summary[k].name);
+    ck_assert_uint_eq(r.nseries, 1);
+    ck_assert_str_eq(r.series[0]->name, gt()->series[0].name);
     tl_result_free(&r);
 }
 END_TEST
@@ -291,6 +361,8 @@ static Suite *suite(void)
     tcase_add_test(tc, book_and_accurate_agree_to_the_book_tolerance);
     tcase_add_test(tc, low_orbit_hits_the_earth);
     tcase_add_test(tc, invalid_values_are_refused_before_running);
+    tcase_add_test(tc, progress_is_reported_and_a_run_can_be_cancelled);
+    tcase_add_test(tc, outputs_and_series_are_declared);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -130,9 +130,9 @@ static void check_variant(const tl_problem *p, const tl_variants *v, size_t n, c
                   n, nland, nsea);
     tl_polylines_free(&coast);
     free(im.px);
-    unlink(path);
-    snprintf(path, sizeof path, "%s/groundtrack-v%zu.csv", dir, n);
-    unlink(path);
+    /* every file the export wrote (the map, the series, the summary) */
+    for (size_t k = 0; k < files.count; k++)
+        unlink(files.paths[k]);
     tl_result_free(&res);
 }
 

@@ -7,38 +7,30 @@
 
 #include <string.h>
 
-#include "problem.h"
+#include "problem_test.h"
 
 static const tl_problem *sid(void)
 {
-    const tl_problem *p = tl_problem_find("sidereal");
-    ck_assert_ptr_nonnull(p);
-    return p;
+    return pt_problem("sidereal");
 }
 
 static void values(double *v, double y, double mo, double d, double h, double mi, double s)
 {
     double w[6] = {y, mo, d, h, mi, s};
     const char *names[6] = {"year", "month", "day", "ut_h", "ut_min", "ut_s"};
-    for (int k = 0; k < 6; k++) {
-        int i = tl_param_find(sid()->params, sid()->nparams, names[k]);
-        ck_assert_int_ge(i, 0);
-        v[i] = w[k];
-    }
+    pt_defaults(sid(), v);
+    for (int k = 0; k < 6; k++)
+        pt_set(sid(), v, names[k], w[k]);
 }
 
 static double sval(const tl_result *r, const char *name)
 {
-    const tl_summary_item *it = tl_result_find(r, name);
-    ck_assert_msg(it != NULL, "no summary value %s", name);
-    return it->value;
+    return pt_out(r, name);
 }
 
 static void run_ok(const double *v, tl_result *r)
 {
-    tl_result_init(r);
-    tl_status st = tl_problem_run(sid(), v, NULL, r);
-    ck_assert_msg(st == TL_OK, "run failed: %s", r->message);
+    pt_run_ok(sid(), v, NULL, r);
 }
 
 /* Fliegel & Van Flandern: Julian day number at noon, integer arithmetic. */
@@ -64,7 +56,7 @@ static double gmst_meeus_s(double jd)
 
 START_TEST(j2000_published_value)
 {
-    double v[6];
+    double v[TL_MAX_PARAMS];
     values(v, 2000, 1, 1, 0, 0, 0);
     tl_result r;
     run_ok(v, &r);
@@ -93,7 +85,7 @@ static const int dates[][6] = {
 START_TEST(dates_against_fliegel_van_flandern_and_meeus)
 {
     const int *w = dates[_i];
-    double v[6];
+    double v[TL_MAX_PARAMS];
     values(v, w[0], w[1], w[2], w[3], w[4], w[5] + 0.25);
     tl_result r;
     run_ok(v, &r);
@@ -116,7 +108,7 @@ END_TEST
 START_TEST(known_jd)
 {
     /* 1 Jan 2007 0h UT: JD 2454101.5 (the inventory's check of (1.14)) */
-    double v[6];
+    double v[TL_MAX_PARAMS];
     values(v, 2007, 1, 1, 0, 0, 0);
     tl_result r;
     run_ok(v, &r);
@@ -125,9 +117,51 @@ START_TEST(known_jd)
 }
 END_TEST
 
+/* The IAU 1982 GMST at 0h UT (Aoki et al. 1982), in seconds, reduced to
+ * [0, 86400): the formula the book's (1.15) prints with scrambled digits. */
+static double gmst0_iau1982_s(double jd0)
+{
+    double T = (jd0 - 2451545.0) / 36525.0;
+    double s = 24110.54841 + 8640184.812866 * T + 0.093104 * T * T - 6.2e-6 * T * T * T;
+    s = fmod(s, 86400.0);
+    return s < 0 ? s + 86400.0 : s;
+}
+
+START_TEST(task_1_4_by_its_preset)
+{
+    /* 1 January 2007, 12:30:00 UT */
+    double v[TL_MAX_PARAMS];
+    pt_task(sid(), "1.4", v);
+    tl_result r;
+    run_ok(v, &r);
+    double jd0 = 2454101.5; /* the inventory's check of (1.14) */
+    TL_ASSERT_NEAR(sval(&r, "JD"), jd0, 0);
+    TL_ASSERT_NEAR(sval(&r, "JD"), jd0_fvf(2007, 1, 1), 0);
+    TL_ASSERT_NEAR(sval(&r, "T"), (jd0 - 2451545.0) / 36525.0, 1e-15);
+    double t = 12 * 3600.0 + 30 * 60.0;
+    TL_ASSERT_NEAR(sval(&r, "t_ut"), t, 0);
+    TL_ASSERT_NEAR(sval(&r, "JD_t"), jd0 + t / 86400.0, 1e-9);
+    double S0 = gmst0_iau1982_s(jd0);
+    TL_ASSERT_NEAR(sval(&r, "S0_s"), S0, 1e-6);
+    /* step 4: S = S0 + omega_c t, omega_c = 1.00273790935, less whole days */
+    double S = fmod(S0 + 1.00273790935 * t, 86400.0);
+    TL_ASSERT_NEAR(sval(&r, "S_s"), S, 1e-6);
+    /* and a second formula, GMST as a direct function of the instant */
+    TL_ASSERT_NEAR(remainder(sval(&r, "S_s") - gmst_meeus_s(jd0 + t / 86400.0), 86400.0), 0.0,
+                   0.002);
+    /* h:m:s of S, split here */
+    double Sr = round(S * 100.0) / 100.0;
+    TL_ASSERT_NEAR(sval(&r, "S_h"), floor(Sr / 3600.0) * 3600.0, 0);
+    TL_ASSERT_NEAR(sval(&r, "S_m"), floor(fmod(Sr, 3600.0) / 60.0) * 60.0, 0);
+    TL_ASSERT_NEAR(sval(&r, "S_sec"), fmod(Sr, 60.0), 1e-9);
+    TL_ASSERT_NEAR(sval(&r, "S_deg"), S / 240.0 * (3.14159265358979323846 / 180.0), 1e-12);
+    tl_result_free(&r);
+}
+END_TEST
+
 static void refused(double y, double mo, double d, double s, const char *text)
 {
-    double v[6];
+    double v[TL_MAX_PARAMS];
     values(v, y, mo, d, 0, 0, s);
     tl_result r;
     tl_result_init(&r);
@@ -159,6 +193,7 @@ static Suite *suite(void)
     tcase_add_loop_test(tc, dates_against_fliegel_van_flandern_and_meeus, 0,
                         sizeof dates / sizeof dates[0]);
     tcase_add_test(tc, known_jd);
+    tcase_add_test(tc, task_1_4_by_its_preset);
     tcase_add_test(tc, impossible_dates_are_refused);
     suite_add_tcase(s, tc);
     return s;
