@@ -2,6 +2,8 @@
 #ifndef TL_CLI_H
 #define TL_CLI_H
 
+#include <stdio.h>
+
 #include "app/app.h"
 #include "engine/problem.h"
 #include "io/variants.h"
@@ -20,6 +22,7 @@ int cmd_list(int argc, char **argv);
 int cmd_variants(int argc, char **argv);
 int cmd_show(int argc, char **argv);
 int cmd_run(int argc, char **argv);
+int cmd_tasks(int argc, char **argv);
 
 /* The catalogue's translation (the language of --lang or the locale). */
 #define _(s) tl_app_tr(s)
@@ -50,6 +53,17 @@ long cli_variant_number(const char *text);
 /* Prints s left-aligned in width columns: counts characters, not bytes,
  * so UTF-8 labels (ω_e·T, φ) and Russian words line up. */
 void cli_print_padded(const char *s, int width);
+
+/* Writes parameter k's value as JSON by its kind: a choice as its option
+ * name, a switch as true/false, an interval as [lo, hi], else a number. */
+void cli_json_value(FILE *f, const tl_problem *p, const double *shown, size_t k);
+
+/* The method of p called id into *m; else prints the allowed ids and
+ * returns -1. */
+int cli_method(const tl_problem *p, const char *id, tl_method *m);
+
+/* The task preset id of p; else prints the known tasks, NULL. */
+const tl_preset *cli_task(const tl_problem *p, const char *id);
 
 /* Reports unknown options and missing arguments the getopt way. */
 int cli_usage_error(const char *cmd);

@@ -13,42 +13,37 @@
 typedef struct run_args {
     const char *id;
     long variant; /* -1: not given */
+    const char *task;
     const char *sets[MAX_SETS];
     size_t nsets;
-    tl_method method;
+    const char *method; /* --method ID, or NULL: the task's or the default */
     const char *out;
     const char *format;
     const char *table;
     int json;
+    int series;
 } run_args;
 
 static int run_help(void)
 {
     fputs(_("Usage: trajlab run ID [OPTION]...\n"
-           "Run problem ID with the values of a variant and the edits given.\n\n"
+           "Run problem ID with the values of a variant or a task and the edits given.\n\n"
            "  -v, --variant N        take the values of variant N (default 1, if the\n"
            "                         problem has a variant table)\n"
-           "  -s, --set NAME=VALUE   change one parameter (in the units of 'trajlab show')\n"
-           "  -m, --method METHOD    accurate (default: Newton, CVODE) or book (the\n"
-           "                         book's own iteration or RK4)\n"
-           "  -o, --out DIR          write DIR/ID-vN.csv and the figures there\n"
+           "  -k, --task T           take the values of the book's task T (trajlab tasks)\n"
+           "  -s, --set NAME=VALUE   change one parameter (in the units of 'trajlab show';\n"
+           "                         a choice by name, a switch on/off, an interval LO..HI)\n"
+           "  -m, --method ID        one of the problem's methods (default: its first;\n"
+           "                         accurate or book for most)\n"
+           "  -o, --out DIR          write DIR/ID-vN.csv (every series), the summary,\n"
+           "                         the values and the figures there\n"
            "  -f, --format FMT       figure format: png (default), svg, pdf\n"
            "  -t, --table FILE       a table input (CSV with a header), for the problems\n"
            "                         that take one (entry2d: a roll program t [s], roll [deg])\n"
            "  -j, --json             print one JSON object instead of the summary\n"
+           "  -S, --series           with --json: every series and the iteration history\n"
            "  -h, --help             display this help and exit\n"), stdout);
     return 1;
-}
-
-static int parse_method(const char *s, tl_method *m)
-{
-    if (strcmp(s, "accurate") == 0)
-        *m = TL_METHOD_ACCURATE;
-    else if (strcmp(s, "book") == 0)
-        *m = TL_METHOD_BOOK;
-    else
-        return cli_fail(-1, "--method \"%s\": allowed book, accurate", s);
-    return 0;
 }
 
 static int parse_run_args(int argc, char **argv, run_args *a)
@@ -57,7 +52,8 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         {"variant", required_argument, NULL, 'v'}, {"set", required_argument, NULL, 's'},
         {"method", required_argument, NULL, 'm'},  {"out", required_argument, NULL, 'o'},
         {"format", required_argument, NULL, 'f'},  {"json", no_argument, NULL, 'j'},
-        {"table", required_argument, NULL, 't'},
+        {"table", required_argument, NULL, 't'},   {"task", required_argument, NULL, 'k'},
+        {"series", no_argument, NULL, 'S'},
         {"help", no_argument, NULL, 'h'},          {NULL, 0, NULL, 0},
     };
     memset(a, 0, sizeof *a);
@@ -65,7 +61,7 @@ static int parse_run_args(int argc, char **argv, run_args *a)
     a->format = "png";
     int c;
     optind = 1;
-    while ((c = getopt_long(argc, argv, "v:s:m:o:f:t:jh", opts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "v:s:m:o:f:t:k:jSh", opts, NULL)) != -1) {
         switch (c) {
         case 'v':
             if ((a->variant = cli_variant_number(optarg)) < 0)
@@ -76,20 +72,23 @@ static int parse_run_args(int argc, char **argv, run_args *a)
                 return cli_fail(-1, "--set: at most %d edits", MAX_SETS);
             a->sets[a->nsets++] = optarg;
             break;
-        case 'm':
-            if (parse_method(optarg, &a->method) != 0)
-                return -1;
-            break;
+        case 'm': a->method = optarg; break;
+        case 'k': a->task = optarg; break;
         case 'o': a->out = optarg; break;
         case 'f': a->format = optarg; break;
         case 't': a->table = optarg; break;
         case 'j': a->json = 1; break;
+        case 'S': a->series = 1; break;
         case 'h': return run_help();
         default: cli_usage_error("run"); return -1;
         }
     }
     if (strcmp(a->format, "png") && strcmp(a->format, "svg") && strcmp(a->format, "pdf"))
         return cli_fail(-1, "--format \"%s\": allowed png, svg, pdf", a->format);
+    if (a->task && a->variant >= 0)
+        return cli_fail(-1, "run: --task and --variant cannot be used together");
+    if (a->series && !a->json)
+        return cli_fail(-1, "run: --series goes with --json");
     if (argc - optind != 1) {
         cli_fail(-1, "run: expected one problem ID");
         cli_usage_error("run");
@@ -101,7 +100,9 @@ static int parse_run_args(int argc, char **argv, run_args *a)
 
 static void print_value(FILE *f, const tl_summary_item *it, int json)
 {
-    if (it->kind == TL_VAL_NUMBER)
+    if (!it->set)
+        json ? (void)fputs("null", f) : (void)fputs(_("not computed"), f);
+    else if (it->kind == TL_VAL_NUMBER)
         json ? json_num(f, it->value / it->scale) : (void)fprintf(f, "%.10g", it->value / it->scale);
     else if (it->kind == TL_VAL_BOOL)
         fputs(it->value != 0.0 ? (json ? "true" : _("yes")) : (json ? "false" : _("no")), f);
@@ -109,48 +110,125 @@ static void print_value(FILE *f, const tl_summary_item *it, int json)
         json ? json_str(f, it->text) : (void)fputs(it->text ? _(it->text) : "", f);
 }
 
-static void print_text(const tl_problem *p, long n, const tl_result *res,
-                       const tl_export_list *files)
+/* What a run was made with: the problem, where its values came from, the
+ * method. */
+typedef struct run_ctx {
+    const tl_problem *p;
+    tl_app_origin origin;
+    const double *shown;
+    int series;
+} run_ctx;
+
+static void print_text(const run_ctx *rc, const tl_result *res, const tl_export_list *files)
 {
-    if (n)
-        printf(_("%s, variant %ld: %s\n"), p->id, n, tl_app_problem_title(p));
+    const tl_problem *p = rc->p;
+    const tl_app_origin *o = &rc->origin;
+    if (o->task)
+        printf(_("%s, task %s: %s\n"), p->id, o->task->id, _(o->task->title));
+    else if (o->variant)
+        printf(_("%s, variant %zu: %s\n"), p->id, o->variant, tl_app_problem_title(p));
     else
         printf(_("%s, default values: %s\n"), p->id, tl_app_problem_title(p));
     if (res->status != TL_OK)
         return;
-    if (res->method)
-        printf(_("method: %s\n"), _(res->method));
+    size_t nm;
+    const tl_method_def *m = tl_problem_methods(p, &nm);
+    printf(_("method: %s, %s\n"), m[o->method].id, _(m[o->method].label));
     for (size_t i = 0; i < res->nsummary; i++) {
         const tl_summary_item *it = &res->summary[i];
+        int unit = it->set && it->kind == TL_VAL_NUMBER && it->unit[0];
         fputs("  ", stdout);
         cli_print_padded(_(it->label), 44);
         fputc(' ', stdout);
         print_value(stdout, it, 0);
-        printf("%s%s\n", it->kind == TL_VAL_NUMBER && it->unit[0] ? " " : "",
-               it->kind == TL_VAL_NUMBER ? _(it->unit) : "");
+        printf("%s%s\n", unit ? " " : "", unit ? _(it->unit) : "");
     }
     for (size_t i = 0; i < files->count; i++)
         printf(_("wrote %s\n"), files->paths[i]);
 }
 
-static void print_json(const tl_problem *p, long n, const double *shown,
-                       const tl_result *res, const tl_export_list *files)
+/* {"name": ..., "label": ..., "columns": [{"name", "unit"}], "rows": [[...]]}
+ * in shown units. */
+static void print_series_json(const tl_series *s, const char *label)
 {
-    printf("{\"problem\": ");
-    json_str(stdout, p->id);
-    printf(", \"variant\": ");
-    n ? printf("%ld", n) : printf("null");
+    printf("{\"name\": ");
+    json_str(stdout, s->name);
+    printf(", \"label\": ");
+    label ? json_str(stdout, label) : (void)fputs("null", stdout);
+    printf(", \"columns\": [");
+    for (size_t c = 0; c < s->ncols; c++) {
+        printf("%s{\"name\": ", c ? ", " : "");
+        json_str(stdout, s->cols[c].name);
+        printf(", \"unit\": ");
+        json_str(stdout, s->cols[c].unit);
+        printf("}");
+    }
+    printf("], \"rows\": [");
+    for (size_t r = 0; r < s->nrows; r++) {
+        printf("%s[", r ? ", " : "");
+        for (size_t c = 0; c < s->ncols; c++) {
+            if (c)
+                fputs(", ", stdout);
+            json_num(stdout, tl_series_shown(s, r, c));
+        }
+        fputc(']', stdout);
+    }
+    printf("]}");
+}
+
+static const char *series_label(const tl_problem *p, const tl_series *s)
+{
+    for (size_t k = 0; k < p->nseries; k++)
+        if (strcmp(p->series[k].name, s->name) == 0)
+            return p->series[k].label;
+    return NULL;
+}
+
+static void print_all_series_json(const tl_problem *p, const tl_result *res)
+{
+    printf(", \"series\": [");
+    for (size_t i = 0; i < res->nseries; i++) {
+        if (i)
+            fputs(", ", stdout);
+        print_series_json(res->series[i], series_label(p, res->series[i]));
+    }
+    printf("], \"history\": ");
+    res->history ? print_series_json(res->history, NULL) : (void)fputs("null", stdout);
+}
+
+static void print_inputs_json(const tl_problem *p, const double *shown)
+{
+    int first = 1;
     printf(", \"inputs\": {");
     for (size_t k = 0; k < p->nparams; k++) {
-        printf("%s", k ? ", " : "");
+        if (p->params[k].kind == TL_PK_INTERVAL_END)
+            continue; /* the interval's [lo, hi] holds it */
+        printf("%s", first ? "" : ", ");
+        first = 0;
         json_key(stdout, p->params[k].name);
         printf("{\"value\": ");
-        json_num(stdout, shown[k]);
+        cli_json_value(stdout, p, shown, k);
         printf(", \"unit\": ");
         json_str(stdout, p->params[k].unit);
         printf("}");
     }
-    printf("}, \"results\": {");
+    printf("}");
+}
+
+static void print_json(const run_ctx *rc, const tl_result *res, const tl_export_list *files)
+{
+    const tl_problem *p = rc->p;
+    const tl_app_origin *o = &rc->origin;
+    size_t nm;
+    const tl_method_def *m = tl_problem_methods(p, &nm);
+    printf("{\"problem\": ");
+    json_str(stdout, p->id);
+    printf(", \"variant\": ");
+    o->variant ? printf("%zu", o->variant) : printf("null");
+    printf(", \"task\": ");
+    o->task ? json_str(stdout, o->task->id) : (void)printf("null");
+    print_inputs_json(p, rc->shown);
+    printf(", \"edited\": %s, \"results\": {", o->edited ? "true" : "false");
     for (size_t i = 0; i < res->nsummary; i++) {
         const tl_summary_item *it = &res->summary[i];
         printf("%s", i ? ", " : "");
@@ -166,7 +244,11 @@ static void print_json(const tl_problem *p, long n, const double *shown,
     printf(", \"message\": ");
     json_str(stdout, res->message);
     printf(", \"method\": ");
-    json_str(stdout, res->method);
+    json_str(stdout, m[o->method].id);
+    printf(", \"method_label\": ");
+    json_str(stdout, m[o->method].label);
+    if (rc->series)
+        print_all_series_json(p, res);
     printf(", \"files\": [");
     for (size_t i = 0; i < files->count; i++) {
         printf("%s", i ? ", " : "");
@@ -175,21 +257,42 @@ static void print_json(const tl_problem *p, long n, const double *shown,
     printf("]}\n");
 }
 
-/* Values from the variant (or defaults), then the edits in order. */
-static int build_values(const tl_problem *p, run_args *a, double *shown)
+/* Values from the task or the variant (or defaults), then the edits in
+ * order; fills the origin (edited only when the edits change a value). */
+static int build_values(const tl_problem *p, run_args *a, tl_app_origin *o, double *shown)
 {
     tl_variants v;
     if (cli_variants(p, &v) != 0)
         return -1;
-    if (a->variant < 0)
-        a->variant = v.count ? 1 : 0;
     tl_error err;
-    tl_status st = tl_app_values(p, &v, (size_t)a->variant, shown, &err);
-    tl_variants_free(&v);
+    tl_status st;
+    if (a->task) {
+        a->variant = 0;
+        st = tl_app_preset_values(p, o->task, shown, &err);
+    } else {
+        if (a->variant < 0)
+            a->variant = v.count ? 1 : 0;
+        st = tl_app_values(p, &v, (size_t)a->variant, shown, &err);
+    }
+    o->variant = (size_t)a->variant;
     for (size_t i = 0; st == TL_OK && i < a->nsets; i++)
         st = tl_app_set(p, shown, a->sets[i], &err);
+    if (st == TL_OK)
+        o->edited = tl_app_is_edited(p, &v, o, shown);
+    tl_variants_free(&v);
     if (st != TL_OK)
         return cli_fail_error(-1, &err);
+    return 0;
+}
+
+/* The method: --method, else the task's, else the problem's first. */
+static int pick_method(const tl_problem *p, const run_args *a, tl_app_origin *o)
+{
+    o->method = 0;
+    if (a->method)
+        return cli_method(p, a->method, &o->method);
+    if (o->task && o->task->method)
+        return cli_method(p, o->task->method, &o->method);
     return 0;
 }
 
@@ -200,41 +303,52 @@ static int exit_status(tl_status st)
     return st == TL_EINVAL ? EXIT_USAGE : EXIT_COMPUTE;
 }
 
+/* Checks the arguments against the problem and fills the run's context;
+ * nonzero (a message printed) on a usage error. */
+static int prepare(run_args *a, run_ctx *rc, double *shown, tl_table *table)
+{
+    const tl_problem *p = rc->p;
+    if (a->task && !(rc->origin.task = cli_task(p, a->task)))
+        return -1;
+    if (pick_method(p, a, &rc->origin) != 0 || build_values(p, a, &rc->origin, shown) != 0)
+        return -1;
+    rc->origin.with_table = a->table != NULL;
+    if (a->table) {
+        tl_error err;
+        if (tl_app_table_load(p, a->table, table, &err) != TL_OK)
+            return cli_fail_error(-1, &err);
+    }
+    return 0;
+}
+
 int cmd_run(int argc, char **argv)
 {
     run_args a;
     int r = parse_run_args(argc, argv, &a);
     if (r)
         return r > 0 ? EXIT_OK : EXIT_USAGE;
-    const tl_problem *p = cli_problem(a.id);
     double shown[TL_MAX_PARAMS];
-    if (!p || build_values(p, &a, shown) != 0)
-        return EXIT_USAGE;
+    run_ctx rc = {cli_problem(a.id), {0}, shown, a.series};
     tl_table table = {0};
-    tl_run_opts opts = {.method = a.method};
-    if (a.table) {
-        tl_error err;
-        if (tl_app_table_load(p, a.table, &table, &err) != TL_OK)
-            return cli_fail_error(EXIT_USAGE, &err);
-        opts.table = &table;
-    }
+    if (!rc.p || prepare(&a, &rc, shown, &table) != 0)
+        return EXIT_USAGE;
+    const tl_problem *p = rc.p;
+    tl_run_opts opts = {.method = rc.origin.method, .table = a.table ? &table : NULL};
     tl_result res;
     tl_result_init(&res);
     tl_status st = tl_problem_run(p, shown, &opts, &res);
     tl_export_list files = {0};
     if (st == TL_OK && a.out) {
         tl_error err;
-        tl_app_origin origin = {.variant = (size_t)a.variant, .method = a.method,
-                                .edited = a.nsets > 0, .with_table = a.table != NULL};
-        st = tl_app_export(p, &res, &origin, shown, a.table ? &table : NULL, a.out,
+        st = tl_app_export(p, &res, &rc.origin, shown, a.table ? &table : NULL, a.out,
                            a.format, &files, &err);
         if (st != TL_OK)
             tl_result_fail_error(&res, &err);
     }
     if (a.json)
-        print_json(p, a.variant, shown, &res, &files);
+        print_json(&rc, &res, &files);
     else
-        print_text(p, a.variant, &res, &files);
+        print_text(&rc, &res, &files);
     if (st != TL_OK) {
         char said[TL_MSG_MAX];
         cli_fail(0, "%s", tl_app_say_result(&res, said, sizeof said));

@@ -18,10 +18,12 @@ static int cmd_help(int argc, char **argv);
 static const cli_cmd commands[] = {
     {"list", "[--json]", N_("list the problems (lab works and computer tasks)"), cmd_list},
     {"variants", "ID [--json]", N_("list the variants of a problem"), cmd_variants},
-    {"show", "ID [--variant N] [--json]", N_("show a problem's parameters with values and units"),
-     cmd_show},
-    {"run", "ID [--variant N] [--set NAME=VALUE]... [--method book|accurate] [--out DIR] "
-            "[--format png|svg|pdf] [--table FILE] [--json]",
+    {"tasks", "[ID] [--json]", N_("list the book's computer tasks (of one problem: with statements)"),
+     cmd_tasks},
+    {"show", "ID [--variant N | --task T] [--json]",
+     N_("show a problem's parameters with values, units and kinds"), cmd_show},
+    {"run", "ID [--variant N | --task T] [--set NAME=VALUE]... [--method ID] [--out DIR] "
+            "[--format png|svg|pdf] [--table FILE] [--json [--series]]",
      N_("run a problem; print the summary; write CSV and figures with --out"), cmd_run},
     {"help", "", N_("show this help"), cmd_help},
 };

@@ -1,6 +1,7 @@
 #include "io/variants.h"
 
 #include "io/csv.h"
+#include "io/values.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -42,6 +43,7 @@ static char *next_line(char *buf, size_t len, size_t *pos)
 typedef struct header_map {
     int col_of_param[TL_MAX_PARAMS]; /* -1: no column, use the default */
     size_t ncols;
+    int sweep_col; /* the "sweep" column when no parameter reads it, or -1 */
 } header_map;
 
 static tl_status map_header(char *line, const char *fname, const tl_problem *p,
@@ -58,6 +60,10 @@ static tl_status map_header(char *line, const char *fname, const tl_problem *p,
                             "%s:1: %s: the first column must be \"variant\"",
                             fname, h.f[0][0] ? h.f[0] : "(empty)");
     hm->ncols = h.n;
+    hm->sweep_col = -1;
+    for (size_t i = 1; i < h.n; i++)
+        if (strcmp(h.f[i], "sweep") == 0)
+            hm->sweep_col = (int)i;
     for (size_t k = 0; k < p->nparams; k++) {
         const char *want = p->params[k].column;
         hm->col_of_param[k] = -1;
@@ -75,6 +81,61 @@ static tl_status map_header(char *line, const char *fname, const tl_problem *p,
                                 "%s:1: %s: missing column (parameter %s)", fname,
                                 want, p->params[k].name);
     }
+    int intervals = 0;
+    for (size_t k = 0; k < p->nparams; k++) {
+        intervals |= p->params[k].kind == TL_PK_INTERVAL;
+        if (hm->col_of_param[k] >= 0 && hm->col_of_param[k] == hm->sweep_col)
+            hm->sweep_col = -1;
+    }
+    if (!intervals)
+        hm->sweep_col = -1;
+    return TL_OK;
+}
+
+/* One cell of parameter k, by its kind: a number as always (its own
+ * message), a choice's option, a switch, an interval "lo..hi". */
+static tl_status parse_cell(const char *cell, size_t lineno, const char *fname,
+                            const tl_problem *p, size_t k, double *vals, tl_error *err)
+{
+    const tl_param_def *d = &p->params[k];
+    tl_param_kind kind = tl_param_kind_of(d);
+    tl_error e;
+    if (kind == TL_PK_NUMBER || kind == TL_PK_WHOLE) {
+        if (strchr(cell, ',') || tl_parse_number(cell, &vals[k]) != TL_OK)
+            return tl_error_set(err, TL_EINVAL, "%s:%zu: %s: \"%s\" is not a number",
+                                fname, lineno, d->column, cell);
+        if (tl_param_check(d, vals[k], &e) == TL_OK)
+            return TL_OK;
+    } else if (tl_value_parse(p->params, p->nparams, k, cell, vals, &e) == TL_OK) {
+        return TL_OK;
+    }
+    return tl_error_set(err, TL_EINVAL, "%s:%zu: %s: %s", fname, lineno, d->column, e.msg);
+}
+
+/* The optional "sweep" column (share/variants/transfer.csv) names the
+ * column of the interval that the variant sweeps: it must be one of the
+ * problem's intervals, and the row's other intervals must be single
+ * values. A problem that has a parameter of its own in that column reads
+ * it as that parameter instead; one without intervals ignores it. */
+static tl_status check_sweep(const char *cell, size_t lineno, const char *fname,
+                             const tl_problem *p, const double *vals, tl_error *err)
+{
+    if (!cell[0])
+        return TL_OK;
+    int named = -1;
+    for (size_t k = 0; k < p->nparams; k++)
+        if (p->params[k].kind == TL_PK_INTERVAL && p->params[k].column &&
+            strcmp(p->params[k].column, cell) == 0)
+            named = (int)k;
+    if (named < 0)
+        return tl_error_set(err, TL_EINVAL,
+                            "%s:%zu: sweep: \"%s\" is not the column of an interval",
+                            fname, lineno, cell);
+    for (size_t k = 0; k + 1 < p->nparams; k++)
+        if (p->params[k].kind == TL_PK_INTERVAL && (int)k != named && vals[k] != vals[k + 1])
+            return tl_error_set(err, TL_EINVAL,
+                                "%s:%zu: sweep: the variant sweeps %s, but %s is an interval too",
+                                fname, lineno, cell, p->params[k].column);
     return TL_OK;
 }
 
@@ -91,21 +152,20 @@ static tl_status parse_row(char *line, size_t lineno, size_t expect_variant,
         return tl_error_set(err, TL_EINVAL,
                             "%s:%zu: variant: \"%s\" should be %zu (variants are numbered in order)",
                             fname, lineno, tl_csv_trim(r.f[0]), expect_variant);
+    /* the defaults first: an interval's cell writes its end entry too */
+    for (size_t k = 0; k < p->nparams; k++)
+        vals[k] = p->params[k].def;
     for (size_t k = 0; k < p->nparams; k++) {
-        const tl_param_def *d = &p->params[k];
-        vals[k] = d->def;
         if (hm->col_of_param[k] < 0)
             continue;
-        const char *cell = tl_csv_trim(r.f[hm->col_of_param[k]]);
-        if (strchr(cell, ',') || tl_parse_number(cell, &vals[k]) != TL_OK)
-            return tl_error_set(err, TL_EINVAL, "%s:%zu: %s: \"%s\" is not a number",
-                                fname, lineno, d->column, cell);
-        tl_error e;
-        if (tl_param_check(d, vals[k], &e) != TL_OK)
-            return tl_error_set(err, TL_EINVAL, "%s:%zu: %s: %s", fname, lineno,
-                                d->column, e.msg);
+        tl_status st = parse_cell(tl_csv_trim(r.f[hm->col_of_param[k]]), lineno, fname, p, k,
+                                  vals, err);
+        if (st != TL_OK)
+            return st;
     }
-    return TL_OK;
+    if (hm->sweep_col < 0)
+        return TL_OK;
+    return check_sweep(tl_csv_trim(r.f[hm->sweep_col]), lineno, fname, p, vals, err);
 }
 
 static int blank(const char *s)

@@ -3,7 +3,9 @@
  * The file is UTF-8 CSV with a header line; the first column is
  * "variant" (1, 2, ... in order); every schema parameter with a `column`
  * must have that column; extra columns (notes, provenance) are allowed
- * and ignored. Every value is checked against the schema's range. Errors
+ * and ignored, except "sweep" (see check_sweep in variants.c). Cells are
+ * read by the parameter's kind (io/values.h: an option name, on/off,
+ * "lo..hi"). Every value is checked against the schema's range. Errors
  * read "file:line: column: what is wrong".
  */
 #ifndef TL_VARIANTS_H

@@ -1,0 +1,453 @@
+/* trajlab: the export of a run into a directory: every series, the
+ * summary, the iteration history, the values the run was made from, and
+ * the figures. File names come from the run's origin (tl_app_basename),
+ * so that no run replaces the files of another; <base>-params.csv records
+ * the values, so that an export can tell the files it would replace that
+ * were made from other values (tl_app_export_conflicts). */
+#include <config.h>
+
+#include "app/app.h"
+
+#include <errno.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "io/atomic.h"
+#include "render/render.h"
+
+/* The parts of an export besides the figures, in the order written. */
+typedef enum part_kind { PART_SERIES, PART_SUMMARY, PART_HISTORY, PART_PARAMS } part_kind;
+
+typedef struct export_part {
+    part_kind kind;
+    const tl_series *series; /* PART_SERIES, PART_HISTORY */
+    char path[4096];
+} export_part;
+
+#define MAX_PARTS (TL_MAX_SERIES + 3)
+
+typedef struct export_plan {
+    size_t nparts;
+    export_part parts[MAX_PARTS];
+} export_plan;
+
+static void add_part(export_plan *pl, part_kind k, const tl_series *s, const char *dir,
+                     const char *base, const char *suffix)
+{
+    export_part *e = &pl->parts[pl->nparts++];
+    e->kind = k;
+    e->series = s;
+    snprintf(e->path, sizeof e->path, "%s/%s%s%s.csv", dir, base, suffix[0] ? "-" : "",
+             suffix);
+}
+
+/* <base>.csv for series[0], <base>-<name>.csv for the others, then
+ * -summary, -history (when the run has one) and -params. */
+static void plan_export(const tl_result *res, const char *dir, const char *base,
+                        export_plan *pl)
+{
+    pl->nparts = 0;
+    for (size_t i = 0; i < res->nseries && i < TL_MAX_SERIES; i++)
+        add_part(pl, PART_SERIES, res->series[i], dir, base, i ? res->series[i]->name : "");
+    add_part(pl, PART_SUMMARY, NULL, dir, base, "summary");
+    if (res->history)
+        add_part(pl, PART_HISTORY, res->history, dir, base, "history");
+    add_part(pl, PART_PARAMS, NULL, dir, base, "params");
+}
+
+/* ---- CSV text ------------------------------------------------------------ */
+
+/* A growing text; a failed allocation makes it stick as failed. */
+typedef struct text_buf {
+    char *s;
+    size_t len, cap;
+    int failed;
+} text_buf;
+
+static void tb_printf(text_buf *b, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+static void tb_printf(text_buf *b, const char *fmt, ...)
+{
+    if (b->failed)
+        return;
+    for (;;) {
+        va_list ap;
+        va_start(ap, fmt);
+        int n = vsnprintf(b->s ? b->s + b->len : NULL, b->s ? b->cap - b->len : 0, fmt, ap);
+        va_end(ap);
+        if (n < 0) {
+            b->failed = 1;
+            return;
+        }
+        if (b->s && b->len + (size_t)n < b->cap) {
+            b->len += (size_t)n;
+            return;
+        }
+        size_t cap = b->cap ? b->cap : 1024;
+        while (cap <= b->len + (size_t)n)
+            cap *= 2;
+        char *g = realloc(b->s, cap);
+        if (!g) {
+            b->failed = 1;
+            return;
+        }
+        b->s = g;
+        b->cap = cap;
+    }
+}
+
+/* One CSV field: quoted (with doubled quotes) when it holds a comma, a
+ * quote or a line break, as spreadsheets read it. */
+static void tb_field(text_buf *b, const char *s, int first)
+{
+    if (!first)
+        tb_printf(b, ",");
+    if (!s)
+        return;
+    if (!strpbrk(s, ",\"\r\n")) {
+        tb_printf(b, "%s", s);
+        return;
+    }
+    tb_printf(b, "\"");
+    for (const char *c = s; *c; c++)
+        tb_printf(b, *c == '"' ? "\"\"" : "%c", *c);
+    tb_printf(b, "\"");
+}
+
+static void series_text(const tl_series *s, text_buf *b)
+{
+    for (size_t c = 0; c < s->ncols; c++) {
+        const tl_column *col = &s->cols[c];
+        tb_printf(b, "%s%s", c ? "," : "", col->name);
+        if (col->unit && col->unit[0])
+            tb_printf(b, " [%s]", col->unit);
+    }
+    tb_printf(b, "\n");
+    for (size_t r = 0; r < s->nrows; r++) {
+        for (size_t c = 0; c < s->ncols; c++)
+            tb_printf(b, "%s%.10g", c ? "," : "", tl_series_shown(s, r, c));
+        tb_printf(b, "\n");
+    }
+}
+
+/* name,label,value,unit: the value in the shown unit, a yes/no as 1/0, a
+ * text as itself; empty for an output the run did not compute. */
+static void summary_text(const tl_result *res, text_buf *b)
+{
+    tb_printf(b, "name,label,value,unit\n");
+    for (size_t i = 0; i < res->nsummary; i++) {
+        const tl_summary_item *it = &res->summary[i];
+        char value[64] = "";
+        const char *v = value;
+        if (it->set && it->kind == TL_VAL_NUMBER)
+            snprintf(value, sizeof value, "%.10g",
+                     it->value / (it->scale != 0.0 ? it->scale : 1.0));
+        else if (it->set && it->kind == TL_VAL_BOOL)
+            snprintf(value, sizeof value, "%d", it->value != 0.0);
+        else if (it->set)
+            v = it->text ? it->text : "";
+        tb_field(b, it->name, 1);
+        tb_field(b, it->label, 0);
+        tb_field(b, v, 0);
+        tb_field(b, it->kind == TL_VAL_NUMBER ? it->unit : "", 0);
+        tb_printf(b, "\n");
+    }
+}
+
+/* FNV-1a over the table's values as the file gave them (shown units,
+ * "%.10g"): a short, stable name for the table a run was made with. */
+static uint64_t table_digest(const tl_problem *p, const tl_table *t)
+{
+    uint64_t h = 1469598103934665603u;
+    for (size_t r = 0; r < t->nrows; r++)
+        for (size_t c = 0; c < t->ncols && c < p->ntable_cols; c++) {
+            char v[40];
+            snprintf(v, sizeof v, "%.10g;", t->data[r * t->ncols + c] / p->table_cols[c].scale);
+            for (const char *s = v; *s; s++)
+                h = (h ^ (unsigned char)*s) * 1099511628211u;
+        }
+    return h;
+}
+
+/* name,value,unit: every parameter as the edges read it back (an
+ * interval as lo..hi on its own line, its end entry with it), then the
+ * method, the task and the table's digest under "trajlab:" names that no
+ * parameter can have. */
+static void params_text(const tl_problem *p, const tl_app_origin *o, const double *shown,
+                        const tl_table *table, text_buf *b)
+{
+    size_t nm;
+    const tl_method_def *m = tl_problem_methods(p, &nm);
+    tb_printf(b, "name,value,unit\n");
+    for (size_t k = 0; k < p->nparams; k++) {
+        char v[128];
+        if (p->params[k].kind == TL_PK_INTERVAL_END)
+            continue;
+        tb_field(b, p->params[k].name, 1);
+        tb_field(b, tl_app_value_text(p, shown, k, v, sizeof v), 0);
+        tb_field(b, p->params[k].unit, 0);
+        tb_printf(b, "\n");
+    }
+    tb_printf(b, "trajlab:method,%s,\n", o->method < nm ? m[o->method].id : "");
+    tb_printf(b, "trajlab:task,%s,\n", o->task ? o->task->id : "");
+    if (table && p->table_cols)
+        tb_printf(b, "trajlab:table,%016llx,\n", (unsigned long long)table_digest(p, table));
+}
+
+static tl_status write_text(const char *path, const text_buf *b, tl_error *err)
+{
+    if (b->failed)
+        return tl_error_set(err, TL_ENOMEM, "%s: out of memory", path);
+    tl_atomic a;
+    if (tl_atomic_open(&a, path) != 0)
+        return tl_error_set(err, TL_EINFEASIBLE, "%s: %s", path, strerror(errno));
+    if (b->len)
+        fwrite(b->s, 1, b->len, a.fp);
+    if (tl_atomic_commit(&a) != 0)
+        return tl_error_set(err, TL_EINFEASIBLE, "%s: %s", path, strerror(errno));
+    return TL_OK;
+}
+
+tl_status tl_write_series_csv(const tl_series *s, const char *path, tl_error *err)
+{
+    text_buf b = {0};
+    series_text(s, &b);
+    tl_status st = write_text(path, &b, err);
+    free(b.s);
+    return st;
+}
+
+/* ---- figures ------------------------------------------------------------- */
+
+/* PNG metadata: problem, variant or task, method, every parameter, the
+ * version, and the table input when there was one. */
+typedef struct meta_buf {
+    tl_meta items[7];
+    size_t count;
+    char variant[32];
+    char params[2048];
+    char table[8192];
+} meta_buf;
+
+/* "t [s], roll [deg]: 0 0; 120 60; ..." in shown units; a table too long
+ * for the buffer ends with its row count instead of its last rows. */
+static void table_meta(const tl_problem *p, const tl_table *t, char *buf, size_t len)
+{
+    char tail[64];
+    snprintf(tail, sizeof tail, " ... (%zu rows in all)", t->nrows);
+    size_t room = len - strlen(tail) - 1, used = 0;
+    buf[0] = '\0';
+    for (size_t c = 0; c < p->ntable_cols; c++) {
+        const tl_column *col = &p->table_cols[c];
+        char head[128];
+        snprintf(head, sizeof head, "%s%s%s%s%s", c ? ", " : "", col->name,
+                 col->unit[0] ? " [" : "", col->unit, col->unit[0] ? "]" : "");
+        if (used + strlen(head) < room)
+            used += (size_t)snprintf(buf + used, len - used, "%s", head);
+    }
+    for (size_t r = 0; r < t->nrows; r++) {
+        char row[256];
+        size_t w = (size_t)snprintf(row, sizeof row, "%s", r ? ";" : ":");
+        for (size_t c = 0; c < t->ncols && c < p->ntable_cols && w < sizeof row; c++)
+            w += (size_t)snprintf(row + w, sizeof row - w, " %.10g",
+                                  t->data[r * t->ncols + c] / p->table_cols[c].scale);
+        if (w >= sizeof row || used + w >= room) {
+            snprintf(buf + used, len - used, "%s", tail);
+            return;
+        }
+        used += (size_t)snprintf(buf + used, len - used, "%s", row);
+    }
+}
+
+static void build_meta(const tl_problem *p, const tl_app_origin *o, const double *shown,
+                       const tl_table *table, meta_buf *m)
+{
+    size_t used = 0, nm;
+    const tl_method_def *methods = tl_problem_methods(p, &nm);
+    m->params[0] = '\0';
+    for (size_t i = 0; i < p->nparams && used < sizeof m->params; i++) {
+        const tl_param_def *d = &p->params[i];
+        char v[128];
+        if (d->kind == TL_PK_INTERVAL_END)
+            continue;
+        int w = snprintf(m->params + used, sizeof m->params - used, "%s%s=%s%s%s",
+                         used ? "; " : "", d->name, tl_app_value_text(p, shown, i, v, sizeof v),
+                         d->unit[0] ? " " : "", d->unit);
+        if (w > 0)
+            used += (size_t)w;
+    }
+    snprintf(m->variant, sizeof m->variant, "%zu", o->variant);
+    m->count = 0;
+    m->items[m->count++] = (tl_meta){"Software", PACKAGE_STRING};
+    m->items[m->count++] = (tl_meta){"trajlab:problem", p->id};
+    if (o->task)
+        m->items[m->count++] = (tl_meta){"trajlab:task", o->task->id};
+    else
+        m->items[m->count++] = (tl_meta){"trajlab:variant", o->variant ? m->variant : "custom"};
+    m->items[m->count++] =
+        (tl_meta){"trajlab:method", o->method < nm ? methods[o->method].id : ""};
+    m->items[m->count++] = (tl_meta){"trajlab:parameters", m->params};
+    if (o->edited)
+        m->items[m->count++] = (tl_meta){"trajlab:edited", "yes"};
+    if (table && p->table_cols) {
+        table_meta(p, table, m->table, sizeof m->table);
+        m->items[m->count++] = (tl_meta){"trajlab:table", m->table};
+    }
+}
+
+static void figure_path(const char *dir, const char *base, const tl_figure_def *f,
+                        const char *ext, char *path, size_t len)
+{
+    snprintf(path, len, "%s/%s-%s.%s", dir, base, f->id, ext);
+}
+
+static tl_status export_figures(const tl_problem *p, const tl_result *res,
+                                const tl_app_origin *o, const double *shown,
+                                const tl_table *table, const char *dir, const char *base,
+                                const char *format, tl_export_list *out, tl_error *err)
+{
+    tl_render_opts ro;
+    tl_render_opts_default(&ro);
+    if (tl_format_parse(format, &ro.format, err) != TL_OK)
+        return TL_EINVAL;
+    /* the language of the words the renderer adds: the interface's (the
+     * catalogue's marker reads "ru" under a Russian LC_MESSAGES, too) */
+    const char *language = getenv("LANGUAGE");
+    if ((language && strncmp(language, "ru", 2) == 0) || tl_app_lang_ru())
+        ro.lang = "ru";
+    /* the words of the figure (titles, labels, units): the catalogue's */
+    ro.translate = tl_app_tr;
+    meta_buf meta;
+    build_meta(p, o, shown, table, &meta);
+    ro.meta = meta.items;
+    ro.nmeta = meta.count;
+    tl_polylines coast = {0};
+    int have_coast = 0;
+    tl_status st = TL_OK;
+    for (size_t f = 0; f < p->nfigures && st == TL_OK; f++) {
+        if (p->figures[f].kind == TL_FIG_MAP && !have_coast) {
+            char cpath[4096];
+            snprintf(cpath, sizeof cpath, "%s/maps/ne_110m_land_outlines.txt", tl_datadir());
+            if ((st = tl_polylines_load(cpath, &coast, err)) != TL_OK)
+                break;
+            have_coast = 1;
+            ro.coast = &coast;
+        }
+        if (out->count == TL_EXPORT_MAX) {
+            st = tl_error_set(err, TL_EINFEASIBLE, "%s: more files than an export holds", p->id);
+            break;
+        }
+        char *path = out->paths[out->count];
+        figure_path(dir, base, &p->figures[f], tl_format_ext(ro.format), path,
+                    sizeof out->paths[0]);
+        if ((st = tl_render_file(&p->figures[f], res, &ro, path, err)) == TL_OK)
+            out->count++;
+    }
+    if (have_coast)
+        tl_polylines_free(&coast);
+    return st;
+}
+
+/* ---- the export and its conflicts ---------------------------------------- */
+
+static void part_text(const tl_problem *p, const tl_result *res, const tl_app_origin *o,
+                      const double *shown, const tl_table *table, const export_part *e,
+                      text_buf *b)
+{
+    switch (e->kind) {
+    case PART_SERIES:
+    case PART_HISTORY: series_text(e->series, b); break;
+    case PART_SUMMARY: summary_text(res, b); break;
+    case PART_PARAMS: params_text(p, o, shown, table, b); break;
+    }
+}
+
+tl_status tl_app_export(const tl_problem *p, const tl_result *res, const tl_app_origin *o,
+                        const double *shown, const tl_table *table, const char *dir,
+                        const char *format, tl_export_list *out, tl_error *err)
+{
+    export_plan pl;
+    out->count = 0;
+    if (tl_mkdir_p(dir) != 0)
+        return tl_error_set(err, TL_EINFEASIBLE, "%s: cannot create the directory: %s",
+                            dir, strerror(errno));
+    char base[128];
+    tl_app_basename(p, o, base, sizeof base);
+    plan_export(res, dir, base, &pl);
+    for (size_t i = 0; i < pl.nparts; i++) {
+        text_buf b = {0};
+        part_text(p, res, o, shown, table, &pl.parts[i], &b);
+        tl_status st = write_text(pl.parts[i].path, &b, err);
+        free(b.s);
+        if (st != TL_OK)
+            return st;
+        snprintf(out->paths[out->count++], sizeof out->paths[0], "%s", pl.parts[i].path);
+    }
+    return export_figures(p, res, o, shown, table, dir, base, format, out, err);
+}
+
+/* Whether the file at path holds exactly the text of b. */
+static int same_content(const char *path, const text_buf *b)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return 0;
+    int same = !b->failed;
+    char chunk[4096];
+    size_t at = 0, n;
+    while (same && (n = fread(chunk, 1, sizeof chunk, f)) > 0) {
+        same = at + n <= b->len && memcmp(b->s + at, chunk, n) == 0;
+        at += n;
+    }
+    same = same && !ferror(f) && at == b->len;
+    fclose(f);
+    return same;
+}
+
+static void add_existing(tl_export_list *out, const char *path)
+{
+    if (out->count < TL_EXPORT_MAX && access(path, F_OK) == 0)
+        snprintf(out->paths[out->count++], sizeof out->paths[0], "%s", path);
+}
+
+tl_status tl_app_export_conflicts(const tl_problem *p, const tl_result *res,
+                                  const tl_app_origin *o, const double *shown,
+                                  const tl_table *table, const char *dir,
+                                  tl_export_list *out, tl_error *err)
+{
+    export_plan pl;
+    out->count = 0;
+    char base[128];
+    tl_app_basename(p, o, base, sizeof base);
+    plan_export(res, dir, base, &pl);
+    text_buf b = {0};
+    params_text(p, o, shown, table, &b);
+    if (b.failed) {
+        free(b.s);
+        return tl_error_set(err, TL_ENOMEM, "%s: out of memory", p->id);
+    }
+    /* the params file names the values the files there were made from:
+     * the same values replace nothing that anyone would miss */
+    int same = same_content(pl.parts[pl.nparts - 1].path, &b);
+    free(b.s);
+    if (same)
+        return TL_OK;
+    for (size_t i = 0; i < pl.nparts; i++)
+        add_existing(out, pl.parts[i].path);
+    static const char *const exts[] = {"png", "svg", "pdf"};
+    for (size_t f = 0; f < p->nfigures; f++)
+        for (size_t k = 0; k < sizeof exts / sizeof exts[0]; k++) {
+            char path[4096];
+            figure_path(dir, base, &p->figures[f], exts[k], path, sizeof path);
+            add_existing(out, path);
+        }
+    return TL_OK;
+}
