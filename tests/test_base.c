@@ -3,9 +3,12 @@
 #include "check_tap.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "app/app.h"
+#include "io/variants.h"
+#include "render/render.h"
 #include "problem.h"
 
 static const tl_param_def e_def = {"e", "eccentricity", "e", "", 1.0, 0.1, 0, 1,
@@ -187,6 +190,342 @@ START_TEST(messages_are_said_again_in_another_language)
 }
 END_TEST
 
+/* ---- the edges over a fixture problem with every kind ------------------- */
+
+#define FX_DEG 0.017453292519943295
+
+static const tl_choice fx_models[] = {
+    {"flat", "flat Earth", 0}, {"central", "central field", 1}, {"j2", "with J2", 2}};
+
+/* a number, a choice, a switch, an interval (and its end), a whole number */
+static const tl_param_def fx_params[] = {
+    {"a", "length", "a", "km", 1000.0, 10, 0, 100, 0, "a_km", NULL, TL_PK_NUMBER, NULL, 0},
+    {"gmodel", "gravity model", "g", "", 1.0, 1, 0, 2, 0, "gmodel", NULL, TL_PK_CHOICE,
+     fx_models, 3},
+    {"drag", "drag", "D", "", 1.0, 0, 0, 1, 0, "drag", NULL, TL_PK_SWITCH, NULL, 0},
+    {"chi", "angle", "chi", "deg", FX_DEG, 0, -90, 90, 0, "chi_deg", NULL, TL_PK_INTERVAL, NULL,
+     0},
+    {"chi_hi", "angle, upper end", "chi", "deg", FX_DEG, 0, -90, 90, 0, NULL, NULL,
+     TL_PK_INTERVAL_END, NULL, 0},
+    {"n", "points", "n", "", 1.0, 5, 1, 100, TL_P_INTEGER, NULL, NULL, TL_PK_WHOLE, NULL, 0},
+};
+enum { FX_A, FX_GMODEL, FX_DRAG, FX_CHI, FX_CHI_HI, FX_N, FX_NPARAMS };
+
+static const tl_output_def fx_outputs[] = {
+    {"sum", "sum, in km", "km", 1000.0, TL_VAL_NUMBER},
+    {"flag", "drag on", "", 1.0, TL_VAL_BOOL},
+    {"note", "note", "", 1.0, TL_VAL_TEXT},
+    {"never", "never computed", "km", 1000.0, TL_VAL_NUMBER},
+    {"p", "parameter p", "km", 1000.0, TL_VAL_NUMBER},
+    {"e", "eccentricity", "", 1.0, TL_VAL_NUMBER},
+};
+enum { FO_SUM, FO_FLAG, FO_NOTE, FO_NEVER, FO_P, FO_E };
+
+static const tl_column fx_xy[] = {{"x", "x", "km", 1000.0}, {"y", "y", "km", 1000.0}};
+static const tl_column fx_k[] = {{"k", "index", "", 1.0}};
+static const tl_column fx_hist[] = {{"iteration", "iteration", "", 1.0},
+                                    {"f", "functional", "km", 1000.0}};
+static const tl_series_def fx_series[] = {{"main", "the main table", fx_xy, 2},
+                                          {"extra", "a second table", fx_k, 1}};
+
+/* an orbit sketch of a conic alone (no series), with a mark on an output
+ * that no run computes */
+static const tl_figure_def fx_figures[] = {
+    {.id = "orbit", .title = "orbit", .kind = TL_FIG_ORBIT, .ncurves = 1,
+     .curves = {{.conic_p = "p", .conic_e = "e"}}, .nmarks = 1,
+     .marks = {{.summary = "never", .label = "never", .y = "never"}}},
+};
+
+static const tl_preset fx_presets[] = {
+    {"9.10", "A later task", "Its statement.", "drag=on", NULL},
+    {"9.2", "A fixture task", "The statement of the task.", "gmodel=j2 chi=-10..20", "book"},
+};
+
+static tl_status fx_run(const double *si, const tl_run_opts *opts, tl_result *res)
+{
+    tl_series *s = tl_result_new_series(res, &fx_series[0]);
+    tl_series *k = tl_result_new_series(res, &fx_series[1]);
+    tl_series *h = tl_series_new("history", fx_hist, 2);
+    if (!s || !k || !h) {
+        tl_series_free(h);
+        return tl_result_fail(res, TL_ENOMEM, "out of memory");
+    }
+    res->history = h;
+    for (size_t r = 0; r < 3; r++) {
+        double xy[2] = {si[FX_A] * (double)r, -si[FX_A]}, kk = (double)r;
+        double it[2] = {(double)r, si[FX_A] / (double)(r + 1)};
+        if (tl_series_append(s, xy) != TL_OK || tl_series_append(k, &kk) != TL_OK ||
+            tl_series_append(h, it) != TL_OK)
+            return tl_result_fail(res, TL_ENOMEM, "out of memory");
+    }
+    tl_result_set(res, FO_SUM, si[FX_A] + (opts->method == TL_METHOD_BOOK ? 1000.0 : 0.0));
+    tl_result_set_bool(res, FO_FLAG, si[FX_DRAG] != 0.0);
+    tl_result_set_text(res, FO_NOTE, "a, \"b\"");
+    tl_result_set(res, FO_P, 7000e3);
+    tl_result_set(res, FO_E, 0.1);
+    return TL_OK;
+}
+
+static const tl_problem fx = {
+    .id = "fx", .chapter = 9, .section = "9.1", .kind = "task", .title = "fixture",
+    .title_ru = "fixture", .about = "a fixture of every kind", .params = fx_params,
+    .nparams = FX_NPARAMS, .run = fx_run, .figures = fx_figures, .nfigures = 1,
+    .outputs = fx_outputs, .noutputs = 6, .series = fx_series, .nseries = 2,
+    TL_METHODS_STANDARD, .presets = fx_presets, .npresets = 2,
+};
+
+static void fx_defaults(double *v)
+{
+    for (size_t i = 0; i < FX_NPARAMS; i++)
+        v[i] = fx_params[i].def;
+}
+
+/* Sets text into a copy of the defaults; on success *v has the result. */
+static tl_status fx_set(const char *text, double *v, tl_error *err)
+{
+    fx_defaults(v);
+    return tl_app_set(&fx, v, text, err);
+}
+
+static void fx_refused(const char *text, const char *want)
+{
+    double v[FX_NPARAMS], before[FX_NPARAMS];
+    tl_error err;
+    fx_defaults(before);
+    ck_assert_msg(fx_set(text, v, &err) == TL_EINVAL, "%s was taken", text);
+    ck_assert_str_eq(err.msg, want);
+    ck_assert_msg(memcmp(v, before, sizeof v) == 0, "%s changed the values", text);
+}
+
+START_TEST(fixture_is_valid)
+{
+    tl_error err;
+    ck_assert_msg(tl_problem_validate(&fx, &err) == TL_OK, "%s", err.msg);
+}
+END_TEST
+
+START_TEST(choice_by_name_or_old_number)
+{
+    double v[FX_NPARAMS];
+    tl_error err;
+    ck_assert_int_eq(fx_set("gmodel=flat", v, &err), TL_OK);
+    TL_ASSERT_NEAR(v[FX_GMODEL], 0, 0);
+    ck_assert_int_eq(fx_set("gmodel=j2", v, &err), TL_OK);
+    TL_ASSERT_NEAR(v[FX_GMODEL], 2, 0);
+    ck_assert_int_eq(fx_set("gmodel=2", v, &err), TL_OK); /* before the choice kinds */
+    TL_ASSERT_NEAR(v[FX_GMODEL], 2, 0);
+    fx_refused("gmodel=3", "gmodel = \"3\" is not one of the options: flat, central, j2");
+    fx_refused("gmodel=Flat", "gmodel = \"Flat\" is not one of the options: flat, central, j2");
+    fx_refused("gmodel=", "gmodel: enter a value: one of flat, central, j2");
+}
+END_TEST
+
+START_TEST(switch_on_off_yes_no)
+{
+    static const char *const on[] = {"drag=on", "drag=yes", "drag=1"};
+    static const char *const off[] = {"drag=off", "drag=no", "drag=0"};
+    double v[FX_NPARAMS];
+    tl_error err;
+    for (size_t i = 0; i < 3; i++) {
+        ck_assert_int_eq(fx_set(on[i], v, &err), TL_OK);
+        TL_ASSERT_NEAR(v[FX_DRAG], 1, 0);
+        v[FX_DRAG] = 1;
+        ck_assert_int_eq(tl_app_set(&fx, v, off[i], &err), TL_OK);
+        TL_ASSERT_NEAR(v[FX_DRAG], 0, 0);
+    }
+    fx_refused("drag=maybe", "drag = \"maybe\": allowed on or off (yes/no, 1/0)");
+    fx_refused("drag=2", "drag = \"2\": allowed on or off (yes/no, 1/0)");
+}
+END_TEST
+
+START_TEST(interval_both_ends_checked)
+{
+    double v[FX_NPARAMS];
+    tl_error err;
+    ck_assert_int_eq(fx_set("chi=-10..20", v, &err), TL_OK);
+    TL_ASSERT_NEAR(v[FX_CHI], -10, 0);
+    TL_ASSERT_NEAR(v[FX_CHI_HI], 20, 0);
+    ck_assert_int_eq(fx_set("chi=15", v, &err), TL_OK); /* one number: lo = hi */
+    TL_ASSERT_NEAR(v[FX_CHI], 15, 0);
+    TL_ASSERT_NEAR(v[FX_CHI_HI], 15, 0);
+    ck_assert_int_eq(fx_set("chi=5..5", v, &err), TL_OK);
+    fx_refused("chi=20..-10", "chi = 20..-10: the interval's lower end is above its upper end");
+    fx_refused("chi=-100..0", "chi = -100 is out of range: allowed -90 <= chi <= 90 deg");
+    fx_refused("chi=0..100", "chi_hi = 100 is out of range: allowed -90 <= chi_hi <= 90 deg");
+    fx_refused("chi=91", "chi = 91 is out of range: allowed -90 <= chi <= 90 deg");
+    fx_refused("chi=1..2..3", "chi = \"1..2..3\" is not an interval: expected LO..HI or one number");
+    fx_refused("chi=..3", "chi = \"..3\" is not an interval: expected LO..HI or one number");
+    fx_refused("chi=1...3", "chi = \"1...3\" is not an interval: expected LO..HI or one number");
+    fx_refused("chi=1..x", "chi_hi = \"x\" is not a number: allowed -90 <= chi_hi <= 90 deg");
+    fx_refused("n=2.5", "n = 2.5 is out of range: allowed 1 <= n <= 100, a whole number");
+}
+END_TEST
+
+START_TEST(value_text_reads_back)
+{
+    double v[FX_NPARAMS], back[FX_NPARAMS];
+    char text[128], one[160];
+    tl_error err;
+    fx_defaults(v);
+    v[FX_A] = 12.5, v[FX_GMODEL] = 2, v[FX_DRAG] = 1, v[FX_CHI] = -10, v[FX_CHI_HI] = 20;
+    const char *want[FX_NPARAMS] = {"12.5", "j2", "on", "-10..20", "", "5"};
+    fx_defaults(back);
+    for (size_t k = 0; k < FX_NPARAMS; k++) {
+        ck_assert_str_eq(tl_app_value_text(&fx, v, k, text, sizeof text), want[k]);
+        if (fx_params[k].kind == TL_PK_INTERVAL_END)
+            continue;
+        snprintf(one, sizeof one, "%s=%s", fx_params[k].name, text);
+        ck_assert_msg(tl_app_set(&fx, back, one, &err) == TL_OK, "%s: %s", one, err.msg);
+    }
+    ck_assert_msg(memcmp(v, back, sizeof v) == 0, "the texts read back other values");
+}
+END_TEST
+
+START_TEST(task_values_edits_and_names)
+{
+    double v[FX_NPARAMS];
+    tl_error err;
+    const tl_preset *t = tl_problem_preset(&fx, "9.2");
+    ck_assert_ptr_nonnull(t);
+    ck_assert_int_eq(tl_app_preset_values(&fx, t, v, &err), TL_OK);
+    TL_ASSERT_NEAR(v[FX_GMODEL], 2, 0);
+    TL_ASSERT_NEAR(v[FX_CHI], -10, 0);
+    TL_ASSERT_NEAR(v[FX_CHI_HI], 20, 0);
+    TL_ASSERT_NEAR(v[FX_A], 10, 0); /* the default where the task says nothing */
+    tl_app_origin o = {.task = t, .method = (tl_method)tl_problem_method_find(&fx, "book")};
+    ck_assert_int_eq(tl_app_is_edited(&fx, NULL, &o, v), 0);
+    /* an edit to the value the task has already is no edit */
+    ck_assert_int_eq(tl_app_set(&fx, v, "chi=-10..20", &err), TL_OK);
+    ck_assert_int_eq(tl_app_is_edited(&fx, NULL, &o, v), 0);
+    char base[128];
+    tl_app_basename(&fx, &o, base, sizeof base);
+    ck_assert_str_eq(base, "fx-t9.2-book");
+    ck_assert_int_eq(tl_app_set(&fx, v, "gmodel=flat", &err), TL_OK);
+    o.edited = tl_app_is_edited(&fx, NULL, &o, v);
+    ck_assert_int_eq(o.edited, 1);
+    tl_app_basename(&fx, &o, base, sizeof base);
+    ck_assert_str_eq(base, "fx-t9.2-book-edited");
+    tl_app_origin plain = {.variant = 3};
+    tl_app_basename(&fx, &plain, base, sizeof base);
+    ck_assert_str_eq(base, "fx-v3");
+}
+END_TEST
+
+static void fx_run_ok(const double *v, tl_method m, tl_result *r)
+{
+    tl_run_opts o = {.method = m};
+    tl_result_init(r);
+    ck_assert_msg(tl_problem_run(&fx, v, &o, r) == TL_OK, "%s", r->message);
+}
+
+static char *slurp(const char *path)
+{
+    size_t len;
+    tl_error err;
+    char *s = tl_read_file(path, &len, &err);
+    ck_assert_msg(s != NULL, "%s", err.msg);
+    return s;
+}
+
+START_TEST(export_writes_every_part)
+{
+    char dir[] = "/tmp/trajlab-test-XXXXXX", path[4200];
+    ck_assert_ptr_nonnull(mkdtemp(dir));
+    double v[FX_NPARAMS];
+    fx_defaults(v);
+    tl_result r;
+    fx_run_ok(v, 0, &r);
+    tl_app_origin o = {0};
+    tl_export_list files;
+    tl_error err;
+    ck_assert_msg(tl_app_export(&fx, &r, &o, v, NULL, dir, "svg", &files, &err) == TL_OK, "%s",
+                  err.msg);
+    static const char *const names[] = {"fx-custom.csv",         "fx-custom-extra.csv",
+                                        "fx-custom-summary.csv", "fx-custom-history.csv",
+                                        "fx-custom-params.csv",  "fx-custom-orbit.svg"};
+    ck_assert_uint_eq(files.count, 6);
+    for (size_t i = 0; i < 6; i++) {
+        snprintf(path, sizeof path, "%s/%s", dir, names[i]);
+        ck_assert_str_eq(files.paths[i], path);
+    }
+    /* the summary in shown units; the output no run computes is empty */
+    snprintf(path, sizeof path, "%s/fx-custom-summary.csv", dir);
+    char *s = slurp(path);
+    ck_assert_str_eq(s, "name,label,value,unit\n"
+                        "sum,\"sum, in km\",10,km\n"
+                        "flag,drag on,0,\n"
+                        "note,note,\"a, \"\"b\"\"\",\n"
+                        "never,never computed,,km\n"
+                        "p,parameter p,7000,km\n"
+                        "e,eccentricity,0.1,\n");
+    free(s);
+    snprintf(path, sizeof path, "%s/fx-custom-history.csv", dir);
+    s = slurp(path);
+    ck_assert_str_eq(s, "iteration,f [km]\n0,10\n1,5\n2,3.333333333\n");
+    free(s);
+    snprintf(path, sizeof path, "%s/fx-custom-params.csv", dir);
+    s = slurp(path);
+    ck_assert_str_eq(s, "name,value,unit\na,10,km\ngmodel,central,\ndrag,off,\n"
+                        "chi,0..0,deg\nn,5,\ntrajlab:method,accurate,\ntrajlab:task,,\n");
+    free(s);
+    /* the same values again: nothing to ask; other values: every file */
+    tl_export_list c;
+    ck_assert_int_eq(tl_app_export_conflicts(&fx, &r, &o, v, NULL, dir, &c, &err), TL_OK);
+    ck_assert_uint_eq(c.count, 0);
+    v[FX_A] = 11;
+    ck_assert_int_eq(tl_app_export_conflicts(&fx, &r, &o, v, NULL, dir, &c, &err), TL_OK);
+    ck_assert_uint_eq(c.count, 6);
+    /* a directory without the files: nothing to ask */
+    v[FX_A] = 10;
+    ck_assert_int_eq(tl_app_export_conflicts(&fx, &r, &o, v, NULL, "/nonexistent", &c, &err),
+                     TL_OK);
+    ck_assert_uint_eq(c.count, 0);
+    /* files without the record of their values (an older export): asked */
+    snprintf(path, sizeof path, "%s/fx-custom-params.csv", dir);
+    remove(path);
+    ck_assert_int_eq(tl_app_export_conflicts(&fx, &r, &o, v, NULL, dir, &c, &err), TL_OK);
+    ck_assert_uint_eq(c.count, 5);
+    /* another method: its own names, so nothing of the first export */
+    tl_result_free(&r);
+    fx_run_ok(v, TL_METHOD_BOOK, &r);
+    o.method = TL_METHOD_BOOK;
+    ck_assert_int_eq(tl_app_export_conflicts(&fx, &r, &o, v, NULL, dir, &c, &err), TL_OK);
+    ck_assert_uint_eq(c.count, 0);
+    tl_result_free(&r);
+    for (size_t i = 0; i < 6; i++) {
+        snprintf(path, sizeof path, "%s/%s", dir, names[i]);
+        remove(path);
+    }
+    remove(dir);
+}
+END_TEST
+
+START_TEST(figures_of_outputs_not_computed)
+{
+    double v[FX_NPARAMS];
+    fx_defaults(v);
+    tl_result r;
+    fx_run_ok(v, 0, &r);
+    tl_render_layout l;
+    tl_error err;
+    /* the conic alone, no series: drawn; the mark of "never": not drawn */
+    ck_assert_msg(tl_render_layout_get(&fx_figures[0], &r, NULL, &l, &err) == TL_OK, "%s",
+                  err.msg);
+    tl_figure_def thr = fx_figures[0];
+    thr.threshold = "never";
+    thr.kind = TL_FIG_ORBIT;
+    ck_assert_int_eq(tl_render_layout_get(&thr, &r, NULL, &l, &err), TL_EINVAL);
+    ck_assert_str_eq(err.msg, "figure: the threshold needs the summary value 'never', which "
+                              "this run did not compute");
+    tl_figure_def conic = fx_figures[0];
+    conic.curves[0].conic_p = "never";
+    ck_assert_int_eq(tl_render_layout_get(&conic, &r, NULL, &l, &err), TL_EINVAL);
+    ck_assert_str_eq(err.msg, "figure: conic 1 needs the summary value 'never', which this "
+                              "run did not compute");
+    tl_result_free(&r);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("base");
@@ -197,6 +536,14 @@ static Suite *suite(void)
     tcase_add_test(tc, every_problem_is_well_formed);
     tcase_add_test(tc, set_edits_are_validated);
     tcase_add_test(tc, messages_are_said_again_in_another_language);
+    tcase_add_test(tc, fixture_is_valid);
+    tcase_add_test(tc, choice_by_name_or_old_number);
+    tcase_add_test(tc, switch_on_off_yes_no);
+    tcase_add_test(tc, interval_both_ends_checked);
+    tcase_add_test(tc, value_text_reads_back);
+    tcase_add_test(tc, task_values_edits_and_names);
+    tcase_add_test(tc, export_writes_every_part);
+    tcase_add_test(tc, figures_of_outputs_not_computed);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -95,9 +95,11 @@ static double map_lon(double deg)
     return w - 180.0;
 }
 
-static const tl_summary_item *need_summary(const tl_result *res,
-                                           const char *name, const char *what,
-                                           tl_error *err)
+/* The declared number output called name, set by the run or not (a mark
+ * of an output the run did not compute is simply not drawn). */
+static const tl_summary_item *find_number(const tl_result *res,
+                                          const char *name, const char *what,
+                                          tl_error *err)
 {
     const tl_summary_item *it = tl_result_find(res, name);
     if (!it)
@@ -111,6 +113,22 @@ static const tl_summary_item *need_summary(const tl_result *res,
     else
         return it;
     return NULL;
+}
+
+/* A number output that the figure cannot do without (a conic, the
+ * threshold, the body disc): a run that did not compute it says so. */
+static const tl_summary_item *need_summary(const tl_result *res,
+                                           const char *name, const char *what,
+                                           tl_error *err)
+{
+    const tl_summary_item *it = find_number(res, name, what, err);
+    if (it && !it->set) {
+        tl_error_set(err, TL_EINVAL,
+                     "figure: %s needs the summary value '%s', which this run "
+                     "did not compute", what, name);
+        return NULL;
+    }
+    return it;
 }
 
 /* The SI scale and unit of lengths for conics, marks and the body disc:
@@ -481,6 +499,18 @@ static void start_mark(rd_mark *m, const rd_curve *c, size_t r)
         }
 }
 
+/* Whether the y, x2 and y2 outputs a mark names were all computed. */
+static int mark_outputs_set(const tl_result *res, const tl_fig_mark *dm)
+{
+    const char *names[3] = {dm->y, dm->x2, dm->y2};
+    for (size_t i = 0; i < 3; i++) {
+        const tl_summary_item *it = names[i] ? tl_result_find(res, names[i]) : NULL;
+        if (it && !it->set)
+            return 0;
+    }
+    return 1;
+}
+
 static tl_status resolve_marks(rd_fig *f, const tl_result *res,
                                const rd_units *un, tl_error *err)
 {
@@ -510,7 +540,7 @@ static tl_status resolve_marks(rd_fig *f, const tl_result *res,
             f->nmarks++;
             continue;
         }
-        const tl_summary_item *ix = need_summary(res, dm->summary, what, err);
+        const tl_summary_item *ix = find_number(res, dm->summary, what, err);
         if (!ix)
             return err ? err->code : TL_EINVAL;
         double sx = is_map(f) ? 180.0 / RD_PI : 1.0 / un->xs;
@@ -520,14 +550,14 @@ static tl_status resolve_marks(rd_fig *f, const tl_result *res,
         if (!dm->y) {
             m->kind = RD_MARK_VLINE;
         } else {
-            const tl_summary_item *iy = need_summary(res, dm->y, what, err);
+            const tl_summary_item *iy = find_number(res, dm->y, what, err);
             if (!iy)
                 return err ? err->code : TL_EINVAL;
             m->y = iy->value * sy;
             m->kind = RD_MARK_POINT;
             if (dm->x2 || dm->y2) {
-                const tl_summary_item *a = dm->x2 ? need_summary(res, dm->x2, what, err) : NULL;
-                const tl_summary_item *b = a && dm->y2 ? need_summary(res, dm->y2, what, err) : NULL;
+                const tl_summary_item *a = dm->x2 ? find_number(res, dm->x2, what, err) : NULL;
+                const tl_summary_item *b = a && dm->y2 ? find_number(res, dm->y2, what, err) : NULL;
                 if (!a || !b)
                     return (dm->x2 && dm->y2) ? (err ? err->code : TL_EINVAL)
                                               : tl_error_set(err, TL_EINVAL,
@@ -538,8 +568,10 @@ static tl_status resolve_marks(rd_fig *f, const tl_result *res,
                 m->kind = RD_MARK_ARROW;
             }
         }
-        /* an event that did not happen (NaN) is not drawn */
-        if (isfinite(m->x) && (m->kind == RD_MARK_VLINE || isfinite(m->y)) &&
+        /* an event that did not happen (NaN), or an output this run did
+         * not compute, is not drawn */
+        int computed = ix->set && (!dm->y || mark_outputs_set(res, dm));
+        if (computed && isfinite(m->x) && (m->kind == RD_MARK_VLINE || isfinite(m->y)) &&
             (m->kind != RD_MARK_ARROW || (isfinite(m->x2) && isfinite(m->y2))))
             f->nmarks++;
     }
