@@ -61,7 +61,8 @@ expect 2 'e = "nan" is not a number' "nan is refused" "$tl" run groundtrack --se
 expect 2 "expected NAME=VALUE" "--set without = is refused" "$tl" run groundtrack --set e
 expect 2 "unknown problem 'nosuch'" "an unknown problem is refused" "$tl" run nosuch
 expect 2 "unknown command 'frobnicate'" "an unknown command is refused" "$tl" frobnicate
-expect 2 "allowed book, accurate" "an unknown method is refused" "$tl" run groundtrack --method fast
+expect 2 '--method "fast" for groundtrack: allowed accurate, book' "an unknown method is refused with the problem's methods" \
+    "$tl" run groundtrack --method fast
 expect 2 "allowed png, svg, pdf" "an unknown format is refused" "$tl" run groundtrack --format gif
 expect 2 "periods / step" "too many points are refused" "$tl" run groundtrack --set step=1e-7
 
@@ -97,14 +98,16 @@ run "$tl" run groundtrack --variant 7
 t_check "run prints the period in hours" grep -q "period T  *10.96" "$tmp/out"
 run "$tl" run groundtrack --variant 7 --json --out "$tmp/o"
 t_check "run --json has problem, variant, inputs and results" \
-    grep -q '^{"problem": "groundtrack", "variant": 7, "inputs": {"raan": {"value": 90, "unit": "deg"}' "$tmp/out"
+    grep -q '^{"problem": "groundtrack", "variant": 7, "task": null, "inputs": {"raan": {"value": 90, "unit": "deg"}' "$tmp/out"
 t_check "run --json reports status ok and the files" grep -q '"status": "ok".*"files": \[".*groundtrack-v7.csv", ".*groundtrack-v7-map.png"\]' "$tmp/out"
 t_check "the CSV has a header with units" grep -q '^t \[s\],E \[rad\],eta \[deg\],r \[km\],X \[km\],Y \[km\],Z \[km\],lat \[deg\],lon \[deg\],rev$' "$tmp/o/groundtrack-v7.csv"
 [ "$(wc -l <"$tmp/o/groundtrack-v7.csv")" -eq 302 ] && t_ok "3 periods at 0.01 T give 301 rows" || t_not_ok "3 periods at 0.01 T give 301 rows" "$(wc -l <"$tmp/o/groundtrack-v7.csv")"
 t_check "the PNG starts with the PNG signature" sh -c "head -c 8 '$tmp/o/groundtrack-v7-map.png' | od -An -tx1 | grep -q '89 50 4e 47 0d 0a 1a 0a'"
 ls "$tmp/o" | grep -q '\.tmp\|XXXXXX\|\.[A-Za-z0-9]\{6\}$' && t_not_ok "no temporary files are left" "$(ls "$tmp/o")" || t_ok "no temporary files are left"
 run "$tl" run groundtrack --variant 7 --method book --json
-t_check "--method book is reported" grep -q '"method": "book' "$tmp/out"
+t_check "--method book is reported by id and label" grep -q '"method": "book", "method_label": "the book' "$tmp/out"
+run "$tl" run groundtrack --variant 7 --method book
+t_check "the text names the method id and label" grep -q "^method: book, the book's method" "$tmp/out"
 
 # every variant runs and writes its files
 all=0
@@ -155,6 +158,105 @@ expect 2 'bad.csv:3: roll: "x" is not a number' "a bad table cell names file, li
 printf 't,roll\n5,1\n5,2\n' >"$tmp/bad.csv"
 expect 2 "times must increase" "a table with repeated times is refused" "$tl" run entry2d --table "$tmp/bad.csv"
 expect 2 "No such file" "a missing table file is named" "$tl" run entry2d --table "$tmp/none.csv"
+
+# parameter kinds in show and --json
+run "$tl" show groundtrack --variant 7 --json
+t_check "show --json names each parameter's kind" grep -q '"e": {"value": 0.05, "unit": "", "label": "eccentricity", "min": 0, "max": 1, "kind": "number"}' "$tmp/out"
+t_check "show --json says the variant and no task" grep -q '^{"problem": "groundtrack", "variant": 7, "task": null' "$tmp/out"
+run "$tl" show ascent --json
+flat=$(grep -o '{"name": "flat", "label": "[^"]*", "value": [-0-9.e]*}' "$tmp/out" | sed 's/.*"value": //; s/}//')
+if [ -n "$flat" ]; then
+    run "$tl" run ascent --set gmodel=flat --json; cp "$tmp/out" "$tmp/by-name"
+    run "$tl" run ascent --set "gmodel=$flat" --json
+    [ "$st" -eq 0 ] && cmp -s "$tmp/by-name" "$tmp/out" && grep -q '"gmodel": {"value": "flat"' "$tmp/out" &&
+        t_ok "--set gmodel=flat and the old number $flat give the same run" ||
+        t_not_ok "--set gmodel=flat and the old number $flat give the same run" "status $st"
+    expect 2 'gmodel = "round" is not one of the options: ' "an unknown option names the options" \
+        "$tl" run ascent --set gmodel=round
+    run "$tl" show ascent
+    t_check "show lists a choice's options with their labels" grep -q "^      flat  *= $flat " "$tmp/out"
+else
+    t_ok "--set gmodel=flat # SKIP gmodel is not a choice on this branch"
+fi
+
+# methods and tasks
+expect 2 "run: --task and --variant cannot be used together" "--task with --variant is a usage error" \
+    "$tl" run groundtrack --task 1.1 --variant 2
+expect 2 '--task "99.99": ' "an unknown task is refused" "$tl" run groundtrack --task 99.99
+expect 2 "show: --task and --variant cannot be used together" "show: --task with --variant is a usage error" \
+    "$tl" show groundtrack --task 1.1 --variant 2
+expect 2 "run: --series goes with --json" "--series without --json is a usage error" \
+    "$tl" run groundtrack --series
+run "$tl" tasks
+[ "$st" -eq 0 ] && t_ok "tasks lists the book's tasks" || t_not_ok "tasks lists the book's tasks" "status $st"
+first=$(head -n 1 "$tmp/out")
+if [ -n "$first" ]; then
+    task=$(echo "$first" | awk '{print $1}') prob=$(echo "$first" | awk '{print $2}')
+    run "$tl" run "$prob" --task "$task" --json
+    t_check "run --task $task says the task in --json" grep -q "^{\"problem\": \"$prob\", \"variant\": null, \"task\": \"$task\"" "$tmp/out"
+    run "$tl" show "$prob" --task "$task"
+    t_check "show --task $task names the task" grep -q "^Task $task: " "$tmp/out"
+    run "$tl" run "$prob" --task "$task" --out "$tmp/task"
+    [ "$st" -eq 0 ] && ls "$tmp/task" | grep -q "^$prob-t$task[-.]" && ! ls "$tmp/task" | grep -q -- "-v[0-9]" &&
+        t_ok "an export of a task names its files <id>-t<task>" ||
+        t_not_ok "an export of a task names its files <id>-t<task>" "$(ls "$tmp/task")"
+    run "$tl" run "$prob" --task nosuch
+    [ "$st" -eq 2 ] && grep -q "known: .*$task" "$tmp/err" && t_ok "an unknown task names the known ones" ||
+        t_not_ok "an unknown task names the known ones" "$(cat "$tmp/err")"
+    run "$tl" tasks "$prob" --json
+    t_check "tasks ID --json has the statement" grep -q "\"task\": \"$task\", \"problem\": \"$prob\", .*\"statement\": " "$tmp/out"
+else
+    t_ok "run --task # SKIP no problem serves a task on this branch"
+fi
+
+# an edit, another method: their own files, the plain variant's kept
+run "$tl" run groundtrack --variant 7 --out "$tmp/keep"
+cp "$tmp/keep/groundtrack-v7.csv" "$tmp/v7.csv"; cp "$tmp/keep/groundtrack-v7-summary.csv" "$tmp/v7-summary.csv"
+run "$tl" run groundtrack --variant 7 --set e=0.2 --out "$tmp/keep"
+run "$tl" run groundtrack --variant 7 --method book --set step=0.02 --out "$tmp/keep"
+run "$tl" run groundtrack --variant 7 --set e=0.05 --out "$tmp/keep"
+[ -s "$tmp/keep/groundtrack-v7-edited.csv" ] && [ -s "$tmp/keep/groundtrack-v7-book-edited-summary.csv" ] &&
+    [ ! -e "$tmp/keep/groundtrack-v7-book.csv" ] && t_ok "an edit and another method name their files -edited, -book" ||
+    t_not_ok "an edit and another method name their files -edited, -book" "$(ls "$tmp/keep")"
+cmp -s "$tmp/v7.csv" "$tmp/keep/groundtrack-v7.csv" && cmp -s "$tmp/v7-summary.csv" "$tmp/keep/groundtrack-v7-summary.csv" &&
+    ! cmp -s "$tmp/v7.csv" "$tmp/keep/groundtrack-v7-edited.csv" &&
+    t_ok "runs with an edit or another method leave the plain variant's files as they were" ||
+    t_not_ok "runs with an edit or another method leave the plain variant's files as they were"
+grep -q "^e,0.05," "$tmp/keep/groundtrack-v7-params.csv" && grep -q "^e,0.2," "$tmp/keep/groundtrack-v7-edited-params.csv" &&
+    grep -q "^trajlab:method,book," "$tmp/keep/groundtrack-v7-book-edited-params.csv" &&
+    t_ok "each export records the values and the method it was made from" ||
+    t_not_ok "each export records the values and the method it was made from"
+LC_ALL=C grep -aq "trajlab:method.book" "$tmp/keep/groundtrack-v7-book-edited-map.png" &&
+    LC_ALL=C grep -aq "trajlab:method.accurate" "$tmp/keep/groundtrack-v7-map.png" &&
+    t_ok "the PNG's metadata names the method" || t_not_ok "the PNG's metadata names the method"
+# the summary CSV: name,label,value,unit in the shown unit; checked against
+# the conic of variant 7 (p = 25000 km, e = 0.05): r_p = p/(1+e), T = 2 pi sqrt(a^3/mu)
+sum="$tmp/keep/groundtrack-v7-summary.csv"
+head -n 1 "$sum" | grep -q '^name,label,value,unit$' &&
+    awk -F, '$1 == "rp" { ok = ($4 == "km" && ($3 - 25000 / 1.05)^2 < 1e-10) } END { exit !ok }' "$sum" &&
+    awk -F, '$1 == "T_h" { a = 25000 / (1 - 0.05^2); T = 2 * 3.141592653589793 * sqrt(a^3 / 398600.4418) / 3600;
+        ok = ($4 == "h" && (($3 - T) / T)^2 < 1e-12) } END { exit !ok }' "$sum" &&
+    t_ok "the summary CSV has r_p and T in km and h, as the conic gives them" ||
+    t_not_ok "the summary CSV has r_p and T in km and h, as the conic gives them" "$(cat "$sum")"
+run "$tl" run groundtrack --variant 7
+[ "$(($(wc -l <"$sum") - 1))" -eq "$(grep -c '^  ' "$tmp/out")" ] && t_ok "the summary CSV has a row for every summary line" ||
+    t_not_ok "the summary CSV has a row for every summary line"
+
+# every series and the iteration history: files and --json --series
+run "$tl" run ascent --out "$tmp/asc" --json --series
+[ "$st" -eq 0 ] && [ -s "$tmp/asc/ascent-v1.csv" ] && [ -s "$tmp/asc/ascent-v1-losses.csv" ] &&
+    [ -s "$tmp/asc/ascent-v1-history.csv" ] && [ -s "$tmp/asc/ascent-v1-summary.csv" ] &&
+    t_ok "the ascent's export has its losses table, its targeting history and its summary" ||
+    t_not_ok "the ascent's export has its losses table, its targeting history and its summary" "$(ls "$tmp/asc")"
+t_check "--json --series has every series with its columns and units" grep -q '"series": \[{"name": "[a-z]*", "label": [^,]*, "columns": \[{"name": "[^"]*", "unit": "[^"]*"}' "$tmp/out"
+t_check "--json --series has the ascent's losses" grep -q '{"name": "losses", ' "$tmp/out"
+t_check "--json --series has the iteration history" grep -q '"history": {"name": ' "$tmp/out"
+rows=$(grep -o '{"name": "losses", .*' "$tmp/out" | sed 's/\]}.*//' | grep -o '\], \[' | wc -l)
+[ "$((rows + 1))" -eq "$(($(wc -l <"$tmp/asc/ascent-v1-losses.csv") - 1))" ] &&
+    t_ok "--json --series has as many loss rows as the CSV" ||
+    t_not_ok "--json --series has as many loss rows as the CSV" "json $((rows + 1)), csv $(wc -l <"$tmp/asc/ascent-v1-losses.csv")"
+run "$tl" run groundtrack --variant 7 --json --series
+t_check "a run without iterations has a null history" grep -q '"history": null' "$tmp/out"
 
 # output errors: an unwritable directory, a full standard output
 expect 1 "cannot create the directory" "an impossible --out directory fails with exit 1" \

@@ -1,5 +1,7 @@
 /* Variant tables: the real files load and match the book's table; every
- * kind of damage is reported as file:line: column: what is wrong. */
+ * kind of damage is reported as file:line: column: what is wrong; cells of
+ * every parameter kind; `trajlab tasks` lists the registry's presets. */
+#define _POSIX_C_SOURCE 200809L /* popen */
 #include "check_tap.h"
 
 #include <stdio.h>
@@ -131,6 +133,153 @@ START_TEST(mutations_never_crash)
 }
 END_TEST
 
+/* ---- the kinds in cells: a fixture schema like the transfer lab's ----- */
+
+static const tl_choice kx_models[] = {{"flat", "flat Earth", 0}, {"central", "central", 1},
+                                      {"j2", "with J2", 2}};
+static const tl_param_def kx_params[] = {
+    {"p", "radius", "p", "km", 1000.0, 7000, 6000, 50000, 0, "p_km", NULL, TL_PK_NUMBER, NULL,
+     0},
+    {"gmodel", "gravity model", "g", "", 1.0, 1, 0, 2, 0, "gmodel", NULL, TL_PK_CHOICE,
+     kx_models, 3},
+    {"drag", "drag", "D", "", 1.0, 0, 0, 1, 0, "drag", NULL, TL_PK_SWITCH, NULL, 0},
+    {"dv", "impulse", "dv", "", 1.0, 0.1, 0, 1, 0, "dv1_norm", NULL, TL_PK_INTERVAL, NULL, 0},
+    {"dv_hi", "impulse, upper end", "dv", "", 1.0, 0.1, 0, 1, 0, NULL, NULL,
+     TL_PK_INTERVAL_END, NULL, 0},
+    {"chi", "angle", "chi", "rad", 1.0, 0, -3.2, 3.2, 0, "chi1_rad", NULL, TL_PK_INTERVAL,
+     NULL, 0},
+    {"chi_hi", "angle, upper end", "chi", "rad", 1.0, 0, -3.2, 3.2, 0, NULL, NULL,
+     TL_PK_INTERVAL_END, NULL, 0},
+};
+static const tl_problem kx = {.id = "kx", .params = kx_params, .nparams = 7};
+
+static const char *kx_good = "variant,p_km,gmodel,drag,dv1_norm,chi1_rad,sweep\n"
+                             "1,7500,flat,on,0.15,0..1.047197551,chi1_rad\n"
+                             "2,7000,2,off,0..0.2,0,dv1_norm\n"
+                             "3,8000,central,yes,0.3,-0.5,\n";
+
+static void kx_error(const char *rows, const char *want)
+{
+    char buf[1024];
+    snprintf(buf, sizeof buf, "%s%s", kx_good, rows);
+    tl_variants v;
+    tl_error err;
+    ck_assert_int_eq(tl_variants_parse(buf, strlen(buf), "t.csv", &kx, &v, &err), TL_EINVAL);
+    ck_assert_str_eq(err.msg, want);
+}
+
+START_TEST(cells_of_every_kind)
+{
+    tl_variants v;
+    tl_error err;
+    ck_assert_msg(tl_variants_parse(kx_good, strlen(kx_good), "t.csv", &kx, &v, &err) == TL_OK,
+                  "%s", err.msg);
+    ck_assert_uint_eq(v.count, 3);
+    const double want[3][7] = {{7500, 0, 1, 0.15, 0.15, 0, 1.047197551},
+                               {7000, 2, 0, 0, 0.2, 0, 0},
+                               {8000, 1, 1, 0.3, 0.3, -0.5, -0.5}};
+    for (size_t r = 0; r < 3; r++)
+        for (size_t k = 0; k < 7; k++)
+            TL_ASSERT_NEAR(tl_variant_row(&v, r + 1)[k], want[r][k], 0);
+    tl_variants_free(&v);
+    kx_error("4,7000,round,off,0.1,0,dv1_norm\n",
+             "t.csv:5: gmodel: gmodel = \"round\" is not one of the options: flat, central, j2");
+    kx_error("4,7000,flat,maybe,0.1,0,dv1_norm\n",
+             "t.csv:5: drag: drag = \"maybe\": allowed on or off (yes/no, 1/0)");
+    kx_error("4,7000,flat,off,0.3..0.1,0,dv1_norm\n",
+             "t.csv:5: dv1_norm: dv = 0.3..0.1: the interval's lower end is above its upper end");
+    kx_error("4,7000,flat,off,0..1.5,0,dv1_norm\n",
+             "t.csv:5: dv1_norm: dv_hi = 1.5 is out of range: allowed 0 <= dv_hi <= 1");
+    kx_error("4,7000,flat,off,0.1,0,p_km\n",
+             "t.csv:5: sweep: \"p_km\" is not the column of an interval");
+    kx_error("4,7000,flat,off,0..0.1,0..1,dv1_norm\n",
+             "t.csv:5: sweep: the variant sweeps dv1_norm, but chi1_rad is an interval too");
+}
+END_TEST
+
+/* The lab's own file, once the transfer lab is registered: every row
+ * reads, its sweep column agrees with its intervals. */
+START_TEST(transfer_file_reads)
+{
+    const tl_problem *p = tl_problem_find("transfer");
+    if (!p)
+        return;
+    tl_variants v;
+    tl_error err;
+    ck_assert_msg(tl_variants_load(getenv("TRAJLAB_DATA"), p, &v, &err) == TL_OK, "%s", err.msg);
+    ck_assert_uint_eq(v.count, 20);
+    tl_variants_free(&v);
+}
+END_TEST
+
+/* ---- trajlab tasks against the registry -------------------------------- */
+
+/* The lines of `trajlab ARGS` (stdout), up to max. */
+static size_t cli_lines(const char *args, char lines[][512], size_t max)
+{
+    char cmd[1024];
+    const char *top = getenv("top_builddir");
+    snprintf(cmd, sizeof cmd, "'%s/trajlab' %s", top ? top : ".", args);
+    FILE *f = popen(cmd, "r");
+    ck_assert_msg(f != NULL, "cannot run %s", cmd);
+    size_t n = 0;
+    while (n < max && fgets(lines[n], sizeof lines[n], f))
+        lines[n][strcspn(lines[n], "\n")] = '\0', n++;
+    ck_assert_int_eq(pclose(f), 0);
+    return n;
+}
+
+/* The line of lines that starts with the task's number and problem. */
+static const char *task_line(char lines[][512], size_t n, const tl_preset *t,
+                             const tl_problem *p)
+{
+    for (size_t i = 0; i < n; i++) {
+        char id[64], prob[64];
+        if (sscanf(lines[i], "%63s %63s", id, prob) == 2 && strcmp(id, t->id) == 0 &&
+            strcmp(prob, p->id) == 0)
+            return lines[i];
+    }
+    return NULL;
+}
+
+START_TEST(tasks_lists_the_registry)
+{
+    static char lines[400][512];
+    size_t n = cli_lines("tasks", lines, 400), np, total = 0;
+    const tl_problem *const *all = tl_registry(&np);
+    for (size_t i = 0; i < np; i++)
+        for (size_t k = 0; k < all[i]->npresets; k++, total++) {
+            const tl_preset *t = &all[i]->presets[k];
+            const char *line = task_line(lines, n, t, all[i]);
+            ck_assert_msg(line != NULL, "trajlab tasks has no line for task %s (%s)", t->id,
+                          all[i]->id);
+            ck_assert_msg(strstr(line, t->title) != NULL, "task %s: \"%s\" without its title",
+                          t->id, line);
+        }
+    ck_assert_msg(n == total, "trajlab tasks: %zu lines for %zu tasks", n, total);
+    /* one problem's tasks: each with its statement */
+    for (size_t i = 0; i < np; i++) {
+        if (all[i]->npresets == 0)
+            continue;
+        char args[128];
+        snprintf(args, sizeof args, "tasks %s", all[i]->id);
+        size_t m = cli_lines(args, lines, 400), found = 0;
+        for (size_t k = 0; k < all[i]->npresets; k++)
+            for (size_t j = 0; j + 1 < m; j++) {
+                char head[256];
+                snprintf(head, sizeof head, "Task %s: %s", all[i]->presets[k].id,
+                         all[i]->presets[k].title);
+                const char *st = all[i]->presets[k].statement;
+                if (strcmp(lines[j], head) == 0 &&
+                    strncmp(lines[j + 1] + 2, st, strcspn(st, "\n")) == 0)
+                    found++;
+            }
+        ck_assert_msg(found == all[i]->npresets, "trajlab tasks %s: %zu of %zu tasks with "
+                      "their statements", all[i]->id, found, all[i]->npresets);
+    }
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("variants");
@@ -140,6 +289,9 @@ static Suite *suite(void)
     tcase_add_test(tc, damage_is_reported_with_file_line_and_column);
     tcase_add_test(tc, missing_file_is_named);
     tcase_add_test(tc, mutations_never_crash);
+    tcase_add_test(tc, cells_of_every_kind);
+    tcase_add_test(tc, transfer_file_reads);
+    tcase_add_test(tc, tasks_lists_the_registry);
     suite_add_tcase(s, tc);
     return s;
 }

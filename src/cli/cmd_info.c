@@ -375,12 +375,22 @@ static void task_json(const task_ref *r, int first)
     fputc('}', stdout);
 }
 
+/* Each line of text, indented by two spaces. */
+static void print_indented(const char *text)
+{
+    while (*text) {
+        size_t n = strcspn(text, "\n");
+        printf("  %.*s\n", (int)n, text);
+        text += n + (text[n] == '\n');
+    }
+}
+
 /* One task with its statement, for `trajlab tasks ID`. */
 static void task_text_long(const task_ref *r)
 {
     const tl_preset *t = r->t;
     printf(_("Task %s: %s\n"), t->id, _(t->title));
-    printf("  %s\n", _(t->statement));
+    print_indented(_(t->statement));
     if (t->values && t->values[0])
         printf(_("  values: %s\n"), t->values);
     if (t->method)
