@@ -378,6 +378,12 @@ START_TEST(value_text_reads_back)
         ck_assert_msg(tl_app_set(&fx, back, one, &err) == TL_OK, "%s: %s", one, err.msg);
     }
     ck_assert_msg(memcmp(v, back, sizeof v) == 0, "the texts read back other values");
+    /* ten digits where they give the value back, all of them where not:
+     * a value just inside an open end must not read back outside it */
+    v[FX_A] = 99.99999999999;
+    ck_assert_str_eq(tl_app_value_text(&fx, v, FX_A, text, sizeof text), "99.999999999989996");
+    ck_assert_int_eq(tl_app_parse_param(&fx, FX_A, text, back, &err), TL_OK);
+    TL_ASSERT_NEAR(back[FX_A], v[FX_A], 0);
 }
 END_TEST
 

@@ -1,6 +1,7 @@
 #include "io/values.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 tl_status tl_value_parse_number(const tl_param_def *d, const char *text, double *v,
@@ -121,6 +122,18 @@ tl_status tl_value_parse(const tl_param_def *defs, size_t n, size_t i, const cha
     return st;
 }
 
+/* "%.10g" as people type and read numbers, or all 17 digits when ten do
+ * not give the value back (a value near an open end of its range would
+ * otherwise read back out of range). */
+static int number_text(double v, char *buf, size_t len)
+{
+    char t[40];
+    snprintf(t, sizeof t, "%.10g", v);
+    if (strtod(t, NULL) != v)
+        snprintf(t, sizeof t, "%.17g", v);
+    return snprintf(buf, len, "%s", t);
+}
+
 const char *tl_value_text(const tl_param_def *defs, size_t n, const double *shown, size_t i,
                           char *buf, size_t len)
 {
@@ -141,7 +154,10 @@ const char *tl_value_text(const tl_param_def *defs, size_t n, const double *show
         break;
     case TL_PK_INTERVAL:
         if (i + 1 < n) {
-            snprintf(buf, len, "%.10g..%.10g", shown[i], shown[i + 1]);
+            char lo[40], hi[40];
+            number_text(shown[i], lo, sizeof lo);
+            number_text(shown[i + 1], hi, sizeof hi);
+            snprintf(buf, len, "%s..%s", lo, hi);
             return buf;
         }
         break;
@@ -151,7 +167,7 @@ const char *tl_value_text(const tl_param_def *defs, size_t n, const double *show
         return buf;
     default: break;
     }
-    snprintf(buf, len, "%.10g", shown[i]);
+    number_text(shown[i], buf, len);
     return buf;
 }
 

@@ -2,7 +2,8 @@
  * reading and writing of values shared by the variant files, the CLI's
  * --set, the form and the session file (app.h wraps these per problem).
  *
- *   number, whole number  a plain decimal in range ("%.10g" back)
+ *   number, whole number  a plain decimal in range (written back with 10
+ *                         digits, or 17 where 10 do not give the value)
  *   choice                an option's name ("flat") or its value ("2", as
  *                         files and scripts from before the choice kinds
  *                         have it); written back as the name

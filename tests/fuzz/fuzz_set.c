@@ -1,5 +1,7 @@
-/* libFuzzer target: "--set NAME=VALUE" edits on every problem. A refused
- * edit leaves the values as they were; an accepted one is in range. */
+/* libFuzzer target: "--set NAME=VALUE" edits on every problem (numbers,
+ * choices, switches, intervals). A refused edit leaves the values as they
+ * were; an accepted one is in range, and every value's text reads back as
+ * the same value. */
 #include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -27,9 +29,22 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 abort();
             continue;
         }
-        for (size_t k = 0; k < p->nparams; k++)
-            if (tl_param_check(&p->params[k], shown[k], &err) != TL_OK)
+        double si[TL_MAX_PARAMS];
+        if (tl_params_to_si(p->params, p->nparams, shown, si, &err) != TL_OK)
+            abort(); /* every range, every interval's ends in order */
+        /* the text of every value reads back as the same value */
+        double back[TL_MAX_PARAMS];
+        memcpy(back, before, sizeof back);
+        for (size_t k = 0; k < p->nparams; k++) {
+            char v[128];
+            if (p->params[k].kind == TL_PK_INTERVAL_END)
+                continue;
+            tl_app_value_text(p, shown, k, v, sizeof v);
+            if (tl_app_parse_param(p, k, v, back, &err) != TL_OK)
                 abort();
+        }
+        if (memcmp(back, shown, p->nparams * sizeof *shown) != 0)
+            abort();
     }
     return 0;
 }
