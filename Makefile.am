@@ -5,16 +5,38 @@ ARFLAGS = cr
 AM_DISTCHECK_CONFIGURE_FLAGS = --enable-werror
 
 AM_CPPFLAGS = -I$(top_srcdir)/src -I$(top_srcdir)/src/engine -DTL_DATADIR='"$(pkgdatadir)"'
-AM_CFLAGS = $(TL_CFLAGS)
+# Programs (tests, tools, benchmarks) see the headers of Check, cairo and
+# libpng; the engine's libraries are compiled with ENGINE_CFLAGS only, so
+# that no engine file can include them.
+ENGINE_CFLAGS = $(TL_CFLAGS)
+AM_CFLAGS = $(TL_CFLAGS) $(CHECK_CFLAGS) $(CAIRO_CFLAGS) $(PNG_CFLAGS) $(FONTCONFIG_CFLAGS)
 AM_LDFLAGS = $(TL_LDFLAGS)
+
+# The engine's libraries, in link order: tests/test_engine_pure.sh checks
+# each of them (TESTS_ENVIRONMENT passes this list), the fuzz targets and
+# every test link them. A new engine library is one more word here.
+ENGINE_LIBS = libtlproblems.a libtlode.a libtlcore.a libtlbase.a
+# Everything but the interface, in link order.
+ALL_LIBS = libtlapp.a libtlrender.a libtlio.a $(ENGINE_LIBS) \
+	$(CAIRO_LIBS) $(PNG_LIBS) $(FONTCONFIG_LIBS) $(LIBS)
+# Every program links these unless it says otherwise: a test is one line,
+# `TESTS_C += tests/test_x` (sources: tests/test_x.c).
+LDADD = $(ALL_LIBS) $(CHECK_LIBS)
+# (the names the fragments used before the shared LDADD)
+TEST_LIBS = $(CHECK_LIBS)
+TEST_CFLAGS = $(AM_CFLAGS)
 
 bin_PROGRAMS =
 noinst_LIBRARIES =
-check_PROGRAMS =
+# Check suites (one line each: TESTS_C += tests/test_x) and shell tests
+# (TESTS_SH += tests/test_x.sh, distributed).
+TESTS_C =
+TESTS_SH =
+check_PROGRAMS = $(TESTS_C)
 noinst_PROGRAMS =
 EXTRA_PROGRAMS =
 BENCHES =
-TESTS =
+TESTS = $(TESTS_C) $(TESTS_SH)
 EXTRA_DIST =
 CLEANFILES =
 dist_pkgdata_DATA =
@@ -30,10 +52,8 @@ TESTS_ENVIRONMENT = TRAJLAB_DATA='$(abs_top_srcdir)/share'; export TRAJLAB_DATA;
 	CK_TAP_LOG_FILE_NAME=-; export CK_TAP_LOG_FILE_NAME; \
 	LSAN_OPTIONS='suppressions=$(abs_top_srcdir)/tests/lsan.supp:print_suppressions=0'; export LSAN_OPTIONS; \
 	LC_ALL=C.UTF-8; export LC_ALL; \
+	ENGINE_LIBS='$(ENGINE_LIBS)'; export ENGINE_LIBS; \
 	CK_TIMEOUT_MULTIPLIER=$${CK_TIMEOUT_MULTIPLIER:-3}; export CK_TIMEOUT_MULTIPLIER;
-
-TEST_LIBS = $(CHECK_LIBS)
-TEST_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 
 include $(srcdir)/src/engine/base.am
 include $(srcdir)/src/engine/core.am
@@ -48,9 +68,13 @@ include $(srcdir)/src/render/render.am
 include $(srcdir)/src/ui/ui.am
 include $(srcdir)/src/cli/cli.am
 include $(srcdir)/tests/tests.am
+include $(srcdir)/tests/fuzz/fuzz.am
+include $(srcdir)/po/po.am
 include $(srcdir)/bench/bench.am
 
-EXTRA_DIST += tools/bootstrap tools/test tests/tap.sh tests/check_tap.h tests/lsan.supp tests/fuzz README.md .ci/run doc
+EXTRA_DIST += tools/bootstrap tools/test tests/tap.sh tests/check_tap.h tests/problem_test.h \
+	tests/l10n_util.h tests/render_fixtures.h tests/render_test_util.h tests/lsan.supp \
+	tests/fuzz/run tests/fuzz/corpus README.md .ci/run doc $(TESTS_SH)
 dist_man_MANS = man/trajlab.1
 
 # Data: variant tables and the coastline outline, installed under pkgdatadir.

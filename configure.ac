@@ -33,6 +33,14 @@ PKG_CHECK_MODULES([NCURSES], [ncursesw menuw formw], [], [TL_NEED([ncursesw, men
 PKG_CHECK_MODULES([CAIRO], [cairo], [], [TL_NEED([cairo], [libcairo2-dev])])
 PKG_CHECK_MODULES([PNG], [libpng], [], [TL_NEED([libpng], [libpng-dev])])
 PKG_CHECK_MODULES([FONTCONFIG], [fontconfig], [], [TL_NEED([fontconfig], [libfontconfig-dev])])
+dnl gettext: the catalogue is built by msgfmt, `make update-po` extracts
+dnl the messages (xgettext) and merges po/ru.po (msgmerge).
+AC_PATH_PROG([MSGFMT], [msgfmt])
+AC_PATH_PROG([XGETTEXT], [xgettext])
+AC_PATH_PROG([MSGMERGE], [msgmerge])
+AS_IF([test -z "$MSGFMT" || test -z "$XGETTEXT" || test -z "$MSGMERGE"],
+      [TL_NEED([msgfmt, xgettext and msgmerge], [gettext])])
+
 PKG_CHECK_MODULES([CHECK], [check >= 0.11], [], [TL_NEED([the Check unit-test framework], [check])])
 
 AC_ARG_ENABLE([werror],
@@ -42,11 +50,41 @@ AC_ARG_ENABLE([sanitizers],
   [AS_HELP_STRING([--enable-sanitizers], [build with -fsanitize=address,undefined])],
   [], [enable_sanitizers=no])
 
+dnl Off by default while the code is being converted; the lead turns
+dnl them on for all (they become errors under --enable-werror).
+AC_ARG_ENABLE([strict-warnings],
+  [AS_HELP_STRING([--enable-strict-warnings],
+    [also warn with -Wshadow -Wmissing-prototypes -Wstrict-prototypes -Wwrite-strings -Wcast-qual])],
+  [], [enable_strict_warnings=no])
+AC_ARG_ENABLE([fuzz],
+  [AS_HELP_STRING([--enable-fuzz],
+    [build the libFuzzer targets of tests/fuzz (needs clang: ./configure --enable-fuzz CC=clang)])],
+  [], [enable_fuzz=no])
+
 TL_CFLAGS="-std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Wpedantic"
+TL_LDFLAGS=""
+AS_IF([test "x$enable_strict_warnings" = xyes],
+      [TL_CFLAGS="$TL_CFLAGS -Wshadow -Wmissing-prototypes -Wstrict-prototypes -Wwrite-strings -Wcast-qual"])
 AS_IF([test "x$enable_werror" = xyes], [TL_CFLAGS="$TL_CFLAGS -Werror"])
 AS_IF([test "x$enable_sanitizers" = xyes],
       [TL_CFLAGS="$TL_CFLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
        TL_LDFLAGS="-fsanitize=address,undefined"])
+AS_IF([test "x$enable_fuzz" = xyes], [
+  tl_save_CFLAGS=$CFLAGS
+  CFLAGS="$CFLAGS -fsanitize=fuzzer"
+  AC_MSG_CHECKING([whether $CC links libFuzzer targets])
+  AC_LINK_IFELSE([AC_LANG_SOURCE([[#include <stddef.h>
+#include <stdint.h>
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) { (void)data; (void)size; return 0; }
+]])],
+    [AC_MSG_RESULT([yes])],
+    [AC_MSG_RESULT([no])
+     AC_MSG_ERROR([--enable-fuzz needs clang with libFuzzer: install the Debian package clang and run ./configure --enable-fuzz CC=clang])])
+  CFLAGS=$tl_save_CFLAGS
+  TL_CFLAGS="$TL_CFLAGS -g -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+  TL_LDFLAGS="-fsanitize=address,undefined"])
+AM_CONDITIONAL([TL_FUZZ], [test "x$enable_fuzz" = xyes])
 AC_SUBST([TL_CFLAGS])
 AC_SUBST([TL_LDFLAGS])
 

@@ -1,12 +1,16 @@
 /* The shared types: parameter checks and parsing, series, results, and
- * every registered problem's descriptor. */
+ * every registered problem's descriptor (tl_problem_validate on each, and
+ * on fixtures with broken figures and a conic-only figure). */
 #include "check_tap.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "app/app.h"
 #include "problem.h"
+#include "render/render.h"
 
 static const tl_param_def e_def = {"e", "eccentricity", "e", "", 1.0, 0.1, 0, 1,
                                    TL_P_MAX_OPEN, "e", NULL, TL_PK_NUMBER, NULL, 0};
@@ -187,6 +191,136 @@ START_TEST(messages_are_said_again_in_another_language)
 }
 END_TEST
 
+/* ---- tl_problem_validate over the registry and on broken fixtures ---- */
+
+START_TEST(every_registered_problem_validates)
+{
+    size_t n;
+    const tl_problem *const *all = tl_registry(&n);
+    for (size_t i = 0; i < n; i++) {
+        tl_error err;
+        /* TRANSITION: a problem not yet on the widened contract (no
+         * declared outputs) cannot validate its figures; remove this skip
+         * once every problem declares them. */
+        if (all[i]->noutputs == 0) {
+            printf("# %s declares no outputs yet: not validated\n", all[i]->id);
+            continue;
+        }
+        ck_assert_msg(tl_problem_validate(all[i], &err) == TL_OK, "%s", err.msg);
+    }
+}
+END_TEST
+
+/* A fixture: one series "s" (columns t, x), outputs p (a length), e,
+ * flag (a boolean); its figures are set by each test. */
+enum { FX_P, FX_E, FX_FLAG, FX_N };
+static const tl_output_def fx_outputs[FX_N] = {
+    [FX_P] = {"p", "semi-latus rectum", "km", 1e3, TL_VAL_NUMBER},
+    [FX_E] = {"e", "eccentricity", "", 1.0, TL_VAL_NUMBER},
+    [FX_FLAG] = {"flag", "a flag", "", 1.0, TL_VAL_BOOL},
+};
+static const tl_column fx_cols[] = {{"t", "time", "s", 1.0}, {"x", "x", "km", 1e3}};
+static const tl_series_def fx_series[] = {{"s", "a series", fx_cols, 2}};
+
+static tl_status fx_run(const double *si, const tl_run_opts *o, tl_result *res)
+{
+    (void)si, (void)o;
+    tl_result_set(res, FX_P, 7000e3);
+    tl_result_set(res, FX_E, 0.1);
+    tl_result_set_bool(res, FX_FLAG, 1);
+    return TL_OK;
+}
+
+static tl_problem fixture(const tl_figure_def *figs, size_t nfigs)
+{
+    return (tl_problem){.id = "fixture", .chapter = 2, .section = "2.1", .kind = "task",
+                        .title = "a fixture", .about = "for tl_problem_validate",
+                        .run = fx_run, .figures = figs, .nfigures = nfigs,
+                        .outputs = fx_outputs, .noutputs = FX_N, .series = fx_series,
+                        .nseries = 1};
+}
+
+static void expect_invalid(const tl_figure_def *fig, const char *words)
+{
+    tl_problem p = fixture(fig, 1);
+    tl_error err;
+    ck_assert_int_eq(tl_problem_validate(&p, &err), TL_EINVAL);
+    ck_assert_msg(strstr(err.msg, words) != NULL, "message \"%s\" lacks \"%s\"", err.msg,
+                  words);
+}
+
+START_TEST(validate_catches_broken_figures)
+{
+    static const tl_figure_def good = {
+        .id = "good", .title = "fine", .kind = TL_FIG_LINE, .ncurves = 1,
+        .curves = {{"s", "t", "x", NULL, 0}}, .nmarks = 1, .marks = {{"p", "mark", NULL}}};
+    tl_problem p = fixture(&good, 1);
+    tl_error err;
+    ck_assert_msg(tl_problem_validate(&p, &err) == TL_OK, "%s", err.msg);
+    /* a column the series does not have */
+    static const tl_figure_def nocol = {.id = "nocol", .title = "t", .kind = TL_FIG_LINE,
+                                        .ncurves = 1, .curves = {{"s", "t", "v", NULL, 0}}};
+    expect_invalid(&nocol, "no column 'v'");
+    /* a series that is not declared */
+    static const tl_figure_def noseries = {.id = "noseries", .title = "t", .kind = TL_FIG_LINE,
+                                           .ncurves = 1, .curves = {{"q", "t", "x", NULL, 0}}};
+    expect_invalid(&noseries, "series 'q', which is not declared");
+    /* a mark at an output that is not declared, a threshold that is not a number */
+    static const tl_figure_def nomark = {.id = "nomark", .title = "t", .kind = TL_FIG_LINE,
+                                         .ncurves = 1, .curves = {{"s", "t", "x", NULL, 0}},
+                                         .nmarks = 1, .marks = {{"t_burn", "burn", NULL}}};
+    expect_invalid(&nomark, "output 't_burn', which is not declared");
+    static const tl_figure_def boolthr = {.id = "boolthr", .title = "t", .kind = TL_FIG_STEP,
+                                          .ncurves = 1, .curves = {{"s", "t", "x", NULL, 0}},
+                                          .threshold = "flag"};
+    expect_invalid(&boolthr, "not a number");
+    /* a curve with neither a series nor a conic */
+    static const tl_figure_def empty = {.id = "empty", .title = "t", .kind = TL_FIG_ORBIT,
+                                        .ncurves = 1, .curves = {{NULL, NULL, NULL, "?", 0}}};
+    expect_invalid(&empty, "neither a series nor a conic");
+    /* a conic naming an output that is not there */
+    static const tl_figure_def badconic = {
+        .id = "badconic", .title = "t", .kind = TL_FIG_ORBIT, .ncurves = 1,
+        .curves = {{.label = "orbit", .conic_p = "p", .conic_e = "ecc"}}};
+    expect_invalid(&badconic, "output 'ecc', which is not declared");
+}
+END_TEST
+
+/* A conic-only figure (no series at all) validates, and the renderer
+ * draws it without a series to take its units from. */
+START_TEST(conic_only_curve_validates_and_renders)
+{
+    static const tl_figure_def conic = {
+        .id = "orbit", .title = "an orbit", .kind = TL_FIG_ORBIT, .xlabel = "x",
+        .ylabel = "y", .ncurves = 1,
+        .curves = {{.label = "orbit", .conic_p = "p", .conic_e = "e"}}};
+    tl_problem p = fixture(&conic, 1);
+    tl_error err;
+    tl_result r;
+    double none[1] = {0};
+    ck_assert_msg(tl_problem_validate(&p, &err) == TL_OK, "%s", err.msg);
+    tl_result_init(&r);
+    ck_assert_msg(tl_problem_run(&p, none, NULL, &r) == TL_OK, "%s", r.message);
+    char dir[] = "/tmp/trajlab-conic-XXXXXX", path[64];
+    ck_assert_ptr_nonnull(mkdtemp(dir));
+    snprintf(path, sizeof path, "%s/orbit.png", dir);
+    ck_assert_msg(tl_render_file(&conic, &r, NULL, path, &err) == TL_OK, "%s", err.msg);
+    FILE *f = fopen(path, "rb");
+    unsigned char sig[8] = {0};
+    ck_assert_ptr_nonnull(f);
+    ck_assert_uint_eq(fread(sig, 1, 8, f), 8);
+    fclose(f);
+    ck_assert(sig[1] == 'P' && sig[2] == 'N' && sig[3] == 'G');
+    remove(path);
+    rmdir(dir);
+    char *pv = tl_render_preview(&conic, &r, 40, 10, 1, &err);
+    ck_assert_msg(pv != NULL, "%s", err.msg);
+    free(pv);
+    tl_result_free(&r);
+    tl_render_shutdown();
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("base");
@@ -197,6 +331,9 @@ static Suite *suite(void)
     tcase_add_test(tc, every_problem_is_well_formed);
     tcase_add_test(tc, set_edits_are_validated);
     tcase_add_test(tc, messages_are_said_again_in_another_language);
+    tcase_add_test(tc, every_registered_problem_validates);
+    tcase_add_test(tc, validate_catches_broken_figures);
+    tcase_add_test(tc, conic_only_curve_validates_and_renders);
     suite_add_tcase(s, tc);
     return s;
 }

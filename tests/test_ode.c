@@ -1,6 +1,7 @@
 /* Tests of src/engine/ode.c against exact solutions: exponential decay
  * y' = -k y, the harmonic oscillator x'' = -w^2 x; events, sampling,
- * cancellation and failures, for both methods. */
+ * cancellation and failures, backward integration, dense output (also
+ * under a backward adjoint-like integral), for both methods. */
 #include "constants.h"
 #include "ode.h"
 
@@ -643,8 +644,8 @@ static void check_progress(tl_ode_method m, double h)
     o.progress = progress_cb;
     o.progress_ctx = &pr;
     ck_assert_int_eq(tl_ode_solve(&p, &o, NULL, NULL), TL_OK);
-    ck_assert_int_ge(pr.calls, 50);
-    ck_assert_int_le(pr.calls, 101);
+    /* every 1% mark, and every 256 right-hand sides besides */
+    ck_assert_int_ge(pr.calls, 100);
     ck_assert(pr.monotone);
     TL_ASSERT_NEAR(pr.last, 1.0, 1e-12);
 }
@@ -806,6 +807,277 @@ START_TEST(test_null_opts)
 }
 END_TEST
 
+/* ---- backward integration, dense output ---- */
+
+static int decreasing(const rec *r)
+{
+    for (int i = 1; i < r->n; i++)
+        if (!(r->t[i] < r->t[i - 1]))
+            return 0;
+    return 1;
+}
+
+/* y' = -K y from t0 = 10 s back to 0: y(t) = y(10) exp(-K (t - 10)), with
+ * y(10) = 1 (so that the absolute tolerance plays no part); the samples
+ * at 10 - k out_step, in decreasing t, each on the exact curve. */
+static void check_backward_decay(tl_ode_method m, double tol)
+{
+    const double y10[2] = {1.0, 1.0};
+    tl_ode_problem p = {.n = 2, .t0 = 10.0, .tmax = 0.0, .y0 = y10, .rhs = rhs_decay,
+                        .sample = rec_sample, .sample_ctx = &R};
+    tl_ode_opts o = opts_for(m, 0.01);
+    tl_ode_report rep;
+    tl_error err;
+    reset();
+    o.out_step = 0.5;
+    ck_assert_msg(tl_ode_solve(&p, &o, &rep, &err) == TL_OK, "%s", err.msg);
+    ck_assert_int_eq(R.n, 21);
+    ck_assert(decreasing(&R));
+    for (int i = 0; i < R.n; i++) {
+        TL_ASSERT_NEAR(R.t[i], 10.0 - 0.5 * i, 1e-12);
+        TL_ASSERT_NEAR(R.y0[i] / exp(-K * (R.t[i] - 10.0)), 1.0, tol);
+        TL_ASSERT_NEAR(R.y1[i] / exp(-2.0 * K * (R.t[i] - 10.0)), 1.0, tol);
+    }
+    TL_ASSERT_NEAR(rep.t_end, 0.0, 0);
+    TL_ASSERT_NEAR(rep.y_end[0] / exp(10.0 * K), 1.0, tol);
+    ck_assert_int_eq(rep.stop_event, -1);
+}
+
+/* CVODE to its tolerances (1e-10 relative a step, summed over the
+ * steps of a solution growing by e^10 backwards: 1e-7); RK4 with
+ * h = 0.01: the global error of RK4 on y' = a y is about T a^5 h^4 / 120
+ * relative, 8e-10 for the second component (a = 2K = 1, T = 10 s). */
+START_TEST(test_backward_decay)
+{
+    check_backward_decay(TL_ODE_CVODE, 1e-7);
+    check_backward_decay(TL_ODE_RK4, 2e-9);
+}
+END_TEST
+
+/* An event backwards: y grows as t decreases, so g = y - 1/2 rises in the
+ * direction of integration (+1) and is met at t0 - ln 2 / K from 1/4. */
+static void check_backward_event(tl_ode_method m)
+{
+    static const tl_event ev[] = {{"y doubles", g_half, +1, 1}};
+    const double ystart[2] = {0.25, 0.25};
+    tl_ode_problem p = {.n = 2, .t0 = 10.0, .tmax = 0.0, .y0 = ystart, .rhs = rhs_decay,
+                        .events = ev, .nevents = 1, .sample = rec_sample, .sample_ctx = &R};
+    tl_ode_opts o = opts_for(m, 0.1);
+    tl_ode_report rep;
+    tl_error err;
+    reset();
+    ck_assert_msg(tl_ode_solve(&p, &o, &rep, &err) == TL_OK, "%s", err.msg);
+    ck_assert_int_eq(rep.stop_event, 0);
+    TL_ASSERT_NEAR(rep.t_end, 10.0 - log(2.0) / K, 1e-7);
+    TL_ASSERT_NEAR(rep.y_end[0], 0.5, 1e-9);
+    ck_assert_int_eq(R.ev[R.n - 1], 0);
+}
+
+START_TEST(test_backward_event)
+{
+    check_backward_event(TL_ODE_CVODE);
+    check_backward_event(TL_ODE_RK4);
+}
+END_TEST
+
+/* x'' = -w^2 x backwards over 10 periods: the energy v^2/2 + w^2 x^2/2
+ * stays that of the start at every sample, x follows cos(w t), and the
+ * end is the start (x(-10 P) = 1, v = 0). */
+static void check_backward_energy(tl_ode_method m, double h, double tol)
+{
+    tl_ode_problem p = osc(-10 * PERIOD, &R);
+    tl_ode_opts o = opts_for(m, h);
+    tl_ode_report rep;
+    tl_error err;
+    double e0 = 0.5 * OMEGA * OMEGA;
+    reset();
+    o.out_step = 0.05;
+    ck_assert_msg(tl_ode_solve(&p, &o, &rep, &err) == TL_OK, "%s", err.msg);
+    ck_assert(decreasing(&R));
+    ck_assert_int_eq(R.n, 401);
+    for (int i = 0; i < R.n; i++) {
+        double e = 0.5 * R.y1[i] * R.y1[i] + 0.5 * OMEGA * OMEGA * R.y0[i] * R.y0[i];
+        TL_ASSERT_NEAR(e / e0, 1.0, tol);
+        TL_ASSERT_NEAR(R.y0[i], cos(OMEGA * R.t[i]), tol);
+    }
+    TL_ASSERT_NEAR(rep.t_end, -10 * PERIOD, 0);
+    TL_ASSERT_NEAR(rep.y_end[0], 1.0, tol);
+}
+
+/* RK4, h = 1e-3: (w h)^4 T w / 120 ~ 1e-11 over 10 periods. */
+START_TEST(test_backward_energy)
+{
+    check_backward_energy(TL_ODE_CVODE, 1.0, 1e-7);
+    check_backward_energy(TL_ODE_RK4, 1e-3, 1e-9);
+}
+END_TEST
+
+/* Forward over 3.3 periods, then backwards from the end state: back at
+ * the start. */
+static void check_round_trip(tl_ode_method m, double h, double tol)
+{
+    tl_ode_problem p = osc(3.3 * PERIOD, NULL);
+    tl_ode_opts o = opts_for(m, h);
+    tl_ode_report fwd, back;
+    tl_error err;
+    p.sample = NULL;
+    ck_assert_msg(tl_ode_solve(&p, &o, &fwd, &err) == TL_OK, "%s", err.msg);
+    p.t0 = fwd.t_end;
+    p.tmax = 0.0;
+    p.y0 = fwd.y_end;
+    ck_assert_msg(tl_ode_solve(&p, &o, &back, &err) == TL_OK, "%s", err.msg);
+    TL_ASSERT_NEAR(back.t_end, 0.0, 0);
+    TL_ASSERT_NEAR(back.y_end[0], Y_OSC[0], tol);
+    TL_ASSERT_NEAR(back.y_end[1] / OMEGA, Y_OSC[1], tol);
+}
+
+START_TEST(test_round_trip)
+{
+    check_round_trip(TL_ODE_CVODE, 1.0, 1e-7);
+    check_round_trip(TL_ODE_RK4, 1e-3, 1e-9);
+}
+END_TEST
+
+/* Times between the steps: 997 points, off any grid of the runs. */
+static void check_dense_exact(const tl_ode_dense *d, double t0, double t1, double tol)
+{
+    tl_error err;
+    double y[2], worst = 0.0;
+    for (int k = 0; k < 997; k++) {
+        double t = t0 + (t1 - t0) * (0.5 + k) / 997.0;
+        ck_assert_msg(tl_ode_dense_eval(d, t, y, &err) == TL_OK, "%s", err.msg);
+        worst = fmax(worst, fabs(y[0] - cos(OMEGA * t)));
+        worst = fmax(worst, fabs(y[1] / OMEGA + sin(OMEGA * t)));
+    }
+    ck_assert_msg(worst <= tol, "dense output off by %.3g (tol %.3g)", worst, tol);
+    /* the ends are the ends */
+    ck_assert_int_eq(tl_ode_dense_eval(d, t1, y, &err), TL_OK);
+    TL_ASSERT_NEAR(y[0], cos(OMEGA * t1), tol);
+    ck_assert_int_eq(tl_ode_dense_eval(d, t0, y, &err), TL_OK);
+    TL_ASSERT_NEAR(y[0], cos(OMEGA * t0), tol);
+}
+
+/* The dense output against x = cos(w t) forwards and backwards; outside
+ * the interval it refuses, naming it. Cubic Hermite between steps h errs
+ * by at most h^4 max|y^(4)| / 384 besides the error of the steps: RK4
+ * with h = 0.01 (w = pi), (pi 0.01)^4 / 384 ~ 3e-9, on RK4's own global
+ * error (w h)^4 w T / 120 ~ 1.3e-7 over 2.5 periods; CVODE's steps at
+ * rtol 1e-10 are shorter than 0.05 s, (pi 0.05)^4 / 384 ~ 2e-6. Asking
+ * for it changes nothing of the integration. */
+static void check_dense(tl_ode_method m, double h, double tol)
+{
+    tl_ode_dense d;
+    tl_ode_problem p = osc(2.5 * PERIOD, NULL);
+    tl_ode_opts o = opts_for(m, h);
+    tl_ode_report plain, rep;
+    tl_error err;
+    double y[2];
+    tl_ode_dense_init(&d);
+    p.sample = NULL;
+    ck_assert_int_eq(tl_ode_solve(&p, &o, &plain, &err), TL_OK);
+    o.dense = &d;
+    ck_assert_msg(tl_ode_solve(&p, &o, &rep, &err) == TL_OK, "%s", err.msg);
+    ck_assert_uint_ge(d.count, 10);
+    ck_assert(plain.y_end[0] == rep.y_end[0] && plain.y_end[1] == rep.y_end[1]);
+    check_dense_exact(&d, 0.0, 2.5 * PERIOD, tol);
+    ck_assert_int_eq(tl_ode_dense_eval(&d, 2.5 * PERIOD + 0.1, y, &err), TL_EINVAL);
+    ck_assert_ptr_nonnull(strstr(err.msg, "outside"));
+    ck_assert_int_eq(tl_ode_dense_eval(&d, -0.1, y, &err), TL_EINVAL);
+    /* backwards, from the exact state at 2.5 P */
+    const double yend[2] = {cos(OMEGA * 2.5 * PERIOD), -OMEGA * sin(OMEGA * 2.5 * PERIOD)};
+    p.t0 = 2.5 * PERIOD;
+    p.tmax = 0.3;
+    p.y0 = yend;
+    ck_assert_msg(tl_ode_solve(&p, &o, &rep, &err) == TL_OK, "%s", err.msg);
+    ck_assert(d.t[0] == 2.5 * PERIOD && d.t[d.count - 1] <= 0.3);
+    check_dense_exact(&d, 2.5 * PERIOD, 0.3, tol);
+    tl_ode_dense_free(&d);
+    ck_assert_uint_eq(d.count, 0);
+}
+
+START_TEST(test_dense_output)
+{
+    check_dense(TL_ODE_CVODE, 1.0, 2e-6);
+    check_dense(TL_ODE_RK4, 0.01, 3e-7);
+}
+END_TEST
+
+/* An adjoint-like use: lambda' = -x(t) integrated backwards from
+ * lambda(T) = 0 on the stored forward solution x(t) = cos(w t) gives
+ * lambda(0) = sin(w T) / w. */
+typedef struct adj {
+    const tl_ode_dense *fwd;
+    int bad;
+} adj;
+
+static int rhs_adjoint(double t, const double *y, double *yd, void *user)
+{
+    adj *a = user;
+    double x[2];
+    (void)y;
+    if (tl_ode_dense_eval(a->fwd, t, x, NULL) != TL_OK) {
+        a->bad = 1;
+        return -1;
+    }
+    yd[0] = -x[0];
+    return 0;
+}
+
+static void check_adjoint(tl_ode_method m, double h, double tol)
+{
+    const double T = 0.8 * PERIOD;
+    tl_ode_dense d;
+    tl_ode_problem p = osc(T, NULL);
+    tl_ode_opts o = opts_for(m, h);
+    tl_ode_report rep;
+    tl_error err;
+    adj a = {.fwd = &d};
+    const double zero[1] = {0.0};
+    tl_ode_dense_init(&d);
+    p.sample = NULL;
+    o.dense = &d;
+    ck_assert_msg(tl_ode_solve(&p, &o, NULL, &err) == TL_OK, "%s", err.msg);
+    tl_ode_problem q = {.n = 1, .t0 = T, .tmax = 0.0, .y0 = zero, .rhs = rhs_adjoint,
+                        .user = &a};
+    o.dense = NULL;
+    ck_assert_msg(tl_ode_solve(&q, &o, &rep, &err) == TL_OK, "%s", err.msg);
+    ck_assert(!a.bad);
+    TL_ASSERT_NEAR(rep.y_end[0], sin(OMEGA * T) / OMEGA, tol);
+    tl_ode_dense_free(&d);
+}
+
+START_TEST(test_adjoint_on_dense)
+{
+    check_adjoint(TL_ODE_CVODE, 1.0, 1e-6);
+    check_adjoint(TL_ODE_RK4, 0.01, 1e-8);
+}
+END_TEST
+
+/* A cancel is seen at once, not at the next 1% of a long run: the first
+ * report comes within 256 right-hand sides (PROGRESS_EVERY_RHS). */
+static void check_cancel_at_once(tl_ode_method m)
+{
+    prog pr = {.stop_at = 1, .monotone = 1};
+    tl_ode_problem p = osc(1e4 * PERIOD, NULL);
+    tl_ode_opts o = opts_for(m, 1e-4);
+    tl_ode_report rep;
+    tl_error err;
+    p.sample = NULL;
+    o.progress = progress_cb;
+    o.progress_ctx = &pr;
+    ck_assert_int_eq(tl_ode_solve(&p, &o, &rep, &err), TL_ECANCEL);
+    ck_assert_int_eq(pr.calls, 1);
+    ck_assert_msg(rep.nrhs <= 260, "%ld right-hand sides before the cancel", rep.nrhs);
+    ck_assert_ptr_nonnull(strstr(err.msg, "progress"));
+}
+
+START_TEST(test_cancel_at_once)
+{
+    check_cancel_at_once(TL_ODE_CVODE);
+    check_cancel_at_once(TL_ODE_RK4);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("ode");
@@ -844,6 +1116,13 @@ static Suite *suite(void)
     tcase_add_test(c, test_cvode_too_much_accuracy);
     tcase_add_test(c, test_invalid);
     tcase_add_test(c, test_null_opts);
+    tcase_add_test(c, test_backward_decay);
+    tcase_add_test(c, test_backward_event);
+    tcase_add_test(c, test_backward_energy);
+    tcase_add_test(c, test_round_trip);
+    tcase_add_test(c, test_dense_output);
+    tcase_add_test(c, test_adjoint_on_dense);
+    tcase_add_test(c, test_cancel_at_once);
     suite_add_tcase(s, c);
     return s;
 }

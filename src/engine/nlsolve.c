@@ -15,8 +15,8 @@
  * iteration m + 1 (its counter moves) only after accepting iterate m, and
  * that iterate is the last point it evaluated.
  *
- * No I/O (KINSOL's error printing is replaced by a handler that keeps the
- * message), no globals.
+ * No I/O (KINSOL's error printing is replaced by the handler of the shared
+ * context, sundials_ctx.c, that keeps the message), no globals.
  */
 #include "nlsolve.h"
 
@@ -28,13 +28,10 @@
 
 #include <kinsol/kinsol.h>
 #include <nvector/nvector_serial.h>
-#include <sundials/sundials_config.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#if !defined(SUNDIALS_DOUBLE_PRECISION)
-#error "trajlab needs SUNDIALS built with sunrealtype = double"
-#endif
+#include "sundials_ctx.h"
 
 #define ARMIJO 1e-4
 #define LAMBDA_MIN 1e-10
@@ -248,12 +245,11 @@ static tl_status fail_cancel(const nl_run *k, double *x, tl_nl_report *rep)
 
 typedef struct kin_solver {
     nl_run *k;
-    SUNContext ctx;
+    tl_sun sun; /* the context; KINSOL's last error message */
     void *mem;
     N_Vector u, su, sf;
     SUNMatrix J;
     SUNLinearSolver ls;
-    char msg[200]; /* KINSOL's last error message */
 } kin_solver;
 
 static int kin_fn(N_Vector u, N_Vector fval, void *ud)
@@ -266,38 +262,6 @@ static int kin_fn(N_Vector u, N_Vector fval, void *ud)
         nl_iter(k, nni - 1, k->last_norm, k->last_x))
         return -1;
     return nl_eval(k, N_VGetArrayPointer(u), N_VGetArrayPointer(fval));
-}
-
-#if SUNDIALS_VERSION_MAJOR >= 7
-static void kin_errh(int line, const char *func, const char *file,
-                     const char *msg, SUNErrCode code, void *ud,
-                     SUNContext ctx)
-{
-    kin_solver *ks = ud;
-    (void)line, (void)func, (void)file, (void)code, (void)ctx;
-    snprintf(ks->msg, sizeof ks->msg, "%s", msg ? msg : "");
-}
-#else
-static void kin_errh(int code, const char *module, const char *func,
-                     char *msg, void *ud)
-{
-    kin_solver *ks = ud;
-    (void)module, (void)func;
-    if (code != KIN_WARNING)
-        snprintf(ks->msg, sizeof ks->msg, "%s", msg ? msg : "");
-}
-#endif
-
-static int kin_context(kin_solver *ks)
-{
-#if SUNDIALS_VERSION_MAJOR >= 7
-    if (SUNContext_Create(SUN_COMM_NULL, &ks->ctx) != 0)
-        return -1;
-    SUNContext_ClearErrHandlers(ks->ctx);
-    return SUNContext_PushErrHandler(ks->ctx, kin_errh, ks) == 0 ? 0 : -1;
-#else
-    return SUNContext_Create(NULL, &ks->ctx) == 0 ? 0 : -1;
-#endif
 }
 
 static void kin_free(kin_solver *ks)
@@ -314,13 +278,12 @@ static void kin_free(kin_solver *ks)
         N_VDestroy(ks->su);
     if (ks->u)
         N_VDestroy(ks->u);
-    if (ks->ctx)
-        SUNContext_Free(&ks->ctx);
+    tl_sun_close(&ks->sun);
 }
 
 static N_Vector kin_vector(kin_solver *ks, const double *v)
 {
-    N_Vector nv = N_VNew_Serial((sunindextype)ks->k->n, ks->ctx);
+    N_Vector nv = N_VNew_Serial((sunindextype)ks->k->n, ks->sun.ctx);
     if (nv)
         memcpy(N_VGetArrayPointer(nv), v, ks->k->n * sizeof *v);
     return nv;
@@ -348,14 +311,14 @@ static int kin_configure(kin_solver *ks)
     sunindextype n = (sunindextype)ks->k->n;
     int rc;
 #if SUNDIALS_VERSION_MAJOR < 7
-    if ((rc = KINSetErrHandlerFn(ks->mem, kin_errh, ks)) != KIN_SUCCESS)
+    if ((rc = KINSetErrHandlerFn(ks->mem, tl_sun_errh, &ks->sun)) != KIN_SUCCESS)
         return rc;
 #endif
     if ((rc = KINInit(ks->mem, kin_fn, ks->u)) != KIN_SUCCESS ||
         (rc = kin_options(ks)) != KIN_SUCCESS)
         return rc;
-    ks->J = SUNDenseMatrix(n, n, ks->ctx);
-    ks->ls = ks->J ? SUNLinSol_Dense(ks->u, ks->J, ks->ctx) : NULL;
+    ks->J = SUNDenseMatrix(n, n, ks->sun.ctx);
+    ks->ls = ks->J ? SUNLinSol_Dense(ks->u, ks->J, ks->sun.ctx) : NULL;
     if (!ks->ls)
         return KIN_MEM_FAIL;
     return KINSetLinearSolver(ks->mem, ks->ls, ks->J);
@@ -399,7 +362,7 @@ static tl_status kin_outcome(kin_solver *ks, int flag, double *x,
     case KIN_FIRST_SYSFUNC_ERR:
         return_best(k, x, rep);
         return tl_error_set(k->err, TL_ESOLVER, "KINSOL failed: %s: %s",
-                            rep->reason, ks->msg);
+                            rep->reason, ks->sun.msg);
     default:
         return fail_noconv(k, "KINSOL", x, rep);
     }
@@ -411,9 +374,9 @@ static tl_status kin_solve(nl_run *k, double *x, tl_nl_report *rep)
     tl_status s = TL_OK;
     long nni = 0;
     int flag;
-    if (kin_context(&ks) != 0 || !(ks.u = kin_vector(&ks, x)) ||
+    if (tl_sun_open(&ks.sun) != 0 || !(ks.u = kin_vector(&ks, x)) ||
         !(ks.su = kin_vector(&ks, k->xs)) ||
-        !(ks.sf = kin_vector(&ks, k->fs)) || !(ks.mem = KINCreate(ks.ctx))) {
+        !(ks.sf = kin_vector(&ks, k->fs)) || !(ks.mem = KINCreate(ks.sun.ctx))) {
         s = tl_error_set(k->err, TL_ENOMEM, "KINSOL: out of memory");
         goto done;
     }

@@ -38,17 +38,18 @@
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
-#include <sundials/sundials_config.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#if !defined(SUNDIALS_DOUBLE_PRECISION)
-#error "trajlab needs SUNDIALS built with sunrealtype = double"
-#endif
+#include "sundials_ctx.h"
 
 #define PROGRESS_MARKS 100 /* progress is reported at most this often */
 #define MAX_POINTS 1e9     /* limit on (tmax - t0) / step for grids */
 #define RK4_LOCATE_MAXIT 200
+/* Between the marks, progress is also reported after every this many
+ * right-hand-side evaluations, so that a cancel is seen at once however
+ * long a run is (a fine RK4 step, a stiff stretch for CVODE). */
+#define PROGRESS_EVERY_RHS 256
 
 /* ------------------------------------------------------------------ */
 /* Defaults and validation                                             */
@@ -69,6 +70,7 @@ void tl_ode_opts_default(tl_ode_opts *opts)
         .max_steps = 100000,
         .progress = NULL,
         .progress_ctx = NULL,
+        .dense = NULL,
     };
 }
 
@@ -111,9 +113,9 @@ static tl_status check_problem(const tl_ode_problem *p, tl_error *err)
         return tl_error_set(err, TL_EINVAL,
                             "state dimension n = %zu is outside 1..%d", p->n,
                             TL_ODE_MAXN);
-    if (!isfinite(p->t0) || !isfinite(p->tmax) || !(p->tmax > p->t0))
+    if (!isfinite(p->t0) || !isfinite(p->tmax) || !(p->tmax != p->t0))
         return tl_error_set(err, TL_EINVAL,
-                            "tmax = %g s must be finite and greater than "
+                            "tmax = %g s must be finite and differ from "
                             "t0 = %g s", p->tmax, p->t0);
     for (size_t i = 0; i < p->n; i++)
         if (!isfinite(p->y0[i]))
@@ -128,7 +130,7 @@ static tl_status check_grid_step(const char *name, double h,
                                  const tl_ode_problem *p, tl_error *err)
 {
     double tscale = fmax(1.0, fmax(fabs(p->t0), fabs(p->tmax)));
-    double hmin = fmax(1e-9 * tscale, (p->tmax - p->t0) / MAX_POINTS);
+    double hmin = fmax(1e-9 * tscale, fabs(p->tmax - p->t0) / MAX_POINTS);
     if (!isfinite(h) || !(h >= hmin))
         return tl_error_set(err, TL_EINVAL,
                             "%s = %g s must be finite and at least %g s "
@@ -181,12 +183,23 @@ static tl_status check_opts(const tl_ode_opts *o, const tl_ode_problem *p,
 /* The run: schedule, emitter, progress (shared by both methods)       */
 /* ------------------------------------------------------------------ */
 
+/* The run works in s = dir t, dir = +1 forward and -1 backward, so that
+ * s always grows from s0 = dir t0 to s1 = dir tmax: dy/ds = dir f(dir s,
+ * y). Forward, every product with dir is exact, so the numbers are those
+ * of a plain forward integration. The caller sees t everywhere. */
 typedef struct ode_run {
     const tl_ode_problem *p;
     const tl_ode_opts *o;
     tl_error *err;
     size_t n;
-    double span;             /* tmax - t0 */
+    double dir;              /* +1 or -1 */
+    double s0, s1;           /* dir t0 < dir tmax */
+    double span;             /* s1 - s0 = |tmax - t0| */
+    tl_progress prog;        /* the options' progress callback */
+    long rhs_since_report;   /* rhs evaluations since the last report */
+    double prog_last;        /* fraction last reported */
+    int cancelled;           /* the progress callback said stop */
+    tl_ode_dense *dense;     /* the options' dense output, or NULL */
     long k_out;              /* index of the next output time */
     long j_prog;             /* next progress mark, 1..PROGRESS_MARKS */
     int have_pend;           /* a regular sample held back */
@@ -205,21 +218,41 @@ static double coinc_tol(double t)
     return 4e-12 * fmax(1.0, fabs(t));
 }
 
-/* Output time k: t0 + k out_step, the last one snapped onto tmax. */
+/* Output time k: s0 + k out_step, the last one snapped onto s1. */
 static double out_time(const ode_run *r, long k)
 {
     double h = r->o->out_step, t;
     if (!(h > 0.0))
-        return r->p->tmax;
-    t = r->p->t0 + (double)k * h;
-    return t > r->p->tmax - 1e-9 * h ? r->p->tmax : t;
+        return r->s1;
+    t = r->s0 + (double)k * h;
+    return t > r->s1 - 1e-9 * h ? r->s1 : t;
 }
 
 static double prog_time(const ode_run *r, long j)
 {
     if (j >= PROGRESS_MARKS)
-        return r->p->tmax;
-    return r->p->t0 + r->span * (double)j / PROGRESS_MARKS;
+        return r->s1;
+    return r->s0 + r->span * (double)j / PROGRESS_MARKS;
+}
+
+/* The caller's time of run time s. */
+static double user_t(const ode_run *r, double s)
+{
+    return r->dir * s;
+}
+
+/* dy/ds = dir f(dir s, y): the caller's rhs, its sign turned backwards. */
+static int call_rhs(const ode_run *r, double s, const double *y, double *yd)
+{
+    int rc = r->p->rhs(user_t(r, s), y, yd, r->p->user);
+    for (size_t i = 0; rc == 0 && r->dir < 0.0 && i < r->n; i++)
+        yd[i] = -yd[i];
+    return rc;
+}
+
+static double call_g(const ode_run *r, size_t i, double s, const double *y)
+{
+    return r->p->events[i].g(user_t(r, s), y, r->p->user);
 }
 
 static void set_state(ode_run *r, double t, const double *y)
@@ -233,10 +266,11 @@ static tl_status emit_call(ode_run *r, double t, const double *y, int ev)
 {
     r->have_last = 1;
     r->last_t = t;
-    if (r->p->sample && r->p->sample(t, y, ev, r->p->sample_ctx) != 0)
+    if (r->p->sample &&
+        r->p->sample(user_t(r, t), y, ev, r->p->sample_ctx) != 0)
         return tl_error_set(r->err, TL_ECANCEL,
                             "stopped by the sample callback at t = %.9g s",
-                            t);
+                            user_t(r, t));
     return TL_OK;
 }
 
@@ -276,8 +310,23 @@ static tl_status emit_event(ode_run *r, double t, const double *y, int ev,
     return emit_call(r, t, y, ev);
 }
 
-/* Calls the progress callback once per mark passed (at most
- * PROGRESS_MARKS times in a run). */
+/* One progress report at run time t (the fraction never goes back: a
+ * trial step of CVODE may lie ahead of the accepted one). */
+static tl_status progress_report(ode_run *r, double t)
+{
+    double f = fmin(1.0, fmax(r->prog_last, (t - r->s0) / r->span));
+    r->rhs_since_report = 0;
+    r->prog_last = f;
+    if (tl_progress_report(&r->prog, f, r->nsteps, NAN) == 0)
+        return TL_OK;
+    r->cancelled = 1;
+    return tl_error_set(r->err, TL_ECANCEL,
+                        "stopped by the progress callback at t = %.9g s",
+                        user_t(r, t));
+}
+
+/* Calls the progress callback once per mark passed (PROGRESS_MARKS
+ * times in a run), besides the reports by count (progress_count). */
 static tl_status progress_check(ode_run *r, double t)
 {
     double tol = coinc_tol(t);
@@ -285,12 +334,124 @@ static tl_status progress_check(ode_run *r, double t)
         return TL_OK;
     while (r->j_prog <= PROGRESS_MARKS && prog_time(r, r->j_prog) <= t + tol)
         r->j_prog++;
-    if (r->o->progress &&
-        r->o->progress(r->o->progress_ctx, (t - r->p->t0) / r->span,
-                       r->nsteps, NAN) != 0)
-        return tl_error_set(r->err, TL_ECANCEL,
-                            "stopped by the progress callback at t = %.9g s",
-                            t);
+    return progress_report(r, t);
+}
+
+/* Counts nrhs right-hand-side evaluations; reports every
+ * PROGRESS_EVERY_RHS of them. */
+static tl_status progress_count(ode_run *r, double t, long nrhs)
+{
+    r->rhs_since_report += nrhs;
+    if (!r->prog.fn || r->rhs_since_report < PROGRESS_EVERY_RHS)
+        return TL_OK;
+    return progress_report(r, t);
+}
+
+/* ------------------------------------------------------------------ */
+/* Dense output                                                        */
+/* ------------------------------------------------------------------ */
+
+void tl_ode_dense_init(tl_ode_dense *d)
+{
+    memset(d, 0, sizeof *d);
+}
+
+void tl_ode_dense_free(tl_ode_dense *d)
+{
+    if (!d)
+        return;
+    free(d->t);
+    free(d->y);
+    free(d->f);
+    tl_ode_dense_init(d);
+}
+
+static int dense_grow(tl_ode_dense *d)
+{
+    size_t cap = d->cap ? 2 * d->cap : 256;
+    double *t = realloc(d->t, cap * sizeof *t);
+    if (t)
+        d->t = t;
+    double *y = t ? realloc(d->y, cap * d->n * sizeof *y) : NULL;
+    if (y)
+        d->y = y;
+    double *f = y ? realloc(d->f, cap * d->n * sizeof *f) : NULL;
+    if (!f)
+        return -1;
+    d->f = f;
+    d->cap = cap;
+    return 0;
+}
+
+/* Keeps the point (run time s, y, dy/ds) in the caller's t and dy/dt;
+ * a point at the time of the last one replaces it, one behind it is
+ * dropped. */
+static tl_status dense_add(ode_run *r, double s, const double *y,
+                           const double *yds)
+{
+    tl_ode_dense *d = r->dense;
+    size_t k;
+    if (!d)
+        return TL_OK;
+    k = d->count;
+    if (k > 0 && s < r->dir * d->t[k - 1])
+        return TL_OK;
+    if (k > 0 && d->t[k - 1] == user_t(r, s))
+        k--;
+    else if (k == d->cap && dense_grow(d) != 0)
+        return tl_error_set(r->err, TL_ENOMEM,
+                            "out of memory for the dense output");
+    d->t[k] = user_t(r, s);
+    for (size_t i = 0; i < r->n; i++) {
+        d->y[k * r->n + i] = y[i];
+        d->f[k * r->n + i] = r->dir * yds[i];
+    }
+    d->count = k + 1;
+    return TL_OK;
+}
+
+/* Index i of the stored interval [t_i, t_i+1] holding t (binary search;
+ * the times run from t0 towards tmax). */
+static size_t dense_find(const tl_ode_dense *d, double t)
+{
+    double dir = d->t[d->count - 1] >= d->t[0] ? 1.0 : -1.0;
+    size_t lo = 0, hi = d->count - 1;
+    while (hi - lo > 1) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (dir * (t - d->t[mid]) >= 0.0)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+tl_status tl_ode_dense_eval(const tl_ode_dense *d, double t, double *y,
+                            tl_error *err)
+{
+    double a, b, h, th, h00, h10, h01, h11;
+    size_t i, n;
+    if (!d || d->count < 2 || !y)
+        return tl_error_set(err, TL_EINVAL,
+                            "the dense output holds no solution");
+    a = fmin(d->t[0], d->t[d->count - 1]);
+    b = fmax(d->t[0], d->t[d->count - 1]);
+    if (!(t >= a && t <= b))
+        return tl_error_set(err, TL_EINVAL,
+                            "t = %.9g s is outside the integrated interval "
+                            "%.9g <= t <= %.9g s", t, a, b);
+    i = dense_find(d, t);
+    n = d->n;
+    /* cubic Hermite on [t_i, t_i+1] from y and dy/dt at both ends */
+    h = d->t[i + 1] - d->t[i];
+    th = (t - d->t[i]) / h;
+    h00 = (1.0 + 2.0 * th) * (1.0 - th) * (1.0 - th);
+    h10 = th * (1.0 - th) * (1.0 - th);
+    h01 = th * th * (3.0 - 2.0 * th);
+    h11 = th * th * (th - 1.0);
+    for (size_t k = 0; k < n; k++)
+        y[k] = h00 * d->y[i * n + k] + h * h10 * d->f[i * n + k] +
+               h01 * d->y[(i + 1) * n + k] + h * h11 * d->f[(i + 1) * n + k];
     return TL_OK;
 }
 
@@ -319,7 +480,7 @@ static const char *event_name(const tl_ode_problem *p, int i)
 
 typedef struct cv_solver {
     ode_run *r;
-    SUNContext ctx;
+    tl_sun sun;          /* the context; CVODE's last error message */
     void *mem;
     N_Vector y, atol;
     SUNMatrix A;
@@ -329,7 +490,8 @@ typedef struct cv_solver {
     double rhs_t;
     int g_bad;           /* 1 + index of an event returning Inf/NaN */
     double g_t;
-    char msg[200];       /* CVODE's last error message */
+    double dense_tn;     /* the last step end kept in the dense output */
+    int dense_fail;      /* the dense output could not grow */
 } cv_solver;
 
 static int cv_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
@@ -337,7 +499,10 @@ static int cv_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
     cv_solver *cv = ud;
     ode_run *r = cv->r;
     double *yd = N_VGetArrayPointer(ydot);
-    int rc = r->p->rhs(t, N_VGetArrayPointer(y), yd, r->p->user);
+    int rc;
+    if (progress_count(r, t, 1) != TL_OK)
+        return -1; /* cancelled: fatal for CVODE, cv_fail says so */
+    rc = call_rhs(r, t, N_VGetArrayPointer(y), yd);
     r->nrhs++;
     if (rc == 0 && !all_finite(yd, r->n)) {
         /* fatal: as recoverable, CVODE would creep up to a NaN region
@@ -349,9 +514,35 @@ static int cv_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
     }
     if (rc != 0) {
         cv->rhs_rc = rc;
-        cv->rhs_t = t;
+        cv->rhs_t = user_t(r, t);
     }
     return rc;
+}
+
+/* Keeps CVODE's last step end t_n in the dense output: y and dy/ds from
+ * its interpolant (CVodeGetDky), which is valid whenever the root
+ * functions are called (at t0 and after each step, never inside one). */
+static void cv_dense_step(cv_solver *cv)
+{
+    ode_run *r = cv->r;
+    sunrealtype tn = 0.0;
+    N_Vector y, yd;
+    if (!r->dense || cv->dense_fail ||
+        CVodeGetCurrentTime(cv->mem, &tn) != CV_SUCCESS ||
+        (r->dense->count > 0 && tn <= cv->dense_tn))
+        return;
+    y = N_VNew_Serial((sunindextype)r->n, cv->sun.ctx);
+    yd = y ? N_VNew_Serial((sunindextype)r->n, cv->sun.ctx) : NULL;
+    if (!yd || CVodeGetDky(cv->mem, tn, 0, y) != CV_SUCCESS ||
+        CVodeGetDky(cv->mem, tn, 1, yd) != CV_SUCCESS ||
+        dense_add(r, tn, N_VGetArrayPointer(y), N_VGetArrayPointer(yd)) !=
+            TL_OK)
+        cv->dense_fail = 1;
+    cv->dense_tn = tn;
+    if (yd)
+        N_VDestroy(yd);
+    if (y)
+        N_VDestroy(y);
 }
 
 static int cv_roots(sunrealtype t, N_Vector y, sunrealtype *gout, void *ud)
@@ -359,48 +550,20 @@ static int cv_roots(sunrealtype t, N_Vector y, sunrealtype *gout, void *ud)
     cv_solver *cv = ud;
     const tl_ode_problem *p = cv->r->p;
     const double *yv = N_VGetArrayPointer(y);
+    cv_dense_step(cv);
+    if (cv->dense_fail)
+        return -1;
     for (size_t i = 0; i < p->nevents; i++) {
-        gout[i] = p->events[i].g(t, yv, p->user);
+        gout[i] = call_g(cv->r, i, t, yv);
         if (!isfinite(gout[i])) {
             cv->g_bad = (int)i + 1;
-            cv->g_t = t;
+            cv->g_t = user_t(cv->r, t);
             return -1;
         }
     }
+    if (cv->r->dense)
+        gout[p->nevents] = 1.0; /* the dense output's probe: never a root */
     return 0;
-}
-
-#if SUNDIALS_VERSION_MAJOR >= 7
-static void cv_errh(int line, const char *func, const char *file,
-                    const char *msg, SUNErrCode code, void *ud,
-                    SUNContext ctx)
-{
-    cv_solver *cv = ud;
-    (void)line, (void)func, (void)file, (void)code, (void)ctx;
-    snprintf(cv->msg, sizeof cv->msg, "%s", msg ? msg : "");
-}
-#else
-static void cv_errh(int code, const char *module, const char *func,
-                    char *msg, void *ud)
-{
-    cv_solver *cv = ud;
-    (void)module, (void)func;
-    if (code != CV_WARNING)
-        snprintf(cv->msg, sizeof cv->msg, "%s", msg ? msg : "");
-}
-#endif
-
-/* A SUNContext whose errors land in cv->msg instead of stderr. */
-static int cv_context(cv_solver *cv)
-{
-#if SUNDIALS_VERSION_MAJOR >= 7
-    if (SUNContext_Create(SUN_COMM_NULL, &cv->ctx) != 0)
-        return -1;
-    SUNContext_ClearErrHandlers(cv->ctx);
-    return SUNContext_PushErrHandler(cv->ctx, cv_errh, cv) == 0 ? 0 : -1;
-#else
-    return SUNContext_Create(NULL, &cv->ctx) == 0 ? 0 : -1;
-#endif
 }
 
 static void cv_free(cv_solver *cv)
@@ -415,8 +578,7 @@ static void cv_free(cv_solver *cv)
         N_VDestroy(cv->atol);
     if (cv->y)
         N_VDestroy(cv->y);
-    if (cv->ctx)
-        SUNContext_Free(&cv->ctx);
+    tl_sun_close(&cv->sun);
 }
 
 /* The message of a failed CVODE call: the user's function if it caused
@@ -430,7 +592,12 @@ static tl_status cv_fail(cv_solver *cv, int flag, double t)
                    flag == CV_REPTD_RHSFUNC_ERR ||
                    flag == CV_UNREC_RHSFUNC_ERR;
     tl_status s;
-    if (flag == CV_RTFUNC_FAIL && cv->g_bad)
+    if (r->cancelled) /* the progress callback, from inside the rhs */
+        s = TL_ECANCEL;
+    else if (cv->dense_fail)
+        s = tl_error_set(r->err, TL_ENOMEM,
+                         "out of memory for the dense output");
+    else if (flag == CV_RTFUNC_FAIL && cv->g_bad)
         s = tl_error_set(r->err, TL_ESOLVER,
                          "event function '%s' returned a non-finite value "
                          "at t = %.9g s (%s)",
@@ -451,7 +618,7 @@ static tl_status cv_fail(cv_solver *cv, int flag, double t)
         s = tl_error_set(r->err, TL_ENOMEM, "CVODE: out of memory (%s)", nm);
     else
         s = tl_error_set(r->err, TL_ESOLVER, "CVODE failed at t = %.9g s: "
-                         "%s: %s", t, nm, cv->msg);
+                         "%s: %s", user_t(r, t), nm, cv->sun.msg);
     free(name);
     return s;
 }
@@ -461,7 +628,7 @@ static int cv_tolerances(cv_solver *cv)
     const tl_ode_opts *o = cv->r->o;
     if (!o->atol_v)
         return CVodeSStolerances(cv->mem, o->rtol, o->atol);
-    cv->atol = N_VNew_Serial((sunindextype)cv->r->n, cv->ctx);
+    cv->atol = N_VNew_Serial((sunindextype)cv->r->n, cv->sun.ctx);
     if (!cv->atol)
         return CV_MEM_FAIL;
     memcpy(N_VGetArrayPointer(cv->atol), o->atol_v, cv->r->n * sizeof(double));
@@ -471,13 +638,14 @@ static int cv_tolerances(cv_solver *cv)
 static int cv_roots_init(cv_solver *cv)
 {
     const tl_ode_problem *p = cv->r->p;
-    int dir[TL_ODE_MAXEV];
+    int dir[TL_ODE_MAXEV + 1] = {0};
+    int nroots = (int)p->nevents + (cv->r->dense ? 1 : 0);
     int rc;
-    if (p->nevents == 0)
+    if (nroots == 0)
         return CV_SUCCESS;
     for (size_t i = 0; i < p->nevents; i++)
         dir[i] = p->events[i].direction;
-    rc = CVodeRootInit(cv->mem, (int)p->nevents, cv_roots);
+    rc = CVodeRootInit(cv->mem, nroots, cv_roots);
     if (rc == CV_SUCCESS)
         rc = CVodeSetRootDirection(cv->mem, dir);
     if (rc == CV_SUCCESS)
@@ -491,20 +659,22 @@ static int cv_configure(cv_solver *cv)
     ode_run *r = cv->r;
     int rc;
 #if SUNDIALS_VERSION_MAJOR < 7
-    if ((rc = CVodeSetErrHandlerFn(cv->mem, cv_errh, cv)) != CV_SUCCESS)
+    if ((rc = CVodeSetErrHandlerFn(cv->mem, tl_sun_errh, &cv->sun)) !=
+        CV_SUCCESS)
         return rc;
 #endif
-    if ((rc = CVodeInit(cv->mem, cv_rhs, r->p->t0, cv->y)) != CV_SUCCESS ||
+    if ((rc = CVodeInit(cv->mem, cv_rhs, r->s0, cv->y)) != CV_SUCCESS ||
         (rc = CVodeSetUserData(cv->mem, cv)) != CV_SUCCESS ||
         (rc = cv_tolerances(cv)) != CV_SUCCESS ||
         (rc = CVodeSetMaxNumSteps(cv->mem, r->o->max_steps)) != CV_SUCCESS ||
-        (rc = CVodeSetStopTime(cv->mem, r->p->tmax)) != CV_SUCCESS)
+        (rc = CVodeSetStopTime(cv->mem, r->s1)) != CV_SUCCESS)
         return rc;
     if (r->o->max_step > 0.0 &&
         (rc = CVodeSetMaxStep(cv->mem, r->o->max_step)) != CV_SUCCESS)
         return rc;
-    cv->A = SUNDenseMatrix((sunindextype)r->n, (sunindextype)r->n, cv->ctx);
-    cv->ls = cv->A ? SUNLinSol_Dense(cv->y, cv->A, cv->ctx) : NULL;
+    cv->A = SUNDenseMatrix((sunindextype)r->n, (sunindextype)r->n,
+                           cv->sun.ctx);
+    cv->ls = cv->A ? SUNLinSol_Dense(cv->y, cv->A, cv->sun.ctx) : NULL;
     if (!cv->ls)
         return CV_MEM_FAIL;
     if ((rc = CVodeSetLinearSolver(cv->mem, cv->ls, cv->A)) != CV_SUCCESS)
@@ -516,18 +686,18 @@ static tl_status cv_create(cv_solver *cv)
 {
     ode_run *r = cv->r;
     int rc;
-    if (cv_context(cv) != 0)
+    if (tl_sun_open(&cv->sun) != 0)
         goto nomem;
-    cv->y = N_VNew_Serial((sunindextype)r->n, cv->ctx);
+    cv->y = N_VNew_Serial((sunindextype)r->n, cv->sun.ctx);
     if (!cv->y)
         goto nomem;
     memcpy(N_VGetArrayPointer(cv->y), r->p->y0, r->n * sizeof(double));
-    cv->mem = CVodeCreate(CV_ADAMS, cv->ctx);
+    cv->mem = CVodeCreate(CV_ADAMS, cv->sun.ctx);
     if (!cv->mem)
         goto nomem;
     rc = cv_configure(cv);
     if (rc != CV_SUCCESS)
-        return cv_fail(cv, rc, r->p->t0);
+        return cv_fail(cv, rc, r->s0);
     return TL_OK;
 nomem:
     return tl_error_set(r->err, TL_ENOMEM, "CVODE: out of memory");
@@ -550,7 +720,7 @@ static double cv_tol(cv_solver *cv, double t)
 static tl_status cv_root(cv_solver *cv, double t, double t_out)
 {
     ode_run *r = cv->r;
-    int found[TL_ODE_MAXEV] = {0};
+    int found[TL_ODE_MAXEV + 1] = {0};
     double tol = cv_tol(cv, t);
     int ev;
     tl_status s;
@@ -581,7 +751,7 @@ static tl_status cv_advance(cv_solver *cv, int *done)
     set_state(r, t, N_VGetArrayPointer(cv->y));
     if (flag == CV_ROOT_RETURN) {
         s = cv_root(cv, t, t_out);
-        *done = r->stop_event >= 0 || t >= r->p->tmax - cv_tol(cv, t);
+        *done = r->stop_event >= 0 || t >= r->s1 - cv_tol(cv, t);
         /* also moves the progress mark past t: the next stop is ahead */
         return s != TL_OK || *done ? s : progress_check(r, t);
     }
@@ -590,7 +760,7 @@ static tl_status cv_advance(cv_solver *cv, int *done)
             return s;
         r->k_out++;
     }
-    *done = t >= r->p->tmax;
+    *done = t >= r->s1;
     return progress_check(r, t);
 }
 
@@ -614,24 +784,25 @@ static tl_status solve_cvode(ode_run *r)
 typedef struct rk4_solver {
     ode_run *r;
     double h;                 /* the fixed step */
-    long j;                   /* grid index: t0 + j h <= t */
+    long j;                   /* grid index: s0 + j h <= s */
     double g[TL_ODE_MAXEV];   /* event functions at the current state */
     double k1[TL_ODE_MAXN];   /* f(t, y) at the start of the step */
 } rk4_solver;
 
 static tl_status rk4_rhs(ode_run *r, double t, const double *y, double *yd)
 {
-    int rc = r->p->rhs(t, y, yd, r->p->user);
+    int rc = call_rhs(r, t, y, yd);
     r->nrhs++;
     if (rc != 0)
         return tl_error_set(r->err, TL_ESOLVER,
                             "right-hand side failed at t = %.9g s (returned "
-                            "%d; fixed-step RK4 cannot retry)", t, rc);
+                            "%d; fixed-step RK4 cannot retry)", user_t(r, t),
+                            rc);
     if (!all_finite(yd, r->n))
         return tl_error_set(r->err, TL_ESOLVER,
                             "right-hand side failed at t = %.9g s "
-                            "(non-finite value)", t);
-    return TL_OK;
+                            "(non-finite value)", user_t(r, t));
+    return progress_count(r, t, 1);
 }
 
 static void axpy(size_t n, double a, const double *x, const double *y,
@@ -666,12 +837,12 @@ static tl_status rk4_advance(ode_run *r, double t, const double *y,
 static tl_status event_g(ode_run *r, size_t i, double t, const double *y,
                          double *g)
 {
-    *g = r->p->events[i].g(t, y, r->p->user);
+    *g = call_g(r, i, t, y);
     if (!isfinite(*g))
         return tl_error_set(r->err, TL_ESOLVER,
                             "event function '%s' returned a non-finite "
                             "value at t = %.9g s", event_name(r->p, (int)i),
-                            t);
+                            user_t(r, t));
     return TL_OK;
 }
 
@@ -807,6 +978,7 @@ static tl_status rk4_step(rk4_solver *k, double target, int *ev)
     int group[TL_ODE_MAXEV];
     tl_status s;
     if ((s = rk4_rhs(r, r->t, r->y, k->k1)) != TL_OK ||
+        (s = dense_add(r, r->t, r->y, k->k1)) != TL_OK ||
         (s = rk4_advance(r, r->t, r->y, k->k1, h, y1)) != TL_OK ||
         (s = events_eval(r, target, y1, g1)) != TL_OK ||
         (s = rk4_find_event(k, h, y1, g1, ev, &tau, ye, group)) != TL_OK)
@@ -828,11 +1000,11 @@ static double rk4_target(const rk4_solver *k, double t_out)
 {
     const ode_run *r = k->r;
     double snap = 1e-9 * k->h;
-    double target = r->p->t0 + (double)(k->j + 1) * k->h;
+    double target = r->s0 + (double)(k->j + 1) * k->h;
     if (t_out <= target + snap)
         target = t_out;
-    if (r->p->tmax <= target + snap)
-        target = r->p->tmax;
+    if (r->s1 <= target + snap)
+        target = r->s1;
     return target;
 }
 
@@ -840,7 +1012,7 @@ static tl_status rk4_advance_run(rk4_solver *k, int *done)
 {
     ode_run *r = k->r;
     double t_out = out_time(r, r->k_out);
-    double t_grid = r->p->t0 + (double)(k->j + 1) * k->h;
+    double t_grid = r->s0 + (double)(k->j + 1) * k->h;
     double target = rk4_target(k, t_out);
     double tol;
     int ev;
@@ -861,7 +1033,7 @@ static tl_status rk4_advance_run(rk4_solver *k, int *done)
     }
     if (t_grid <= r->t + 1e-9 * k->h)
         k->j++;
-    *done = r->stop_event >= 0 || r->t >= r->p->tmax;
+    *done = r->stop_event >= 0 || r->t >= r->s1;
     return progress_check(r, r->t);
 }
 
@@ -879,12 +1051,31 @@ static tl_status solve_rk4(ode_run *r)
 /* The entry point                                                     */
 /* ------------------------------------------------------------------ */
 
+/* The dense output reaches the end point: its last point, with f there
+ * (RK4 keeps the start of each step; CVODE's last step may end beyond a
+ * terminal event, and then the dense output covers that step whole). */
+static tl_status dense_end(ode_run *r)
+{
+    double yd[TL_ODE_MAXN];
+    tl_ode_dense *d = r->dense;
+    int rc;
+    if (!d || (d->count > 0 && r->dir * d->t[d->count - 1] >= r->t))
+        return TL_OK;
+    rc = call_rhs(r, r->t, r->y, yd);
+    r->nrhs++;
+    if (rc != 0 || !all_finite(yd, r->n))
+        return tl_error_set(r->err, TL_ESOLVER,
+                            "right-hand side failed at the end t = %.9g s "
+                            "(for the dense output)", user_t(r, r->t));
+    return dense_add(r, r->t, r->y, yd);
+}
+
 static void fill_report(const ode_run *r, tl_ode_report *rep)
 {
     if (!rep)
         return;
     memset(rep, 0, sizeof *rep);
-    rep->t_end = r->t;
+    rep->t_end = user_t(r, r->t);
     memcpy(rep->y_end, r->y, r->n * sizeof *r->y);
     rep->stop_event = r->stop_event;
     rep->nsteps = r->nsteps;
@@ -912,10 +1103,20 @@ tl_status tl_ode_solve(const tl_ode_problem *prob, const tl_ode_opts *opts,
         (s = check_opts(opts, prob, err)) != TL_OK)
         return s;
     r.n = prob->n;
-    r.span = prob->tmax - prob->t0;
-    set_state(&r, prob->t0, prob->y0);
+    r.dir = prob->tmax > prob->t0 ? 1.0 : -1.0;
+    r.s0 = r.dir * prob->t0;
+    r.s1 = r.dir * prob->tmax;
+    r.span = r.s1 - r.s0;
+    r.prog = (tl_progress){opts->progress, opts->progress_ctx};
+    if ((r.dense = opts->dense) != NULL) {
+        tl_ode_dense_free(r.dense);
+        r.dense->n = prob->n;
+    }
+    set_state(&r, r.s0, prob->y0);
     if ((s = emit_regular(&r, r.t, r.y, 0.0)) == TL_OK)
         s = opts->method == TL_ODE_RK4 ? solve_rk4(&r) : solve_cvode(&r);
+    if (s == TL_OK)
+        s = dense_end(&r);
     if (s == TL_OK) {
         s = emit_flush(&r);
     } else if (s == TL_ESOLVER) {

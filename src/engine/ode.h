@@ -3,9 +3,16 @@
  * Two methods behind one interface: CVODE (BDF/Adams with error control
  * and root finding; the default) and the book's fixed-step classical RK4
  * (LAB 5 uses dt = 1 s). The caller's sample() is called at t0, at every
- * multiple of out_step after t0, at each event, and at the end.
+ * multiple of out_step after t0, at each event, and at the end. Both
+ * integrate forwards (tmax > t0) or backwards (tmax < t0), and can keep
+ * the solution (dense output) to be evaluated at any t of the interval,
+ * e.g. by an adjoint system integrated backwards on a forward solution.
  *
  * Details of the contract (src/engine/ode.c):
+ *  - Backwards, everything below holds with time read in the direction of
+ *    integration: samples at t0 - k out_step in decreasing t, an event's
+ *    direction +1 meaning g rising as the integration proceeds (so
+ *    falling in t), RK4 steps on the grid t0 - j rk4_step.
  *  - Regular samples are at exactly t0 + k out_step (an output within
  *    1e-9 out_step of tmax is made at tmax). Samples come in time order
  *    without duplicates: an event within 4e-12 max(1, |t|) of an output
@@ -13,10 +20,17 @@
  *  - Events found together: one sample, with the first terminal event of
  *    them, else the first. An event whose g is exactly 0 at t0 does not
  *    fire there (nor again at the point where it was just reported).
- *  - progress() gets (ctx, (t - t0)/(tmax - t0), steps so far, NAN), at
- *    most 100 times a run. CVODE stops (by interpolation, without a
- *    restart) at every output time and every 1% of [t0, tmax]; max_steps
+ *  - progress() gets (ctx, (t - t0)/(tmax - t0), steps so far, NAN), the
+ *    fraction never decreasing: at every 1% of [t0, tmax] and also after
+ *    every 256 right-hand-side evaluations, so that a cancel (a nonzero
+ *    return: TL_ECANCEL) is seen at once. CVODE stops (by interpolation,
+ *    without a restart) at every output time and every 1%; max_steps
  *    counts CVODE steps between two such stops.
+ *  - Dense output (opts.dense): the solution at every step end (CVODE's
+ *    internal steps, taken from its interpolant; RK4's steps), with
+ *    dy/dt there; tl_ode_dense_eval interpolates between them by cubic
+ *    Hermite interpolation (error O(h^4) for a step h). Asking for it
+ *    does not change the integration.
  *  - RK4: steps of rk4_step on the grid t0 + j rk4_step, shortened to land
  *    on output times and tmax; an event is located on a shortened RK4 step
  *    to 1e-12 max(1, |t|). A nonzero rhs return or a non-finite ydot is a
@@ -30,7 +44,7 @@
 
 #include <stddef.h>
 
-#include "problem.h"
+#include "progress.h"
 #include "status.h"
 
 #define TL_ODE_MAXN 32
@@ -57,6 +71,26 @@ typedef int (*tl_sample_fn)(double t, const double *y, int event, void *ctx);
 
 typedef enum tl_ode_method { TL_ODE_CVODE = 0, TL_ODE_RK4 } tl_ode_method;
 
+/* The solution kept by a run for evaluation at any t of [t0, t_end]:
+ * count points in the order of integration. Owned by the caller:
+ * tl_ode_dense_init before the first run, tl_ode_dense_free after the
+ * last (a run replaces what it held). */
+typedef struct tl_ode_dense {
+    size_t n;          /* state dimension */
+    size_t count, cap;
+    double *t;         /* count times, from t0 towards tmax */
+    double *y;         /* count x n states */
+    double *f;         /* count x n derivatives dy/dt */
+} tl_ode_dense;
+
+void tl_ode_dense_init(tl_ode_dense *d);
+void tl_ode_dense_free(tl_ode_dense *d);
+
+/* y(t) for t between the first and last point kept; TL_EINVAL (naming
+ * the interval) outside it or when nothing is kept. */
+tl_status tl_ode_dense_eval(const tl_ode_dense *d, double t, double *y,
+                            tl_error *err);
+
 typedef struct tl_ode_opts {
     tl_ode_method method;
     double rtol;      /* CVODE relative tolerance (default 1e-10) */
@@ -68,6 +102,7 @@ typedef struct tl_ode_opts {
     long max_steps;   /* CVODE internal steps between outputs (default 100000) */
     tl_progress_fn progress; /* optional; called with (t - t0)/(tmax - t0) */
     void *progress_ctx;
+    tl_ode_dense *dense;     /* optional: filled with the solution */
 } tl_ode_opts;
 
 /* Fills opts with the defaults above. */
@@ -75,7 +110,7 @@ void tl_ode_opts_default(tl_ode_opts *opts);
 
 typedef struct tl_ode_problem {
     size_t n;           /* state dimension, 1..TL_ODE_MAXN */
-    double t0, tmax;    /* integrate from t0 up to tmax (tmax > t0) */
+    double t0, tmax;    /* integrate from t0 to tmax (tmax < t0: backwards) */
     const double *y0;
     tl_rhs_fn rhs;
     void *user;         /* passed to rhs and the event functions */
