@@ -22,7 +22,7 @@ trap 'rm -rf "$tmp"' EXIT
 basename "$descr" >>"$tmp/files"
 "$XGETTEXT" --from-code=UTF-8 --language=C --no-wrap --sort-output --add-location=file \
     --add-comments=TL: --package-name=trajlab --copyright-holder='the trajlab authors' \
-    --msgid-bugs-address= \
+    --msgid-bugs-address='the trajlab authors' \
     --keyword=_ --keyword=N_ --keyword=TL_N_ --keyword=tl_error_set:3 --keyword=tl_error_add:2 \
     --keyword=tl_result_fail:3 --keyword=cli_fail:2 --keyword=tl_result_set_text:3 \
     --directory="$srcdir" --directory="$(dirname "$descr")" \

@@ -6,8 +6,9 @@
  * statements, method labels) are data in static tables, not literals at a
  * call that xgettext could find. This program walks the registry and
  * prints each of them once, with a comment saying where it comes from;
- * it also runs every problem with its defaults and every method, for the
- * texts that only a run shows (the method's label, text outputs, the
+ * it also runs every problem (the defaults, the variants, the few-valued
+ * parameters flipped, a table input; every method) for the texts that
+ * only a run shows (the method's label, text outputs, the items and the
  * columns of series a problem makes without declaring them).
  *
  *   tools/descriptor-strings > descriptor-strings.c
@@ -16,6 +17,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "app/app.h"
+#include "io/variants.h"
 #include "problem.h"
 
 typedef struct seen {
@@ -140,34 +143,72 @@ static void emit_declared(seen *s, const tl_problem *p)
         emit(s, p->id, "method", m[i].label);
 }
 
-/* What a run with the defaults shows beyond the declarations. */
+/* What a run shows beyond the declarations; nothing of a run that fails. */
+static void emit_run(seen *s, const tl_problem *p, const double *shown, size_t m,
+                     const tl_table *table)
+{
+    tl_run_opts o = {.method = m, .table = table};
+    tl_result r;
+    tl_result_init(&r);
+    if (tl_problem_run(p, shown, &o, &r) == TL_OK) {
+        emit(s, p->id, "method", r.method);
+        for (size_t k = 0; k < r.nsummary; k++) {
+            emit(s, p->id, "output label", r.summary[k].label);
+            emit(s, p->id, "output unit", r.summary[k].unit);
+            if (r.summary[k].kind == TL_VAL_TEXT && r.summary[k].set)
+                emit(s, p->id, "output text", r.summary[k].text);
+        }
+        for (size_t k = 0; k < r.nseries; k++)
+            if (r.series[k])
+                emit_columns(s, p->id, "series column", r.series[k]->cols, r.series[k]->ncols);
+        if (r.history)
+            emit_columns(s, p->id, "history column", r.history->cols, r.history->ncols);
+    }
+    tl_result_free(&r);
+}
+
+/* Every method on: the defaults and every variant (of the data directory:
+ * $TRAJLAB_DATA or the source tree's share/); each whole-number, choice
+ * or switch parameter with at most three values at its other values; a
+ * two-row table input (row r holding r in every column, SI) for a problem
+ * that takes one. As tests/test_l10n runs them. */
 static void emit_runs(seen *s, const tl_problem *p)
 {
     double shown[TL_MAX_PARAMS];
     size_t nm;
+    tl_variants v = {0};
+    tl_error err;
     tl_problem_methods(p, &nm);
-    for (size_t i = 0; i < p->nparams && i < TL_MAX_PARAMS; i++)
-        shown[i] = p->params[i].def;
-    for (size_t m = 0; m < nm; m++) {
-        tl_run_opts o = {.method = m};
-        tl_result r;
-        tl_result_init(&r);
-        if (tl_problem_run(p, shown, &o, &r) == TL_OK) {
-            emit(s, p->id, "method", r.method);
-            for (size_t k = 0; k < r.nsummary; k++) {
-                emit(s, p->id, "output label", r.summary[k].label);
-                emit(s, p->id, "output unit", r.summary[k].unit);
-                if (r.summary[k].kind == TL_VAL_TEXT && r.summary[k].set)
-                    emit(s, p->id, "output text", r.summary[k].text);
-            }
-            for (size_t k = 0; k < r.nseries; k++)
-                if (r.series[k])
-                    emit_columns(s, p->id, "series column", r.series[k]->cols,
-                                 r.series[k]->ncols);
-            if (r.history)
-                emit_columns(s, p->id, "history column", r.history->cols, r.history->ncols);
+    if (tl_variants_load(tl_datadir(), p, &v, &err) != TL_OK)
+        v.count = 0;
+    for (size_t var = 0; var <= v.count; var++)
+        if (tl_app_values(p, v.count ? &v : NULL, var, shown, &err) == TL_OK)
+            for (size_t m = 0; m < nm; m++)
+                emit_run(s, p, shown, m, NULL);
+    tl_variants_free(&v);
+    if (tl_app_values(p, NULL, 0, shown, &err) != TL_OK)
+        return;
+    for (size_t k = 0; k < p->nparams; k++) {
+        const tl_param_def *d = &p->params[k];
+        if (tl_param_kind_of(d) == TL_PK_NUMBER || d->max - d->min > 2)
+            continue;
+        for (double x = d->min; x <= d->max; x += 1) {
+            if (x == d->def)
+                continue;
+            shown[k] = x;
+            for (size_t m = 0; m < nm; m++)
+                emit_run(s, p, shown, m, NULL);
         }
-        tl_result_free(&r);
+        shown[k] = d->def;
+    }
+    if (p->table_cols && p->ntable_cols <= 16) {
+        double data[2 * 16];
+        for (size_t r = 0; r < 2; r++)
+            for (size_t c = 0; c < p->ntable_cols; c++)
+                data[r * p->ntable_cols + c] = (double)r;
+        tl_table tb = {.nrows = 2, .ncols = p->ntable_cols, .data = data};
+        for (size_t m = 0; m < nm; m++)
+            emit_run(s, p, shown, m, &tb);
     }
 }
 
