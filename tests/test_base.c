@@ -92,6 +92,8 @@ START_TEST(every_problem_is_well_formed)
         for (size_t f = 0; f < p->nfigures; f++)
             for (size_t c = 0; c < p->figures[f].ncurves; c++) {
                 const tl_fig_curve *cv = &p->figures[f].curves[c];
+                if (!cv->series)
+                    continue; /* a conic drawn from summary values */
                 tl_series *s = tl_result_series(&r, cv->series);
                 ck_assert_msg(s != NULL, "%s: figure %s: no series %s", p->id, p->figures[f].id, cv->series);
                 ck_assert(tl_series_col(s, cv->x) >= 0 && tl_series_col(s, cv->y) >= 0);
