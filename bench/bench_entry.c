@@ -45,6 +45,43 @@ static double time_one(const tl_problem *p, const tl_variants *v, size_t n, tl_m
     return (now() - t0) / reps;
 }
 
+/* The longest wall-clock gap between two progress reports: how long a
+ * cancel (Esc) can wait. */
+typedef struct gap_log {
+    double last, worst;
+    long calls;
+} gap_log;
+
+static int note_gap(void *ctx, double fraction, long it, double f)
+{
+    (void)fraction, (void)it, (void)f;
+    gap_log *g = ctx;
+    double t = now();
+    if (g->calls++ > 0 && t - g->last > g->worst)
+        g->worst = t - g->last;
+    g->last = t;
+    return 0;
+}
+
+/* The slowest run the lab can be asked for: the book's RK4 with the
+ * smallest step (dt = 0.01 s) and the comparison with CVODE on. */
+static double worst_gap(const tl_problem *p, const tl_variants *v, long *calls, int *bad)
+{
+    double shown[TL_MAX_PARAMS];
+    tl_error err;
+    gap_log g = {now(), 0.0, 0};
+    tl_result r;
+    tl_result_init(&r);
+    *bad |= tl_app_values(p, v, 3, shown, &err) != TL_OK;
+    *bad |= tl_app_set(p, shown, "dt=0.01", &err) != TL_OK;
+    *bad |= tl_app_set(p, shown, "compare=1", &err) != TL_OK;
+    tl_run_opts o = {.method = TL_METHOD_BOOK, .progress = note_gap, .progress_ctx = &g};
+    *bad |= tl_problem_run(p, shown, &o, &r) != TL_OK;
+    tl_result_free(&r);
+    *calls = g.calls;
+    return g.worst;
+}
+
 int main(void)
 {
     const tl_problem *p = tl_problem_find("entry");
@@ -74,9 +111,14 @@ int main(void)
            rk * 1e3);
     printf("entry: all %zu variants with %zu figures each %.1f ms (target < 1000 ms)\n", v.count,
            p->nfigures, all * 1e3);
+    long calls = 0;
+    double gap = worst_gap(p, &v, &calls, &bad);
+    printf("entry: RK4 dt = 0.01 s with compare: %ld progress reports, longest gap %.3f ms "
+           "(target < 50 ms: a quarter of the 0.2 s that Esc may take)\n",
+           calls, gap * 1e3);
     char cmd[128];
     snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
     bad |= system(cmd) != 0;
     tl_variants_free(&v);
-    return bad || cv > 5e-3 || rk > 5e-3 || all > 1.0;
+    return bad || cv > 5e-3 || rk > 5e-3 || all > 1.0 || gap > 50e-3;
 }

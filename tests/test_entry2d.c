@@ -333,11 +333,11 @@ static void task_4_4_answers(const char *method, double tol)
     double v[TL_MAX_PARAMS];
     pt_task(p, "4.4", v);
     /* the vehicle, roll and entry of the lab's variant 1 (L3188), h 120 -> 9 km */
-    static const char *const names[] = {"sigma_x", "K",   "roll",  "v0",    "theta0", "t_abl",
-                                        "h_abl",   "eps", "rho_m", "h0",    "hk",     "rn"};
+    static const char *const pnames[] = {"sigma_x", "K",   "roll",  "v0", "theta0", "t_abl",
+                                         "h_abl",   "eps", "rho_m", "h0", "hk",     "rn"};
     static const double want[] = {2e-4, 0.2, 30, 7500, -2, 1500, 700, 0.7, 1100, 120, 9, 3};
     for (size_t k = 0; k < sizeof want / sizeof want[0]; k++)
-        pt_near(pt_get(p, v, names[k]), want[k], 0, names[k]);
+        pt_near(pt_get(p, v, pnames[k]), want[k], 0, pnames[k]);
     tl_result r;
     pt_run_ok(p, v, method, &r);
     const tl_series *f = tl_result_series(&r, "full");
