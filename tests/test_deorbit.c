@@ -415,6 +415,57 @@ START_TEST(one_method_and_both_tasks_declared)
 }
 END_TEST
 
+/* ---- progress and cancel ------------------------------------------------------ */
+
+typedef struct progress_log {
+    long calls, stop_at;
+    double last;
+    int backwards;
+} progress_log;
+
+static int count_progress(void *ctx, double fraction, long it, double f)
+{
+    (void)it, (void)f;
+    progress_log *g = ctx;
+    g->calls++;
+    if (fraction < g->last || fraction < 0.0 || fraction > 1.0)
+        g->backwards = 1;
+    g->last = fraction;
+    return g->stop_at > 0 && g->calls >= g->stop_at;
+}
+
+/* An elliptic orbit: the searches over the burn point are the long part. */
+static tl_status run_logged(progress_log *g, tl_result *r)
+{
+    double v[NPAR];
+    values(v, 9000, 0.2, 300, 1500, 0, 120, -5);
+    tl_run_opts o = {.progress = count_progress, .progress_ctx = g};
+    tl_result_init(r);
+    return tl_problem_run(deorbit(), v, &o, r);
+}
+
+START_TEST(the_searches_report_progress_and_stop_at_once)
+{
+    progress_log all = {0};
+    tl_result r;
+    ck_assert_int_eq(run_logged(&all, &r), TL_OK);
+    /* a report per burn point tried (37 grid points and the golden
+     * section, for the optimum and for each bisection step) */
+    ck_assert_msg(all.calls > 37 * 10, "%ld reports", all.calls);
+    ck_assert(!all.backwards);
+    pt_near(all.last, 1.0, 1e-12, "the last fraction");
+    tl_result_free(&r);
+    static const long stops[] = {1, 50, 1000};
+    for (size_t k = 0; k < 3; k++) {
+        progress_log g = {.stop_at = stops[k]};
+        ck_assert_int_eq(run_logged(&g, &r), TL_ECANCEL);
+        ck_assert_int_eq(g.calls, stops[k]); /* no report after the one that said stop */
+        ck_assert(!tl_result_find(&r, "dv_min")->set);
+        tl_result_free(&r);
+    }
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("deorbit");
@@ -432,6 +483,7 @@ static Suite *suite(void)
     tcase_add_test(tc, task_4_1_by_its_preset);
     tcase_add_test(tc, task_4_2_by_its_preset);
     tcase_add_test(tc, one_method_and_both_tasks_declared);
+    tcase_add_test(tc, the_searches_report_progress_and_stop_at_once);
     suite_add_tcase(s, tc);
     return s;
 }

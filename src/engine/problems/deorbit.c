@@ -296,8 +296,34 @@ static double scan_min(scalar_fn f, const void *ctx, double a, double b, int n, 
     return v < best ? x : xb;
 }
 
+/* The searches' progress: reported once per burn point tried (each a
+ * scan over chi) and once per bisection step of the inverse task, whose
+ * number is known; a nonzero answer stops every search at once. */
+typedef struct search {
+    const tl_run_opts *opts;
+    double frac; /* the fraction of the work done so far */
+    long step;   /* bisection step of the inverse task */
+    double nsteps; /* ... and their number */
+    int stop;    /* 1: the progress callback asked to stop */
+} search;
+
+/* The inverse task's share of the work starts here (the steepest entry
+ * over eta before it takes about a tenth). */
+#define INV_FROM 0.1
+
+/* Whether to stop now (reporting progress unless already stopped). */
+static int search_tick(search *s)
+{
+    if (!s || s->stop)
+        return s ? s->stop : 0;
+    if (s->opts->progress && s->opts->progress(s->opts->progress_ctx, s->frac, s->step, NAN))
+        s->stop = 1;
+    return s->stop;
+}
+
 typedef struct opt_ctx {
     double p, e, eta, r_atm, dv, chi;
+    search *s; /* may be NULL: no reports */
 } opt_ctx;
 
 static double nan_big(double v)
@@ -326,6 +352,8 @@ static double best_chi(const opt_ctx *o)
 static double cos_of_eta(double eta, const void *u)
 {
     opt_ctx o = *(const opt_ctx *)u;
+    if (search_tick(o.s))
+        return INFINITY;
     o.eta = eta;
     return cos_of_chi(best_chi(&o), &o);
 }
@@ -369,6 +397,12 @@ static double cos_best(double dv, const void *u)
 {
     opt_ctx o = *(const opt_ctx *)u;
     double chi, eta;
+    if (o.s) { /* one call per bisection step: the end is known */
+        o.s->step++;
+        o.s->frac = INV_FROM + (1.0 - INV_FROM) * fmin(1.0, (double)o.s->step / o.s->nsteps);
+    }
+    if (search_tick(o.s))
+        return INFINITY;
     o.dv = dv;
     best_chi_eta(&o, &chi, &eta);
     o.eta = eta;
@@ -408,7 +442,7 @@ static double dv_to_reach(const double *si)
     burn_point b = point_on_orbit(si[P_P], si[P_E], si[P_ETA]);
     double c = cos(si[P_CHI]);
     double hi = c > 0.0 ? b.V0 / c * (1.0 - 1e-12) : 3.0 * b.V0;
-    opt_ctx o = {si[P_P], si[P_E], si[P_ETA], TL_R_EARTH + si[P_HATM], 0.0, si[P_CHI]};
+    opt_ctx o = {si[P_P], si[P_E], si[P_ETA], TL_R_EARTH + si[P_HATM], 0.0, si[P_CHI], NULL};
     for (int i = 1; i <= 400; i++) {
         double dv = hi * i / 400.0;
         if (cos_of_dv(dv, &o) <= 1.0)
@@ -505,12 +539,14 @@ static void summary_burn(const double *si, const burn_point *b, const after_burn
     tl_result_set(r, O_T_ARC_MIN, c->time);
 }
 
-static void summary_optimum(const double *si, const burn_point *b, tl_result *r)
+static void summary_optimum(const double *si, const burn_point *b, search *s, tl_result *r)
 {
     double r_atm = TL_R_EARTH + si[P_HATM];
-    opt_ctx o = {si[P_P], si[P_E], si[P_ETA], r_atm, si[P_DV], 0.0};
+    opt_ctx o = {si[P_P], si[P_E], si[P_ETA], r_atm, si[P_DV], 0.0, s};
     double chi = best_chi(&o), chi2, eta2;
     best_chi_eta(&o, &chi2, &eta2);
+    if (s->stop)
+        return; /* cancelled: nothing found */
     burn_point b2 = point_on_orbit(si[P_P], si[P_E], eta2);
     tl_result_set(r, O_CHI_OPT, chi);
     tl_result_set(r, O_THETA_IN_OPT, theta_in_shown(b, r_atm, si[P_DV], chi));
@@ -519,18 +555,24 @@ static void summary_optimum(const double *si, const burn_point *b, tl_result *r)
     tl_result_set(r, O_THETA_IN_BEST, theta_in_shown(&b2, r_atm, si[P_DV], chi2));
 }
 
-static void summary_inverse(const double *si, const burn_point *b, tl_result *r)
+static void summary_inverse(const double *si, const burn_point *b, search *s, tl_result *r)
 {
     double r_atm = TL_R_EARTH + si[P_HATM], target = cos(si[P_THREQ]);
-    opt_ctx o = {si[P_P], si[P_E], si[P_ETA], r_atm, 0.0, 0.0};
+    opt_ctx o = {si[P_P], si[P_E], si[P_ETA], r_atm, 0.0, 0.0, s};
     /* retro (chi = 0): cos theta_вх falls from its dv = 0 value to 0 as dv -> V0 */
     double dv = bisect_down(cos_retro, &o, 0.0, b->V0 * (1.0 - 1e-12), target, 1e-7);
     after_burn a = apply_burn(b, r_atm, dv, 0.0);
     tl_result_set(r, O_DV_RETRO, dv);
     tl_result_set(r, O_V_IN_RETRO, a.V_in);
+    s->frac = INV_FROM;
+    s->nsteps = dv > 1e-4 ? ceil(log2(dv / 1e-4)) : 1.0; /* the bisection's steps */
     double dvm = bisect_down(cos_best, &o, 0.0, dv, target, 1e-4), chi, eta;
+    if (s->stop)
+        return;
     o.dv = dvm;
     best_chi_eta(&o, &chi, &eta);
+    if (s->stop)
+        return;
     tl_result_set(r, O_DV_MIN, dvm);
     tl_result_set(r, O_CHI_DV_MIN, chi);
     tl_result_set(r, O_ETA_DV_MIN, eta);
@@ -549,7 +591,8 @@ static void summary_points(const burn_point *b, const arc *c, double eta, double
 
 static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
 {
-    (void)opts; /* closed-form relations: one method */
+    /* closed-form relations and searches: one method */
+    search s = {.opts = opts};
     res->method = "closed form (4.4)-(4.10), two-body arc; (4.11) and task 4.2 by grid "
                   "scan, golden section and bisection";
     double r_atm = TL_R_EARTH + si[P_HATM];
@@ -559,8 +602,11 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     if (!c.reaches)
         return not_reaching(si, &c, res);
     summary_burn(si, &b, &a, &c, res);
-    summary_optimum(si, &b, res);
-    summary_inverse(si, &b, res);
+    summary_optimum(si, &b, &s, res);
+    if (!s.stop)
+        summary_inverse(si, &b, &s, res);
+    if (s.stop)
+        return tl_result_fail(res, TL_ECANCEL, "cancelled");
     summary_points(&b, &c, si[P_ETA], r_atm, res);
     if (sweep(si, &b, res) != TL_OK ||
         conic_series(S_ORBIT, si[P_P], si[P_E], 0.0, 0.0, TL_TWO_PI, 361, res) != TL_OK ||
