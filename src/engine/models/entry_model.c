@@ -18,7 +18,6 @@
 #include "models/entry_model.h"
 
 #include <math.h>
-#include <stdio.h> /* snprintf into memory only */
 #include <string.h>
 
 #include "atmosphere.h"

@@ -5,7 +5,6 @@
 #include "problems/entry_common.h"
 
 #include <math.h>
-#include <string.h>
 
 #include "constants.h"
 
