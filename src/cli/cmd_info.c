@@ -19,19 +19,19 @@ typedef struct info_opts {
 /* Parses [--json] [--variant N] [--task T] and the positional ID
  * (want_id: 1 required, 2 optional); shared by the information commands.
  * Returns 1 after --help, -1 on a usage error. */
-static int info_args_task(int argc, char **argv, const char *cmd, int want_id, info_opts *o,
-                          const char **id, int takes_variant, int takes_task)
+static int info_args(int argc, char **argv, const char *cmd, int want_id, info_opts *o,
+                     const char **id, int takes_variant, int takes_task)
 {
     static const struct option opts[] = {
         {"json", no_argument, NULL, 'j'},
         {"variant", required_argument, NULL, 'v'},
-        {"task", required_argument, NULL, 'T'},
+        {"task", required_argument, NULL, 'k'},
         {"help", no_argument, NULL, 'h'},
         {NULL, 0, NULL, 0},
     };
     int c;
     optind = 1;
-    while ((c = getopt_long(argc, argv, "jv:h", opts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "jv:k:h", opts, NULL)) != -1) {
         switch (c) {
         case 'j': o->json = 1; break;
         case 'v':
@@ -42,7 +42,7 @@ static int info_args_task(int argc, char **argv, const char *cmd, int want_id, i
             if ((o->variant = cli_variant_number(optarg)) < 0)
                 return -1;
             break;
-        case 'T':
+        case 'k':
             if (!takes_task) {
                 cli_fail(EXIT_USAGE, "%s: --task is not an option of this command", cmd);
                 return -1;
@@ -78,7 +78,7 @@ static int info_args_task(int argc, char **argv, const char *cmd, int want_id, i
 int cmd_list(int argc, char **argv)
 {
     info_opts o = {0, -1, NULL};
-    int r = info_args_task(argc, argv, "list", 0, &o, NULL, 0, 0), json = o.json;
+    int r = info_args(argc, argv, "list", 0, &o, NULL, 0, 0), json = o.json;
     if (r)
         return r > 0 ? EXIT_OK : EXIT_USAGE;
     size_t n;
@@ -154,7 +154,7 @@ int cmd_variants(int argc, char **argv)
 {
     info_opts o = {0, -1, NULL};
     const char *id;
-    int r = info_args_task(argc, argv, "variants", 1, &o, &id, 0, 0);
+    int r = info_args(argc, argv, "variants", 1, &o, &id, 0, 0);
     if (r)
         return r > 0 ? EXIT_OK : EXIT_USAGE;
     const tl_problem *p = cli_problem(id);
@@ -280,7 +280,7 @@ int cmd_show(int argc, char **argv)
 {
     info_opts o = {0, -1, NULL};
     const char *id;
-    int r = info_args_task(argc, argv, "show", 1, &o, &id, 1, 1);
+    int r = info_args(argc, argv, "show", 1, &o, &id, 1, 1);
     if (r)
         return r > 0 ? EXIT_OK : EXIT_USAGE;
     const tl_problem *p = cli_problem(id);
@@ -354,8 +354,10 @@ static task_ref *collect_tasks(const tl_problem *only, size_t *count)
     if (!r)
         return NULL;
     for (size_t i = 0; i < n; i++)
-        for (size_t k = 0; (!only || all[i] == only) && k < all[i]->npresets; k++)
-            r[*count] = (task_ref){all[i], &all[i]->presets[k], *count}, ++*count;
+        for (size_t k = 0; (!only || all[i] == only) && k < all[i]->npresets; k++) {
+            r[*count] = (task_ref){all[i], &all[i]->presets[k], *count};
+            ++*count;
+        }
     qsort(r, *count, sizeof *r, task_cmp);
     return r;
 }
@@ -402,7 +404,7 @@ int cmd_tasks(int argc, char **argv)
 {
     info_opts o = {0, -1, NULL};
     const char *id = NULL;
-    int r = info_args_task(argc, argv, "tasks", 2, &o, &id, 0, 0);
+    int r = info_args(argc, argv, "tasks", 2, &o, &id, 0, 0);
     if (r)
         return r > 0 ? EXIT_OK : EXIT_USAGE;
     const tl_problem *p = NULL;

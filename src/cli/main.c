@@ -110,7 +110,8 @@ static int no_command(void)
         return tl_ui_main();
     printf(_("trajlab %s: the terminal interface needs a terminal; the batch commands work.\n\n"),
            PACKAGE_VERSION);
-    char *argv[] = {"list", NULL};
+    static char list[] = "list";
+    char *argv[] = {list, NULL};
     int st = cmd_list(1, argv);
     fputs(_("\nExample: trajlab run groundtrack --variant 7 --out trajlab-out\n"
             "More: trajlab --help\n"), stdout);

@@ -8,6 +8,8 @@
 
 static const tl_column cols[] = {{"t", "time t", "s", 1.0}, {"roll", "roll", "deg", 0.0174532925}};
 
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size); /* libFuzzer calls it */
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     tl_table t;
