@@ -159,6 +159,22 @@ START_TEST(task_1_4_by_its_preset)
 }
 END_TEST
 
+START_TEST(outputs_and_the_task_are_declared)
+{
+    tl_error err;
+    ck_assert_msg(tl_problem_validate(sid(), &err) == TL_OK, "%s", err.msg);
+    ck_assert_ptr_nonnull(tl_problem_preset(sid(), "1.4"));
+    double v[TL_MAX_PARAMS];
+    pt_defaults(sid(), v);
+    tl_result r;
+    run_ok(v, &r);
+    ck_assert_uint_eq(r.nsummary, sid()->noutputs);
+    for (size_t k = 0; k < r.nsummary; k++)
+        ck_assert_msg(r.summary[k].set, "%s not computed", r.summary[k].name);
+    tl_result_free(&r);
+}
+END_TEST
+
 static void refused(double y, double mo, double d, double s, const char *text)
 {
     double v[TL_MAX_PARAMS];
@@ -194,6 +210,7 @@ static Suite *suite(void)
                         sizeof dates / sizeof dates[0]);
     tcase_add_test(tc, known_jd);
     tcase_add_test(tc, task_1_4_by_its_preset);
+    tcase_add_test(tc, outputs_and_the_task_are_declared);
     tcase_add_test(tc, impossible_dates_are_refused);
     suite_add_tcase(s, tc);
     return s;
