@@ -54,7 +54,6 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h> /* vsnprintf into memory only */
-#include <string.h>
 
 #include "constants.h"
 #include "models/ascent_model.h"
@@ -160,7 +159,9 @@ static const tl_column loss_cols[] = {
 };
 enum { L_STAGE, L_IDEAL, L_GRAV, L_DRAG, L_PRESS, L_STEER, L_SUM, L_DV, L_RESID, LNC };
 
-static const tl_column hist_cols[] = {
+/* The targeting table: one row per accepted iterate (its unknowns and
+ * misses); the generic view of the same iterates is the history. */
+static const tl_column tgt_cols[] = {
     {"iter", "iteration", "", 1.0},
     {"dtheta", "Δϑ", "rad", 1.0},
     {"rate2", "ϑ̇2", "rad/s", 1.0},
@@ -234,7 +235,7 @@ enum { SER_ASCENT, SER_LOSSES, SER_TARGETING, SER_HISTORY, NSER };
 static const tl_series_def series[NSER] = {
     [SER_ASCENT] = {"ascent", "time histories of both stages", traj_cols, NC},
     [SER_LOSSES] = {"losses", "velocity losses (1.69)-(1.74) by stage", loss_cols, LNC},
-    [SER_TARGETING] = {"targeting", "targeting iterates: Δϑ, ϑ̇2 and the misses", hist_cols,
+    [SER_TARGETING] = {"targeting", "targeting iterates: Δϑ, ϑ̇2 and the misses", tgt_cols,
                        HNC},
     [SER_HISTORY] = {"history", "targeting iteration history", tl_tgt_history_cols,
                      TL_TGT_H_N},
@@ -355,7 +356,7 @@ typedef struct target_ctx {
     tl_asc_integ in;      /* stage-2 runs: no samples */
     double lo[2], hi[2];  /* the box of (dtheta, rate2) */
     tl_tgt tg;            /* the solver's state (optim/targeting.h) */
-    tl_series *table;     /* the targeting table (hist_cols) */
+    tl_series *table;     /* the targeting table (tgt_cols) */
     long nfev;
 } target_ctx;
 
