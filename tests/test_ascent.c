@@ -18,6 +18,7 @@
 
 #include "io/variants.h"
 #include "models/ascent_model.h"
+#include "optim/targeting.h"
 #include "problem.h"
 #include "problem_test.h"
 
@@ -954,6 +955,67 @@ START_TEST(model_derivatives_by_hand)
 }
 END_TEST
 
+/* ---- the targeting layer on its own ---------------------------------- */
+
+/* Himmelblau's system: x0^2 + x1 - 11 = 0, x0 + x1^2 - 7 = 0, a root at
+ * (3, 2) (checked by substitution); undefined for x0 < 0 (so that the box
+ * and the "undefined" answer are exercised). */
+static int himmelblau(const double *x, double *F, void *user)
+{
+    (void)user;
+    if (x[0] < 0)
+        return 1;
+    F[0] = x[0] * x[0] + x[1] - 11;
+    F[1] = x[0] + x[1] * x[1] - 7;
+    return 0;
+}
+
+static int stop_at_second(void *ctx, double f, long it, double fn)
+{
+    (void)f;
+    (void)fn;
+    ++*(long *)ctx;
+    return it >= 2;
+}
+
+START_TEST(targeting_layer_solves_a_known_system)
+{
+    static const double one[2] = {1, 1}, lo[2] = {0, -10}, hi[2] = {10, 10};
+    tl_tgt t;
+    tl_series *h = tl_series_new("history", tl_tgt_history_cols, TL_TGT_H_N);
+    ck_assert_ptr_nonnull(h);
+    tl_tgt_init(&t, 2, himmelblau, NULL, one, one, lo, hi, 1e-10);
+    t.history = h;
+    tl_nl_opts o;
+    tl_nl_opts_default(&o);
+    o.method = _i ? TL_NL_NEWTON : TL_NL_KINSOL;
+    o.fnormtol = 1e-10;
+    double x0[2] = {2.5, 1.5}, x[2], F[2];
+    int defined;
+    ck_assert_int_eq(tl_tgt_newton(&t, x0, &o, x, F, &defined), 1);
+    ck_assert(defined);
+    TL_ASSERT_NEAR(x[0], 3.0, 1e-9);
+    TL_ASSERT_NEAR(x[1], 2.0, 1e-9);
+    ck_assert_uint_eq(h->nrows, (size_t)t.iter);
+    TL_ASSERT_NEAR(tl_series_get(h, h->nrows - 1, TL_TGT_H_FUNCTIONAL), 0.0, 1e-10);
+    /* LM from the same start reaches the same root */
+    double y[2] = {2.5, 1.5}, G[2];
+    ck_assert_int_eq(tl_tgt_lm(&t, y, G, 100), 1);
+    TL_ASSERT_NEAR(y[0], 3.0, 1e-6);
+    TL_ASSERT_NEAR(y[1], 2.0, 1e-6);
+    /* a progress answer of 1 stops the solve at once, as a cancel */
+    long calls = 0;
+    tl_tgt c;
+    tl_tgt_init(&c, 2, himmelblau, NULL, one, one, lo, hi, 1e-14);
+    c.progress = (tl_progress){stop_at_second, &calls};
+    ck_assert_int_eq(tl_tgt_newton(&c, x0, &o, x, F, &defined), -1);
+    ck_assert(c.stop);
+    ck_assert_int_eq(c.err.code, TL_ECANCEL);
+    ck_assert_int_eq(calls, 2);
+    tl_series_free(h);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("ascent");
@@ -983,6 +1045,7 @@ static Suite *suite(void)
     tcase_add_test(tc, cvode_reports_and_targeting_counts_iterations);
     tcase_add_loop_test(tc, history_is_the_targeting, 0, 6);
     tcase_add_test(tc, model_derivatives_by_hand);
+    tcase_add_loop_test(tc, targeting_layer_solves_a_known_system, 0, 2);
     suite_add_tcase(s, tc);
     return s;
 }
