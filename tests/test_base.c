@@ -559,21 +559,21 @@ END_TEST
 
 /* A fixture: one series "s" (columns t, x), outputs p (a length), e,
  * flag (a boolean); its figures are set by each test. */
-enum { FX_P, FX_E, FX_FLAG, FX_N };
-static const tl_output_def fx_outputs[FX_N] = {
-    [FX_P] = {"p", "semi-latus rectum", "km", 1e3, TL_VAL_NUMBER},
-    [FX_E] = {"e", "eccentricity", "", 1.0, TL_VAL_NUMBER},
-    [FX_FLAG] = {"flag", "a flag", "", 1.0, TL_VAL_BOOL},
+enum { VX_P, VX_E, VX_FLAG, VX_N };
+static const tl_output_def vx_outputs[VX_N] = {
+    [VX_P] = {"p", "semi-latus rectum", "km", 1e3, TL_VAL_NUMBER},
+    [VX_E] = {"e", "eccentricity", "", 1.0, TL_VAL_NUMBER},
+    [VX_FLAG] = {"flag", "a flag", "", 1.0, TL_VAL_BOOL},
 };
-static const tl_column fx_cols[] = {{"t", "time", "s", 1.0}, {"x", "x", "km", 1e3}};
-static const tl_series_def fx_series[] = {{"s", "a series", fx_cols, 2}};
+static const tl_column vx_cols[] = {{"t", "time", "s", 1.0}, {"x", "x", "km", 1e3}};
+static const tl_series_def vx_series[] = {{"s", "a series", vx_cols, 2}};
 
-static tl_status fx_run(const double *si, const tl_run_opts *o, tl_result *res)
+static tl_status vx_run(const double *si, const tl_run_opts *o, tl_result *res)
 {
     (void)si, (void)o;
-    tl_result_set(res, FX_P, 7000e3);
-    tl_result_set(res, FX_E, 0.1);
-    tl_result_set_bool(res, FX_FLAG, 1);
+    tl_result_set(res, VX_P, 7000e3);
+    tl_result_set(res, VX_E, 0.1);
+    tl_result_set_bool(res, VX_FLAG, 1);
     return TL_OK;
 }
 
@@ -581,8 +581,8 @@ static tl_problem fixture(const tl_figure_def *figs, size_t nfigs)
 {
     return (tl_problem){.id = "fixture", .chapter = 2, .section = "2.1", .kind = "task",
                         .title = "a fixture", .about = "for tl_problem_validate",
-                        .run = fx_run, .figures = figs, .nfigures = nfigs,
-                        .outputs = fx_outputs, .noutputs = FX_N, .series = fx_series,
+                        .run = vx_run, .figures = figs, .nfigures = nfigs,
+                        .outputs = vx_outputs, .noutputs = VX_N, .series = vx_series,
                         .nseries = 1};
 }
 
