@@ -35,9 +35,11 @@ START_TEST(state_round_trips)
     a.variant = 7;
     a.nset = 2;
     snprintf(a.set[0].name, sizeof a.set[0].name, "e");
-    a.set[0].value = 0.3;
+    snprintf(a.set[0].value, sizeof a.set[0].value, "0.3");
     snprintf(a.set[1].name, sizeof a.set[1].name, "p");
-    a.set[1].value = 1.0 / 3.0;
+    snprintf(a.set[1].value, sizeof a.set[1].value, "%.17g", 1.0 / 3.0);
+    snprintf(a.task, sizeof a.task, "1.2");
+    snprintf(a.method, sizeof a.method, "book");
     snprintf(a.table, sizeof a.table, "/home/student/task 4.4/roll.csv");
     snprintf(a.export_dir, sizeof a.export_dir, "/tmp/my report/out");
     snprintf(a.format, sizeof a.format, "svg");
@@ -51,7 +53,11 @@ START_TEST(state_round_trips)
     ck_assert_uint_eq(b.variant, 7);
     ck_assert_uint_eq(b.nset, 2);
     ck_assert_str_eq(b.set[1].name, "p");
-    ck_assert(b.set[0].value == 0.3 && b.set[1].value == 1.0 / 3.0); /* exact */
+    double third;
+    ck_assert_str_eq(b.set[0].value, "0.3");
+    ck_assert(tl_parse_number(b.set[1].value, &third) == TL_OK && third == 1.0 / 3.0); /* exact */
+    ck_assert_str_eq(b.task, "1.2");
+    ck_assert_str_eq(b.method, "book");
     ck_assert_str_eq(b.table, "/home/student/task 4.4/roll.csv"); /* spaces kept */
     ck_assert_str_eq(b.export_dir, "/tmp/my report/out");
     /* no table: no table line */
@@ -83,7 +89,10 @@ START_TEST(state_parser_skips_damage)
                     "set e\n"                  /* no value */
                     "set e 0,25\n"             /* decimal comma */
                     "set e; rm -rf 1\n"        /* bad name */
-                    "set p nan\n"              /* not finite */
+                    "set p 1 2\n"              /* a space in the value */
+                    "set i \xd0\x96\n"          /* not ASCII */
+                    "method ../x\n"            /* bad id */
+                    "task 1 2\n"               /* bad id */
                     "format gif\n"             /* unknown format */
                     "export-dir \n"            /* empty */
                     "colour blue\n"            /* unknown key */
@@ -92,11 +101,13 @@ START_TEST(state_parser_skips_damage)
                     "\n";
     ui_state s;
     ui_state_init(&s);
-    ck_assert_int_eq(ui_state_parse(t, strlen(t), &s), 9);
+    ck_assert_int_eq(ui_state_parse(t, strlen(t), &s), 12);
     ck_assert_str_eq(s.problem, "groundtrack");
     ck_assert_uint_eq(s.variant, 7);
     ck_assert_uint_eq(s.nset, 1);
-    ck_assert(s.set[0].value == 0.25);
+    ck_assert_str_eq(s.set[0].value, "0,25"); /* read by the kind at the restore */
+    ck_assert_str_eq(s.method, "");
+    ck_assert_str_eq(s.task, "");
     ck_assert_str_eq(s.format, "png");
     ck_assert_str_eq(s.export_dir, "./trajlab-out/");
 }
@@ -147,7 +158,8 @@ START_TEST(state_parser_survives_every_byte_mutation)
     a.variant = 3;
     a.nset = 1;
     snprintf(a.set[0].name, sizeof a.set[0].name, "e");
-    a.set[0].value = 0.5;
+    snprintf(a.set[0].value, sizeof a.set[0].value, "0.5");
+    snprintf(a.method, sizeof a.method, "book");
     size_t n = ui_state_format(&a, good, sizeof good);
     static const char bytes[] = {'\0', '\n', ' ', '=', 'x', '9', '-', '\xff', '\xd0'};
     for (size_t i = 0; i < n; i++)
@@ -301,11 +313,14 @@ START_TEST(model_saves_and_restores_edits)
     ck_assert_uint_eq(s.nset, 1);
     ck_assert_str_eq(s.set[0].name, "p");
     /* restore into a fresh model; entries that do not fit are skipped */
+    ck_assert_str_eq(s.set[0].value, "26000");
     snprintf(s.set[1].name, sizeof s.set[1].name, "nosuch");
-    s.set[1].value = 1;
+    snprintf(s.set[1].value, sizeof s.set[1].value, "1");
     snprintf(s.set[2].name, sizeof s.set[2].name, "e");
-    s.set[2].value = 7; /* out of range */
-    s.nset = 3;
+    snprintf(s.set[2].value, sizeof s.set[2].value, "7"); /* out of range */
+    snprintf(s.set[3].name, sizeof s.set[3].name, "i");
+    snprintf(s.set[3].value, sizeof s.set[3].value, "nan"); /* not a number */
+    s.nset = 4;
     ui_model_open(&r, gt(), getenv("TRAJLAB_DATA"));
     ck_assert_uint_eq(ui_model_restore(&r, &s), 1);
     ck_assert_uint_eq(r.variant, 7);
@@ -318,6 +333,186 @@ START_TEST(model_saves_and_restores_edits)
     ck_assert_uint_eq(ui_model_restore(&r, &s), 0);
     snprintf(s.problem, sizeof s.problem, "entry");
     s.variant = 7;
+    ck_assert_uint_eq(ui_model_restore(&r, &s), 0);
+    ui_model_close(&m);
+    ui_model_close(&r);
+}
+END_TEST
+
+/* ---- parameter kinds, tasks and methods, over a fixture schema -------- */
+
+static const tl_choice fx_options[] = {
+    {"flat", "flat Earth", 0}, {"central", "central field", 1}, {"j2", "with J2", 2}};
+
+enum { FX_A, FX_G, FX_SW, FX_SPAN, FX_SPAN_HI, FX_N };
+
+static const tl_param_def fx_params[] = {
+    [FX_A] = {"a", "length", "a", "km", 1000, 1, 0, 10, 0, NULL, NULL},
+    [FX_G] = {"g", "gravity model", "g", "", 1, 1, 0, 2, 0, NULL, NULL, TL_PK_CHOICE,
+              fx_options, 3},
+    [FX_SW] = {"sw", "aim at the target", "sw", "", 1, 0, 0, 1, 0, NULL, NULL, TL_PK_SWITCH},
+    [FX_SPAN] = {"span", "swept angle", "phi", "rad", 1, 0, 0, 2, 0, NULL, NULL,
+                 TL_PK_INTERVAL},
+    [FX_SPAN_HI] = {"span_hi", "swept angle, end", "phi2", "rad", 1, 1, 0, 2, 0, NULL, NULL,
+                    TL_PK_INTERVAL_END},
+};
+
+/* numbers for the choice and the switch: the preset reads as before the kinds */
+static const tl_preset fx_presets[] = {
+    {"9.1", "A task", "Do this with that.", "a=2 g=2 sw=1", "book"},
+};
+
+static const tl_problem fx = {
+    .id = "fixture", .chapter = 5, .section = "5.1", .kind = "task", .title = "Fixture",
+    .about = "a schema of every kind", .params = fx_params, .nparams = FX_N,
+    TL_METHODS_STANDARD, .presets = fx_presets, .npresets = 1,
+};
+
+START_TEST(model_fields_by_kind)
+{
+    ui_model m;
+    ui_model_open(&m, &fx, getenv("TRAJLAB_DATA"));
+    ck_assert_ptr_eq(m.p, &fx);
+    ck_assert_int_eq(ui_model_is_field(&m, FX_SPAN), 1);
+    ck_assert_int_eq(ui_model_is_field(&m, FX_SPAN_HI), 0); /* no field of its own */
+    ck_assert_int_eq(ui_model_option(&m, FX_G), 1);
+    /* the pick list's Right/Left: around the options */
+    ck_assert_int_eq(ui_model_cycle(&m, FX_G, 1), TL_OK);
+    ck_assert(m.val[FX_G] == 2);
+    ck_assert_int_eq(ui_model_cycle(&m, FX_G, 1), TL_OK);
+    ck_assert(m.val[FX_G] == 0);
+    ck_assert_int_eq(ui_model_cycle(&m, FX_G, -1), TL_OK);
+    ck_assert(m.val[FX_G] == 2);
+    ck_assert_int_eq(m.dirty, 1);
+    ck_assert_int_eq(ui_model_pick(&m, FX_G, 0), TL_OK);
+    ck_assert(m.val[FX_G] == 0);
+    ck_assert_int_eq(ui_model_pick(&m, FX_G, 3), TL_EINVAL);
+    ck_assert(m.val[FX_G] == 0);
+    /* a switch toggles; a number does not cycle */
+    ck_assert_int_eq(ui_model_cycle(&m, FX_SW, 1), TL_OK);
+    ck_assert(m.val[FX_SW] == 1);
+    ck_assert_int_eq(ui_model_cycle(&m, FX_SW, -1), TL_OK);
+    ck_assert(m.val[FX_SW] == 0);
+    ck_assert_int_eq(ui_model_cycle(&m, FX_A, 1), TL_EINVAL);
+    ck_assert_uint_eq(ui_model_nedited(&m), 1); /* g: flat, not the default central */
+    ck_assert_int_eq(ui_model_edited(&m, FX_G), 1);
+    ui_model_reset_field(&m, FX_G);
+    ck_assert_uint_eq(ui_model_nedited(&m), 0);
+    ck_assert_int_eq(ui_model_set_text(&m, FX_SPAN_HI, "1"), TL_EINVAL);
+    ui_model_close(&m);
+}
+END_TEST
+
+START_TEST(model_reads_each_kind_by_its_text)
+{
+    ui_model m;
+    ui_model_open(&m, &fx, getenv("TRAJLAB_DATA"));
+    ck_assert_str_eq(m.text[FX_G], "central");
+    ck_assert_str_eq(m.text[FX_SW], "off");
+    ck_assert_str_eq(m.text[FX_SPAN], "0..1");
+    ck_assert_int_eq(ui_model_set_text(&m, FX_G, "j2"), TL_OK);
+    ck_assert(m.val[FX_G] == 2);
+    ck_assert_int_eq(ui_model_set_text(&m, FX_G, "round"), TL_EINVAL);
+    ck_assert(strstr(m.err[FX_G], "flat") != NULL); /* the message names the options */
+    ck_assert(m.val[FX_G] == 2);
+    ck_assert_int_eq(ui_model_set_text(&m, FX_SW, "on"), TL_OK);
+    ck_assert(m.val[FX_SW] == 1);
+    /* an interval: one text, both values */
+    ck_assert_int_eq(ui_model_set_text(&m, FX_SPAN, " 0.5..1.5 "), TL_OK);
+    ck_assert(m.val[FX_SPAN] == 0.5 && m.val[FX_SPAN_HI] == 1.5);
+    ck_assert_str_eq(m.text[FX_SPAN], "0.5..1.5");
+    ck_assert_int_eq(ui_model_set_text(&m, FX_SPAN, "1.5..0.5"), TL_EINVAL);
+    ck_assert_str_ne(m.err[FX_SPAN], "");
+    ck_assert(m.val[FX_SPAN] == 0.5 && m.val[FX_SPAN_HI] == 1.5); /* the last valid one */
+    ck_assert_int_eq(ui_model_set_text(&m, FX_SPAN, "0..2"), TL_OK);
+    ck_assert_uint_eq(ui_model_nedited(&m), 3); /* g, sw, the interval once */
+    ui_model_reset_field(&m, FX_SPAN);
+    ck_assert(m.val[FX_SPAN] == 0 && m.val[FX_SPAN_HI] == 1);
+    ui_model_close(&m);
+}
+END_TEST
+
+START_TEST(model_session_keeps_kinds_by_name)
+{
+    ui_model m, r;
+    ui_state s, back;
+    char buf[4096];
+    ui_model_open(&m, &fx, getenv("TRAJLAB_DATA"));
+    ui_model_pick(&m, FX_G, 0);
+    ui_model_cycle(&m, FX_SW, 1);
+    ui_model_set_text(&m, FX_SPAN, "0.25..1.5");
+    ui_model_set_text(&m, FX_A, "3.5");
+    ui_model_next_method(&m);
+    ck_assert_str_eq(ui_model_method_id(&m), "book");
+    ui_state_init(&s);
+    ui_model_save(&m, &s);
+    size_t n = ui_state_format(&s, buf, sizeof buf);
+    ck_assert(strstr(buf, "\nmethod book\n") != NULL);
+    ck_assert(strstr(buf, "\nset g flat\n") != NULL);
+    ck_assert(strstr(buf, "\nset sw on\n") != NULL);
+    ck_assert(strstr(buf, "\nset span 0.25..1.5\n") != NULL);
+    ck_assert(strstr(buf, "span_hi") == NULL);
+    ck_assert(strstr(buf, "\nset a 3.5\n") != NULL);
+    ui_state_init(&back);
+    ck_assert_int_eq(ui_state_parse(buf, n, &back), 0);
+    ui_model_open(&r, &fx, getenv("TRAJLAB_DATA"));
+    ck_assert_uint_eq(ui_model_restore(&r, &back), 4);
+    ck_assert_uint_eq(r.method, TL_METHOD_BOOK);
+    for (size_t i = 0; i < FX_N; i++)
+        ck_assert(r.val[i] == m.val[i]);
+    ck_assert_uint_eq(ui_model_nedited(&r), 4);
+    ui_model_close(&m);
+    ui_model_close(&r);
+}
+END_TEST
+
+START_TEST(model_old_session_with_numbers_loads)
+{
+    /* written before the kinds: a choice and a switch as numbers */
+    const char *old = "trajlab-session 1\nproblem fixture\nvariant 0\n"
+                      "set g 2\nset sw 1\nset a 0.5\nset g2 1\n";
+    ui_state s;
+    ui_model m;
+    ui_state_init(&s);
+    ck_assert_int_eq(ui_state_parse(old, strlen(old), &s), 0);
+    ui_model_open(&m, &fx, getenv("TRAJLAB_DATA"));
+    ck_assert_uint_eq(ui_model_restore(&m, &s), 3); /* g2: no such parameter */
+    ck_assert(m.val[FX_G] == 2 && m.val[FX_SW] == 1 && m.val[FX_A] == 0.5);
+    ck_assert_uint_eq(m.method, TL_METHOD_ACCURATE);
+    ui_model_close(&m);
+}
+END_TEST
+
+START_TEST(model_task_preset_is_the_base)
+{
+    ui_model m, r;
+    ui_state s;
+    tl_error err;
+    ui_model_open(&m, &fx, getenv("TRAJLAB_DATA"));
+    ck_assert_int_eq(ui_model_task(&m, &fx_presets[0], &err), TL_OK);
+    ck_assert_ptr_eq(m.task, &fx_presets[0]);
+    ck_assert(m.val[FX_A] == 2 && m.val[FX_G] == 2 && m.val[FX_SW] == 1);
+    ck_assert_uint_eq(m.method, TL_METHOD_BOOK); /* the task's method */
+    ck_assert_uint_eq(ui_model_nedited(&m), 0);   /* edits count from the task */
+    ck_assert_int_eq(ui_model_set_text(&m, FX_A, "3"), TL_OK);
+    ck_assert_uint_eq(ui_model_nedited(&m), 1);
+    ui_state_init(&s);
+    ui_model_save(&m, &s);
+    ck_assert_str_eq(s.task, "9.1");
+    ck_assert_uint_eq(s.nset, 1);
+    ui_model_open(&r, &fx, getenv("TRAJLAB_DATA"));
+    ck_assert_uint_eq(ui_model_restore(&r, &s), 1);
+    ck_assert_ptr_eq(r.task, &fx_presets[0]);
+    ck_assert(r.val[FX_A] == 3 && r.val[FX_G] == 2);
+    ui_model_reset(&m); /* F3: back to the task's values */
+    ck_assert(m.val[FX_A] == 2);
+    ck_assert_ptr_eq(m.task, &fx_presets[0]);
+    /* a variant drops the task */
+    ck_assert_int_eq(ui_model_variant(&m, 0, &err), TL_OK);
+    ck_assert_ptr_null(m.task);
+    ck_assert(m.val[FX_A] == 1);
+    /* a task the problem does not have: nothing applies */
+    snprintf(s.task, sizeof s.task, "9.99");
     ck_assert_uint_eq(ui_model_restore(&r, &s), 0);
     ui_model_close(&m);
     ui_model_close(&r);
@@ -615,6 +810,11 @@ static Suite *suite(void)
     tcase_add_test(mo, model_reports_a_damaged_table);
     tcase_add_test(mo, model_loads_replaces_and_clears_a_table);
     tcase_add_test(mo, model_keeps_the_table_in_the_session);
+    tcase_add_test(mo, model_fields_by_kind);
+    tcase_add_test(mo, model_reads_each_kind_by_its_text);
+    tcase_add_test(mo, model_session_keeps_kinds_by_name);
+    tcase_add_test(mo, model_old_session_with_numbers_loads);
+    tcase_add_test(mo, model_task_preset_is_the_base);
     suite_add_tcase(s, mo);
     TCase *bk = tcase_create("book");
     tcase_add_test(bk, book_has_five_chapters_and_every_problem_a_place);

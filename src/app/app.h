@@ -114,6 +114,11 @@ const char *tl_app_tr(const char *s);
 const char *tl_app_say_error(const tl_error *err, char *buf, size_t len);
 const char *tl_app_say_result(const tl_result *res, char *buf, size_t len);
 
+/* The language for a command-line option ("ru", "en"): sets LANGUAGE,
+ * read by the catalogue (call before tl_app_lang_init or the interface).
+ * LANGUAGE=ru in the environment does the same. */
+void tl_app_set_lang(const char *lang);
+
 /* The catalogue is Russian (LANGUAGE=ru or a Russian locale, UTF-8). */
 int tl_app_lang_ru(void);
 /* The problem's title in the catalogue's language: the book's own Russian

@@ -130,7 +130,7 @@ static int lang_option(int argc, char **argv)
         return 0;
     if (strcmp(v, "en") != 0 && strcmp(v, "ru") != 0)
         return cli_fail(-1, "--lang \"%s\": allowed en, ru", v);
-    tl_ui_set_lang(v);
+    tl_app_set_lang(v);
     return used;
 }
 

@@ -69,11 +69,6 @@ void ui_set_attr(const ui *u, WINDOW *w, ui_role r)
     wattrset(w, (int)ui_attr(u, r));
 }
 
-void ui_display(const ui *u, const char *s, char *buf, size_t len)
-{
-    ui_text_conv(s, u->utf8, buf, len);
-}
-
 int ui_put(const ui *u, WINDOW *w, int y, int x, int width, const char *s, ui_role r)
 {
     char buf[4096];
@@ -84,17 +79,6 @@ int ui_put(const ui *u, WINDOW *w, int y, int x, int width, const char *s, ui_ro
     mvwaddstr(w, y, x, buf);
     wattrset(w, A_NORMAL);
     return cells;
-}
-
-void ui_put_pad(const ui *u, WINDOW *w, int y, int x, int width, const char *s, ui_role r)
-{
-    char buf[4096];
-    if (width <= 0)
-        return;
-    ui_text_fit(s, u->utf8, width, 1, buf, sizeof buf);
-    ui_set_attr(u, w, r);
-    mvwaddstr(w, y, x, buf);
-    wattrset(w, A_NORMAL);
 }
 
 void ui_putf(const ui *u, WINDOW *w, int y, int x, int width, ui_role r, const char *fmt, ...)
@@ -228,5 +212,63 @@ int ui_confirm(ui *u, const char *question)
             return 1;
         if (k.code == 'n' || k.code == 'N' || k.code == 27 || k.code == '\r' || k.code == 'q')
             return 0;
+    }
+}
+
+/* ---- the pick list ------------------------------------------------------ */
+
+static void draw_pick(ui *u, const char *title, const char *const *lines, size_t n,
+                      size_t cur)
+{
+    int w = COLS - 8 < 70 ? COLS - 8 : 70, h = (int)n + 4;
+    if (h > LINES - 2)
+        h = LINES - 2;
+    WINDOW *win = newwin(h, w, (LINES - h) / 2, (COLS - w) / 2);
+    if (!win)
+        return;
+    werase(win);
+    box(win, 0, 0);
+    ui_put(u, win, 0, 2, w - 4, title, UI_R_TITLE);
+    for (size_t k = 0; k < n && (int)k < h - 3; k++) {
+        ui_put(u, win, 1 + (int)k, 1, 2, k == cur ? "> " : "  ", UI_R_SELECT);
+        ui_put(u, win, 1 + (int)k, 3, w - 4, lines[k], k == cur ? UI_R_SELECT : UI_R_NORMAL);
+    }
+    ui_put(u, win, h - 2, 2, w - 4, _("Enter: take    Esc: leave as it was"), UI_R_DIM);
+    wnoutrefresh(win);
+    doupdate();
+    delwin(win);
+}
+
+int ui_pick(ui *u, const char *title, const char *const *lines, size_t n, size_t cur)
+{
+    int redraw = 1;
+    if (n == 0)
+        return -1;
+    cur = cur < n ? cur : 0;
+    for (;;) {
+        if (redraw) {
+            ui_frame(u);
+            if (!u->small)
+                draw_pick(u, title, lines, n, cur);
+        }
+        ui_key k;
+        redraw = ui_read_key(u, &k, 250);
+        if (ui_signalled())
+            return -1;
+        if (!redraw)
+            continue;
+        if (k.is_key && k.code == KEY_RESIZE) {
+            ui_relayout(u);
+            clearok(curscr, TRUE);
+        } else if (k.is_key && k.code == KEY_UP) {
+            cur = (cur + n - 1) % n;
+        } else if (k.is_key && k.code == KEY_DOWN) {
+            cur = (cur + 1) % n;
+        } else if ((k.is_key && k.code == KEY_ENTER) ||
+                   (!k.is_key && (k.code == '\r' || k.code == '\n' || k.code == ' '))) {
+            return (int)cur;
+        } else if (!k.is_key && k.code == 27) {
+            return -1;
+        }
     }
 }

@@ -9,6 +9,13 @@
  * it is corrected. The first character typed into a field replaces its
  * value; arrows, Home/End and Backspace edit it instead. More parameters
  * than lines make pages (PgUp/PgDn, or the arrows across the edge).
+ *
+ * By kind: a choice shows its option's name in the field and its label to
+ * the right; Enter or Space opens the list of options, Left/Right take the
+ * previous/next one. A switch shows "[x] on" or "[ ] off" and Space (or
+ * Left/Right) toggles it. An interval is one text field "lo..hi" over its
+ * two values (its end has no row of its own). F7 takes the problem's next
+ * method; the line above the fields names the current one.
  */
 #include "ui/ui-impl.h"
 
@@ -24,7 +31,9 @@
 #define TOP 3
 
 typedef struct form_priv {
-    size_t cur;
+    size_t cur;  /* the current row */
+    size_t row_param[TL_MAX_PARAMS]; /* row -> parameter index */
+    size_t nrows;
     int fresh; /* the next character replaces the field */
     FORM *form;
     FIELD *fields[TL_MAX_PARAMS + 1];
@@ -35,6 +44,46 @@ typedef struct form_priv {
 static form_priv *priv(ui *u)
 {
     return u->priv[UI_I_FORM];
+}
+
+/* The parameter of the current row. */
+static size_t cur_param(const form_priv *f)
+{
+    return f->row_param[f->cur];
+}
+
+static tl_param_kind kind_at(const ui *u, size_t i)
+{
+    return tl_param_kind_of(&u->m.p->params[i]);
+}
+
+/* Choices and switches are not typed into: keys change them. */
+static int is_picked(const ui *u, size_t i)
+{
+    tl_param_kind k = kind_at(u, i);
+    return k == TL_PK_CHOICE || k == TL_PK_SWITCH;
+}
+
+static void make_rows(ui *u, form_priv *f)
+{
+    f->nrows = 0;
+    for (size_t i = 0; i < u->m.p->nparams; i++)
+        if (ui_model_is_field(&u->m, i))
+            f->row_param[f->nrows++] = i;
+}
+
+/* What field i shows: its text, a choice's option name, a switch's box. */
+static const char *field_text(const ui *u, size_t i, char *buf, size_t len)
+{
+    const tl_param_def *d = &u->m.p->params[i];
+    const tl_choice *c;
+    if (kind_at(u, i) == TL_PK_SWITCH)
+        snprintf(buf, len, "%s", u->m.val[i] != 0 ? _("[x] on") : _("[ ] off"));
+    else if (kind_at(u, i) == TL_PK_CHOICE && (c = tl_param_option_of(d, u->m.val[i])))
+        snprintf(buf, len, "%s", c->name);
+    else
+        snprintf(buf, len, "%s", u->m.text[i]);
+    return buf;
 }
 
 static void form_enter(ui *u)
@@ -69,6 +118,7 @@ static void form_unlayout(ui *u)
 static void geometry(ui *u, form_priv *f)
 {
     int longest = 12;
+    make_rows(u, f);
     for (size_t i = 0; i < u->m.p->nparams; i++) {
         int w = ui_text_width(_(u->m.p->params[i].label), u->utf8);
         longest = w > longest ? w : longest;
@@ -84,12 +134,15 @@ static void geometry(ui *u, form_priv *f)
 
 static FIELD *make_field(const ui *u, size_t i, int row)
 {
+    char t[UI_TEXT_MAX];
     FIELD *fl = new_field(1, FIELD_W, row, 0, 0, 0);
     if (!fl)
         return NULL;
     field_opts_off(fl, O_AUTOSKIP | O_BLANK | O_STATIC);
+    if (is_picked(u, i))
+        field_opts_off(fl, O_EDIT);
     set_max_field(fl, UI_TEXT_MAX - 1);
-    set_field_buffer(fl, 0, u->m.text[i]);
+    set_field_buffer(fl, 0, field_text(u, i, t, sizeof t));
     return fl;
 }
 
@@ -100,15 +153,17 @@ static void form_layout(ui *u)
     if (!f || !p || p->nparams == 0)
         return;
     geometry(u, f);
-    for (size_t i = 0; i < p->nparams; i++) {
-        if (!(f->fields[i] = make_field(u, i, (int)(i % (size_t)f->per_page)))) {
+    if (f->nrows == 0)
+        return;
+    for (size_t r = 0; r < f->nrows; r++) {
+        if (!(f->fields[r] = make_field(u, f->row_param[r], (int)(r % (size_t)f->per_page)))) {
             form_unlayout(u);
             return;
         }
-        if (i > 0 && i % (size_t)f->per_page == 0)
-            set_new_page(f->fields[i], TRUE);
+        if (r > 0 && r % (size_t)f->per_page == 0)
+            set_new_page(f->fields[r], TRUE);
     }
-    if (f->cur >= p->nparams)
+    if (f->cur >= f->nrows)
         f->cur = 0;
     f->win = newwin(f->per_page, FIELD_W, TOP, f->field_x);
     if (!f->win || !(f->form = new_form(f->fields))) {
@@ -127,21 +182,22 @@ static void form_layout(ui *u)
 static void commit(ui *u)
 {
     form_priv *f = priv(u);
-    if (!f->form)
+    if (!f->form || is_picked(u, cur_param(f)))
         return;
     form_driver(f->form, REQ_VALIDATION);
     const char *buf = field_buffer(f->fields[f->cur], 0);
     char text[UI_TEXT_MAX];
     snprintf(text, sizeof text, "%s", buf ? buf : "");
-    if (ui_model_set_text(&u->m, f->cur, text) == TL_OK)
-        set_field_buffer(f->fields[f->cur], 0, u->m.text[f->cur]);
+    if (ui_model_set_text(&u->m, cur_param(f), text) == TL_OK)
+        set_field_buffer(f->fields[f->cur], 0, u->m.text[cur_param(f)]);
 }
 
 static void reload(ui *u)
 {
     form_priv *f = priv(u);
-    for (size_t i = 0; f->form && i < u->m.p->nparams; i++)
-        set_field_buffer(f->fields[i], 0, u->m.text[i]);
+    char t[UI_TEXT_MAX];
+    for (size_t r = 0; f->form && r < f->nrows; r++)
+        set_field_buffer(f->fields[r], 0, field_text(u, f->row_param[r], t, sizeof t));
     if (f->form)
         form_driver(f->form, REQ_END_FIELD);
     f->fresh = 1;
@@ -150,7 +206,9 @@ static void reload(ui *u)
 static void go_to(ui *u, long i)
 {
     form_priv *f = priv(u);
-    long n = (long)u->m.p->nparams;
+    long n = (long)f->nrows;
+    if (n == 0)
+        return;
     i = (i % n + n) % n;
     f->cur = (size_t)i;
     if (f->form) {
@@ -185,33 +243,63 @@ static ui_role field_role(const ui *u, size_t i, int current)
     return ui_model_edited(&u->m, i) ? UI_R_EDITED : UI_R_FIELD;
 }
 
-static void draw_row(ui *u, form_priv *f, size_t i, int y)
+/* Right of a choice: its option's label; of a switch: how to change it;
+ * of the others: the allowed range. */
+static void draw_info_cell(ui *u, form_priv *f, size_t i, int y)
 {
     const tl_param_def *d = &u->m.p->params[i];
+    const tl_choice *c;
+    char range[256];
+    if (kind_at(u, i) == TL_PK_CHOICE && (c = tl_param_option_of(d, u->m.val[i]))) {
+        ui_put(u, stdscr, y, f->info_x, f->info_w, _(c->label), UI_R_NORMAL);
+        return;
+    }
+    if (kind_at(u, i) == TL_PK_SWITCH) {
+        ui_put(u, stdscr, y, f->info_x, f->info_w, _("Space switches"), UI_R_DIM);
+        return;
+    }
+    tl_app_range_text(d, range, sizeof range);
+    ui_put(u, stdscr, y, f->info_x, f->info_w, range, UI_R_DIM);
+}
+
+static void draw_row(ui *u, form_priv *f, size_t r, int y)
+{
+    size_t i = f->row_param[r];
+    const tl_param_def *d = &u->m.p->params[i];
     int bad = u->m.err[i][0] != '\0', edited = ui_model_edited(&u->m, i);
-    char range[128];
     ui_put(u, stdscr, y, 0, 1, bad ? "!" : edited ? "*" : " ", bad ? UI_R_ERROR : UI_R_EDITED);
     ui_put(u, stdscr, y, 2, SYM_W, d->symbol[0] ? d->symbol : d->name, UI_R_TITLE);
     ui_put(u, stdscr, y, 2 + SYM_W + 1, f->label_w, _(d->label),
            edited ? UI_R_EDITED : UI_R_NORMAL);
     ui_put(u, stdscr, y, f->field_x + FIELD_W + 1, UNIT_W, _(d->unit), UI_R_NORMAL);
-    if (bad) {
+    if (bad)
         ui_put(u, stdscr, y, f->info_x, f->info_w, short_reason(u, u->m.err[i], f->info_w),
                UI_R_ERROR);
-    } else {
-        tl_app_range_text(d, range, sizeof range);
-        ui_put(u, stdscr, y, f->info_x, f->info_w, range, UI_R_DIM);
+    else
+        draw_info_cell(u, f, i, y);
+    set_field_back(f->fields[r], ui_attr(u, field_role(u, i, r == f->cur)));
+}
+
+/* The status line of a choice or a switch: how to change it. */
+static void picked_status(const tl_param_def *d, char *line, size_t len)
+{
+    char opts[256];
+    if (tl_param_kind_of(d) == TL_PK_SWITCH) {
+        snprintf(line, len, "%s: %s; %s", d->name, _(d->label), _("Space switches it on or off"));
+        return;
     }
-    set_field_back(f->fields[i], ui_attr(u, field_role(u, i, i == f->cur)));
+    tl_param_options_text(d, opts, sizeof opts);
+    snprintf(line, len, "%s: %s (%s); %s", d->name, _(d->label), opts,
+             _("Enter or Space: the list, Left/Right: the next option"));
 }
 
 static void draw_status(ui *u, form_priv *f)
 {
-    const tl_param_def *d = &u->m.p->params[f->cur];
-    char line[TL_MSG_MAX + 128], range[128];
+    const tl_param_def *d = &u->m.p->params[cur_param(f)];
+    char line[TL_MSG_MAX + 512], range[128];
     const char *block = ui_model_block(&u->m);
-    if (u->m.err[f->cur][0]) {
-        ui_put(u, stdscr, LINES - 2, 0, COLS, u->m.err[f->cur], UI_R_ERROR);
+    if (u->m.err[cur_param(f)][0]) {
+        ui_put(u, stdscr, LINES - 2, 0, COLS, u->m.err[cur_param(f)], UI_R_ERROR);
         return;
     }
     if (block && !u->m.cross[0]) {
@@ -223,8 +311,12 @@ static void draw_status(ui *u, form_priv *f)
         ui_put(u, stdscr, LINES - 2, 0, COLS, u->m.cross, UI_R_ERROR);
         return;
     }
-    tl_app_range_text(d, range, sizeof range);
-    snprintf(line, sizeof line, "%s: %s; %s %s", d->name, _(d->label), _("allowed"), range);
+    if (is_picked(u, cur_param(f))) {
+        picked_status(d, line, sizeof line);
+    } else {
+        tl_app_range_text(d, range, sizeof range);
+        snprintf(line, sizeof line, "%s: %s; %s %s", d->name, _(d->label), _("allowed"), range);
+    }
     ui_put(u, stdscr, LINES - 2, 0, COLS, line, UI_R_NORMAL);
 }
 
@@ -233,13 +325,15 @@ static void draw_info(ui *u)
     const tl_problem *p = u->m.p;
     char var[128], line[512];
     size_t ne = ui_model_nedited(&u->m);
-    if (u->m.variant)
+    if (u->m.task)
+        snprintf(var, sizeof var, _("task %s"), u->m.task->id);
+    else if (u->m.variant)
         snprintf(var, sizeof var, _("variant %zu of %zu"), u->m.variant, u->m.vars.count);
     else
         snprintf(var, sizeof var, "%s", _("default values"));
     snprintf(line, sizeof line, "%s %s: %s  |  %s  |  %zu %s  |  %s", ui_problem_kind(p),
              p->section, ui_problem_title(p), var, ne, _("edited"),
-             u->method == TL_METHOD_BOOK ? _("book's method") : _("accurate method"));
+             _(ui_model_method_label(&u->m)));
     ui_put(u, stdscr, 1, 1, COLS - 2, line, UI_R_TITLE);
 }
 
@@ -261,9 +355,9 @@ static void form_draw(ui *u)
     ui_put(u, stdscr, 2, f->field_x, FIELD_W, _("Value"), UI_R_DIM);
     ui_put(u, stdscr, 2, f->field_x + FIELD_W + 1, UNIT_W, _("Unit"), UI_R_DIM);
     ui_put(u, stdscr, 2, f->info_x, f->info_w, _("Allowed"), UI_R_DIM);
-    size_t page = f->cur / (size_t)f->per_page, n = u->m.p->nparams;
-    for (size_t i = page * (size_t)f->per_page; i < n && i < (page + 1) * (size_t)f->per_page; i++)
-        draw_row(u, f, i, TOP + (int)(i % (size_t)f->per_page));
+    size_t page = f->cur / (size_t)f->per_page, n = f->nrows;
+    for (size_t r = page * (size_t)f->per_page; r < n && r < (page + 1) * (size_t)f->per_page; r++)
+        draw_row(u, f, r, TOP + (int)(r % (size_t)f->per_page));
     if (n > (size_t)f->per_page)
         ui_putf(u, stdscr, 2, COLS - 12, 11, UI_R_DIM, _("page %zu/%zu"), page + 1,
                 (n + (size_t)f->per_page - 1) / (size_t)f->per_page);
@@ -295,6 +389,63 @@ static void run_now(ui *u)
 }
 
 
+/* The list of a choice's options over the form; the one taken goes in. */
+static void pick_option(ui *u, form_priv *f)
+{
+    size_t i = cur_param(f);
+    const tl_param_def *d = &u->m.p->params[i];
+    const char *labels[UI_PICK_MAX];
+    char text[UI_PICK_MAX][160], title[256];
+    size_t n = d->noptions < UI_PICK_MAX ? d->noptions : UI_PICK_MAX;
+    for (size_t k = 0; k < n; k++) {
+        snprintf(text[k], sizeof text[k], "%-10s %s", d->options[k].name, _(d->options[k].label));
+        labels[k] = text[k];
+    }
+    snprintf(title, sizeof title, "%s: %s", d->name, _(d->label));
+    int cur = ui_model_option(&u->m, i);
+    int k = ui_pick(u, title, labels, n, cur < 0 ? 0 : (size_t)cur);
+    if (k >= 0)
+        ui_model_pick(&u->m, i, (size_t)k);
+    reload(u);
+}
+
+static void cycle(ui *u, form_priv *f, int dir)
+{
+    ui_model_cycle(&u->m, cur_param(f), dir);
+    reload(u);
+}
+
+/* Keys on a choice or a switch: UI_HANDLED, or 0 for the usual ones. */
+static int picked_key(ui *u, form_priv *f, ui_action a, const ui_key *k)
+{
+    int sw = kind_at(u, cur_param(f)) == TL_PK_SWITCH;
+    int space = !k->is_key && k->code == ' ';
+    int left = k->is_key && k->code == KEY_LEFT, right = k->is_key && k->code == KEY_RIGHT;
+    if (a == ACT_OPEN && !sw) {
+        pick_option(u, f);
+        return UI_HANDLED;
+    }
+    if (a != ACT_NONE)
+        return 0;
+    if (space && !sw)
+        pick_option(u, f);
+    else if (space || left || right)
+        cycle(u, f, left ? -1 : 1);
+    return UI_HANDLED; /* typing does not change a choice or a switch */
+}
+
+static void next_method(ui *u)
+{
+    size_t n;
+    tl_problem_methods(u->m.p, &n);
+    if (n < 2) {
+        ui_msg(u, "%s", _("This problem has one method."));
+        return;
+    }
+    ui_model_next_method(&u->m);
+    ui_msg(u, _("Method: %s"), _(ui_model_method_label(&u->m)));
+}
+
 static int form_key(ui *u, ui_action a, const ui_key *k)
 {
     form_priv *f = priv(u);
@@ -304,11 +455,13 @@ static int form_key(ui *u, ui_action a, const ui_key *k)
     }
     if (!f || !f->form)
         return 0;
-    long per = f->per_page, n = (long)u->m.p->nparams, cur = (long)f->cur;
+    long per = f->per_page, n = (long)f->nrows, cur = (long)f->cur;
+    if (is_picked(u, cur_param(f)) && picked_key(u, f, a, k))
+        return UI_HANDLED;
     switch (a) {
     case ACT_OPEN: /* Enter: an invalid value keeps the cursor in its field */
         commit(u);
-        if (!u->m.err[f->cur][0])
+        if (!u->m.err[cur_param(f)][0])
             go_to(u, cur + 1);
         else
             f->fresh = 1; /* typing replaces the refused text */
@@ -318,12 +471,15 @@ static int form_key(ui *u, ui_action a, const ui_key *k)
     case ACT_PGDN: commit(u); go_to(u, cur + per < n ? cur + per : n - 1); break;
     case ACT_PGUP: commit(u); go_to(u, cur - per > 0 ? cur - per : 0); break;
     case ACT_RUN: commit(u); run_now(u); break;
-    case ACT_REVERT: ui_model_reset_field(&u->m, f->cur); reload(u); break;
-    case ACT_RESET: ui_model_reset(&u->m); reload(u); ui_msg(u, "%s", _("All values reset to the variant.")); break;
-    case ACT_CLEAR: form_driver(f->form, REQ_CLR_FIELD); f->fresh = 0; break;
-    case ACT_METHOD:
-        u->method = u->method == TL_METHOD_BOOK ? TL_METHOD_ACCURATE : TL_METHOD_BOOK;
+    case ACT_REVERT: ui_model_reset_field(&u->m, cur_param(f)); reload(u); break;
+    case ACT_RESET:
+        ui_model_reset(&u->m);
+        reload(u);
+        ui_msg(u, "%s", u->m.task ? _("All values reset to the task.")
+                                  : _("All values reset to the variant."));
         break;
+    case ACT_CLEAR: form_driver(f->form, REQ_CLR_FIELD); f->fresh = 0; break;
+    case ACT_METHOD: commit(u); next_method(u); break;
     case ACT_TABLE:
         commit(u);
         if (u->m.p->table_cols)
@@ -355,12 +511,15 @@ static void form_sync(ui *u)
 const ui_screen ui_screen_form = {
     .index = UI_I_FORM,
     .name = N_("Parameters"),
-    .help = N_("The parameters of the chosen variant. Type a new value into a field (the "
-               "first character replaces it; arrows and Backspace edit it) and press Enter "
-               "or Tab. A value outside the allowed range is refused with the reason, and "
-               "the computation cannot run until it is corrected. '*' marks a value "
-               "different from the variant's, '!' an invalid one. F2 undoes one field, F3 "
-               "all of them. F5 runs. Your edits are remembered for the next session."),
+    .help = N_("The parameters of the chosen variant or task. Type a new value into a field "
+               "(the first character replaces it; arrows and Backspace edit it) and press "
+               "Enter or Tab. A value outside the allowed range is refused with the reason, "
+               "and the computation cannot run until it is corrected. A choice opens its "
+               "list with Enter or Space (Left/Right take the next option), Space switches "
+               "a switch, an interval is typed as lo..hi. '*' marks a value different from "
+               "the variant's or task's, '!' an invalid one. F2 undoes one field, F3 all of "
+               "them. F7 takes the next method. F5 runs. Your edits are remembered for the "
+               "next session."),
     .enter = form_enter,
     .leave = form_leave,
     .layout = form_layout,

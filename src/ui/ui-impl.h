@@ -132,6 +132,7 @@ typedef struct ui {
     int has_res;
     const tl_problem *res_p;
     size_t res_variant;
+    const tl_preset *res_task; /* the task preset of the run, or NULL */
     tl_method res_method;
     int res_edited; /* the run's values differ from its variant's */
     double res_val[TL_MAX_PARAMS];
@@ -150,7 +151,6 @@ typedef struct ui {
     int cursor;
     int shown_cursor; /* what curs_set was last told (-1: unknown) */
     int dead_reads;   /* reads that failed at once in a row */
-    tl_method method;
     char msg[TL_MSG_MAX];
     int msg_error;
     int rendered; /* cairo has been used: clean up at exit */
@@ -207,8 +207,6 @@ void ui_set_attr(const ui *u, WINDOW *w, ui_role r);
 /* Draws UTF-8 text s at (y, x) in at most width cells (clipped, display
  * form); returns the cells drawn. */
 int ui_put(const ui *u, WINDOW *w, int y, int x, int width, const char *s, ui_role r);
-/* Like ui_put, padded with spaces to width. */
-void ui_put_pad(const ui *u, WINDOW *w, int y, int x, int width, const char *s, ui_role r);
 void ui_putf(const ui *u, WINDOW *w, int y, int x, int width, ui_role r, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 7, 8)))
@@ -219,12 +217,16 @@ int ui_put_wrapped(const ui *u, int y, int x, int width, int rows, const char *s
 void ui_hline(const ui *u, int y);
 void ui_draw_header(ui *u, const char *where);
 void ui_draw_status(ui *u);
-/* The display form of s (for menu item names). */
-void ui_display(const ui *u, const char *s, char *buf, size_t len);
 /* Asks a yes/no question in a box over the current screen: 1 for yes.
  * A signal (SIGHUP, SIGTERM) answers no: nothing is dropped, and the main
  * loop then saves the session and ends. */
 int ui_confirm(ui *u, const char *question);
+/* Lets the user pick one of n lines (a choice's options) in a box over the
+ * current screen, the cursor first on cur: Up/Down move, Enter or Space
+ * takes, Esc (or a signal) leaves it as it was. Returns the index taken, or
+ * -1. */
+#define UI_PICK_MAX 16
+int ui_pick(ui *u, const char *title, const char *const *lines, size_t n, size_t cur);
 /* The titles in the interface language (the book's Russian ones in ru). */
 const char *ui_chapter_title(const ui_chapter *ch);
 const char *ui_section_title(const ui_section *s);

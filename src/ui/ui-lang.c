@@ -2,20 +2,19 @@
  *
  * English is the default. The Russian catalogue (po/ru.po) is chosen the
  * gettext way: LANGUAGE=ru (it works under C.UTF-8, no ru_RU locale is
- * needed) or a Russian LC_MESSAGES locale; tl_ui_set_lang() sets LANGUAGE
- * for a command-line option. Under a non-UTF-8 locale such as C gettext
- * ignores LANGUAGE, so the interface stays English there. The catalogue is
+ * needed) or a Russian LC_MESSAGES locale; tl_app_set_lang()
+ * (src/app/app-lang-set.c) sets LANGUAGE for a command-line option.
+ * Under a non-UTF-8 locale such as C gettext ignores LANGUAGE, so the
+ * interface stays English there. The catalogue is
  * bound by tl_app_lang_init() (src/app/app-lang.c, shared with the
  * figures): $TRAJLAB_LOCALEDIR (tests, an uninstalled build), else the
  * installed localedir, else the build tree's po/.
  */
 #include <config.h>
 
-#include "ui/ui.h"
 #include "ui/ui-impl.h"
 
 #include <libintl.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "app/app.h"
@@ -23,12 +22,6 @@
 #define DOMAIN "trajlab"
 
 static int ready, russian;
-
-void tl_ui_set_lang(const char *lang)
-{
-    if (lang && lang[0])
-        setenv("LANGUAGE", lang, 1);
-}
 
 void ui_lang_init(void)
 {

@@ -217,9 +217,10 @@ void ui_set_result(ui *u, tl_result *res)
     u->has_res = 1;
     u->res_p = u->m.p;
     u->res_variant = u->m.variant;
-    u->res_method = u->method;
+    u->res_task = u->m.task;
+    u->res_method = u->m.method;
     memcpy(u->res_val, u->m.val, sizeof u->res_val);
-    tl_app_origin o = {.variant = u->m.variant};
+    tl_app_origin o = {.variant = u->m.variant, .task = u->m.task, .method = u->m.method};
     u->res_edited = tl_app_is_edited(u->m.p, &u->m.vars, &o, u->m.val);
     u->res_table_serial = u->m.table_serial;
     ui_table_text(&u->m, u->res_table, sizeof u->res_table);
@@ -232,14 +233,15 @@ void ui_set_result(ui *u, tl_result *res)
 int ui_result_current(const ui *u)
 {
     return u->has_res && u->res_p == u->m.p && u->res_variant == u->m.variant &&
+           u->res_task == u->m.task && u->res_method == u->m.method &&
            memcmp(u->res_val, u->m.val, sizeof u->res_val) == 0 &&
            u->res_table_serial == u->m.table_serial;
 }
 
 tl_app_origin ui_result_origin(const ui *u)
 {
-    tl_app_origin o = {.variant = u->res_variant, .method = u->res_method,
-                       .edited = u->res_edited, .with_table = u->res_tab.data != NULL};
+    tl_app_origin o = {.variant = u->res_variant, .task = u->res_task,
+                       .method = u->res_method, .edited = u->res_edited, .with_table = u->res_tab.data != NULL};
     return o;
 }
 

@@ -16,6 +16,26 @@ void ui_model_format(double v, char *buf, size_t len)
     snprintf(buf, len, "%.15g", v);
 }
 
+static tl_param_kind kind_of(const ui_model *m, size_t i)
+{
+    return tl_param_kind_of(&m->p->params[i]);
+}
+
+int ui_model_is_field(const ui_model *m, size_t i)
+{
+    return i < m->p->nparams && kind_of(m, i) != TL_PK_INTERVAL_END;
+}
+
+void ui_model_value_text(const ui_model *m, const double *v, size_t i, int digits, char *buf,
+                         size_t len)
+{
+    tl_param_kind k = kind_of(m, i);
+    if (k == TL_PK_NUMBER || k == TL_PK_WHOLE)
+        snprintf(buf, len, "%.*g", digits, v[i]);
+    else
+        tl_app_value_text(m->p, v, i, buf, len);
+}
+
 /* Runs the problem's own feasibility check when every field is valid. */
 static void check_all(ui_model *m)
 {
@@ -30,17 +50,28 @@ static void check_all(ui_model *m)
         tl_app_say_error(&err, m->cross, sizeof m->cross);
 }
 
-static void set_field(ui_model *m, size_t i, double v)
+/* Field i takes the values from v (both of an interval's), its text is
+ * normalised and its error cleared. */
+static void set_field(ui_model *m, size_t i, const double *v)
 {
-    m->val[i] = v;
+    m->val[i] = v[i];
     m->err[i][0] = '\0';
-    ui_model_format(v, m->text[i], sizeof m->text[i]);
+    if (kind_of(m, i) == TL_PK_INTERVAL && i + 1 < m->p->nparams) {
+        m->val[i + 1] = v[i + 1];
+        m->err[i + 1][0] = '\0';
+        m->text[i + 1][0] = '\0';
+    }
+    if (kind_of(m, i) == TL_PK_INTERVAL_END)
+        m->text[i][0] = '\0';
+    else
+        ui_model_value_text(m, m->val, i, 15, m->text[i], sizeof m->text[i]);
 }
 
 void ui_model_reset(ui_model *m)
 {
     for (size_t i = 0; i < m->p->nparams; i++)
-        set_field(m, i, m->base[i]);
+        if (ui_model_is_field(m, i))
+            set_field(m, i, m->base);
     check_all(m);
 }
 
@@ -48,7 +79,9 @@ void ui_model_reset_field(ui_model *m, size_t i)
 {
     if (i >= m->p->nparams)
         return;
-    set_field(m, i, m->base[i]);
+    if (!ui_model_is_field(m, i) && i > 0)
+        i--; /* an interval's end: the interval */
+    set_field(m, i, m->base);
     check_all(m);
 }
 
@@ -59,8 +92,91 @@ tl_status ui_model_variant(ui_model *m, size_t n, tl_error *err)
         return TL_EINVAL;
     memcpy(m->base, v, m->p->nparams * sizeof v[0]);
     m->variant = n;
+    m->task = NULL;
     ui_model_reset(m);
     return TL_OK;
+}
+
+tl_status ui_model_task(ui_model *m, const tl_preset *t, tl_error *err)
+{
+    double v[TL_MAX_PARAMS];
+    if (tl_app_preset_values(m->p, t, v, err) != TL_OK)
+        return TL_EINVAL;
+    memcpy(m->base, v, m->p->nparams * sizeof v[0]);
+    m->variant = 0;
+    m->task = t;
+    int k = t->method ? tl_problem_method_find(m->p, t->method) : -1;
+    if (k >= 0)
+        m->method = (tl_method)k;
+    ui_model_reset(m);
+    return TL_OK;
+}
+
+/* ---- choices, switches and the method --------------------------------- */
+
+int ui_model_option(const ui_model *m, size_t i)
+{
+    const tl_param_def *d = &m->p->params[i];
+    const tl_choice *c = kind_of(m, i) == TL_PK_CHOICE ? tl_param_option_of(d, m->val[i]) : NULL;
+    return c ? (int)(c - d->options) : -1;
+}
+
+/* Value x into field i of a choice or a switch: always in range. */
+static void set_value(ui_model *m, size_t i, double x)
+{
+    double v[TL_MAX_PARAMS];
+    memcpy(v, m->val, sizeof v);
+    v[i] = x;
+    if (x != m->val[i] || m->err[i][0])
+        m->dirty = 1;
+    set_field(m, i, v);
+    check_all(m);
+}
+
+tl_status ui_model_pick(ui_model *m, size_t i, size_t k)
+{
+    const tl_param_def *d = &m->p->params[i];
+    if (kind_of(m, i) != TL_PK_CHOICE || k >= d->noptions)
+        return TL_EINVAL;
+    set_value(m, i, d->options[k].value);
+    return TL_OK;
+}
+
+tl_status ui_model_cycle(ui_model *m, size_t i, int dir)
+{
+    if (i >= m->p->nparams)
+        return TL_EINVAL;
+    const tl_param_def *d = &m->p->params[i];
+    if (kind_of(m, i) == TL_PK_SWITCH) {
+        set_value(m, i, m->val[i] != 0 ? 0 : 1);
+        return TL_OK;
+    }
+    if (kind_of(m, i) != TL_PK_CHOICE || d->noptions == 0)
+        return TL_EINVAL;
+    long n = (long)d->noptions, k = ui_model_option(m, i);
+    k = k < 0 ? 0 : ((k + (dir < 0 ? -1 : 1)) % n + n) % n;
+    return ui_model_pick(m, i, (size_t)k);
+}
+
+void ui_model_next_method(ui_model *m)
+{
+    size_t n;
+    tl_problem_methods(m->p, &n);
+    m->method = n ? (m->method + 1) % n : 0;
+}
+
+const char *ui_model_method_label(const ui_model *m)
+{
+    size_t n;
+    const tl_method_def *d = tl_problem_methods(m->p, &n);
+    return m->method < n ? d[m->method].label : "";
+}
+
+const char *ui_model_method_id(const ui_model *m)
+{
+    size_t n;
+    const tl_method_def *d = tl_problem_methods(m->p, &n);
+    return m->method < n ? d[m->method].id : "";
 }
 
 void ui_model_open(ui_model *m, const tl_problem *p, const char *datadir)
@@ -98,18 +214,26 @@ static void trim(const char *text, char *out, size_t len)
         out[--n] = '\0';
 }
 
+static int values_differ(const ui_model *m, const double *a, const double *b, size_t i)
+{
+    return a[i] != b[i] ||
+           (kind_of(m, i) == TL_PK_INTERVAL && i + 1 < m->p->nparams && a[i + 1] != b[i + 1]);
+}
+
 tl_status ui_model_set_text(ui_model *m, size_t i, const char *text)
 {
-    const tl_param_def *d = &m->p->params[i];
     char t[UI_TEXT_MAX];
-    double v;
+    double v[TL_MAX_PARAMS];
     tl_error err;
+    if (!ui_model_is_field(m, i))
+        return TL_EINVAL;
     trim(text, t, sizeof t);
     snprintf(m->text[i], sizeof m->text[i], "%s", t);
-    if (tl_app_parse_value(d, t, &v, &err) != TL_OK) {
+    memcpy(v, m->val, sizeof v);
+    if (tl_app_parse_param(m->p, i, t, v, &err) != TL_OK) {
         tl_app_say_error(&err, m->err[i], sizeof m->err[i]);
     } else {
-        if (v != m->val[i])
+        if (values_differ(m, v, m->val, i))
             m->dirty = 1;
         set_field(m, i, v);
         check_all(m);
@@ -122,7 +246,8 @@ tl_status ui_model_set_text(ui_model *m, size_t i, const char *text)
 
 int ui_model_edited(const ui_model *m, size_t i)
 {
-    return m->err[i][0] != '\0' || m->val[i] != m->base[i];
+    return ui_model_is_field(m, i) &&
+           (m->err[i][0] != '\0' || values_differ(m, m->val, m->base, i));
 }
 
 size_t ui_model_nedited(const ui_model *m)
@@ -220,21 +345,43 @@ void ui_model_save(const ui_model *m, ui_state *s)
 {
     s->problem[0] = '\0';
     s->variant = 0;
+    s->task[0] = '\0';
+    s->method[0] = '\0';
     s->nset = 0;
     s->table[0] = '\0';
     if (!m->p)
         return;
     snprintf(s->problem, sizeof s->problem, "%s", m->p->id);
     s->variant = m->variant;
+    if (m->task)
+        snprintf(s->task, sizeof s->task, "%s", m->task->id);
+    if (m->method > 0)
+        snprintf(s->method, sizeof s->method, "%s", ui_model_method_id(m));
     if (m->table.data)
         snprintf(s->table, sizeof s->table, "%s", m->table_path);
     for (size_t i = 0; i < m->p->nparams; i++) {
-        if (m->val[i] == m->base[i])
+        if (!ui_model_is_field(m, i) || !values_differ(m, m->val, m->base, i))
             continue;
         ui_state_set *e = &s->set[s->nset++];
         snprintf(e->name, sizeof e->name, "%s", m->p->params[i].name);
-        e->value = m->val[i];
+        ui_model_value_text(m, m->val, i, 17, e->value, sizeof e->value);
     }
+}
+
+/* The variant or task of the state, and its method. */
+static tl_status restore_origin(ui_model *m, const ui_state *s, tl_error *err)
+{
+    const tl_preset *t = s->task[0] ? tl_problem_preset(m->p, s->task) : NULL;
+    if (s->task[0] && !t)
+        return tl_error_set(err, TL_EINVAL, "%s has no task %s", m->p->id, s->task);
+    if (t ? ui_model_task(m, t, err) != TL_OK : ui_model_variant(m, s->variant, err) != TL_OK)
+        return TL_EINVAL;
+    int k = s->method[0] ? tl_problem_method_find(m->p, s->method) : -1;
+    if (k >= 0)
+        m->method = (tl_method)k;
+    else if (!t)
+        m->method = 0;
+    return TL_OK;
 }
 
 size_t ui_model_restore(ui_model *m, const ui_state *s)
@@ -243,13 +390,16 @@ size_t ui_model_restore(ui_model *m, const ui_state *s)
     size_t applied = 0;
     if (!m->p || strcmp(s->problem, m->p->id) != 0)
         return 0;
-    if (ui_model_variant(m, s->variant, &err) != TL_OK)
+    if (restore_origin(m, s, &err) != TL_OK)
         return 0;
     for (size_t k = 0; k < s->nset; k++) {
         int i = tl_param_find(m->p->params, m->p->nparams, s->set[k].name);
-        if (i < 0 || tl_param_check(&m->p->params[i], s->set[k].value, &err) != TL_OK)
+        double v[TL_MAX_PARAMS];
+        memcpy(v, m->val, sizeof v);
+        if (i < 0 || !ui_model_is_field(m, (size_t)i) ||
+            tl_app_parse_param(m->p, (size_t)i, s->set[k].value, v, &err) != TL_OK)
             continue;
-        set_field(m, (size_t)i, s->set[k].value);
+        set_field(m, (size_t)i, v);
         applied++;
     }
     check_all(m);

@@ -1,8 +1,11 @@
 /* trajlab ui: what the parameter form edits, without curses.
  *
- * One open problem: its variant table, the chosen variant (the default of
- * every field), the current value and text of every field, and why a field
- * or the whole set is invalid. Values are in the schema's shown units. A
+ * One open problem: its variant table, the chosen variant or task preset
+ * (the default of every field), the method, the current value and text of
+ * every field, and why a field or the whole set is invalid. A field is a
+ * parameter of any kind but an interval's end: an interval is one field
+ * ("lo..hi") over two values. A choice and a switch are changed by
+ * ui_model_cycle (the form's pick list and toggle) or by their text. Values are in the schema's shown units. A
  * field is "edited" when its value differs from the variant's or its text
  * is invalid. `dirty` tells whether edits were made since the last export
  * (quitting asks only then). A problem that takes a table input
@@ -25,6 +28,8 @@ typedef struct ui_model {
     tl_variants vars;
     char load_err[TL_MSG_MAX]; /* why the variant table could not be read */
     size_t variant;            /* 1..vars.count; 0: the schema defaults */
+    const tl_preset *task;     /* the task the values start from, or NULL */
+    tl_method method;          /* index into tl_problem_methods() */
     double base[TL_MAX_PARAMS];
     double val[TL_MAX_PARAMS];
     char text[TL_MAX_PARAMS][UI_TEXT_MAX];
@@ -44,12 +49,34 @@ void ui_model_close(ui_model *m);
 
 /* Selects variant n (0: defaults) and resets every field to it. */
 tl_status ui_model_variant(ui_model *m, size_t n, tl_error *err);
+/* Selects task preset t of the open problem (its values over the
+ * defaults, tl_app_preset_values, and its method when it names one) and
+ * resets every field to it. */
+tl_status ui_model_task(ui_model *m, const tl_preset *t, tl_error *err);
 
-/* Resets all fields, or field i, to the variant's value. */
+/* Is parameter i a field of its own (not an interval's end)? */
+int ui_model_is_field(const ui_model *m, size_t i);
+
+/* A choice: the next (dir > 0) or previous option, around; a switch:
+ * toggled (dir ignored). TL_EINVAL for other kinds. */
+tl_status ui_model_cycle(ui_model *m, size_t i, int dir);
+/* A choice: option k (0-based). TL_EINVAL if there is none. */
+tl_status ui_model_pick(ui_model *m, size_t i, size_t k);
+/* The index of the choice's current option, or -1. */
+int ui_model_option(const ui_model *m, size_t i);
+
+/* The method: the next one of the problem's list, around. */
+void ui_model_next_method(ui_model *m);
+/* The current method's label (English) and id. */
+const char *ui_model_method_label(const ui_model *m);
+const char *ui_model_method_id(const ui_model *m);
+
+/* Resets all fields, or field i, to the variant's (or task's) value. */
 void ui_model_reset(ui_model *m);
 void ui_model_reset_field(ui_model *m, size_t i);
 
-/* Takes the text typed into field i: on success the value is set and the
+/* Takes the text typed into field i, read by its kind (tl_app_parse_param:
+ * an interval sets both of its values): on success the value is set and the
  * text normalised; otherwise err[i] says why ("e = 1.5 is out of range:
  * allowed 0 <= e < 1", "e = \"x\" is not a number: allowed ...") and the
  * value keeps its last valid setting. */
@@ -64,6 +91,11 @@ const char *ui_model_block(const ui_model *m);
 
 /* The text of a value as the form shows it ("%.15g"). */
 void ui_model_format(double v, char *buf, size_t len);
+/* The text of parameter i's value, as the form shows it and the session
+ * keeps it: numbers "%.15g" (digits: significant digits, "%.17g" for the
+ * session), other kinds by tl_app_value_text ("flat", "on", "0..1"). */
+void ui_model_value_text(const ui_model *m, const double *v, size_t i, int digits, char *buf,
+                         size_t len);
 
 /* Loads the problem's table input from path (relative to the working
  * directory; kept as an absolute path) and puts it in use in place of the
@@ -77,11 +109,13 @@ const tl_table *ui_model_table(const ui_model *m);
 /* The file name of the table in use (no directory), or "" for none. */
 const char *ui_model_table_name(const ui_model *m);
 
-/* The session state of the model (problem, variant, edited values, the
- * table's path). */
+/* The session state of the model (problem, variant or task, method, edited
+ * values by name and kind, the table's path). */
 void ui_model_save(const ui_model *m, ui_state *s);
-/* Applies the state's variant and values to an open model of the same
- * problem; entries that do not fit the schema are skipped. Returns the
+/* Applies the state's variant (or task), method and values to an open
+ * model of the same problem; entries that do not fit the schema (an
+ * unknown name, a text its kind does not read, a value out of range) are
+ * skipped. Returns the
  * number of values applied. */
 size_t ui_model_restore(ui_model *m, const ui_state *s);
 /* Loads the state's table into an open model of the same problem: TL_OK

@@ -115,7 +115,7 @@ void ui_run(ui *u)
     tl_result_init(&res);
     ui_push(u, &ui_screen_run);
     ui_frame(u);
-    tl_run_opts o = {.method = u->method, .progress = progress, .progress_ctx = u,
+    tl_run_opts o = {.method = u->m.method, .progress = progress, .progress_ctx = u,
                      .table = ui_model_table(&u->m)};
     double t0 = ui_now_ms();
     tl_problem_run(u->m.p, u->m.val, &o, &res);

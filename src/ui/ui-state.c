@@ -49,16 +49,28 @@ static int parse_count(const char *v, size_t *out)
     return 0;
 }
 
+/* A value's text: printable ASCII without spaces ("0.3", "flat", "on",
+ * "0..1"); what it means is the parameter kind's business. */
+static int is_value(const char *v)
+{
+    size_t n = strlen(v);
+    if (n == 0 || n >= UI_STATE_VALUE_MAX)
+        return 0;
+    for (size_t i = 0; i < n; i++)
+        if (v[i] <= ' ' || v[i] > '~')
+            return 0;
+    return 1;
+}
+
 static int parse_set(const char *v, ui_state *s)
 {
     const char *sp = strchr(v, ' ');
     char name[TL_NAME_MAX];
-    double x;
     if (!sp || (size_t)(sp - v) >= sizeof name)
         return -1;
     memcpy(name, v, (size_t)(sp - v));
     name[sp - v] = '\0';
-    if (!is_name(name, sizeof name, 0) || tl_parse_number(sp + 1, &x) != TL_OK)
+    if (!is_name(name, sizeof name, 0) || !is_value(sp + 1))
         return -1;
     size_t k = 0;
     while (k < s->nset && strcmp(s->set[k].name, name) != 0)
@@ -68,7 +80,7 @@ static int parse_set(const char *v, ui_state *s)
     if (k == s->nset)
         s->nset++;
     snprintf(s->set[k].name, sizeof s->set[k].name, "%s", name);
-    s->set[k].value = x;
+    snprintf(s->set[k].value, sizeof s->set[k].value, "%s", sp + 1);
     return 0;
 }
 
@@ -90,6 +102,25 @@ static int parse_table(const char *v, ui_state *s)
     return 0;
 }
 
+/* A task id ("1.2", "4.10a"): digits, letters, dots; a problem first. */
+static int parse_task(const char *v, ui_state *s)
+{
+    size_t n = strlen(v);
+    if (!s->problem[0] || n == 0 || n >= sizeof s->task ||
+        strspn(v, "0123456789.abcdefghijklmnopqrstuvwxyz") != n)
+        return -1;
+    snprintf(s->task, sizeof s->task, "%s", v);
+    return 0;
+}
+
+static int parse_method(const char *v, ui_state *s)
+{
+    if (!s->problem[0] || !is_name(v, sizeof s->method, 1))
+        return -1;
+    snprintf(s->method, sizeof s->method, "%s", v);
+    return 0;
+}
+
 /* One "key value" line; 0 if taken, -1 if skipped. */
 static int parse_line(const char *key, const char *v, ui_state *s)
 {
@@ -101,9 +132,15 @@ static int parse_line(const char *key, const char *v, ui_state *s)
         snprintf(s->problem, sizeof s->problem, "%s", v);
         s->nset = 0;
         s->variant = 0;
+        s->task[0] = '\0';
+        s->method[0] = '\0';
         s->table[0] = '\0';
         return 0;
     }
+    if (strcmp(key, "task") == 0)
+        return parse_task(v, s);
+    if (strcmp(key, "method") == 0)
+        return parse_method(v, s);
     if (strcmp(key, "variant") == 0)
         return parse_count(v, &s->variant);
     if (strcmp(key, "set") == 0)
@@ -186,8 +223,13 @@ size_t ui_state_format(const ui_state *s, char *buf, size_t len)
     u = add(buf, len, u, "%s %d\n", STATE_MAGIC, STATE_VERSION);
     if (s->problem[0]) {
         u = add(buf, len, u, "problem %s\nvariant %zu\n", s->problem, s->variant);
+        if (s->task[0])
+            u = add(buf, len, u, "task %s\n", s->task);
+        if (s->method[0])
+            u = add(buf, len, u, "method %s\n", s->method);
         for (size_t k = 0; k < s->nset; k++)
-            u = add(buf, len, u, "set %s %.17g\n", s->set[k].name, s->set[k].value);
+            if (is_value(s->set[k].value))
+                u = add(buf, len, u, "set %s %s\n", s->set[k].name, s->set[k].value);
         if (s->table[0] && !strchr(s->table, '\n'))
             u = add(buf, len, u, "table %s\n", s->table);
     }

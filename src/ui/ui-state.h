@@ -8,16 +8,26 @@
  *     trajlab-session 1
  *     problem groundtrack
  *     variant 7
+ *     method book
  *     set e 0.29999999999999999
+ *     set gmodel flat
+ *     set target on
+ *     set span 0..1.047197551
  *     table /home/student/roll.csv
  *     export-dir ./trajlab-out/
  *     format png
  *
  * The parser is forgiving: unknown keys, malformed lines and bad values
  * are skipped (and counted), so a damaged file costs at most the entries
- * on its damaged lines. "variant", "set" and "table" go with the "problem"
- * line before them (a new "problem" line clears them); a "table" line with
- * no problem before it is skipped. The table is the problem's
+ * on its damaged lines. "variant", "task", "method", "set" and "table" go
+ * with the "problem" line before them (a new "problem" line clears them);
+ * a "table" line with no problem before it is skipped. "task 1.2" names
+ * the task preset the values start from (instead of a variant), "method"
+ * the method by its id. A "set" value is kept as text and read by the
+ * parameter's kind when the session is restored (tl_app_parse_param): a
+ * number ("%.17g", exact), a choice's option name, "on"/"off", an interval
+ * "lo..hi"; a number written by an older trajlab for a choice or a switch
+ * still reads (an option's value, 0/1). The table is the problem's
  * table input (tl_problem.table_cols) as an absolute path (the rest of the
  * line: spaces are kept); whether it still loads is checked by the
  * interface when it restores the session, not here.
@@ -33,14 +43,18 @@
 
 #define UI_STATE_PATH_MAX 1024
 
+#define UI_STATE_VALUE_MAX 64
+
 typedef struct ui_state_set {
     char name[TL_NAME_MAX];
-    double value; /* shown unit */
+    char value[UI_STATE_VALUE_MAX]; /* the value's text, shown unit */
 } ui_state_set;
 
 typedef struct ui_state {
     char problem[TL_NAME_MAX]; /* "" when none */
-    size_t variant;            /* 0: the defaults */
+    size_t variant;            /* 0: the defaults (or the task) */
+    char task[TL_NAME_MAX];    /* the task preset's id ("1.2"); "" when none */
+    char method[TL_NAME_MAX];  /* the method's id; "" for the default */
     size_t nset;
     ui_state_set set[TL_MAX_PARAMS];
     char table[UI_STATE_PATH_MAX]; /* the problem's table input; "" when none */

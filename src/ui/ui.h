@@ -10,8 +10,4 @@
  * has set the locale (LC_ALL from the environment, LC_NUMERIC "C"). */
 int tl_ui_main(void);
 
-/* The language of the interface, for a command-line option ("ru", "en"):
- * call before tl_ui_main(). LANGUAGE=ru in the environment does the same. */
-void tl_ui_set_lang(const char *lang);
-
 #endif
