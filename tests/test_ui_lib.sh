@@ -230,10 +230,10 @@ ui_walk() {
     ui_type e
     ui_expect "$w: e opens the export with ./trajlab-out/" "Directory  *\./trajlab-out/"
     ui_keys Enter
-    ui_expect "$w: the export lists the PNG written" "$ui_tmp/work/trajlab-out/groundtrack-v7-map\.png" 30
-    if ui_png "$ui_tmp/work/trajlab-out/groundtrack-v7-map.png"; then t_ok "$w: the PNG is on disk"
+    ui_expect "$w: the export lists the PNG written" "$ui_tmp/work/trajlab-out/groundtrack-v7-edited-map\.png" 30
+    if ui_png "$ui_tmp/work/trajlab-out/groundtrack-v7-edited-map.png"; then t_ok "$w: the PNG is on disk"
     else t_not_ok "$w: the PNG is on disk" "$(ls -la "$ui_tmp/work/trajlab-out" 2>&1)"; fi
-    if grep -q '^t \[s\],E \[rad\]' "$ui_tmp/work/trajlab-out/groundtrack-v7.csv" 2>/dev/null; then
+    if grep -q '^t \[s\],E \[rad\]' "$ui_tmp/work/trajlab-out/groundtrack-v7-edited.csv" 2>/dev/null; then
         t_ok "$w: the CSV is on disk"; else t_not_ok "$w: the CSV is on disk"; fi
     ui_keys F10
     if ui_wait_exit 10 && [ "$ui_status" = 0 ]; then t_ok "$w: F10 quits at once after an export"

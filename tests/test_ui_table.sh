@@ -145,7 +145,7 @@ if close "$nramp" "$cli"; then t_ok "(b) n_max is the batch command's for the sa
 else t_not_ok "(b) n_max is the batch command's for the same table" "interface '$nramp', batch '$cli'"; fi
 # the export of that result: its own file names and the table in the PNG
 ui_type e
-ui_expect "the export names the files of a run with a table" "(entry2d-v1-table\.csv)"
+ui_expect "the export names the files of a run with a table" "(entry2d-v1-table\*\.csv)"
 ui_keys Enter
 ui_expect "the export writes them" "trajlab-out/entry2d-v1-table-roll\.png" 30
 if LC_ALL=C grep -aq "trajlab:table.t \[s\], roll \[deg\]: 0 0; 120 60; 400 90" \

@@ -1,6 +1,9 @@
-/* trajlab ui: export: the CSV of the main series and every figure (PNG,
- * SVG or PDF) of the last result into a directory the user can edit
- * (default ./trajlab-out/); the files written are listed by full path. */
+/* trajlab ui: export: every series as CSV, the summary, the iteration
+ * history where there is one, and every figure (PNG, SVG or PDF) of the
+ * last result into a directory the user can edit (default ./trajlab-out/);
+ * the files written are listed by full path. Files there of the same names
+ * made from other values (tl_app_export_conflicts) are replaced only after
+ * a yes. */
 #include "ui/ui-impl.h"
 
 #include <limits.h>
@@ -18,13 +21,23 @@ typedef struct export_priv {
     char dir[UI_STATE_PATH_MAX];
     size_t format;
     tl_export_list list; /* the files written by the last export */
-    char shown[16][PATH_MAX];
+    char shown[TL_EXPORT_MAX][PATH_MAX];
     ui_line_field lf;
 } export_priv;
 
 static export_priv *priv(ui *u)
 {
     return u->priv[UI_I_EXPORT];
+}
+
+tl_status ui_export_conflicts(ui *u, const char *dir, tl_export_list *out, tl_error *err)
+{
+    out->count = 0;
+    if (!u->has_res)
+        return TL_OK;
+    tl_app_origin o = ui_result_origin(u);
+    return tl_app_export_conflicts(u->res_p, &u->res, &o, u->res_val,
+                                   u->res_tab.data ? &u->res_tab : NULL, dir, out, err);
 }
 
 tl_status ui_export(ui *u, const char *dir, const char *format, tl_export_list *out,
@@ -89,6 +102,28 @@ static void take_dir(ui *u, export_priv *e)
     snprintf(u->st.format, sizeof u->st.format, "%s", formats[e->format]);
 }
 
+/* Files of these names made from other values: replaced only after a yes. */
+static int replace_ok(ui *u, const char *dir)
+{
+    tl_export_list *c = malloc(sizeof *c);
+    tl_error err;
+    char q[TL_MSG_MAX + 64];
+    int ok = 1;
+    if (!c)
+        return 1;
+    if (ui_export_conflicts(u, dir, c, &err) == TL_OK && c->count > 0) {
+        const char *slash = strrchr(c->paths[0], '/');
+        snprintf(q, sizeof q,
+                 _("%zu files in %s were made from other values (%s%s). Replace them?"),
+                 c->count, dir, slash ? slash + 1 : c->paths[0], c->count > 1 ? ", ..." : "");
+        ok = ui_confirm(u, q);
+        if (!ok)
+            ui_msg(u, "%s", _("Nothing was written."));
+    }
+    free(c);
+    return ok;
+}
+
 static void write_files(ui *u, export_priv *e)
 {
     char dir[UI_STATE_PATH_MAX];
@@ -102,14 +137,30 @@ static void write_files(ui *u, export_priv *e)
         ui_error(u, "%s", _("Enter a directory to write into."));
         return;
     }
+    if (!replace_ok(u, dir))
+        return;
     if (ui_export(u, dir, formats[e->format], &e->list, &err) != TL_OK) {
         ui_error(u, "%s: %s", _("Export failed"), err.msg);
         return;
     }
-    for (size_t i = 0; i < e->list.count && i < 16; i++)
+    for (size_t i = 0; i < e->list.count && i < TL_EXPORT_MAX; i++)
         if (!realpath(e->list.paths[i], e->shown[i]))
             snprintf(e->shown[i], sizeof e->shown[i], "%s", e->list.paths[i]);
     ui_msg(u, _("%zu files written."), e->list.count);
+}
+
+/* The files written, in rows y.. (at most rows of them; the last row says
+ * how many more there are when they do not all fit). */
+static void draw_written(ui *u, const export_priv *e, int y, int rows)
+{
+    size_t n = e->list.count < TL_EXPORT_MAX ? e->list.count : TL_EXPORT_MAX;
+    size_t fit = rows > 0 ? (size_t)rows : 0;
+    if (n > fit && fit > 0)
+        fit--; /* room for "... and N more" */
+    for (size_t i = 0; i < n && i < fit; i++)
+        ui_put(u, stdscr, y + (int)i, 3, COLS - 4, e->shown[i], UI_R_NORMAL);
+    if (n > fit && rows > 0)
+        ui_putf(u, stdscr, y + (int)fit, 3, COLS - 4, UI_R_DIM, _("... and %zu more"), n - fit);
 }
 
 static void export_draw(ui *u)
@@ -121,7 +172,8 @@ static void export_draw(ui *u)
         return;
     tl_app_origin o = ui_result_origin(u);
     tl_app_basename(u->res_p, &o, base, sizeof base);
-    snprintf(line, sizeof line, _("The table (%s.csv) and the figures of %s, into the directory:"),
+    snprintf(line, sizeof line,
+             _("The tables (%s*.csv), the summary and the figures of %s, into the directory:"),
              base, ui_problem_title(u->res_p));
     ui_put(u, stdscr, 1, 1, COLS - 2, line, UI_R_TITLE);
     ui_put(u, stdscr, 3, 1, LABEL_W, _("Directory"), UI_R_NORMAL);
@@ -136,12 +188,12 @@ static void export_draw(ui *u)
     }
     ui_put(u, stdscr, 5, x + 1, COLS - x - 2, _("(F2 switches)"), UI_R_DIM);
     if (e->list.count) {
-        ui_put(u, stdscr, 7, 1, COLS - 2, _("Written:"), UI_R_OK);
-        for (size_t i = 0; i < e->list.count && i < 16 && 8 + (int)i < LINES - 2; i++)
-            ui_put(u, stdscr, 8 + (int)i, 3, COLS - 4, e->shown[i], UI_R_NORMAL);
+        ui_putf(u, stdscr, 7, 1, COLS - 2, UI_R_OK, _("Written (%zu files):"), e->list.count);
+        draw_written(u, e, 8, LINES - 2 - 8);
     } else if (!u->msg[0]) {
         ui_put(u, stdscr, LINES - 2, 0, COLS,
-               _("Enter writes the files; existing files of the same name are replaced."),
+               _("Enter writes the files; it asks before it replaces files made from other "
+                 "values."),
                UI_R_DIM);
     }
 }
@@ -179,10 +231,13 @@ static void export_sync(ui *u)
 const ui_screen ui_screen_export = {
     .index = UI_I_EXPORT,
     .name = N_("Export"),
-    .help = N_("Writes the table of the results as CSV (names and units in the header) and "
-               "every figure as PNG, SVG or PDF into the directory you give (it is created if "
-               "needed; a relative path starts in the directory you started trajlab from). "
-               "The paths written are listed. The directory and format are remembered."),
+    .help = N_("Writes every table of the results as CSV (names and units in the header), "
+               "the summary, the iteration history where there is one, and every figure as "
+               "PNG, SVG or PDF into the directory you give (it is created if needed; a "
+               "relative path starts in the directory you started trajlab from). The file "
+               "names say what made them (variant, task, method, edits), and files made "
+               "from other values are replaced only after you say yes. The paths written "
+               "are listed. The directory and format are remembered."),
     .enter = export_enter,
     .leave = export_leave,
     .layout = export_layout,

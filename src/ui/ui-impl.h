@@ -182,6 +182,9 @@ void ui_error(ui *u, const char *fmt, ...)
     ;
 /* Opens problem p in the model (asks before dropping edits of another). */
 int ui_open_problem(ui *u, const tl_problem *p);
+/* Takes task t of the open problem into the form (asks before dropping
+ * edits of other values): 1, or 0 when the user said no or it failed. */
+int ui_take_task(ui *u, const tl_preset *t);
 void ui_set_result(ui *u, tl_result *res); /* takes ownership */
 void ui_drop_result(ui *u);
 /* Are the results from the values now in the form? */
@@ -198,6 +201,7 @@ void ui_key_help(unsigned screen, void (*fn)(void *ctx, const char *keys, const 
 int ui_can_run(const ui *u);
 int ui_has_results(const ui *u);
 int ui_takes_table(const ui *u); /* 1, or -1: the open problem takes none */
+int ui_has_methods(const ui *u); /* 1, or -1: the open problem has one method */
 
 /* ui-draw.c: attributes and text. */
 void ui_colors_init(ui *u);
@@ -267,6 +271,9 @@ int ui_line_field_key(ui_line_field *lf, ui_action a, const ui_key *k);
  * ...); lists the paths in out. */
 tl_status ui_export(ui *u, const char *dir, const char *format, tl_export_list *out,
                     tl_error *err);
+/* The files an export of the last result into dir would replace that were
+ * made from other values (tl_app_export_conflicts). */
+tl_status ui_export_conflicts(ui *u, const char *dir, tl_export_list *out, tl_error *err);
 
 extern const ui_screen ui_screen_menu, ui_screen_problem, ui_screen_form, ui_screen_run,
     ui_screen_results, ui_screen_preview, ui_screen_export, ui_screen_table, ui_screen_help,

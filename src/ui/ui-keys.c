@@ -35,6 +35,14 @@ int ui_has_results(const ui *u)
     return u->has_res;
 }
 
+int ui_has_methods(const ui *u)
+{
+    size_t n = 0;
+    if (u->m.p)
+        tl_problem_methods(u->m.p, &n);
+    return n > 1 ? 1 : -1;
+}
+
 int ui_takes_table(const ui *u)
 {
     return u->m.p && u->m.p->table_cols ? 1 : -1;
@@ -63,9 +71,9 @@ static const ui_binding bindings[] = {
     {UI_S_FORM, 0, '\r', ACT_OPEN, "Enter", NULL,
      N_("take the value and go to the next field (an invalid value stays)"), NULL},
     {UI_S_FORM, 1, KEY_F(2), ACT_REVERT, "F2", N_("Undo"),
-     N_("set this field back to the variant's value"), NULL},
+     N_("set this field back to the variant's or task's value"), NULL},
     {UI_S_FORM, 1, KEY_F(3), ACT_RESET, "F3", N_("Reset"),
-     N_("reset all fields to the variant's values"), NULL},
+     N_("reset all fields to the variant's or task's values"), NULL},
     /* before F6: on the 80-column key line of a problem with a table input
      * F4 takes the room of F6 (still in the help and on wider lines) */
     {UI_S_FORM, 1, KEY_F(4), ACT_TABLE, "F4", N_("Table"),
@@ -73,8 +81,9 @@ static const ui_binding bindings[] = {
      ui_takes_table},
     {UI_S_FORM, 1, KEY_F(6), ACT_RESULTS, "F6", N_("Results"), N_("show the last results again"),
      ui_has_results},
-    {UI_S_FORM, 1, KEY_F(7), ACT_METHOD, "F7", NULL,
-     N_("switch the method: accurate (Newton, CVODE) or the book's own"), NULL},
+    {UI_S_FORM, 1, KEY_F(7), ACT_METHOD, "F7", N_("Method"),
+     N_("take the problem's next method (the line above the fields names it)"),
+     ui_has_methods},
     {TEXT, 0, CTRL('u'), ACT_CLEAR, "^U", NULL, N_("clear the field"), NULL},
     /* the run */
     {UI_S_RUN, 0, ESC, ACT_CANCEL, "Esc", N_("Cancel"), N_("stop the computation"), NULL},

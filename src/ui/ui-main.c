@@ -202,6 +202,23 @@ int ui_open_problem(ui *u, const tl_problem *p)
     return u->m.p != NULL;
 }
 
+int ui_take_task(ui *u, const tl_preset *t)
+{
+    char q[TL_MSG_MAX], why[TL_MSG_MAX];
+    tl_error err;
+    size_t ne = ui_model_nedited(&u->m);
+    if (u->m.task == t)
+        return 1; /* the same task: its edits stay */
+    snprintf(q, sizeof q, _("Drop your %zu edited values and take task %s?"), ne, t->id);
+    if (ne > 0 && !ui_confirm(u, q))
+        return 0;
+    if (ui_model_task(&u->m, t, &err) != TL_OK) {
+        ui_error(u, "%s", tl_app_say_error(&err, why, sizeof why));
+        return 0;
+    }
+    return 1;
+}
+
 void ui_drop_result(ui *u)
 {
     if (u->has_res)

@@ -1,5 +1,6 @@
 /* trajlab ui: the main menu: the book's chapters with their sections and,
- * under each, its registered problems (menu library). A "continue" line on
+ * under each, its registered problems (menu library), each followed by the
+ * book's computer tasks it serves (its presets), by their numbers. A "continue" line on
  * top goes back to the last problem with its variant and edits. Chapter
  * and section lines are headings: the cursor skips them. */
 #include "ui/ui-impl.h"
@@ -9,13 +10,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef enum row_kind { ROW_RESUME, ROW_CHAPTER, ROW_SECTION, ROW_PROBLEM } row_kind;
+typedef enum row_kind { ROW_RESUME, ROW_CHAPTER, ROW_SECTION, ROW_PROBLEM, ROW_TASK } row_kind;
 
 typedef struct menu_row {
     row_kind kind;
     const ui_chapter *ch;
     const ui_section *sec;
     const tl_problem *p;
+    const tl_preset *task; /* ROW_TASK */
 } menu_row;
 
 #define MAX_ROWS 512
@@ -25,6 +27,7 @@ typedef struct menu_priv {
     size_t nrows;
     size_t cur;
     const tl_problem *cur_p; /* what the cursor is on, kept across layouts */
+    const tl_preset *cur_task;
     int cur_resume;
     /* curses objects (layout) */
     WINDOW *win;
@@ -38,16 +41,22 @@ static void add_row(menu_priv *m, row_kind k, const ui_chapter *ch, const ui_sec
                     const tl_problem *p)
 {
     if (m->nrows < MAX_ROWS)
-        m->rows[m->nrows++] = (menu_row){k, ch, sec, p};
+        m->rows[m->nrows++] = (menu_row){k, ch, sec, p, NULL};
 }
 
 static void add_problems(menu_priv *m, const ui_chapter *ch, const ui_section *sec)
 {
     size_t n;
     const tl_problem *const *all = tl_registry(&n);
-    for (size_t i = 0; i < n; i++)
-        if (ui_book_holds(ch, sec, all[i]))
-            add_row(m, ROW_PROBLEM, ch, sec, all[i]);
+    for (size_t i = 0; i < n; i++) {
+        if (!ui_book_holds(ch, sec, all[i]))
+            continue;
+        add_row(m, ROW_PROBLEM, ch, sec, all[i]);
+        for (size_t t = 0; t < all[i]->npresets && m->nrows < MAX_ROWS; t++) {
+            add_row(m, ROW_TASK, ch, sec, all[i]);
+            m->rows[m->nrows - 1].task = &all[i]->presets[t];
+        }
+    }
 }
 
 static void build_rows(ui *u, menu_priv *m)
@@ -69,14 +78,16 @@ static void build_rows(ui *u, menu_priv *m)
 
 static int selectable(const menu_row *r)
 {
-    return r->kind == ROW_RESUME || r->kind == ROW_PROBLEM;
+    return r->kind == ROW_RESUME || r->kind == ROW_PROBLEM || r->kind == ROW_TASK;
 }
 
 static void resume_text(const ui *u, char *buf, size_t len)
 {
     size_t ne = ui_model_nedited(&u->m);
     char var[64];
-    if (u->m.variant)
+    if (u->m.task)
+        snprintf(var, sizeof var, _("task %s"), u->m.task->id);
+    else if (u->m.variant)
         snprintf(var, sizeof var, _("variant %zu"), u->m.variant);
     else
         snprintf(var, sizeof var, "%s", _("default values"));
@@ -107,6 +118,9 @@ static void row_text(const ui *u, const menu_row *r, char *buf, size_t len)
                  ui_problem_title(r->p), r->p->id);
         break;
     }
+    case ROW_TASK:
+        snprintf(buf, len, "             %s %-5s %s", _("task"), r->task->id, _(r->task->title));
+        break;
     }
 }
 
@@ -126,7 +140,8 @@ static void find_cursor(menu_priv *m)
     for (size_t i = 0; i < m->nrows; i++) {
         const menu_row *r = &m->rows[i];
         if ((m->cur_resume && r->kind == ROW_RESUME) ||
-            (!m->cur_resume && r->kind == ROW_PROBLEM && r->p == m->cur_p)) {
+            (!m->cur_resume && r->kind != ROW_RESUME && selectable(r) && r->p == m->cur_p &&
+             r->task == m->cur_task)) {
             m->cur = i;
             return;
         }
@@ -142,6 +157,7 @@ static void set_cursor(menu_priv *m, size_t i)
     m->cur = i;
     m->cur_resume = m->rows[i].kind == ROW_RESUME;
     m->cur_p = m->rows[i].p;
+    m->cur_task = m->rows[i].task;
     if (m->menu)
         set_current_item(m->menu, m->items[i]);
 }
@@ -231,6 +247,12 @@ static void describe(ui *u, const menu_row *r, int y, int rows)
                        UI_R_NORMAL);
         return;
     }
+    if (r->kind == ROW_TASK) {
+        snprintf(head, sizeof head, "%s %s: %s", _("Task"), r->task->id, _(r->task->title));
+        ui_put(u, stdscr, y, 1, COLS - 2, head, UI_R_TITLE);
+        ui_put_wrapped(u, y + 1, 1, COLS - 2, rows - 1, _(r->task->statement), UI_R_NORMAL);
+        return;
+    }
     if (r->kind != ROW_PROBLEM)
         return;
     snprintf(head, sizeof head, "%s %s: %s", ui_problem_kind(r->p), r->p->section,
@@ -286,8 +308,10 @@ static void open_row(ui *u, const menu_row *r)
 {
     if (!ui_open_problem(u, r->p))
         return;
+    if (r->kind == ROW_TASK && !ui_take_task(u, r->task))
+        return;
     ui_push(u, &ui_screen_problem);
-    if (r->kind == ROW_RESUME)
+    if (r->kind == ROW_RESUME || r->kind == ROW_TASK)
         ui_push(u, &ui_screen_form);
 }
 
@@ -320,7 +344,9 @@ const ui_screen ui_screen_menu = {
     .index = UI_I_MENU,
     .name = N_("Main menu"),
     .help = N_("The chapters of the book with their sections; under each section its lab "
-               "works and computer tasks. Move with the arrows, open a problem with Enter. "
+               "works and computer tasks, and under a problem the book's tasks it solves, "
+               "by their numbers. Move with the arrows, open a problem or a task with Enter "
+               "(a task opens the form with its data). "
                "The first line, when there is one, continues your last session."),
     .enter = menu_enter,
     .leave = menu_leave,

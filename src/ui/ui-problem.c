@@ -1,6 +1,8 @@
 /* trajlab ui: the problem screen: what the problem computes (with the
  * book's section and equations), and its variant table (menu library) with
- * the key parameters; a typed number jumps to that variant. */
+ * the key parameters; a typed number jumps to that variant. The book's
+ * tasks the problem serves follow the variants: on a task's row the text
+ * above is the task's statement, and Enter opens the form with its data. */
 #include "ui/ui-impl.h"
 
 #include <menu.h>
@@ -26,9 +28,24 @@ typedef struct problem_priv {
     int top, height; /* where the list is */
 } problem_priv;
 
-static size_t nrows(const ui *u)
+/* The variant rows (the defaults' row when there is no table). */
+static size_t nvariant_rows(const ui *u)
 {
     return u->m.vars.count > 0 ? u->m.vars.count : 1;
+}
+
+static size_t nrows(const ui *u)
+{
+    size_t n = nvariant_rows(u);
+    n = n < MAX_VARIANTS ? n : MAX_VARIANTS;
+    return n + u->m.p->npresets;
+}
+
+/* The task of list row r, or NULL for a variant's row. */
+static const tl_preset *row_task(const ui *u, size_t r)
+{
+    size_t nv = nvariant_rows(u) < MAX_VARIANTS ? nvariant_rows(u) : MAX_VARIANTS;
+    return r >= nv && r - nv < u->m.p->npresets ? &u->m.p->presets[r - nv] : NULL;
 }
 
 static void pick_columns(const ui *u, problem_priv *q)
@@ -80,8 +97,13 @@ static void table_line(const ui *u, const problem_priv *q, const char *first,
 
 static void row_name(const ui *u, const problem_priv *q, size_t r, char *buf, size_t len)
 {
-    char vals[MAX_COLS][64], num[16];
+    char vals[MAX_COLS][64], num[24];
     const char *cells[MAX_COLS];
+    const tl_preset *t = row_task(u, r);
+    if (t) {
+        snprintf(buf, len, "%s %-5s %s", _("task"), t->id, _(t->title));
+        return;
+    }
     if (u->m.vars.count == 0) {
         snprintf(buf, len, "      %s", _("the default values (the book's example)"));
         return;
@@ -101,6 +123,9 @@ static void problem_enter(ui *u)
     if (!q)
         return;
     q->cur = u->m.variant > 0 ? u->m.variant - 1 : 0;
+    for (size_t r = 0; u->m.task && r < nrows(u); r++)
+        if (row_task(u, r) == u->m.task)
+            q->cur = r;
     pick_columns(u, q);
     column_widths(u, q);
 }
@@ -135,11 +160,10 @@ static void problem_unlayout(ui *u)
     q->win = NULL;
 }
 
-/* Rows the description takes: at most 4. */
-static int about_rows(const ui *u)
+/* Rows a text takes: at most 4. */
+static int text_rows(const ui *u, const char *s)
 {
     int rows = 0;
-    const char *s = _(u->m.p->about);
     while (*s && rows < 4) {
         size_t next;
         ui_text_wrap(s, COLS - 2, u->utf8, &next);
@@ -151,9 +175,21 @@ static int about_rows(const ui *u)
     return rows;
 }
 
+/* Rows the description takes: the problem's, or the longest statement of
+ * its tasks (shown there on a task's row); at most 4. */
+static int about_rows(const ui *u)
+{
+    int rows = text_rows(u, _(u->m.p->about));
+    for (size_t t = 0; t < u->m.p->npresets; t++) {
+        int r = text_rows(u, _(u->m.p->presets[t].statement)) + 1;
+        rows = r > rows ? r : rows;
+    }
+    return rows < 4 ? rows : 4;
+}
+
 static int make_list(ui *u, problem_priv *q)
 {
-    size_t n = nrows(u) < MAX_VARIANTS ? nrows(u) : MAX_VARIANTS;
+    size_t n = nrows(u);
     q->items = calloc(n + 1, sizeof *q->items);
     q->names = calloc(n, sizeof *q->names);
     if (!q->items || !q->names)
@@ -223,7 +259,14 @@ static void problem_draw(ui *u)
             ui_problem_title(p));
     if (u->utf8 && p->title_ru)
         ui_putf(u, stdscr, 2, 1, COLS - 2, UI_R_DIM, "\xC2\xAB%s\xC2\xBB", p->title_ru);
-    ui_put_wrapped(u, 3, 1, COLS - 2, 4, _(p->about), UI_R_NORMAL);
+    const tl_preset *t = q ? row_task(u, q->cur) : NULL;
+    if (t) {
+        ui_putf(u, stdscr, 3, 1, COLS - 2, UI_R_TITLE, "%s %s: %s", _("Task"), t->id,
+                _(t->title));
+        ui_put_wrapped(u, 4, 1, COLS - 2, 3, _(t->statement), UI_R_NORMAL);
+    } else {
+        ui_put_wrapped(u, 3, 1, COLS - 2, 4, _(p->about), UI_R_NORMAL);
+    }
     if (!q)
         return;
     if (u->m.load_err[0])
@@ -295,7 +338,13 @@ static void choose(ui *u, problem_priv *q)
 {
     size_t n = u->m.vars.count ? q->cur + 1 : 0;
     tl_error err;
-    if (n != u->m.variant) {
+    const tl_preset *t = row_task(u, q->cur);
+    if (t) {
+        if (ui_take_task(u, t))
+            ui_push(u, &ui_screen_form);
+        return;
+    }
+    if (n != u->m.variant || u->m.task) {
         size_t ne = ui_model_nedited(&u->m);
         char ask[256];
         snprintf(ask, sizeof ask, _("Drop your %zu edited values and take variant %zu?"), ne, n);
@@ -341,7 +390,9 @@ const ui_screen ui_screen_problem = {
     .help = N_("What the problem computes, with the book's section and equation numbers, "
                "and the table of its variants with their key parameters. Choose your "
                "variant (type its number, or move to it) and press Enter: the parameter "
-               "form opens with that variant's values."),
+               "form opens with that variant's values. The book's tasks the problem solves "
+               "follow the variants: on a task the text above is its statement, and Enter "
+               "opens the form with the task's data."),
     .enter = problem_enter,
     .leave = problem_leave,
     .layout = problem_layout,

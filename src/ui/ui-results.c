@@ -56,8 +56,13 @@ static size_t shown_rows(const tl_series *s, size_t stride)
 
 /* ---- the summary -------------------------------------------------------- */
 
+/* An output the run did not set is "not computed", never a number. */
 static void value_text(const tl_summary_item *it, char *buf, size_t len)
 {
+    if (!it->set) {
+        snprintf(buf, len, "%s", _("not computed"));
+        return;
+    }
     switch (it->kind) {
     case TL_VAL_NUMBER:
         snprintf(buf, len, "%.8g", it->value / (it->scale != 0 ? it->scale : 1.0));
@@ -89,8 +94,8 @@ static void draw_summary(ui *u, results_priv *r, int y, int h)
         value_text(it, v, sizeof v);
         ui_put(u, stdscr, y + k, 2, lw, _(it->label), UI_R_NORMAL);
         ui_putf(u, stdscr, y + k, 3 + lw, 18, UI_R_TITLE, "%18s", v);
-        ui_put(u, stdscr, y + k, 3 + lw + 19, COLS - lw - 23, it->unit ? _(it->unit) : "",
-               UI_R_NORMAL);
+        ui_put(u, stdscr, y + k, 3 + lw + 19, COLS - lw - 23,
+               it->set && it->unit ? _(it->unit) : "", UI_R_NORMAL);
     }
     if (u->res.nsummary == 0)
         ui_put(u, stdscr, y, 2, COLS - 4, _("This problem gives no summary values."), UI_R_DIM);

@@ -2,8 +2,13 @@
  *
  * The computation runs in this thread; its progress callback redraws the
  * progress screen (at most every 50 ms) and polls the keyboard without
- * waiting (at most every 20 ms): Esc asks the run to stop, a resize
- * redraws, a signal (SIGHUP, SIGTERM) stops it so the session can be saved.
+ * waiting (at most every 20 ms, by the clock: the engine may call it a
+ * thousand times a millisecond or once in a while): Esc asks the run to
+ * stop, a resize redraws, a signal (SIGHUP, SIGTERM) stops it so the
+ * session can be saved. The screen shows a progress bar where the end is
+ * known (fraction >= 0), the iteration and the functional, and the
+ * functional's curve as the iterations come in (braille dots, or '*'
+ * without UTF-8).
  */
 #include "ui/ui-impl.h"
 
@@ -12,13 +17,43 @@
 #include <stdlib.h>
 #include <string.h>
 
+#define POLL_MS 20
+#define DRAW_MS 50
+#define CURVE_MAX 256
+
+/* The functional per iteration, thinned by 2 whenever it fills up, so a
+ * long run keeps its whole curve at a coarser step. */
+typedef struct curve {
+    double y[CURVE_MAX];
+    size_t n;
+    long every;      /* one point kept per this many iterations */
+    long last_iter;  /* the last iteration seen */
+} curve;
+
 typedef struct run_priv {
     double fraction; /* < 0: unknown */
     long iteration;
     double functional;
     double t0, drawn, polled; /* ms */
     int cancel;
+    curve c;
 } run_priv;
+
+static void curve_add(curve *c, long iteration, double f)
+{
+    if (!isfinite(f) || iteration == c->last_iter)
+        return;
+    c->last_iter = iteration;
+    if (iteration % c->every != 0 && c->n > 0)
+        return;
+    if (c->n == CURVE_MAX) {
+        for (size_t i = 0; i < CURVE_MAX / 2; i++)
+            c->y[i] = c->y[2 * i];
+        c->n = CURVE_MAX / 2;
+        c->every *= 2;
+    }
+    c->y[c->n++] = f;
+}
 
 static void run_enter(ui *u)
 {
@@ -28,6 +63,8 @@ static void run_enter(ui *u)
         r->fraction = -1;
         r->functional = NAN;
         r->t0 = ui_now_ms();
+        r->c.every = 1;
+        r->c.last_iter = -1;
     }
 }
 
@@ -47,12 +84,70 @@ static void draw_bar(ui *u, int y, double fraction)
     ui_putf(u, stdscr, y, 5 + w, 12, UI_R_NORMAL, "] %3.0f %%", fraction * 100);
 }
 
+/* One braille cell (U+2800 + dots) as UTF-8. */
+static void braille(unsigned dots, char out[4])
+{
+    unsigned cp = 0x2800u + dots;
+    out[0] = (char)(0xE0 | (cp >> 12));
+    out[1] = (char)(0x80 | ((cp >> 6) & 0x3F));
+    out[2] = (char)(0x80 | (cp & 0x3F));
+    out[3] = '\0';
+}
+
+/* Bit of the braille dot at (column dx 0..1, row dy 0..3 from the top). */
+static unsigned dot_bit(int dx, int dy)
+{
+    static const unsigned bits[2][4] = {{0x01, 0x02, 0x04, 0x40}, {0x08, 0x10, 0x20, 0x80}};
+    return bits[dx][dy];
+}
+
+#define PLOT_W 60
+#define PLOT_H 8
+
+/* The functional's curve in rows y..y+h-1, w cells wide after a label
+ * column of 12: min at the bottom, max at the top. */
+static void draw_curve(ui *u, const curve *c, int y, int h, int w)
+{
+    unsigned char cells[PLOT_H][PLOT_W];
+    double lo = INFINITY, hi = -INFINITY;
+    if (c->n < 2 || h < 2 || w < 4)
+        return;
+    h = h < PLOT_H ? h : PLOT_H;
+    w = w < PLOT_W ? w : PLOT_W;
+    for (size_t i = 0; i < c->n; i++) {
+        lo = c->y[i] < lo ? c->y[i] : lo;
+        hi = c->y[i] > hi ? c->y[i] : hi;
+    }
+    double span = hi > lo ? hi - lo : 1;
+    int sub_x = u->utf8 ? 2 : 1, sub_y = u->utf8 ? 4 : 1;
+    int px = w * sub_x, py = h * sub_y;
+    memset(cells, 0, sizeof cells);
+    for (size_t i = 0; i < c->n; i++) {
+        int x = (int)lround((double)i / (double)(c->n - 1) * (px - 1));
+        int yy = (int)lround((hi - c->y[i]) / span * (py - 1));
+        cells[yy / sub_y][x / sub_x] |= (unsigned char)(u->utf8 ? dot_bit(x % 2, yy % 4) : 1);
+    }
+    ui_putf(u, stdscr, y, 1, 11, UI_R_DIM, "%11.4g", hi);
+    ui_putf(u, stdscr, y + h - 1, 1, 11, UI_R_DIM, "%11.4g", lo);
+    for (int r = 0; r < h; r++)
+        for (int x = 0; x < w; x++) {
+            char b[4] = " ";
+            if (cells[r][x])
+                u->utf8 ? braille(cells[r][x], b) : (void)snprintf(b, sizeof b, "*");
+            else if (x == 0)
+                snprintf(b, sizeof b, "|");
+            ui_put(u, stdscr, y + r, 13 + x, 1, b, cells[r][x] ? UI_R_BAR : UI_R_DIM);
+        }
+}
+
 static void run_draw(ui *u)
 {
     run_priv *r = u->priv[UI_I_RUN];
     char var[64];
     ui_draw_header(u, _("running"));
-    if (u->m.variant)
+    if (u->m.task)
+        snprintf(var, sizeof var, _("task %s"), u->m.task->id);
+    else if (u->m.variant)
         snprintf(var, sizeof var, _("variant %zu"), u->m.variant);
     else
         snprintf(var, sizeof var, "%s", _("default values"));
@@ -62,14 +157,18 @@ static void run_draw(ui *u)
         return;
     if (r->fraction >= 0)
         draw_bar(u, 5, r->fraction > 1 ? 1 : r->fraction);
+    else
+        ui_put(u, stdscr, 5, 4, COLS - 8, _("(the end is not known in advance)"), UI_R_DIM);
     ui_putf(u, stdscr, 7, 4, COLS - 8, UI_R_NORMAL, "%s %ld", _("iteration"), r->iteration);
     if (isfinite(r->functional))
         ui_putf(u, stdscr, 8, 4, COLS - 8, UI_R_NORMAL, "%s %.10g", _("functional"),
                 r->functional);
     ui_putf(u, stdscr, 9, 4, COLS - 8, UI_R_DIM, "%s %.1f s", _("time"),
             (ui_now_ms() - r->t0) / 1e3);
-    ui_put(u, stdscr, 11, 4, COLS - 8, _("Esc cancels the run and goes back to the form."),
+    ui_put(u, stdscr, 11, 4, COLS - 8,
+           r->cancel ? _("Cancelling...") : _("Esc cancels the run and goes back to the form."),
            UI_R_NORMAL);
+    draw_curve(u, &r->c, 13, LINES - 15, COLS - 16);
 }
 
 static void poll_keys(ui *u, run_priv *r)
@@ -83,8 +182,10 @@ static void poll_keys(ui *u, run_priv *r)
             continue;
         }
         const ui_binding *b = ui_key_find(UI_S_RUN, &k);
-        if (b && b->action == ACT_CANCEL)
+        if (b && b->action == ACT_CANCEL && !r->cancel) {
             r->cancel = 1;
+            r->drawn = 0; /* show "Cancelling..." at once */
+        }
     }
 }
 
@@ -98,11 +199,12 @@ static int progress(void *ctx, double fraction, long iteration, double functiona
     r->fraction = fraction;
     r->iteration = iteration;
     r->functional = functional;
-    if (t - r->polled >= 20 || r->polled == 0) {
+    curve_add(&r->c, iteration, functional);
+    if (t - r->polled >= POLL_MS || r->polled == 0) {
         poll_keys(u, r);
         r->polled = t;
     }
-    if (t - r->drawn >= 50) {
+    if (t - r->drawn >= DRAW_MS) {
         ui_frame(u);
         r->drawn = t;
     }
