@@ -241,3 +241,21 @@ ui_walk() {
     if ui_gone "F1 Help" 2; then t_ok "$w: the terminal is restored after quitting"
     else t_not_ok "$w: the terminal is restored after quitting" "$(ui_dump)"; fi
 }
+
+# ui_skip DESCRIPTION REASON: a check that cannot be made yet (TAP SKIP).
+ui_skip() { t_n=$((t_n + 1)); echo "ok $t_n - $1 # SKIP $2"; }
+
+# ui_open_lab ID [VARIANT]: from the main menu to the form of problem ID
+# (its "[ID]" row), variant VARIANT (Enter on the first one otherwise).
+ui_open_lab() {
+    ui_wait "Chapter 1" 10 >/dev/null
+    ui_select "[[]$1]" || return 1
+    ui_keys Enter
+    ui_wait "No\.\|default values (the book" >/dev/null || return 1
+    [ -n "${2:-}" ] && ui_type "$2"
+    ui_keys Enter
+    ui_wait "Sym  *Parameter" >/dev/null
+}
+
+# ui_ms: milliseconds of a monotonic-enough clock.
+ui_ms() { echo $(( $(date +%s%N) / 1000000 )); }

@@ -323,7 +323,7 @@ static void draw_status(ui *u, form_priv *f)
 static void draw_info(ui *u)
 {
     const tl_problem *p = u->m.p;
-    char var[128], line[512];
+    char var[128], line[512], right[512];
     size_t ne = ui_model_nedited(&u->m);
     if (u->m.task)
         snprintf(var, sizeof var, _("task %s"), u->m.task->id);
@@ -331,10 +331,18 @@ static void draw_info(ui *u)
         snprintf(var, sizeof var, _("variant %zu of %zu"), u->m.variant, u->m.vars.count);
     else
         snprintf(var, sizeof var, "%s", _("default values"));
-    snprintf(line, sizeof line, "%s %s: %s  |  %s  |  %zu %s  |  %s", ui_problem_kind(p),
-             p->section, ui_problem_title(p), var, ne, _("edited"),
+    /* the variant, the edits and the method always show; the title takes
+       the room that is left */
+    snprintf(right, sizeof right, "%s  |  %zu %s  |  %s", var, ne, _("edited"),
              _(ui_model_method_label(&u->m)));
-    ui_put(u, stdscr, 1, 1, COLS - 2, line, UI_R_TITLE);
+    snprintf(line, sizeof line, "%s %s: %s", ui_problem_kind(p), p->section, ui_problem_title(p));
+    int rw = ui_text_width(right, u->utf8), lw = COLS - 2 - rw - 5;
+    int x = 1;
+    if (lw >= 12)
+        x += ui_put(u, stdscr, 1, 1, lw, line, UI_R_TITLE);
+    if (x > 1)
+        x += ui_put(u, stdscr, 1, x, 5, "  |  ", UI_R_TITLE);
+    ui_put(u, stdscr, 1, x, COLS - 1 - x, right, UI_R_TITLE);
 }
 
 static void form_draw(ui *u)
