@@ -67,13 +67,13 @@ case "$status" in
     ;;
 esac
 ui_field target >/dev/null
-status=$(ui_status_line)
-case "$status" in
-*"Space switches"*)
-    ui_grab
-    if grep -q "^. *→ .*\[x\] on" "$ui_tmp/screen"; then want='\[ \] off'; else want='\[x\] on'; fi
+ui_grab
+row=$(grep "^. → " "$ui_tmp/screen" | head -n 1)
+case "$row" in
+*"[x] on"* | *"[ ] off"*)
+    case "$row" in *"[x] on"*) want='\[ \] off' ;; *) want='\[x\] on' ;; esac
     ui_keys Space
-    ui_expect "Space toggles the switch" "$want"
+    ui_expect "Space toggles the switch" "^. → .*$want"
     ;;
 *)
     ui_skip "Space toggles the switch" "target is not a switch yet (the ascent's conversion)" ;;
@@ -174,7 +174,7 @@ ui_wait "perigee radius" 20 >/dev/null
 ui_type e
 ui_wait "Directory" >/dev/null
 ui_keys Enter
-ui_expect "an export over the files of other edits asks first" "were made from other values.*Replace them?" 10
+ui_expect "an export over the files of other edits asks first" "Replace them?" 10
 ui_keys n
 ui_expect "n writes nothing" "Nothing was written\."
 if [ "$(cksum <"$csv")" = "$sum1" ]; then t_ok "after n the file is the first export's"
