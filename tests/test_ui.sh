@@ -11,7 +11,7 @@ ui_walk "utf-8"
 
 # colours are used when the terminal has them (NO_COLOR not set)
 ui_start
-ui_wait "Chapter 2" 10
+ui_wait "Chapter 1" 10
 ui_grab_e
 if grep -q "$(printf '\033')\[[0-9;]*4[0-7]m" "$ui_tmp/screen_e"; then t_ok "colours are on by default"
 else t_not_ok "colours are on by default" "$(cat -v "$ui_tmp/screen_e" | head -3)"; fi
@@ -151,14 +151,14 @@ else t_ok "trajlab exits after the hang-up"; fi
 # a damaged state file costs nothing but its damaged lines
 printf 'trajlab-session 1\nproblem groundtrack\nvariant 99\n\377\377\nset e 7\n' >"$sf"
 ui_start
-ui_expect "a damaged state file still starts the menu" "Chapter 2\." 10
+ui_expect "a damaged state file still starts the menu" "Chapter 1\." 10
 ui_keys F10
 ui_wait_exit 5 >/dev/null
 
 # a directory typed in the export screen survives a resize
 rm -rf "$ui_state"
 ui_start
-ui_wait "Chapter 2\." 10 >/dev/null
+ui_wait "Chapter 1\." 10 >/dev/null
 ui_select "Lab  *Ground track of an Earth satellite" >/dev/null
 ui_keys Enter
 ui_wait "No\." >/dev/null

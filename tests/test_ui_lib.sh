@@ -194,7 +194,7 @@ ui_walk() {
     w=$1
     rm -rf "$ui_tmp/work/trajlab-out"
     ui_start
-    ui_expect "$w: the main menu shows the chapters" "Chapter 2\. Orbits, ground tracks and manoeuvres" 10
+    ui_expect "$w: the main menu shows the chapters" "Chapter 1\. Launch vehicle: powered flight" 10
     if ui_select "Lab  *Ground track of an Earth satellite"; then t_ok "$w: the cursor reaches the ground-track lab"
     else t_not_ok "$w: the cursor reaches the ground-track lab" "$(ui_dump)"; fi
     ui_keys Enter

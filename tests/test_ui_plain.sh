@@ -47,7 +47,7 @@ ui_lang=C.UTF-8
 ui_env="LANGUAGE=ru TRAJLAB_LOCALEDIR='$top_builddir/po'"
 rm -rf "$ui_state"
 ui_start
-ui_expect "ru: the chapters carry the book's Russian titles" "Глава 2\. Движение космических аппаратов" 10
+ui_expect "ru: the chapters carry the book's Russian titles" "Глава 1\. Выведение ракеты-носителя на околоземную орбиту" 10
 ui_expect "ru: the key line is Russian" "^F1 Справка .*F10 Выход"
 if ui_select "Лаб.*Расчет трассы искусственного спутника Земли"; then t_ok "ru: the lab has its Russian title"
 else t_not_ok "ru: the lab has its Russian title" "$(ui_dump)"; fi
@@ -75,7 +75,7 @@ ui_wait_exit 5 >/dev/null
 ui_lang=C
 rm -rf "$ui_state"
 ui_start
-ui_expect "ru under LANG=C: English ASCII" "Chapter 2\. Orbits, ground tracks and manoeuvres" 10
+ui_expect "ru under LANG=C: English ASCII" "Chapter 1\. Launch vehicle: powered flight" 10
 ui_keys F10
 ui_wait_exit 5 >/dev/null
 t_done

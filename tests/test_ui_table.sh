@@ -61,7 +61,7 @@ open_table() {
 
 # ---- the form of task 4.4 and its key ---------------------------------------
 ui_start
-ui_expect "the main menu is up" "Chapter 2\. Orbits" 10
+ui_expect "the main menu is up" "Chapter 1\. Launch vehicle" 10
 if ui_select "Task  *Planar entry with a roll program"; then t_ok "the cursor reaches task 4.4"
 else t_not_ok "the cursor reaches task 4.4" "$(ui_dump)"; fi
 ui_keys Enter
@@ -235,7 +235,7 @@ ui_wait "parameters  |  table: ramp\.csv" >/dev/null
 ui_keys Escape
 ui_wait "No\." >/dev/null
 ui_keys Escape
-ui_wait "Chapter 2\." >/dev/null
+ui_wait "Chapter 1\." >/dev/null
 ui_keys Home
 ui_select "Lab  *Ground track of an Earth satellite" >/dev/null
 ui_keys Enter
@@ -254,7 +254,7 @@ ui_expect "F4 there says the problem takes no table" "This problem takes no tabl
 ui_keys Escape
 ui_wait "No\." >/dev/null
 ui_keys Escape
-ui_wait "Chapter 2\." >/dev/null
+ui_wait "Chapter 1\." >/dev/null
 ui_select "Task  *Planar entry with a roll program" >/dev/null
 ui_keys Enter
 ui_wait "Task 4\.4: Planar entry" >/dev/null
