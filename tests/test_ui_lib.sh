@@ -194,7 +194,7 @@ ui_walk() {
     w=$1
     rm -rf "$ui_tmp/work/trajlab-out"
     ui_start
-    ui_expect "$w: the main menu shows the chapters" "Chapter 2\. Orbits, ground tracks and manoeuvres" 10
+    ui_expect "$w: the main menu shows the chapters" "Chapter 1\. Launch vehicle: powered flight" 10
     if ui_select "Lab  *Ground track of an Earth satellite"; then t_ok "$w: the cursor reaches the ground-track lab"
     else t_not_ok "$w: the cursor reaches the ground-track lab" "$(ui_dump)"; fi
     ui_keys Enter
@@ -230,10 +230,10 @@ ui_walk() {
     ui_type e
     ui_expect "$w: e opens the export with ./trajlab-out/" "Directory  *\./trajlab-out/"
     ui_keys Enter
-    ui_expect "$w: the export lists the PNG written" "$ui_tmp/work/trajlab-out/groundtrack-v7-map\.png" 30
-    if ui_png "$ui_tmp/work/trajlab-out/groundtrack-v7-map.png"; then t_ok "$w: the PNG is on disk"
+    ui_expect "$w: the export lists the PNG written" "$ui_tmp/work/trajlab-out/groundtrack-v7-edited-map\.png" 30
+    if ui_png "$ui_tmp/work/trajlab-out/groundtrack-v7-edited-map.png"; then t_ok "$w: the PNG is on disk"
     else t_not_ok "$w: the PNG is on disk" "$(ls -la "$ui_tmp/work/trajlab-out" 2>&1)"; fi
-    if grep -q '^t \[s\],E \[rad\]' "$ui_tmp/work/trajlab-out/groundtrack-v7.csv" 2>/dev/null; then
+    if grep -q '^t \[s\],E \[rad\]' "$ui_tmp/work/trajlab-out/groundtrack-v7-edited.csv" 2>/dev/null; then
         t_ok "$w: the CSV is on disk"; else t_not_ok "$w: the CSV is on disk"; fi
     ui_keys F10
     if ui_wait_exit 10 && [ "$ui_status" = 0 ]; then t_ok "$w: F10 quits at once after an export"
@@ -241,3 +241,21 @@ ui_walk() {
     if ui_gone "F1 Help" 2; then t_ok "$w: the terminal is restored after quitting"
     else t_not_ok "$w: the terminal is restored after quitting" "$(ui_dump)"; fi
 }
+
+# ui_skip DESCRIPTION REASON: a check that cannot be made yet (TAP SKIP).
+ui_skip() { t_n=$((t_n + 1)); echo "ok $t_n - $1 # SKIP $2"; }
+
+# ui_open_lab ID [VARIANT]: from the main menu to the form of problem ID
+# (its "[ID]" row), variant VARIANT (Enter on the first one otherwise).
+ui_open_lab() {
+    ui_wait "Chapter 1" 10 >/dev/null
+    ui_select "[[]$1]" || return 1
+    ui_keys Enter
+    ui_wait "No\.\|default values (the book" >/dev/null || return 1
+    [ -n "${2:-}" ] && ui_type "$2"
+    ui_keys Enter
+    ui_wait "Sym  *Parameter" >/dev/null
+}
+
+# ui_ms: milliseconds of a monotonic-enough clock.
+ui_ms() { echo $(( $(date +%s%N) / 1000000 )); }

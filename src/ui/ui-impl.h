@@ -132,6 +132,7 @@ typedef struct ui {
     int has_res;
     const tl_problem *res_p;
     size_t res_variant;
+    const tl_preset *res_task; /* the task preset of the run, or NULL */
     tl_method res_method;
     int res_edited; /* the run's values differ from its variant's */
     double res_val[TL_MAX_PARAMS];
@@ -150,7 +151,6 @@ typedef struct ui {
     int cursor;
     int shown_cursor; /* what curs_set was last told (-1: unknown) */
     int dead_reads;   /* reads that failed at once in a row */
-    tl_method method;
     char msg[TL_MSG_MAX];
     int msg_error;
     int rendered; /* cairo has been used: clean up at exit */
@@ -182,6 +182,9 @@ void ui_error(ui *u, const char *fmt, ...)
     ;
 /* Opens problem p in the model (asks before dropping edits of another). */
 int ui_open_problem(ui *u, const tl_problem *p);
+/* Takes task t of the open problem into the form (asks before dropping
+ * edits of other values): 1, or 0 when the user said no or it failed. */
+int ui_take_task(ui *u, const tl_preset *t);
 void ui_set_result(ui *u, tl_result *res); /* takes ownership */
 void ui_drop_result(ui *u);
 /* Are the results from the values now in the form? */
@@ -198,6 +201,7 @@ void ui_key_help(unsigned screen, void (*fn)(void *ctx, const char *keys, const 
 int ui_can_run(const ui *u);
 int ui_has_results(const ui *u);
 int ui_takes_table(const ui *u); /* 1, or -1: the open problem takes none */
+int ui_has_methods(const ui *u); /* 1, or -1: the open problem has one method */
 
 /* ui-draw.c: attributes and text. */
 void ui_colors_init(ui *u);
@@ -207,8 +211,6 @@ void ui_set_attr(const ui *u, WINDOW *w, ui_role r);
 /* Draws UTF-8 text s at (y, x) in at most width cells (clipped, display
  * form); returns the cells drawn. */
 int ui_put(const ui *u, WINDOW *w, int y, int x, int width, const char *s, ui_role r);
-/* Like ui_put, padded with spaces to width. */
-void ui_put_pad(const ui *u, WINDOW *w, int y, int x, int width, const char *s, ui_role r);
 void ui_putf(const ui *u, WINDOW *w, int y, int x, int width, ui_role r, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 7, 8)))
@@ -219,12 +221,16 @@ int ui_put_wrapped(const ui *u, int y, int x, int width, int rows, const char *s
 void ui_hline(const ui *u, int y);
 void ui_draw_header(ui *u, const char *where);
 void ui_draw_status(ui *u);
-/* The display form of s (for menu item names). */
-void ui_display(const ui *u, const char *s, char *buf, size_t len);
 /* Asks a yes/no question in a box over the current screen: 1 for yes.
  * A signal (SIGHUP, SIGTERM) answers no: nothing is dropped, and the main
  * loop then saves the session and ends. */
 int ui_confirm(ui *u, const char *question);
+/* Lets the user pick one of n lines (a choice's options) in a box over the
+ * current screen, the cursor first on cur: Up/Down move, Enter or Space
+ * takes, Esc (or a signal) leaves it as it was. Returns the index taken, or
+ * -1. */
+#define UI_PICK_MAX 16
+int ui_pick(ui *u, const char *title, const char *const *lines, size_t n, size_t cur);
 /* The titles in the interface language (the book's Russian ones in ru). */
 const char *ui_chapter_title(const ui_chapter *ch);
 const char *ui_section_title(const ui_section *s);
@@ -265,6 +271,9 @@ int ui_line_field_key(ui_line_field *lf, ui_action a, const ui_key *k);
  * ...); lists the paths in out. */
 tl_status ui_export(ui *u, const char *dir, const char *format, tl_export_list *out,
                     tl_error *err);
+/* The files an export of the last result into dir would replace that were
+ * made from other values (tl_app_export_conflicts). */
+tl_status ui_export_conflicts(ui *u, const char *dir, tl_export_list *out, tl_error *err);
 
 extern const ui_screen ui_screen_menu, ui_screen_problem, ui_screen_form, ui_screen_run,
     ui_screen_results, ui_screen_preview, ui_screen_export, ui_screen_table, ui_screen_help,

@@ -202,6 +202,23 @@ int ui_open_problem(ui *u, const tl_problem *p)
     return u->m.p != NULL;
 }
 
+int ui_take_task(ui *u, const tl_preset *t)
+{
+    char q[TL_MSG_MAX], why[TL_MSG_MAX];
+    tl_error err;
+    size_t ne = ui_model_nedited(&u->m);
+    if (u->m.task == t)
+        return 1; /* the same task: its edits stay */
+    snprintf(q, sizeof q, _("Drop your %zu edited values and take task %s?"), ne, t->id);
+    if (ne > 0 && !ui_confirm(u, q))
+        return 0;
+    if (ui_model_task(&u->m, t, &err) != TL_OK) {
+        ui_error(u, "%s", tl_app_say_error(&err, why, sizeof why));
+        return 0;
+    }
+    return 1;
+}
+
 void ui_drop_result(ui *u)
 {
     if (u->has_res)
@@ -217,9 +234,10 @@ void ui_set_result(ui *u, tl_result *res)
     u->has_res = 1;
     u->res_p = u->m.p;
     u->res_variant = u->m.variant;
-    u->res_method = u->method;
+    u->res_task = u->m.task;
+    u->res_method = u->m.method;
     memcpy(u->res_val, u->m.val, sizeof u->res_val);
-    tl_app_origin o = {.variant = u->m.variant};
+    tl_app_origin o = {.variant = u->m.variant, .task = u->m.task, .method = u->m.method};
     u->res_edited = tl_app_is_edited(u->m.p, &u->m.vars, &o, u->m.val);
     u->res_table_serial = u->m.table_serial;
     ui_table_text(&u->m, u->res_table, sizeof u->res_table);
@@ -232,14 +250,15 @@ void ui_set_result(ui *u, tl_result *res)
 int ui_result_current(const ui *u)
 {
     return u->has_res && u->res_p == u->m.p && u->res_variant == u->m.variant &&
+           u->res_task == u->m.task && u->res_method == u->m.method &&
            memcmp(u->res_val, u->m.val, sizeof u->res_val) == 0 &&
            u->res_table_serial == u->m.table_serial;
 }
 
 tl_app_origin ui_result_origin(const ui *u)
 {
-    tl_app_origin o = {.variant = u->res_variant, .method = u->res_method,
-                       .edited = u->res_edited, .with_table = u->res_tab.data != NULL};
+    tl_app_origin o = {.variant = u->res_variant, .task = u->res_task,
+                       .method = u->res_method, .edited = u->res_edited, .with_table = u->res_tab.data != NULL};
     return o;
 }
 
