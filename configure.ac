@@ -44,18 +44,12 @@ AS_IF([test -z "$MSGFMT" || test -z "$XGETTEXT" || test -z "$MSGMERGE"],
 PKG_CHECK_MODULES([CHECK], [check >= 0.11], [], [TL_NEED([the Check unit-test framework], [check])])
 
 AC_ARG_ENABLE([werror],
-  [AS_HELP_STRING([--enable-werror], [treat compiler warnings as errors])],
+  [AS_HELP_STRING([--enable-werror], [treat compiler warnings as errors, with -Wshadow -Wmissing-prototypes -Wstrict-prototypes -Wwrite-strings -Wcast-qual])],
   [], [enable_werror=no])
 AC_ARG_ENABLE([sanitizers],
   [AS_HELP_STRING([--enable-sanitizers], [build with -fsanitize=address,undefined])],
   [], [enable_sanitizers=no])
 
-dnl Off by default while the code is being converted; the lead turns
-dnl them on for all (they become errors under --enable-werror).
-AC_ARG_ENABLE([strict-warnings],
-  [AS_HELP_STRING([--enable-strict-warnings],
-    [also warn with -Wshadow -Wmissing-prototypes -Wstrict-prototypes -Wwrite-strings -Wcast-qual])],
-  [], [enable_strict_warnings=no])
 AC_ARG_ENABLE([fuzz],
   [AS_HELP_STRING([--enable-fuzz],
     [build the libFuzzer targets of tests/fuzz (needs clang: ./configure --enable-fuzz CC=clang)])],
@@ -63,9 +57,10 @@ AC_ARG_ENABLE([fuzz],
 
 TL_CFLAGS="-std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Wpedantic"
 TL_LDFLAGS=""
-AS_IF([test "x$enable_strict_warnings" = xyes],
-      [TL_CFLAGS="$TL_CFLAGS -Wshadow -Wmissing-prototypes -Wstrict-prototypes -Wwrite-strings -Wcast-qual"])
-AS_IF([test "x$enable_werror" = xyes], [TL_CFLAGS="$TL_CFLAGS -Werror"])
+dnl The werror build (CI's, distcheck's) also refuses shadowed names,
+dnl functions without prototypes and casts that drop const.
+AS_IF([test "x$enable_werror" = xyes],
+      [TL_CFLAGS="$TL_CFLAGS -Wshadow -Wmissing-prototypes -Wstrict-prototypes -Wwrite-strings -Wcast-qual -Werror"])
 AS_IF([test "x$enable_sanitizers" = xyes],
       [TL_CFLAGS="$TL_CFLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
        TL_LDFLAGS="-fsanitize=address,undefined"])

@@ -11,6 +11,21 @@
 #define FX_PI 3.14159265358979323846
 #define FX_D2R (FX_PI / 180.0)
 
+/* A summary item made on the fly: the fixtures are results of no real
+ * problem, so they have no declared outputs. Grows r->summary, which
+ * tl_result_free() frees. */
+static inline void fx_number(tl_result *r, const char *name, const char *label,
+                             const char *unit, double scale, double v)
+{
+    tl_summary_item *grown = realloc(r->summary, (r->nsummary + 1) * sizeof *grown);
+    if (!grown)
+        return;
+    r->summary = grown;
+    r->summary[r->nsummary++] = (tl_summary_item){.name = name, .label = label, .unit = unit,
+                                                  .scale = scale, .kind = TL_VAL_NUMBER,
+                                                  .set = 1, .value = v};
+}
+
 static const tl_column fx_track_cols[] = {
     {"t", "time", "s", 1.0},
     {"lon", "longitude λ", "deg", FX_D2R},
@@ -88,8 +103,8 @@ static inline void fx_ascent(tl_result *r, size_t n)
         tl_series_append(s, row);
     }
     tl_result_add_series(r, s);
-    tl_result_number(r, "t_sep_s", "stage separation", "s", 1.0, 160.0);
-    tl_result_number(r, "t_qmax_s", "maximum load", "s", 1.0, 75.0);
+    fx_number(r, "t_sep_s", "stage separation", "s", 1.0, 160.0);
+    fx_number(r, "t_qmax_s", "maximum load", "s", 1.0, 75.0);
 }
 
 /* ---- step plot with a threshold ---------------------------------------- */
@@ -119,7 +134,7 @@ static inline void fx_visible(tl_result *r)
         tl_series_append(s, row);
     }
     tl_result_add_series(r, s);
-    tl_result_number(r, "n_min", "N_min", "", 1.0, 4.0);
+    fx_number(r, "n_min", "N_min", "", 1.0, 4.0);
 }
 
 /* ---- map with a coverage heat layer ----------------------------------- */
@@ -179,12 +194,12 @@ static inline void fx_transfer(tl_result *r)
 {
     tl_result_init(r);
     double p1 = 7000e3, p2 = 20000e3, e2 = 0.2, w2 = 0.5;
-    tl_result_number(r, "p1", "p1", "km", 1000, p1);
-    tl_result_number(r, "e1", "e1", "", 1, 0.0);
-    tl_result_number(r, "p2", "p2", "km", 1000, p2);
-    tl_result_number(r, "e2", "e2", "", 1, e2);
-    tl_result_number(r, "w2", "omega2", "rad", 1, w2);
-    tl_result_number(r, "r_earth", "R", "km", 1000, 6371e3);
+    fx_number(r, "p1", "p1", "km", 1000, p1);
+    fx_number(r, "e1", "e1", "", 1, 0.0);
+    fx_number(r, "p2", "p2", "km", 1000, p2);
+    fx_number(r, "e2", "e2", "", 1, e2);
+    fx_number(r, "w2", "omega2", "rad", 1, w2);
+    fx_number(r, "r_earth", "R", "km", 1000, 6371e3);
     /* transfer: an ellipse from A1 = (p1, 0) to apogee 2 on the far side */
     double ra = p2 / (1 + e2 * cos(FX_PI - w2 + 0.0)), rp = p1;
     double a = (ra + rp) / 2, e = (ra - rp) / (ra + rp), pt = a * (1 - e * e);
@@ -195,16 +210,16 @@ static inline void fx_transfer(tl_result *r)
         tl_series_append(s, row);
     }
     tl_result_add_series(r, s);
-    tl_result_number(r, "a1_x", "A1 x", "km", 1000, rp);
-    tl_result_number(r, "a1_y", "A1 y", "km", 1000, 0);
-    tl_result_number(r, "dv1_x", "", "km", 1000, rp);
-    tl_result_number(r, "dv1_y", "", "km", 1000, 4000e3);
-    tl_result_number(r, "a2_x", "A2 x", "km", 1000, -ra);
-    tl_result_number(r, "a2_y", "A2 y", "km", 1000, 0);
-    tl_result_number(r, "dv2_x", "", "km", 1000, -ra);
-    tl_result_number(r, "dv2_y", "", "km", 1000, -4000e3);
-    tl_result_number(r, "pe_x", "", "km", 1000, p2 / (1 + e2) * cos(w2));
-    tl_result_number(r, "pe_y", "", "km", 1000, p2 / (1 + e2) * sin(w2));
+    fx_number(r, "a1_x", "A1 x", "km", 1000, rp);
+    fx_number(r, "a1_y", "A1 y", "km", 1000, 0);
+    fx_number(r, "dv1_x", "", "km", 1000, rp);
+    fx_number(r, "dv1_y", "", "km", 1000, 4000e3);
+    fx_number(r, "a2_x", "A2 x", "km", 1000, -ra);
+    fx_number(r, "a2_y", "A2 y", "km", 1000, 0);
+    fx_number(r, "dv2_x", "", "km", 1000, -ra);
+    fx_number(r, "dv2_y", "", "km", 1000, -4000e3);
+    fx_number(r, "pe_x", "", "km", 1000, p2 / (1 + e2) * cos(w2));
+    fx_number(r, "pe_y", "", "km", 1000, p2 / (1 + e2) * sin(w2));
 }
 
 /* ---- phase plane (problem 5.2): x'' = u, |u| <= 1 ---------------------- */

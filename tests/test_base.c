@@ -545,13 +545,8 @@ START_TEST(every_registered_problem_validates)
     const tl_problem *const *all = tl_registry(&n);
     for (size_t i = 0; i < n; i++) {
         tl_error err;
-        /* TRANSITION: a problem not yet on the widened contract (no
-         * declared outputs) cannot validate its figures; remove this skip
-         * once every problem declares them. */
-        if (all[i]->noutputs == 0) {
-            printf("# %s declares no outputs yet: not validated\n", all[i]->id);
-            continue;
-        }
+        ck_assert_msg(all[i]->noutputs > 0 && all[i]->nseries > 0,
+                      "%s declares no outputs or no series", all[i]->id);
         ck_assert_msg(tl_problem_validate(all[i], &err) == TL_OK, "%s", err.msg);
     }
 }

@@ -241,9 +241,9 @@ START_TEST(map_groundtrack)
         double rgb[3];
         color_of(g, rgb);
         int found = 0;
-        for (int y = (int)L.legend[1]; y < L.legend[1] + L.legend[3] && !found; y++)
-            for (int x = (int)L.legend[0]; x < L.legend[0] + L.legend[2] && !found; x++)
-                found = cdist(pix(&im, x, y), rgb) < 30;
+        for (int py = (int)L.legend[1]; py < L.legend[1] + L.legend[3] && !found; py++)
+            for (int px = (int)L.legend[0]; px < L.legend[0] + L.legend[2] && !found; px++)
+                found = cdist(pix(&im, px, py), rgb) < 30;
         ck_assert_msg(found, "legend lacks the colour of revolution %d", g + 1);
     }
     /* coastlines: most outline points have the outline colour nearby */
@@ -403,8 +403,8 @@ START_TEST(line_plot)
         double px, py;
         tl_render_project(&L, ev[e], 0, 0, &px, &py);
         int dark = 0, rows = 0;
-        for (int y = (int)L.plot[1] + 2; y < L.plot[1] + L.plot[3] - 2; y++, rows++)
-            dark += near_dark(&im, px, y, 1, 200);
+        for (int row = (int)L.plot[1] + 2; row < L.plot[1] + L.plot[3] - 2; row++, rows++)
+            dark += near_dark(&im, px, row, 1, 200);
         ck_assert_msg(dark > rows / 3, "event at %g s: %d of %d rows dark", ev[e], dark, rows);
     }
     /* the second axis has its label */

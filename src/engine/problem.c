@@ -102,7 +102,7 @@ tl_status tl_problem_run(const tl_problem *p, const double *shown,
     tl_status st = p->run(si, opts, res);
     if (st != TL_OK && res->status == TL_OK)
         tl_result_fail(res, st, "%s", tl_status_name(st));
-    if (res->status == TL_OK && p->nseries > 0)
+    if (res->status == TL_OK)
         check_produced(p, res);
     return res->status;
 }

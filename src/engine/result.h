@@ -85,11 +85,4 @@ tl_status tl_result_fail_error(tl_result *r, const tl_error *err);
 const tl_summary_item *tl_result_find(const tl_result *r, const char *name);
 tl_series *tl_result_series(const tl_result *r, const char *name);
 
-/* LEGACY, removed once every problem declares its outputs: append an
- * undeclared item. Do not use in new code. */
-void tl_result_number(tl_result *r, const char *name, const char *label,
-                      const char *unit, double scale, double value_si);
-void tl_result_bool(tl_result *r, const char *name, const char *label, int v);
-void tl_result_text(tl_result *r, const char *name, const char *label, const char *text);
-
 #endif

@@ -1,5 +1,6 @@
 #include "io/table.h"
 
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -149,7 +150,8 @@ tl_status tl_table_copy(const tl_table *src, tl_table *dst)
 
 void tl_table_free(tl_table *t)
 {
-    free((void *)t->data);
+    /* the table owns what it points at; its users only read it */
+    free((void *)(uintptr_t)t->data);
     t->data = NULL;
     t->nrows = 0;
 }

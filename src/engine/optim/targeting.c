@@ -120,7 +120,7 @@ int tl_tgt_record(tl_tgt *t, const double *x, const double *F)
     if (t->history && tl_series_append(t->history, row) != TL_OK)
         return stop_with(t, TL_ENOMEM, "out of memory");
     if (tl_progress_report(&t->progress, -1.0, t->iter, fn))
-        return stop_with(t, TL_ECANCEL, "targeting cancelled");
+        return stop_with(t, TL_ECANCEL, TL_N_("targeting cancelled"));
     return 0;
 }
 
@@ -162,7 +162,7 @@ int tl_tgt_newton(tl_tgt *t, const double *x0, const tl_nl_opts *base, double *x
     if (t->stop)
         return -1;
     if (st == TL_ECANCEL) {
-        stop_with(t, TL_ECANCEL, "targeting cancelled");
+        stop_with(t, TL_ECANCEL, TL_N_("targeting cancelled"));
         return -1;
     }
     if ((st == TL_OK || st == TL_ENOCONV) && tl_tgt_lookup(t, x, F) == 0) {

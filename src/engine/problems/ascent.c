@@ -571,29 +571,29 @@ static void summarise_losses(tl_result *res, const losses *l1, const losses *l2,
 static const char *end_text(tl_asc_end k)
 {
     switch (k) {
-    case TL_ASC_END_VSTAR: return "V = V* (1.59)";
-    case TL_ASC_END_GROUND: return "the vehicle fell back to h = 0 before V = V*";
-    default: return "stage 2 burned down to 1% of m02 before V = V*";
+    case TL_ASC_END_VSTAR: return TL_N_("V = V* (1.59)");
+    case TL_ASC_END_GROUND: return TL_N_("the vehicle fell back to h = 0 before V = V*");
+    default: return TL_N_("stage 2 burned down to 1% of m02 before V = V*");
     }
 }
 
 static const char *target_text(target_kind k)
 {
     switch (k) {
-    case TGT_MANUAL: return "manual: Δϑ and ϑ̇2 as entered";
-    case TGT_NEWTON: return "converged (Newton)";
+    case TGT_MANUAL: return TL_N_("manual: Δϑ and ϑ̇2 as entered");
+    case TGT_NEWTON: return TL_N_("converged (Newton)");
     case TGT_SEARCH:
-        return "converged (Newton failed from the entered values; found by a search)";
+        return TL_N_("converged (Newton failed from the entered values; found by a search)");
     case TGT_MISS_EDGE:
-        return "not reached: the closest approach (least (Δh/10 m)² + (θ_m/0.001°)²) is at "
+        return TL_N_("not reached: the closest approach (least (Δh/10 m)² + (θ_m/0.001°)²) is at "
                "the edge of the programs searched (stage 2 starting straight up, ϑ_k1 + Δϑ = "
                "90°, or |ϑ̇2| = 0.05 rad/s): with the program (1.66) this vehicle cannot reach "
-               "h* with θ_m = 0 at V = V*; a steeper stage 1 (a larger ϑ_k1) may";
+               "h* with θ_m = 0 at V = V*; a steeper stage 1 (a larger ϑ_k1) may");
     case TGT_MISS_LOCAL:
-        return "not reached: the closest approach (least (Δh/10 m)² + (θ_m/0.001°)²) is a "
+        return TL_N_("not reached: the closest approach (least (Δh/10 m)² + (θ_m/0.001°)²) is a "
                "local minimum of the miss; no Δϑ, ϑ̇2 with h = h* and θ_m = 0 at V = V* was "
-               "found";
-    default: return "not reached: no Δϑ, ϑ̇2 tried lets stage 2 reach V = V*";
+               "found");
+    default: return TL_N_("not reached: no Δϑ, ϑ̇2 tried lets stage 2 reach V = V*");
     }
 }
 

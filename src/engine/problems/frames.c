@@ -451,9 +451,9 @@ static tl_status section_matrices(const double *si, tl_series *s, double *orth, 
 static const char *c11_text(const c11_output *o)
 {
     switch (o->kind) {
-    case C11_FINITE: return "isolated solutions: all listed";
-    case C11_CONTINUUM: return "the given entries do not fix the matrix (a continuum)";
-    default: return "no rotation matrix has these entries";
+    case C11_FINITE: return TL_N_("isolated solutions: all listed");
+    case C11_CONTINUUM: return TL_N_("the given entries do not fix the matrix (a continuum)");
+    default: return TL_N_("no rotation matrix has these entries");
     }
 }
 
