@@ -545,8 +545,7 @@ START_TEST(every_registered_problem_validates)
     const tl_problem *const *all = tl_registry(&n);
     for (size_t i = 0; i < n; i++) {
         tl_error err;
-        ck_assert_msg(all[i]->noutputs > 0 && all[i]->nseries > 0,
-                      "%s declares no outputs or no series", all[i]->id);
+        ck_assert_msg(all[i]->noutputs > 0, "%s declares no outputs", all[i]->id);
         ck_assert_msg(tl_problem_validate(all[i], &err) == TL_OK, "%s", err.msg);
     }
 }

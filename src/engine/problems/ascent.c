@@ -573,6 +573,7 @@ static const char *end_text(tl_asc_end k)
     switch (k) {
     case TL_ASC_END_VSTAR: return TL_N_("V = V* (1.59)");
     case TL_ASC_END_GROUND: return TL_N_("the vehicle fell back to h = 0 before V = V*");
+    /* xgettext:no-c-format */
     default: return TL_N_("stage 2 burned down to 1% of m02 before V = V*");
     }
 }
