@@ -107,7 +107,7 @@ ls "$tmp/o" | grep -q '\.tmp\|XXXXXX\|\.[A-Za-z0-9]\{6\}$' && t_not_ok "no tempo
 run "$tl" run groundtrack --variant 7 --method book --json
 t_check "--method book is reported by id and label" grep -q '"method": "book", "method_label": "the book' "$tmp/out"
 run "$tl" run groundtrack --variant 7 --method book
-t_check "the text names the method id and label" grep -q "^method: book, the book's method" "$tmp/out"
+t_check "the text names the method id and the run's account of it" grep -q "^method: book, book: fixed-point Kepler iteration, tolerance 1e-3" "$tmp/out"
 
 # every variant runs and writes its files
 all=0

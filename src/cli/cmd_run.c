@@ -133,7 +133,10 @@ static void print_text(const run_ctx *rc, const tl_result *res, const tl_export_
         return;
     size_t nm;
     const tl_method_def *m = tl_problem_methods(p, &nm);
-    printf(_("method: %s, %s\n"), m[o->method].id, _(m[o->method].label));
+    /* the run's own account of its method says more than the list's label
+       (the tolerance, the step) */
+    printf(_("method: %s, %s\n"), m[o->method].id,
+           res->method ? _(res->method) : _(m[o->method].label));
     for (size_t i = 0; i < res->nsummary; i++) {
         const tl_summary_item *it = &res->summary[i];
         int unit = it->set && it->kind == TL_VAL_NUMBER && it->unit[0];
