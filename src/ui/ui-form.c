@@ -335,7 +335,7 @@ static void draw_info(ui *u)
        the room that is left */
     snprintf(right, sizeof right, "%s  |  %zu %s  |  %s", var, ne, _("edited"),
              _(ui_model_method_label(&u->m)));
-    snprintf(line, sizeof line, "%s %s: %s", ui_problem_kind(p), p->section, ui_problem_title(p));
+    snprintf(line, sizeof line, "%s", ui_problem_title(p));
     int rw = ui_text_width(right, u->utf8), lw = COLS - 2 - rw - 5;
     int x = 1;
     if (lw >= 12)

@@ -255,7 +255,7 @@ static void describe(ui *u, const menu_row *r, int y, int rows)
     }
     if (r->kind != ROW_PROBLEM)
         return;
-    snprintf(head, sizeof head, "%s %s: %s", ui_problem_kind(r->p), r->p->section,
+    snprintf(head, sizeof head, _("%s, section %s: %s"), ui_problem_kind(r->p), r->p->section,
              ui_problem_title(r->p));
     ui_put(u, stdscr, y, 1, COLS - 2, head, UI_R_TITLE);
     ui_put_wrapped(u, y + 1, 1, COLS - 2, rows - 1, _(r->p->about), UI_R_NORMAL);

@@ -255,7 +255,7 @@ static void problem_draw(ui *u)
     snprintf(where, sizeof where, "%s %s  >  %s", ui_problem_kind(p), p->section,
              _("variants"));
     ui_draw_header(u, where);
-    ui_putf(u, stdscr, 1, 1, COLS - 2, UI_R_TITLE, "%s %s: %s", ui_problem_kind(p), p->section,
+    ui_putf(u, stdscr, 1, 1, COLS - 2, UI_R_TITLE, _("%s, section %s: %s"), ui_problem_kind(p), p->section,
             ui_problem_title(p));
     if (u->utf8 && p->title_ru)
         ui_putf(u, stdscr, 2, 1, COLS - 2, UI_R_DIM, "\xC2\xAB%s\xC2\xBB", p->title_ru);
