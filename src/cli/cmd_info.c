@@ -211,12 +211,16 @@ static void show_text(const tl_problem *p, long n, const tl_preset *task, const 
     printf(_("%s (section %s, %s): %s\n%s\n"), p->id, p->section, _(p->kind),
            tl_app_problem_title(p), _(p->about));
     show_origin_text(n, task);
+    int w = 8; /* the names' column, as wide as the longest name */
+    for (size_t k = 0; k < p->nparams; k++)
+        if ((int)strlen(p->params[k].name) > w)
+            w = (int)strlen(p->params[k].name);
     for (size_t k = 0; k < p->nparams; k++) {
         const tl_param_def *d = &p->params[k];
         char text[128];
         if (d->kind == TL_PK_INTERVAL_END)
             continue; /* shown with its interval */
-        printf("  %-8s %-12s ", d->name, tl_app_value_text(p, shown, k, text, sizeof text));
+        printf("  %-*s %-12s ", w, d->name, tl_app_value_text(p, shown, k, text, sizeof text));
         cli_print_padded(_(d->unit), 4);
         show_kind_text(d);
     }
