@@ -18,9 +18,9 @@ else t_not_ok "colours are on by default" "$(cat -v "$ui_tmp/screen_e" | head -3
 
 # a digit jumps to the chapter's first problem
 ui_keys 2
-ui_expect "2 jumps to a problem of chapter 2" "^ \(Lab\|Task\) 2\.[0-9]*: "
+ui_expect "2 jumps to a problem of chapter 2" "^ \(Lab\|Task\), section 2\.[0-9]*: "
 ui_keys 4
-ui_expect "4 jumps to a problem of chapter 4" "^ \(Lab\|Task\) 4\.[0-9]*: "
+ui_expect "4 jumps to a problem of chapter 4" "^ \(Lab\|Task\), section 4\.[0-9]*: "
 ui_keys Home
 
 # a resize during a screen: the screen is laid out for the new size

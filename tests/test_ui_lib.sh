@@ -198,7 +198,7 @@ ui_walk() {
     if ui_select "Lab  *Ground track of an Earth satellite"; then t_ok "$w: the cursor reaches the ground-track lab"
     else t_not_ok "$w: the cursor reaches the ground-track lab" "$(ui_dump)"; fi
     ui_keys Enter
-    ui_expect "$w: Enter opens the lab with its description" "Lab 2\.4: Ground track of an Earth satellite"
+    ui_expect "$w: Enter opens the lab with its description" "Lab, section 2\.4: Ground track of an Earth satellite"
     ui_expect "$w: the variant table has the key parameters" "No\..*p .*e "
     ui_type 7
     ui_expect "$w: typing 7 jumps to variant 7" "^>  *7  .*25000  *0\.05"

@@ -65,7 +65,7 @@ ui_expect "the main menu is up" "Chapter 1\. Launch vehicle" 10
 if ui_select "Task  *Planar entry with a roll program"; then t_ok "the cursor reaches task 4.4"
 else t_not_ok "the cursor reaches task 4.4" "$(ui_dump)"; fi
 ui_keys Enter
-ui_expect "Enter opens task 4.4" "Task 4\.4: Planar entry with a roll program"
+ui_expect "Enter opens task 4.4" "Task, section 4\.4: Planar entry with a roll program"
 ui_keys Enter
 ui_expect "Enter opens the form with variant 1" "variant 1 of 20"
 ui_expect "the form has the variant's roll of 30 deg" "^  γ  *roll angle.* 30  *deg"
@@ -239,7 +239,7 @@ ui_wait "Chapter 1\." >/dev/null
 ui_keys Home
 ui_select "Lab  *Ground track of an Earth satellite" >/dev/null
 ui_keys Enter
-ui_wait "Lab 2\.4: Ground track" >/dev/null
+ui_wait "Lab, section 2\.4: Ground track" >/dev/null
 ui_keys Enter
 ui_expect "the ground-track form opens" "variant 1 of 20"
 ui_grab
@@ -257,7 +257,7 @@ ui_keys Escape
 ui_wait "Chapter 1\." >/dev/null
 ui_select "Task  *Planar entry with a roll program" >/dev/null
 ui_keys Enter
-ui_wait "Task 4\.4: Planar entry" >/dev/null
+ui_wait "Task, section 4\.4: Planar entry" >/dev/null
 ui_keys Enter
 ui_expect "task 4.4 opens again" "variant 1 of 20"
 if head -n 1 "$ui_tmp/screen" | grep -q "table:"; then t_not_ok "opening another problem dropped the table" "$(ui_dump)"
