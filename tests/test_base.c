@@ -661,6 +661,35 @@ START_TEST(conic_only_curve_validates_and_renders)
 }
 END_TEST
 
+/* Every task of the book that a problem serves loads from its preset (the
+ * values read by kind, the method found) and runs: validate checks only
+ * the names, so a preset with a value out of range would pass it. */
+START_TEST(every_task_preset_loads_and_runs)
+{
+    size_t n, ntasks = 0;
+    const tl_problem *const *all = tl_registry(&n);
+    for (size_t i = 0; i < n; i++)
+        for (size_t k = 0; k < all[i]->npresets; k++, ntasks++) {
+            const tl_problem *p = all[i];
+            const tl_preset *t = &p->presets[k];
+            double shown[TL_MAX_PARAMS];
+            tl_error err;
+            ck_assert_msg(tl_app_preset_values(p, t, shown, &err) == TL_OK, "%s task %s: %s",
+                          p->id, t->id, err.msg);
+            int m = t->method ? tl_problem_method_find(p, t->method) : 0;
+            ck_assert_msg(m >= 0, "%s task %s: no method %s", p->id, t->id, t->method);
+            tl_run_opts o = {.method = (tl_method)m};
+            tl_result r;
+            tl_result_init(&r);
+            ck_assert_msg(tl_problem_run(p, shown, &o, &r) == TL_OK, "%s task %s: %s", p->id,
+                          t->id, r.message);
+            tl_result_free(&r);
+        }
+    /* the computer tasks of chapters 1 and 4: 1.1-1.6, 4.1-4.4 */
+    ck_assert_uint_eq(ntasks, 10);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("base");
@@ -680,6 +709,7 @@ static Suite *suite(void)
     tcase_add_test(tc, export_writes_every_part);
     tcase_add_test(tc, figures_of_outputs_not_computed);
     tcase_add_test(tc, every_registered_problem_validates);
+    tcase_add_test(tc, every_task_preset_loads_and_runs);
     tcase_add_test(tc, validate_catches_broken_figures);
     tcase_add_test(tc, conic_only_curve_validates_and_renders);
     suite_add_tcase(s, tc);

@@ -93,12 +93,6 @@ const char *tl_app_value_text(const tl_problem *p, const double *shown, size_t i
     return tl_value_text(p->params, p->nparams, shown, i, buf, len);
 }
 
-tl_status tl_app_parse_value(const tl_param_def *d, const char *text, double *v,
-                             tl_error *err)
-{
-    return tl_value_parse_number(d, text, v, err);
-}
-
 tl_status tl_app_table_load(const tl_problem *p, const char *path, tl_table *out,
                             tl_error *err)
 {

@@ -28,17 +28,12 @@ tl_status tl_app_preset_values(const tl_problem *p, const tl_preset *t, double *
 tl_status tl_app_set(const tl_problem *p, double *shown, const char *assignment,
                      tl_error *err);
 
-/* Reads text as a value of d (shown units): a plain decimal in range.
- * An empty text, a non-number and an out-of-range value each get their
- * own message naming the field, the text and the allowed range. */
-tl_status tl_app_parse_value(const tl_param_def *d, const char *text, double *v,
-                             tl_error *err);
-
 /* Reads text as the value of parameter i of p, by its kind: a number; a
  * choice's option name or value; a switch as on/off, yes/no, 1/0; an
  * interval as "lo..hi" or one number (lo = hi), writing shown[i] and
- * shown[i + 1]. Messages as tl_app_parse_value's, naming the options of
- * a choice. Nothing is written on failure. */
+ * shown[i + 1]. An empty text, a non-number and an out-of-range value
+ * each get their own message naming the field, the text and the allowed
+ * range (for a choice, its options). Nothing is written on failure. */
 tl_status tl_app_parse_param(const tl_problem *p, size_t i, const char *text, double *shown,
                              tl_error *err);
 

@@ -540,8 +540,8 @@ static const tl_preset presets[] = {
      "Some entries of a transition matrix A are given: the garbled print is read as "
      "a11 = a12 = a21 = 1/2. Find every value of the missing entries for which both "
      "frames are right-handed (A A^T = E, det A = +1), and which of them have a31 > 0.",
-     "a11=0.5 a12=0.5 a21=0.5 a11_given=1 a12_given=1 a13_given=0 a21_given=1 a22_given=0 "
-     "a23_given=0 a31_given=0 a32_given=0 a33_given=0 positive=31",
+     "a11=0.5 a12=0.5 a21=0.5 a11_given=on a12_given=on a13_given=off a21_given=on "
+     "a22_given=off a23_given=off a31_given=off a32_given=off a33_given=off positive=a31",
      NULL},
     {"1.2", "Angles of attack and sideslip from the body velocity",
      "The velocity of the centre of mass in body axes is V_c = [√3/2 V; -√3/4 V; V/4] with "
