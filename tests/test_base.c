@@ -623,6 +623,18 @@ START_TEST(validate_catches_broken_figures)
         .id = "badconic", .title = "t", .kind = TL_FIG_ORBIT, .ncurves = 1,
         .curves = {{.label = "orbit", .conic_p = "p", .conic_e = "ecc"}}};
     expect_invalid(&badconic, "output 'ecc', which is not declared");
+    /* presets: a parameter that is not there, an assignment without a name */
+    static const tl_preset nosuch[] = {{"9.1", "t", "s", "e=0.1 q=2", NULL}};
+    static const tl_preset noname[] = {{"9.2", "t", "s", "=2", NULL}};
+    p.params = &e_def;
+    p.nparams = 1;
+    p.presets = nosuch;
+    p.npresets = 1;
+    ck_assert_int_eq(tl_problem_validate(&p, &err), TL_EINVAL);
+    ck_assert_msg(strstr(err.msg, "sets 'q', which is not a parameter"), "%s", err.msg);
+    p.presets = noname;
+    ck_assert_int_eq(tl_problem_validate(&p, &err), TL_EINVAL);
+    ck_assert_msg(strstr(err.msg, "not NAME=VALUE"), "%s", err.msg);
 }
 END_TEST
 

@@ -128,21 +128,13 @@ tl_status tl_app_preset_values(const tl_problem *p, const tl_preset *t, double *
 {
     tl_app_values(p, NULL, 0, shown, err);
     const char *s = t->values;
-    while (*s) {
-        while (*s == ' ')
-            s++;
-        size_t len = strcspn(s, " ");
-        if (len == 0)
-            break;
-        char one[256];
-        if (len >= sizeof one)
-            return tl_error_set(err, TL_EINVAL, "task %s: an assignment is too long", t->id);
-        memcpy(one, s, len);
-        one[len] = '\0';
+    char one[256];
+    int got;
+    while ((got = tl_preset_next(&s, one, sizeof one)) > 0)
         if (tl_app_set(p, shown, one, err) != TL_OK)
             return TL_EINVAL;
-        s += len;
-    }
+    if (got < 0)
+        return tl_error_set(err, TL_EINVAL, "task %s: an assignment is too long", t->id);
     return TL_OK;
 }
 

@@ -39,6 +39,20 @@ const tl_preset *tl_problem_preset(const tl_problem *p, const char *id)
     return NULL;
 }
 
+int tl_preset_next(const char **s, char *one, size_t len)
+{
+    const char *at = *s + strspn(*s, " ");
+    size_t n = strcspn(at, " ");
+    if (n == 0)
+        return 0;
+    if (n >= len)
+        return -1;
+    memcpy(one, at, n);
+    one[n] = '\0';
+    *s = at + n;
+    return 1;
+}
+
 tl_series *tl_result_new_series(tl_result *res, const tl_series_def *def)
 {
     tl_series *s = tl_series_new(def->name, def->cols, def->ncols);
@@ -249,22 +263,17 @@ static tl_status validate_preset(const tl_problem *p, const tl_preset *t, tl_err
         return tl_error_set(err, TL_EINVAL, "%s: task %s names the method '%s', which the "
                             "problem does not have", p->id, t->id, t->method);
     const char *s = t->values;
-    while (*s) {
-        while (*s == ' ')
-            s++;
-        size_t len = strcspn(s, "=");
-        if (!*s)
-            break;
-        char name[64];
-        if (s[len] != '=' || len == 0 || len >= sizeof name)
-            return tl_error_set(err, TL_EINVAL, "%s: task %s: '%s' is not NAME=VALUE", p->id,
-                                t->id, s);
-        memcpy(name, s, len);
-        name[len] = '\0';
-        if (tl_param_find(p->params, p->nparams, name) < 0)
+    char one[256];
+    int got;
+    while ((got = tl_preset_next(&s, one, sizeof one)) != 0) {
+        char *eq = strchr(one, '=');
+        if (got < 0 || !eq || eq == one)
+            return tl_error_set(err, TL_EINVAL, "%s: task %s: an assignment is not NAME=VALUE "
+                                "(or is too long)", p->id, t->id);
+        *eq = '\0';
+        if (tl_param_find(p->params, p->nparams, one) < 0)
             return tl_error_set(err, TL_EINVAL, "%s: task %s sets '%s', which is not a "
-                                "parameter", p->id, t->id, name);
-        s += len + strcspn(s + len, " ");
+                                "parameter", p->id, t->id, one);
     }
     return TL_OK;
 }

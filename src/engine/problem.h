@@ -130,6 +130,11 @@ tl_status tl_problem_validate(const tl_problem *p, tl_error *err);
 const tl_method_def *tl_problem_methods(const tl_problem *p, size_t *count);
 /* Index of the method called id, or -1. */
 int tl_problem_method_find(const tl_problem *p, const char *id);
+/* Steps through a preset's values: copies the next space-separated
+ * assignment after *s into one (NUL-terminated) and moves *s past it.
+ * Returns 1 for an assignment, 0 at the end, -1 when one does not fit. */
+int tl_preset_next(const char **s, char *one, size_t len);
+
 /* The preset of task id ("1.2"), or NULL. */
 const tl_preset *tl_problem_preset(const tl_problem *p, const char *id);
 
