@@ -118,6 +118,13 @@ tl_status tl_params_to_si(const tl_param_def *defs, size_t n,
     return TL_OK;
 }
 
+double tl_interval_point(double lo, double hi, long j, long n)
+{
+    if (n < 2)
+        return lo;
+    return j == n - 1 ? hi : lo + (hi - lo) * (double)j / (double)(n - 1);
+}
+
 int tl_param_find(const tl_param_def *defs, size_t n, const char *name)
 {
     for (size_t i = 0; i < n; i++)

@@ -98,6 +98,10 @@ void tl_param_range_text_in(const tl_param_def *def, const char *unit, char *buf
 tl_status tl_params_to_si(const tl_param_def *defs, size_t n,
                           const double *shown, double *si, tl_error *err);
 
+/* Point j (0..n-1) of n evenly spaced over a swept interval [lo, hi],
+ * the ends exact (n = 11 gives the ends and the tenths); lo when n < 2. */
+double tl_interval_point(double lo, double hi, long j, long n);
+
 /* Index of the parameter called name, or -1. */
 int tl_param_find(const tl_param_def *defs, size_t n, const char *name);
 

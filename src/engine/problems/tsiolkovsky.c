@@ -141,14 +141,6 @@ static void estimate_of(const double *si, double muk, estimate *e)
     e->d_n0 = e->ideal * f_aero / n0 + gs * I * (1.0 - muk) / n0;
 }
 
-/* Point j of n over the swept span [lo, hi]: the ends exactly. */
-static double span_point(double lo, double hi, long j, long n)
-{
-    if (n < 2)
-        return lo;
-    return j == n - 1 ? hi : lo + (hi - lo) * (double)j / (double)(n - 1);
-}
-
 /* The series ΔV(μ_k) of (1.75) over the span the user sweeps. */
 static tl_status sweep(const double *si, tl_result *res)
 {
@@ -158,7 +150,7 @@ static tl_status sweep(const double *si, tl_result *res)
     long n = (long)si[P_NPTS];
     for (long j = 0; j < n; j++) {
         estimate c;
-        double mu = span_point(si[P_SPAN], si[P_SPAN_END], j, n);
+        double mu = tl_interval_point(si[P_SPAN], si[P_SPAN_END], j, n);
         estimate_of(si, mu, &c);
         double row[KNC] = {mu, c.dv, c.ideal, c.grav, c.t_burn};
         if (tl_series_append(s, row) != TL_OK)
