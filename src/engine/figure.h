@@ -100,6 +100,13 @@ typedef struct tl_figure_def {
      * number 1, 2, ...), its y column the value; categories[k] names
      * category k + 1 under its group of bars (NULL: the number). */
     const char *categories[TL_FIG_MAX_CATEGORIES];
+    /* Appended (optional): the name of a TL_VAL_TEXT summary output whose
+     * text is the x axis label, used instead of xlabel when the run set
+     * it: a figure whose x column stands for what the run chose (the
+     * swept parameter of a study). The text is a TL_N_() literal,
+     * translated like the other figure words; the x column's unit is
+     * still appended (keep it "" when the text carries the unit). */
+    const char *xlabel_output;
 } tl_figure_def;
 
 #endif

@@ -228,6 +228,13 @@ static tl_status validate_figure(const tl_problem *p, const tl_figure_def *f, tl
     }
     if (f->threshold) TRY(need_output(p, f->id, "the threshold", f->threshold, err));
     if (f->body_radius) TRY(need_output(p, f->id, "the body radius", f->body_radius, err));
+    if (f->xlabel_output) {
+        int k = output_index(p, f->xlabel_output);
+        if (k < 0 || p->outputs[k].kind != TL_VAL_TEXT)
+            return tl_error_set(err, TL_EINVAL, "%s: figure %s: the x label names the output "
+                                "'%s', which is %s", p->id, f->id, f->xlabel_output,
+                                k < 0 ? "not declared" : "not a text");
+    }
     return TL_OK;
 }
 

@@ -634,10 +634,19 @@ static tl_status resolve_extras(rd_fig *f, const tl_result *res,
     return TL_OK;
 }
 
-static void axis_labels(rd_fig *f, const rd_units *un)
+/* The x label a run chose (xlabel_output), or NULL when it set none. */
+static const char *run_xlabel(const tl_figure_def *d, const tl_result *res)
+{
+    const tl_summary_item *it = d->xlabel_output ? tl_result_find(res, d->xlabel_output) : NULL;
+    return it && it->set && it->kind == TL_VAL_TEXT && it->text && it->text[0] ? it->text
+                                                                                : NULL;
+}
+
+static void axis_labels(rd_fig *f, const rd_units *un, const tl_result *res)
 {
     const tl_figure_def *d = f->def;
-    with_unit(f->xlabel, tr(f, d->xlabel ? d->xlabel : un->xlab),
+    const char *xl = run_xlabel(d, res);
+    with_unit(f->xlabel, tr(f, xl ? xl : d->xlabel ? d->xlabel : un->xlab),
               tr(f, un->xunit));
     with_unit(f->ylabel, tr(f, d->ylabel ? d->ylabel : un->ylab),
               tr(f, un->yunit));
@@ -807,7 +816,7 @@ tl_status rd_resolve(const tl_figure_def *def, const tl_result *res,
         if (!labelled)
             f->nleg = 0;
     }
-    axis_labels(f, &un);
+    axis_labels(f, &un, res);
     data_ranges(f);
     if (!isfinite(f->xmin) || !isfinite(f->ymin)) {
         rd_fig_free(f);
