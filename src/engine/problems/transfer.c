@@ -496,7 +496,7 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
 
 static const tl_figure_def figures[] = {
     {.id = "dv",
-     .title = "Impulses ΔV_Σ, ΔV1, ΔV2 and the transfer time t_m against the swept parameter",
+     .title = "Impulses ΔV and the transfer time t_m",
      .kind = TL_FIG_LINE,
      .xlabel = "swept parameter",
      .ylabel = "impulse",
@@ -511,7 +511,7 @@ static const tl_figure_def figures[] = {
                 {"sweep", "swept", "t_m", "t_m (right axis)", 1, TL_CURVE_DASHED, NULL, NULL,
                  NULL, NULL, NULL, NULL}},
      .nmarks = 1,
-     .marks = {{"sketch_x", "sketch", NULL, NULL, NULL, 0}},
+     .marks = {{"sketch_x", "sketch point", NULL, NULL, NULL, 0}},
      .xlabel_output = "swept_label"},
     {.id = "orbits",
      .title = "The manoeuvre: initial, transfer and final orbits",
