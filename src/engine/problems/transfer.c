@@ -80,13 +80,13 @@ static const tl_param_def params[NP] = {
     [P_CHI1_HI] = {"chi1_hi", "direction of the first impulse: upper end of the swept "
                    "interval", "χ1", "rad", 1.0, 1.047197551, -ANGLE_MAX, ANGLE_MAX, 0, NULL,
                    ANGLE_WHY, TL_PK_INTERVAL_END, NULL, 0},
-    [P_POINTS] = {"points", "number of points of the swept interval (11: ends and tenths)", "",
+    [P_POINTS] = {"points", "number of points of the swept interval (11: ends and tenths)", "n",
                   "", 1.0, 11, 2, MAX_POINTS, TL_P_INTEGER, NULL,
                   "the lab takes 10-15 values of the interval", TL_PK_WHOLE, NULL, 0},
-    [P_SKETCH] = {"sketch", "the sweep point the orbit sketch shows", "", "", 1.0, 1, 1,
+    [P_SKETCH] = {"sketch", "the sweep point the orbit sketch shows", "№", "", 1.0, 1, 1,
                   MAX_POINTS, TL_P_INTEGER, NULL, "one of the points, 1 <= sketch <= points",
                   TL_PK_WHOLE, NULL, 0},
-    [P_SIDE] = {"omega_side", "side on which ω is counted", "", "", 1.0, TL_TRANSFER_OMEGA_BOOK,
+    [P_SIDE] = {"omega_side", "side on which ω is counted", "±ω", "", 1.0, TL_TRANSFER_OMEGA_BOOK,
                 0, 1, 0, NULL, NULL, TL_PK_CHOICE, sides, 2},
 };
 
