@@ -408,6 +408,7 @@ START_TEST(readings_mirror_the_final_orbit)
     double v[TL_MAX_PARAMS];
     plain(v, 7500, 0.1, 12500, 0.3);
     single(v, "omega", 0.6);
+    single(v, "dv1", 0.2);
     tl_result r0, r1;
     pt_run_ok(tr(), v, NULL, &r0);
     pt_set(tr(), v, "omega_side", 1);
@@ -449,6 +450,22 @@ START_TEST(no_intersection_is_a_flagged_row)
                       "row %zu: Δv̄1 = %g", i + 1, dv);
     }
     ck_assert_uint_eq(s->nrows, 11);
+    tl_result_free(&r);
+}
+END_TEST
+
+/* No point of the sweep meets the final orbit: the run says so. */
+START_TEST(no_point_meets_the_final_orbit)
+{
+    double v[TL_MAX_PARAMS];
+    plain(v, 7000, 0, 50000, 0);
+    pt_set(tr(), v, "dv1_hi", 0.2);
+    tl_result r;
+    tl_result_init(&r);
+    tl_run_opts o = {0};
+    ck_assert_int_eq(tl_problem_run(tr(), v, &o, &r), TL_EINFEASIBLE);
+    ck_assert_msg(strstr(r.message, "none of the 11 points meets the final orbit") != NULL, "%s",
+                  r.message);
     tl_result_free(&r);
 }
 END_TEST
@@ -540,13 +557,15 @@ START_TEST(figure_x_label_names_the_swept_parameter)
             ck_assert(rd_resolve(fig, &r, &o, &f, &err) == TL_OK);
             ck_assert_str_eq(f.xlabel, "направление χ1, град");
             rd_fig_free(&f);
-            /* a run that did not set the text: the static xlabel */
+            /* a run that did not set the text: the static xlabel, here
+             * none, so the x column's label */
             for (size_t k = 0; k < r.nsummary; k++)
                 if (strcmp(r.summary[k].name, "swept_label") == 0)
                     r.summary[k].set = 0;
             o.translate = NULL;
             ck_assert(rd_resolve(fig, &r, &o, &f, &err) == TL_OK);
-            ck_assert_str_eq(f.xlabel, fig->xlabel);
+            ck_assert_ptr_null(fig->xlabel);
+            ck_assert_str_eq(f.xlabel, "swept parameter (angles in deg)");
             rd_fig_free(&f);
         }
         tl_result_free(&r);
@@ -581,6 +600,7 @@ static Suite *suite(void)
     tcase_add_test(tc, a2_on_the_final_orbit_of_its_reading);
     tcase_add_test(tc, readings_mirror_the_final_orbit);
     tcase_add_test(tc, no_intersection_is_a_flagged_row);
+    tcase_add_test(tc, no_point_meets_the_final_orbit);
     tcase_add_test(tc, bad_inputs_are_refused);
     tcase_add_test(tc, figure_x_label_names_the_swept_parameter);
     suite_add_tcase(s, tc);

@@ -18,7 +18,8 @@
  *   - The study: the one interval of the variant is swept over `points`
  *     values (11: the ends and tenths); a point whose orbits do not meet
  *     (|F| > 1) is a row flagged 0 with NaN from step 4 on, and the sweep
- *     goes on. The run fails only on bad input.
+ *     goes on. The run fails on bad input, and when no point of the sweep
+ *     meets the final orbit (nothing to study, no curve to draw).
  */
 #include <math.h>
 #include <stddef.h>
@@ -478,6 +479,8 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     long n = point_count(si), js = (long)si[P_SKETCH] - 1;
     if (js >= n)
         js = n - 1; /* without a sweep there is one point */
+    long found = 0;
+    double F_sketch = NAN;
     for (long j = 0; j < n; j++) {
         tl_transfer_in in = point_input(si, j, n);
         tl_transfer t;
@@ -486,9 +489,19 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
         row_of(&in, &t, j, k, row);
         if (tl_series_append(s, row) != TL_OK)
             return tl_result_fail(res, TL_ENOMEM, "out of memory");
-        if (j == js)
+        found += t.status == TL_TRANSFER_FOUND;
+        if (j == js) {
             report(&in, &t, j, k, res);
+            F_sketch = t.F;
+        }
     }
+    /* nothing to study (and no curve to draw): say why */
+    if (found == 0)
+        return tl_result_fail(res, TL_EINFEASIBLE,
+                              "none of the %ld points meets the final orbit: at the sketch "
+                              "point F = %.6g (|F| > 1: no intersection (2.63)); change the "
+                              "first impulse or the orbits",
+                              n, F_sketch);
     return TL_OK;
 }
 
@@ -498,7 +511,8 @@ static const tl_figure_def figures[] = {
     {.id = "dv",
      .title = "Impulses ΔV and the transfer time t_m",
      .kind = TL_FIG_LINE,
-     .xlabel = "swept parameter",
+     /* the run names the axis (swept_label); else the column's label */
+     .xlabel = NULL,
      .ylabel = "impulse",
      .y2label = "transfer time t_m",
      .ncurves = 4,
