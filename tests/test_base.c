@@ -697,8 +697,9 @@ START_TEST(every_task_preset_loads_and_runs)
                           t->id, r.message);
             tl_result_free(&r);
         }
-    /* the computer tasks of chapters 1 and 4: 1.1-1.6, 4.1-4.4 */
-    ck_assert_uint_eq(ntasks, 10);
+    /* the computer tasks of chapters 1 and 4: 1.1-1.6, 4.1-4.4; of chapter 2:
+     * 2.19, 2.21-2.25 */
+    ck_assert_uint_eq(ntasks, 16);
 }
 END_TEST
 
