@@ -35,13 +35,13 @@ static const tl_param_def params[NP] = {
                 "r̄", "", 1.0, 20, 1, 1e4, TL_P_KEY, NULL,
                 "(2.59) is written for raising the orbit, r_к >= r_н"},
     [P_RBAR_A] = {"rbar_a", "bi-elliptic apocentre r̄_a = r_a/r_н (the curve against r̄)",
-                  "r̄_a", "", 1.0, 100, 1, 1e6, TL_P_KEY, NULL,
+                  "r̄_a", "", 1.0, 40, 1, 1e6, TL_P_KEY, NULL,
                   "the apocentre of the transfer is beyond the initial orbit"},
     [P_SPAN] = {"rbar_span", "the curves against r̄: swept r̄ from..to", "r̄", "", 1.0, 1,
                 1, 1e4, 0, NULL, NULL, TL_PK_INTERVAL, NULL, 0},
     [P_SPAN_END] = {"rbar_span_end", "the curves against r̄: last swept r̄", "r̄", "", 1.0,
-                    100, 1, 1e4, 0, NULL, NULL, TL_PK_INTERVAL_END, NULL, 0},
-    [P_NPTS] = {"rbar_points", "the curves against r̄: number of points", "", "", 1.0, 397, 1,
+                    40, 1, 1e4, 0, NULL, NULL, TL_PK_INTERVAL_END, NULL, 0},
+    [P_NPTS] = {"rbar_points", "the curves against r̄: number of points", "", "", 1.0, 157, 1,
                 MAX_POINTS, TL_P_INTEGER, NULL, NULL, TL_PK_WHOLE, NULL, 0},
     [P_ASPAN] = {"rbar_a_span", "the curve against r̄_a: swept r̄_a from..to", "r̄_a", "",
                  1.0, 20, 1, 1e6, 0, NULL, NULL, TL_PK_INTERVAL, NULL, 0},
@@ -76,10 +76,11 @@ enum { K_RBAR, K_DU_H, K_DU_BE, K_DU_INF, K_T_H, K_T_BE, KNC };
 static const tl_column rbar_a_cols[] = {
     {"rbar_a", "relative apocentre r̄_a = r_a/r_н", "", 1.0},
     {"du_be", "bi-elliptic Δu_Σ (2.60)", "", 1.0},
+    {"du_h", "Hohmann Δu_Σ (2.59) at the given r̄", "", 1.0},
     {"du_inf", "bi-elliptic, r̄_a → ∞", "", 1.0},
     {"t_be", "bi-elliptic transfer time", "h", TL_HOUR_S},
 };
-enum { A_RBAR_A, A_DU_BE, A_DU_INF, A_T_BE, ANC };
+enum { A_RBAR_A, A_DU_BE, A_DU_H, A_DU_INF, A_T_BE, ANC };
 
 static const tl_column capture_cols[] = {
     {"r", "orbit radius r", "km", 1e3},
@@ -241,7 +242,8 @@ static tl_status sweep_rbar_a(const double *si, tl_result *res)
     for (long j = 0; j < n; j++) {
         double a = tl_interval_point(si[P_ASPAN], si[P_ASPAN_END], j, n);
         double t = a >= rbar ? tl_bielliptic_time(rn, rbar * rn, a * rn, TL_MU_EARTH) : NAN;
-        double row[ANC] = {a, tl_bielliptic_du(rbar, a), tl_bielliptic_du_inf(rbar), t};
+        double row[ANC] = {a, tl_bielliptic_du(rbar, a), tl_hohmann_du(rbar),
+                           tl_bielliptic_du_inf(rbar), t};
         if (append(s, row, res) != TL_OK)
             return res->status;
     }
@@ -301,19 +303,21 @@ static const tl_figure_def figures[] = {
                 {"costs", "rbar", "du_inf", "bi-elliptic, r̄_a → ∞", 0, TL_CURVE_DASHED, NOX}},
      .nmarks = 3,
      .marks = {{"rbar_max", "maximum of (2.59)", "du_max", NULL, NULL, 0},
-               {"rbar_cross", "crossing, given r̄_a", "du_cross", NULL, NULL, 0},
-               {"rbar_biparabolic", "crossing, r̄_a → ∞", "du_at_biparabolic", NULL, NULL, 0}},
+               {"rbar_cross", "bi-elliptic, given r̄_a: cheaper to the right", NULL, NULL, NULL,
+                0},
+               {"rbar_biparabolic", "bi-elliptic, r̄_a → ∞: cheaper to the right", NULL, NULL,
+                NULL, 0}},
      .threshold = "du_limit"},
     {.id = "bielliptic",
      .title = "Bi-elliptic cost Δu_Σ (2.60) against r̄_a at the given r̄",
      .kind = TL_FIG_LINE,
      .xlabel = "relative apocentre of the transfer r̄_a = r_a/r_н",
      .ylabel = "normalised cost Δu_Σ = ΔV_Σ/V_кр(r_н)",
-     .ncurves = 2,
+     .ncurves = 3,
      .curves = {{"bielliptic", "rbar_a", "du_be", "bi-elliptic (2.60)", 0, TL_CURVE_AUTO, NOX},
+                {"bielliptic", "rbar_a", "du_h", "Hohmann (2.59)", 0, TL_CURVE_AUTO, NOX},
                 {"bielliptic", "rbar_a", "du_inf", "bi-elliptic, r̄_a → ∞", 0,
-                 TL_CURVE_DASHED, NOX}},
-     .threshold = "du_hohmann"},
+                 TL_CURVE_DASHED, NOX}}},
     {.id = "capture",
      .title = "Single-impulse capture from a hyperbola onto a circular orbit (task 2.19)",
      .kind = TL_FIG_LINE,

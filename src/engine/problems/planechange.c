@@ -117,7 +117,7 @@ static const tl_output_def outputs[NO] = {
     [O_DV3_2] = OUT("dv3_2", "three impulses: ΔV2 at r_a with the plane change", "m/s", 1.0),
     [O_DV3_3] = OUT("dv3_3", "three impulses: ΔV3 at r_к", "m/s", 1.0),
     [O_DV3] = OUT("dv3", "three impulses: ΔV_Σ", "m/s", 1.0),
-    [O_DU3] = OUT("du3", "three impulses, Δu_Σ", "", 1.0),
+    [O_DU3] = OUT("du3", "three impulses via r_a, Δu_Σ", "", 1.0),
     [O_T3] = OUT("t3", "three impulses: transfer time, two half-periods (2.47)", "h",
                  TL_HOUR_S),
     [O_DV3_SAVING] = OUT("dv3_saving", "three impulses save against the best split", "m/s",
@@ -252,11 +252,10 @@ static const tl_figure_def figures[] = {
      .curves = {{"split", "di1", "du", "Δu_Σ (2.64)", 0, TL_CURVE_AUTO, NOX},
                 {"split", "di1", "du1", "first impulse", 0, TL_CURVE_AUTO, NOX},
                 {"split", "di1", "du2", "second impulse", 0, TL_CURVE_AUTO, NOX}},
-     .nmarks = 4,
-     .marks = {{"di1_opt", "best split (2.65)", "du_opt", NULL, NULL, 0},
+     .nmarks = 3,
+     .marks = {{"di1_opt", "best split (2.65)", NULL, NULL, NULL, 0},
                {"di1_all_second", "all at the 2nd impulse", "du_all_second", NULL, NULL, 0},
-               {"di", "all at the 1st impulse", "du_all_first", NULL, NULL, 0},
-               {"di1", "given Δi1", "du", NULL, NULL, 0}},
+               {"di", "all at the 1st impulse", "du_all_first", NULL, NULL, 0}},
      .threshold = "du3"},
 };
 
