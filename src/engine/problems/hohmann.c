@@ -324,7 +324,7 @@ static const tl_figure_def figures[] = {
      .xlabel = "radius of the circular orbit r",
      .ylabel = "capture impulse ΔV",
      .ncurves = 1,
-     .curves = {{"capture", "r", "dv", "ΔV = sqrt(V∞² + 2μ/r) - sqrt(μ/r)", 0, TL_CURVE_AUTO,
+     .curves = {{"capture", "r", "dv", "ΔV = √(V∞² + 2μ/r) - √(μ/r)", 0, TL_CURVE_AUTO,
                  NOX}},
      .nmarks = 1,
      .marks = {{"r_capture", "best radius r = 2μ/V∞²", "dv_capture", NULL, NULL, 0}}},
