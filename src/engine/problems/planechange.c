@@ -244,7 +244,7 @@ static tl_status check(const double *si, tl_error *err)
 #define NOX NULL, NULL, NULL, NULL, NULL, NULL
 static const tl_figure_def figures[] = {
     {.id = "split",
-     .title = "Cost of the two-impulse spatial transfer against the split Δi1 (2.64)",
+     .title = "Two-impulse spatial transfer: the cost Δu_Σ (2.64) against Δi1",
      .kind = TL_FIG_LINE,
      .xlabel = "plane change at the first impulse Δi1",
      .ylabel = "normalised impulse ΔV/V_кр(r_н)",
