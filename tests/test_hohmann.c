@@ -147,6 +147,12 @@ START_TEST(series_against_visviva)
     tl_result r;
     pt_defaults(hoh(), v);
     pt_set(hoh(), v, "rbar_a", 50); /* the bi-elliptic stops at r̄ = 50 */
+    pt_set(hoh(), v, "rbar_span", 1);
+    pt_set(hoh(), v, "rbar_span_end", 100);
+    pt_set(hoh(), v, "rbar_points", 397);
+    pt_set(hoh(), v, "rbar_a_span", 20);
+    pt_set(hoh(), v, "rbar_a_span_end", 400);
+    pt_set(hoh(), v, "rbar_a_points", 381);
     pt_run_ok(hoh(), v, NULL, &r);
     const tl_series *s = tl_result_series(&r, "costs");
     ck_assert(s && s->nrows == 397);

@@ -135,6 +135,7 @@ START_TEST(task_2_24_given_split)
     tl_result r;
     pt_task(pc(), "2.24", v);
     TL_ASSERT_NEAR(pt_get(pc(), v, "di1"), 5, 0);
+    pt_set(pc(), v, "di1_points", 181);
     pt_run_ok(pc(), v, NULL, &r);
     double d1, d2;
     double want = vector_cost(6971 * KM, 42164 * KM, 51.7 * DEG, 5 * DEG, &d1, &d2);
