@@ -40,6 +40,15 @@
 #define TL_MU_MOON 4902.65e9
 #define TL_R_MOON 1736.7e3
 
+/* Task 2.26 (L1972-L1974): the Earth-Moon system of the restricted
+ * circular three-body problem (section 2.7). gamma m_Moon as the task
+ * prints it (the lunar constants above are those of L4174); gamma m_Earth
+ * is TL_MU_EARTH; omega = 2 pi/(86400 * 27.3217) rad/s, the sidereal
+ * month; |m2 m3| = 384400 km. */
+#define TL_TASK226_MU_MOON 4.903e12
+#define TL_SIDEREAL_MONTH_DAYS 27.3217
+#define TL_EARTH_MOON_D 384400.0e3
+
 /* Julian date of J2000.0 and days per Julian century (1.14)-(1.15). */
 #define TL_JD_J2000 2451545.0
 #define TL_DAYS_PER_CENTURY 36525.0
