@@ -128,6 +128,32 @@ START_TEST(at_l4_it_stays)
 }
 END_TEST
 
+/* near-L4 (2000 km off, at rest) librates about L4 and stays within
+ * 50 000 km of it for a year (L4 stable: the mass ratio is below 0.0385),
+ * and the close-up marks L4 but not the Moon. */
+START_TEST(near_l4_librates)
+{
+    double rho = cbrt((MU_M + MU_E) / (OMEGA * OMEGA));
+    double l4[2] = {x_earth() + D / 2, sqrt(rho * rho - D * D / 4)};
+    double v[TL_MAX_PARAMS];
+    pt_defaults(tb(), v);
+    set_start(v, 0);
+    pt_set(tb(), v, "days", 365);
+    pt_set(tb(), v, "compare", 0);
+    tl_result r;
+    pt_run_ok(tb(), v, "accurate", &r);
+    pt_near(pt_out(&r, "x0"), l4[0] + 2e6, 1e-3, "the start");
+    const tl_series *s = tl_result_series(&r, "trajectory");
+    double far = 0;
+    for (size_t i = 0; i < s->nrows; i++)
+        far = fmax(far, hypot(tl_series_get(s, i, 1) - l4[0], tl_series_get(s, i, 2) - l4[1]));
+    ck_assert_msg(far < 5e7 && far > 5e6, "%g m from L4", far);
+    ck_assert(tl_result_find(&r, "near_l4_x")->set);
+    ck_assert(!tl_result_find(&r, "near_moon_x")->set);
+    tl_result_free(&r);
+}
+END_TEST
+
 /* ---- the inertial frame: the primaries on circles ---- */
 
 static int inertial_rhs(double t, const double *y, double *f, void *user)
@@ -351,6 +377,7 @@ static Suite *suite(void)
     tcase_add_loop_test(tc, cvode_keeps_the_jacobi_integral, 0, 3);
     tcase_add_test(tc, rk4_is_fourth_order);
     tcase_add_test(tc, at_l4_it_stays);
+    tcase_add_test(tc, near_l4_librates);
     tcase_add_test(tc, the_inertial_frame_agrees);
     tcase_add_test(tc, accelerations_are_minus_grad_u);
     tcase_add_test(tc, collisions_stop_the_flight);

@@ -519,11 +519,70 @@ static int label_fits(cairo_t *cr, const rd_layout *L, const char *s, double x, 
     return left >= p[0] && left + w <= p[0] + p[2] && top >= p[1] && top + h <= p[1] + p[3];
 }
 
+/* What the mark labels must not cover: the boxes of the labels placed so
+ * far and the dots of every point mark. A label goes to the first
+ * quadrant (in its usual order) that fits in the plot and is clear of
+ * them; when none is clear, where it went before (close marks, e.g. the
+ * libration points round the Moon, would overlap otherwise). */
+typedef struct label_room {
+    double box[RD_MAX_MARKS][4]; /* left, top, width, height */
+    size_t nbox;
+    double dot[RD_MAX_MARKS][2];
+    size_t ndot;
+} label_room;
+
+static void label_box(cairo_t *cr, const rd_layout *L, const char *s, double x, double y,
+                      int sx, int sy, double ox, double oy, double *b)
+{
+    cairo_save(cr);
+    rd_font(cr, L->fs_tick);
+    cairo_font_extents_t fe;
+    cairo_text_extents_t te;
+    cairo_font_extents(cr, &fe);
+    cairo_text_extents(cr, s, &te);
+    cairo_restore(cr);
+    double x0 = x + sx * ox * L->u, w = te.x_advance, h = fe.ascent + fe.descent;
+    double y0 = y + sy * oy * L->u;
+    b[0] = sx > 0 ? x0 : x0 - w;
+    b[1] = sy < 0 ? y0 - h : y0;
+    b[2] = w;
+    b[3] = h;
+}
+
+static int label_clear(cairo_t *cr, const rd_layout *L, const label_room *room, const char *s,
+                       double x, double y, int sx, int sy, double ox, double oy)
+{
+    double b[4], r = 3 * L->u;
+    if (!room)
+        return 1;
+    label_box(cr, L, s, x, y, sx, sy, ox, oy, b);
+    for (size_t i = 0; i < room->nbox; i++) {
+        const double *o = room->box[i];
+        if (b[0] < o[0] + o[2] && o[0] < b[0] + b[2] && b[1] < o[1] + o[3] && o[1] < b[1] + b[3])
+            return 0;
+    }
+    for (size_t i = 0; i < room->ndot; i++) {
+        double dx = room->dot[i][0], dy = room->dot[i][1];
+        if (fabs(dx - x) < 1e-9 && fabs(dy - y) < 1e-9)
+            continue; /* its own dot */
+        if (dx + r > b[0] && dx - r < b[0] + b[2] && dy + r > b[1] && dy - r < b[1] + b[3])
+            return 0;
+    }
+    return 1;
+}
+
+static void label_taken(cairo_t *cr, const rd_layout *L, label_room *room, const char *s,
+                        double x, double y, int sx, int sy, double ox, double oy)
+{
+    if (room && room->nbox < RD_MAX_MARKS)
+        label_box(cr, L, s, x, y, sx, sy, ox, oy, room->box[room->nbox++]);
+}
+
 /* The label of a start mark, in the quadrant most across the curve's way
  * among those where it fits inside the plot (ties: the first of up-right,
  * down-right, up-left, down-left). */
 static void start_label(cairo_t *cr, const rd_layout *L, const rd_mark *m,
-                        double x, double y)
+                        double x, double y, label_room *room)
 {
     static const int q[4][2] = {{1, -1}, {1, 1}, {-1, -1}, {-1, 1}};
     double x2, y2, u = L->u;
@@ -532,9 +591,11 @@ static void start_label(cairo_t *cr, const rd_layout *L, const rd_mark *m,
     int across = d > 0 && fabs(m->x2 - m->x) <= 180.0;
     int best = -1;
     double bc = INFINITY;
-    for (int pass = 0; pass < 2 && best < 0; pass++)
+    for (int pass = 0; pass < 3 && best < 0; pass++)
         for (int i = 0; i < 4; i++) {
-            if (pass == 0 && !label_fits(cr, L, m->label, x, y, q[i][0], q[i][1], 5, 3))
+            if (pass < 2 && !label_fits(cr, L, m->label, x, y, q[i][0], q[i][1], 5, 3))
+                continue;
+            if (pass == 0 && !label_clear(cr, L, room, m->label, x, y, q[i][0], q[i][1], 5, 3))
                 continue;
             double c = across ? fabs(q[i][0] * dx + q[i][1] * dy) / (d * sqrt(2.0)) : 0.0;
             if (c < bc - 1e-9) {
@@ -545,21 +606,29 @@ static void start_label(cairo_t *cr, const rd_layout *L, const rd_mark *m,
     int sx = q[best][0], sy = q[best][1];
     text_at(cr, L->fs_tick, x + sx * 5 * u, y + sy * 3 * u, sx > 0 ? 0 : 1,
             sy < 0 ? 1 : 0, m->label, 1);
+    label_taken(cr, L, room, m->label, x, y, sx, sy, 5, 3);
 }
 
 /* The label of a labelled point: up-right of it, or in the first other
  * quadrant (up-left, down-right, down-left) where it stays in the plot. */
 static void point_label(cairo_t *cr, const rd_layout *L, const char *label, double x,
-                        double y)
+                        double y, label_room *room)
 {
     static const int q[4][2] = {{1, -1}, {-1, -1}, {1, 1}, {-1, 1}};
     int k = 0;
-    while (k < 4 && !label_fits(cr, L, label, x, y, q[k][0], q[k][1], 4, 2))
+    while (k < 4 && !(label_fits(cr, L, label, x, y, q[k][0], q[k][1], 4, 2) &&
+                      label_clear(cr, L, room, label, x, y, q[k][0], q[k][1], 4, 2)))
         k++;
+    if (k == 4) {
+        k = 0;
+        while (k < 4 && !label_fits(cr, L, label, x, y, q[k][0], q[k][1], 4, 2))
+            k++;
+    }
     if (k == 4)
         k = 0;
     text_at(cr, L->fs_tick, x + q[k][0] * 4 * L->u, y + q[k][1] * 2 * L->u,
             q[k][0] > 0 ? 0 : 1, q[k][1] < 0 ? 1 : 0, label, 1);
+    label_taken(cr, L, room, label, x, y, q[k][0], q[k][1], 4, 2);
 }
 
 /* Under the curves: event lines and every mark label, so that no label
@@ -568,6 +637,13 @@ static void draw_marks_under(cairo_t *cr, const rd_fig *f, const rd_layout *L)
 {
     const double *p = L->pub.plot;
     double u = L->u;
+    label_room room = {.nbox = 0, .ndot = 0};
+    for (size_t i = 0; i < f->nmarks && room.ndot < RD_MAX_MARKS; i++)
+        if (f->m[i].kind != RD_MARK_VLINE) {
+            rd_project(L, f->m[i].x, f->m[i].y, f->m[i].right, &room.dot[room.ndot][0],
+                       &room.dot[room.ndot][1]);
+            room.ndot++;
+        }
     cairo_save(cr);
     clip_plot(cr, L);
     for (size_t i = 0; i < f->nmarks; i++) {
@@ -593,10 +669,10 @@ static void draw_marks_under(cairo_t *cr, const rd_fig *f, const rd_layout *L)
             break;
         }
         case RD_MARK_START:
-            start_label(cr, L, m, x, y);
+            start_label(cr, L, m, x, y, &room);
             break;
         case RD_MARK_POINT:
-            point_label(cr, L, m->label, x, y);
+            point_label(cr, L, m->label, x, y, &room);
             break;
         case RD_MARK_ARROW:
             rd_project(L, m->x2, m->y2, 0, &x2, &y2);

@@ -422,7 +422,7 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
 #define MARK(n) {"l" #n "_x", "L" #n, "l" #n "_y", NULL, NULL, 0}
 static const tl_figure_def figures[] = {
     {.id = "points",
-     .title = "Earth-Moon libration points and zero-velocity curves 2U = C",
+     .title = "Libration points and zero-velocity curves 2U = C",
      .kind = TL_FIG_ORBIT,
      .xlabel = "X",
      .ylabel = "Y",

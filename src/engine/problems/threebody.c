@@ -8,7 +8,7 @@
  * X, Y, Z in km and X', Y', Z' in m/s in the rotating frame) or one of
  * three examples that fill the whole state (the typed values are then
  * not used):
- *   - near-L4: at rest 20 000 km from L4 along +X; L4 is stable for the
+ *   - near-L4: at rest 2000 km from L4 along +X; L4 is stable for the
  *     Earth-Moon mass ratio, so the craft librates about it;
  *   - lunar-flyby: a prograde 200 km circular-speed perigee raised to
  *     a translunar ellipse (the speed FLYBY_V inertial, perpendicular to
@@ -44,7 +44,7 @@ enum {
 
 #define MAX_DAYS 365.0
 #define MAX_RK4_STEPS 2e6   /* the RK4 step is at least span/MAX_RK4_STEPS */
-#define L4_OFFSET 20000e3   /* near-L4: m along +X */
+#define L4_OFFSET 2000e3    /* near-L4: m along +X */
 #define FLYBY_R (TL_R_EARTH + 200e3)
 #define FLYBY_ANGLE (-126.0 * TL_DEG2RAD) /* position angle about the Earth */
 #define FLYBY_V 10914.0     /* inertial perigee speed, m/s */
@@ -53,7 +53,7 @@ enum {
 enum { START_CUSTOM, START_L4, START_FLYBY, START_HILL };
 static const tl_choice start_options[] = {
     {"custom", "the state typed in below", START_CUSTOM},
-    {"near-L4", "at rest 20 000 km from L4", START_L4},
+    {"near-L4", "at rest 2000 km from L4", START_L4},
     {"lunar-flyby", "from a 200 km perigee past the Moon", START_FLYBY},
     {"hill-bound", "a 20 000 km orbit round the Moon, C below C(L1)", START_HILL},
 };
@@ -101,6 +101,7 @@ enum {
     O_DRIFT_OTHER, O_DIFF_OTHER, O_STEPS,
     O_EARTH_X, O_MOON_X, O_ZERO,
     O_L1X, O_L1Y, O_L2X, O_L2Y, O_L3X, O_L3Y, O_L4X, O_L4Y, O_L5X, O_L5Y,
+    O_NEAR_EARTH, O_NEAR_MOON, O_NEAR_L1, O_NEAR_L2, O_NEAR_L3, O_NEAR_L4, O_NEAR_L5,
     NO
 };
 static const tl_output_def outputs[NO] = {
@@ -139,6 +140,13 @@ static const tl_output_def outputs[NO] = {
     [O_L3X] = KM("l3_x", "L3: X"), [O_L3Y] = KM("l3_y", "L3: Y"),
     [O_L4X] = KM("l4_x", "L4: X"), [O_L4Y] = KM("l4_y", "L4: Y"),
     [O_L5X] = KM("l5_x", "L5: X"), [O_L5Y] = KM("l5_y", "L5: Y"),
+    [O_NEAR_EARTH] = KM("near_earth_x", "close-up: the Earth's X (in view only)"),
+    [O_NEAR_MOON] = KM("near_moon_x", "close-up: the Moon's X (in view only)"),
+    [O_NEAR_L1] = KM("near_l1_x", "close-up: L1's X (in view only)"),
+    [O_NEAR_L2] = KM("near_l2_x", "close-up: L2's X (in view only)"),
+    [O_NEAR_L3] = KM("near_l3_x", "close-up: L3's X (in view only)"),
+    [O_NEAR_L4] = KM("near_l4_x", "close-up: L4's X (in view only)"),
+    [O_NEAR_L5] = KM("near_l5_x", "close-up: L5's X (in view only)"),
 };
 
 static const tl_column traj_cols[] = {
@@ -380,6 +388,30 @@ static tl_status compare(const tl_cr3bp *m, const double *si, const double *y0, 
     return TL_OK;
 }
 
+/* The close-up shows the trajectory alone: a body or a libration point
+ * gets its mark there (its near_* X set) only when it lies within the
+ * trajectory's extent, widened by a tenth of it on each side. */
+static void view_marks(const tl_series *s, tl_result *res)
+{
+    double lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL};
+    for (size_t i = 0; i < s->nrows; i++)
+        for (int k = 0; k < 2; k++) {
+            double v = tl_series_get(s, i, (size_t)(K_X + k));
+            lo[k] = fmin(lo[k], v);
+            hi[k] = fmax(hi[k], v);
+        }
+    double pad = 0.1 * fmax(hi[0] - lo[0], hi[1] - lo[1]);
+    static const size_t xs[7] = {O_EARTH_X, O_MOON_X, O_L1X, O_L2X, O_L3X, O_L4X, O_L5X};
+    static const size_t ys[7] = {O_ZERO, O_ZERO, O_L1Y, O_L2Y, O_L3Y, O_L4Y, O_L5Y};
+    for (int k = 0; k < 7; k++) {
+        if (!tl_result_is_set(res, xs[k]))
+            continue;
+        double x = tl_result_get(res, xs[k]), y = tl_result_get(res, ys[k]);
+        if (x >= lo[0] - pad && x <= hi[0] + pad && y >= lo[1] - pad && y <= hi[1] + pad)
+            tl_result_set(res, (size_t)(O_NEAR_EARTH + k), x);
+    }
+}
+
 static void model_of(const double *si, tl_cr3bp *m)
 {
     tl_cr3bp_init(m, si[P_MU_MOON], si[P_MU_EARTH], TL_TWO_PI / si[P_PERIOD], si[P_D]);
@@ -419,6 +451,7 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     if (st != TL_OK)
         return tl_result_fail_error(res, &err);
     report_flight(&m, &f, &rep, res);
+    view_marks(f.s, res);
     return si[P_COMPARE] > 0.5 ? compare(&m, si, y0, me, &rep, res) : TL_OK;
 }
 
@@ -463,6 +496,20 @@ static const tl_figure_def figures[] = {
      .marks = {{"earth_x", "Earth", "bodies_y", NULL, NULL, 0},
                {"moon_x", "Moon", "bodies_y", NULL, NULL, 0},
                MARK(1), MARK(2), MARK(3), MARK(4), MARK(5),
+               {NULL, "start", NULL, NULL, NULL, 0}}},
+#define NEAR(n) {"near_l" #n "_x", "L" #n, "l" #n "_y", NULL, NULL, 0}
+    {.id = "closeup",
+     .title = "Trajectory close up, with the bodies and points in view",
+     .kind = TL_FIG_ORBIT,
+     .xlabel = "X",
+     .ylabel = "Y",
+     .ncurves = 1,
+     .curves = {{"trajectory", "x", "y", "trajectory", 0, TL_CURVE_LINE, NULL, NULL, NULL,
+                 NULL, NULL, NULL}},
+     .nmarks = 8,
+     .marks = {{"near_earth_x", "Earth", "bodies_y", NULL, NULL, 0},
+               {"near_moon_x", "Moon", "bodies_y", NULL, NULL, 0},
+               NEAR(1), NEAR(2), NEAR(3), NEAR(4), NEAR(5),
                {NULL, "start", NULL, NULL, NULL, 0}}},
     {.id = "jacobi",
      .title = "Drift of the Jacobi integral (2.84)",
