@@ -22,7 +22,7 @@
  * sidereal month), not from Kepler's third law: with the task's data
  * omega^2 d^3 = 4.024e14 differs from mu2 + mu3 = 4.035e14 by 0.3 %
  * (inventory PART 3 row 19), so the triangular points lie at
- * (mu2 + mu3)^(1/3)/omega^(2/3) = 384 750 km from both bodies, not at d.
+ * (mu2 + mu3)^(1/3)/omega^(2/3) = 384 748 km from both bodies, not at d.
  *
  * All values SI: m, s, rad/s, m^3/s^2.
  */

@@ -59,8 +59,8 @@ static const tl_param_def params[NP] = {
                  0, 2, TL_P_MIN_OPEN | TL_P_MAX_OPEN, NULL,
                  "the book takes α in (0, 1); up to 2 is allowed to see the iteration "
                  "diverge"},
-    [P_TOL] = {"tol", "tolerance on X of the iterations", "ε", "m", 1.0, 1e-6, 1e-9, 1e6,
-               0, NULL},
+    [P_TOL] = {"tol", "tolerance on X of the iterations", "ε", "m", 1.0, 1e-6, 1e-6, 1e6,
+               0, NULL, "below a micrometre the iterations meet the rounding of X (6e-8 m)"},
     [P_MAXIT] = {"max_iter", "iteration limit of each point", "k_max", "", 1.0, 1000, 1,
                  MAX_ITER, TL_P_INTEGER, NULL, NULL, TL_PK_WHOLE, NULL, 0},
 };
@@ -467,7 +467,7 @@ const tl_problem tl_problem_libration = {
              "constant C = 2U (2.84) of each point, the iteration counts of both methods, and "
              "the zero-velocity curves 2U = C of L1-L3. ω is the task's (2π over the sidereal "
              "month), not Kepler's: ω² d³ is 0.3 % less than γm2 + γm3, so L4 and L5 are "
-             "384 750 km from both bodies, not d.",
+             "384 748 km from both bodies, not d.",
     .params = params,
     .nparams = NP,
     .variant_file = NULL,
