@@ -347,7 +347,7 @@ START_TEST(bad_inputs_are_refused)
     refused("days", 400, "days = 400");
     refused("step", 0, "step = 0");
     refused("step", -5, "step = -5");
-    /* span/step above 1e6 steps */
+    /* span/step above 1.5e6 steps */
     double v[TL_MAX_PARAMS];
     pt_defaults(tb(), v);
     pt_set(tb(), v, "days", 365);

@@ -43,7 +43,7 @@ enum {
 };
 
 #define MAX_DAYS 365.0
-#define MAX_RK4_STEPS 1e6   /* the RK4 step is at least span/MAX_RK4_STEPS */
+#define MAX_RK4_STEPS 1.5e6   /* the RK4 step is at least span/MAX_RK4_STEPS */
 #define L4_OFFSET 2000e3    /* near-L4: m along +X */
 #define FLYBY_R (TL_R_EARTH + 200e3)
 #define FLYBY_ANGLE (-126.0 * TL_DEG2RAD) /* position angle about the Earth */
