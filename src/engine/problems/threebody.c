@@ -28,6 +28,12 @@
  * d(rho^2)/dt = 0 rising (not terminal). The Jacobi drift max |C - C0|/|C0|
  * is taken over every sample. Unless switched off, the other method is
  * run too, for its drift and the difference of the final positions.
+ *
+ * Figures: the trajectory with the Earth, the Moon and L1-L5 (the whole
+ * system, equal scales); a close-up of the trajectory alone, where a body
+ * or a point is marked only when it lies within the trajectory's extent
+ * (its near_* output set); the drift (C - C0)/|C0| against time, the
+ * other method's on the right axis (the two differ by orders).
  */
 #include <math.h>
 #include <string.h>
