@@ -698,8 +698,8 @@ START_TEST(every_task_preset_loads_and_runs)
             tl_result_free(&r);
         }
     /* the computer tasks of chapters 1 and 4: 1.1-1.6, 4.1-4.4; of chapter 2:
-     * 2.19, 2.21-2.25 */
-    ck_assert_uint_eq(ntasks, 16);
+     * 2.19, 2.21-2.26 */
+    ck_assert_uint_eq(ntasks, 17);
 }
 END_TEST
 
