@@ -63,6 +63,7 @@ include $(srcdir)/src/engine/optim/optim.am
 include $(srcdir)/src/engine/problems.am
 include $(srcdir)/src/engine/problems/ch1.am
 include $(srcdir)/src/engine/problems/ch2.am
+include $(srcdir)/src/engine/problems/ch3.am
 include $(srcdir)/src/engine/problems/ch4.am
 include $(srcdir)/src/io/io.am
 include $(srcdir)/src/app/app.am
