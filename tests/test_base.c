@@ -698,7 +698,7 @@ START_TEST(every_task_preset_loads_and_runs)
             tl_result_free(&r);
         }
     /* the computer tasks of chapters 1 and 4: 1.1-1.6, 4.1-4.4 */
-    ck_assert_uint_eq(ntasks, 10);
+    ck_assert_uint_eq(ntasks, 20);
 }
 END_TEST
 

@@ -171,6 +171,34 @@ double tl_hyperbola_b(double a, double e)
     return a * sqrt(e * e - 1.0);
 }
 
+void tl_conic_from_apsis_speeds(double v_a, double v_pi, double mu, double *p, double *e)
+{
+    double s = 0.5 * (v_a + v_pi); /* (2.40): V_a + V_pi = 2 sqrt(mu/p) */
+    *p = mu / (s * s);
+    *e = (v_pi - v_a) / (v_pi + v_a);
+}
+
+double tl_effective_radius(double R, double v_inf, double mu)
+{
+    return R * sqrt(1.0 + 2.0 * mu / (R * v_inf * v_inf)); /* task 2.7 */
+}
+
+double tl_synodic_period(double T, double T_e)
+{
+    double d = fabs(1.0 / T - 1.0 / T_e); /* section 2.4, task 2.12 */
+    return d > 0.0 ? 1.0 / d : INFINITY;
+}
+
+double tl_arc_angle_above(double p, double e, double r_c)
+{
+    if (!(e > 0.0 && e < 1.0))
+        return NAN;
+    double c = (p / r_c - 1.0) / e; /* (2.16): cos eta_c */
+    if (!(c > -1.0 && c < 1.0))
+        return NAN;
+    return 2.0 * (TL_PI - acos(c));
+}
+
 /* Unit vectors of the orbit plane in the absolute frame, from section 2.4
  * (L1392-L1432): the node direction P (x_w), Q = C/|C| x P, and the
  * direction at the argument of latitude u. */

@@ -83,6 +83,29 @@ double tl_hyperbola_a(double p, double e);
 double tl_hyperbola_rp(double a, double e);
 double tl_hyperbola_b(double a, double e);
 
+/* (2.40) inverted: p and e from the apsis speeds 0 < V_a <= V_pi:
+ * sqrt(mu/p) = (V_a + V_pi)/2, e = (V_pi - V_a)/(V_pi + V_a). */
+void tl_conic_from_apsis_speeds(double v_a, double v_pi, double mu, double *p, double *e);
+
+/* Task 2.7 (L1248): the effective radius of a planet of radius R for the
+ * excess speed V_inf, the impact parameter d = b of (2.34) whose
+ * hyperbola has r_pi = R: from C = d V_inf (L1232), (2.2) and (2.4) at
+ * the perigee, r_eff = R sqrt(1 + 2 mu/(R V_inf^2)). */
+double tl_effective_radius(double R, double v_inf, double mu);
+
+/* Synodic period (section 2.4, L1377-L1379; task 2.12): the time between
+ * two passes over the same meridian, 1/|1/T - 1/T_e| for an equatorial
+ * prograde orbit of period T over a body rotating with the period T_e;
+ * INFINITY when T = T_e (a stationary satellite). */
+double tl_synodic_period(double T, double T_e);
+
+/* The central angle of the arc of the conic (p, e) above the radius r_c
+ * (task 2.5): from (2.16) the conic crosses r_c at eta = +-eta_c, and the
+ * arc through the apocentre spans 2 (pi - eta_c). NAN when the conic does
+ * not cross r_c going up and down again (r_c outside (r_pi, r_a), or an
+ * open conic). */
+double tl_arc_angle_above(double p, double e, double r_c);
+
 /* Elements -> state vector (r, V) in the absolute (inertial) frame.
  * TL_EINVAL for p <= 0, e < 0, i outside [0, pi], mu <= 0, or a point
  * beyond the asymptote (1 + e cos eta <= 0). */
