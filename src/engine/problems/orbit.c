@@ -276,6 +276,12 @@ static tl_status check_mode(const double *si, tl_error *err)
             return tl_error_set(err, TL_EINVAL,
                                 "vx = vy = vz = 0: a fall along the radius has no orbit, "
                                 "|V| > 0 is needed");
+        double c[3];
+        tl_vcross(r, v, c);
+        if (!(tl_vnorm(c) > 1e-12 * tl_vnorm(r) * tl_vnorm(v)))
+            return tl_error_set(err, TL_EINVAL,
+                                "(vx, vy, vz) is parallel to (x, y, z): a rectilinear fall or "
+                                "climb, r x V = 0, has no orbit plane; r x V != 0 is needed");
         break;
     }
     case F_ELEMENTS:
@@ -298,8 +304,14 @@ static tl_status check(const double *si, tl_error *err)
     if (st != TL_OK)
         return st;
     orbit o;
-    if ((st = build(si, &o, err)) != TL_OK)
-        return tl_error_set(err, TL_EINVAL, "%s: the given values define no orbit", err->msg);
+    tl_error why;
+    if (build(si, &o, &why) != TL_OK) { /* the conversions' own reason */
+        if (err) {
+            *err = why;
+            err->code = TL_EINVAL;
+        }
+        return TL_EINVAL;
+    }
     double v_a, v_pi;
     tl_v_apsides_pe(o.el.p, o.el.e, TL_MU_EARTH, &v_a, &v_pi);
     if (!(v_pi + si[P_DVPI] > 0.0))
