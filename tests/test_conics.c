@@ -263,6 +263,59 @@ START_TEST(test_invalid)
 }
 END_TEST
 
+START_TEST(test_apsis_speeds_to_conic)
+{
+    /* (2.40) inverted, against (2.40) itself over a grid of conics */
+    for (int k = 0; k < 12; k++) {
+        double p = 6.6e6 + 3e6 * k, e = 0.08 * k, va, vp, p2, e2;
+        tl_v_apsides_pe(p, e, MU, &va, &vp);
+        tl_conic_from_apsis_speeds(va, vp, MU, &p2, &e2);
+        TL_ASSERT_NEAR(p2, p, 1e-6);
+        TL_ASSERT_NEAR(e2, e, 1e-14);
+    }
+}
+END_TEST
+
+START_TEST(test_effective_radius)
+{
+    /* task 2.7: the hyperbola with the impact parameter b = r_eff has
+     * r_pi = R: a = mu/V_inf^2, e = sqrt(1 + (b/a)^2) (2.34), r_pi = a (e - 1) */
+    for (int k = 1; k <= 10; k++) {
+        double vinf = 1000.0 * k, R = TL_R_EARTH, b = tl_effective_radius(R, vinf, MU);
+        double a = MU / (vinf * vinf), e = sqrt(1 + (b / a) * (b / a));
+        TL_ASSERT_NEAR(tl_hyperbola_rp(a, e), R, 1e-6);
+        TL_ASSERT_NEAR(tl_hyperbola_b(a, e), b, 1e-6);
+    }
+}
+END_TEST
+
+START_TEST(test_synodic_period)
+{
+    double Te = 86164.0;
+    TL_ASSERT_NEAR(tl_synodic_period(Te / 2, Te), Te, 1e-9);     /* gains a turn a day */
+    TL_ASSERT_NEAR(tl_synodic_period(2 * Te, Te), 2 * Te, 1e-9); /* loses half a turn */
+    TL_ASSERT_NEAR(tl_synodic_period(Te / 2, -Te), Te / 3, 1e-9); /* retrograde */
+    ck_assert(isinf(tl_synodic_period(Te, Te)));
+}
+END_TEST
+
+START_TEST(test_arc_angle_above)
+{
+    /* (2.16) at the ends of the arc gives back r_c; none outside (r_pi, r_a) */
+    double p = 7e6, e = 0.3;
+    for (int k = 1; k < 10; k++) {
+        double rc = tl_periapsis(p, e) + (tl_apoapsis(p, e) - tl_periapsis(p, e)) * k / 10.0;
+        double ang = tl_arc_angle_above(p, e, rc);
+        TL_ASSERT_NEAR(tl_conic_radius(p, e, TL_PI - 0.5 * ang), rc, 1e-6);
+        TL_ASSERT_NEAR(tl_conic_radius(p, e, TL_PI + 0.5 * ang), rc, 1e-6);
+    }
+    ck_assert(isnan(tl_arc_angle_above(p, e, 0.9 * tl_periapsis(p, e))));
+    ck_assert(isnan(tl_arc_angle_above(p, e, 1.1 * tl_apoapsis(p, e))));
+    ck_assert(isnan(tl_arc_angle_above(p, 1.2, 2 * p)));
+    ck_assert(isnan(tl_arc_angle_above(p, 0.0, p)));
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("conics");
@@ -278,6 +331,10 @@ static Suite *suite(void)
     tcase_add_test(tc, test_task_2_8);
     tcase_add_test(tc, test_degenerate_orbits);
     tcase_add_test(tc, test_invalid);
+    tcase_add_test(tc, test_apsis_speeds_to_conic);
+    tcase_add_test(tc, test_effective_radius);
+    tcase_add_test(tc, test_synodic_period);
+    tcase_add_test(tc, test_arc_angle_above);
     suite_add_tcase(s, tc);
     return s;
 }
