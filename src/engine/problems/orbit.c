@@ -54,7 +54,7 @@ enum {
 
 #define LEN(nm, lab, sym, def, lo, flags) {nm, lab, sym, "km", 1e3, def, lo, 1e7, flags, NULL}
 #define SPEED(nm, lab, sym, def) {nm, lab, sym, "m/s", 1.0, def, 0, 1e5, TL_P_MIN_OPEN, NULL}
-#define COMP(nm, lab, unit, scale, def, big) {nm, lab, nm, unit, scale, def, -(big), big, 0, NULL}
+#define COMP(nm, lab, sym, unit, scale, def, big) {nm, lab, sym, unit, scale, def, -(big), big, 0, NULL}
 #define ANG(nm, lab, sym, def, lo, hi) {nm, lab, sym, "deg", TL_DEG2RAD, def, lo, hi, 0, NULL}
 
 static const tl_param_def params[NP] = {
@@ -70,12 +70,12 @@ static const tl_param_def params[NP] = {
     [P_RPI] = LEN("r_pi", "from=apsides: pericentre radius", "r_π", 7000, 0, TL_P_MIN_OPEN),
     [P_VA] = SPEED("V_a", "from=speeds: speed at the apocentre", "V_a", 6000),
     [P_VPI] = SPEED("V_pi", "from=speeds: speed at the pericentre", "V_π", 8000),
-    [P_X] = COMP("x", "from=vector: position x", "km", 1e3, 8000, 1e7),
-    [P_Y] = COMP("y", "from=vector: position y", "km", 1e3, 0, 1e7),
-    [P_Z] = COMP("z", "from=vector: position z", "km", 1e3, 0, 1e7),
-    [P_VX] = COMP("vx", "from=vector: velocity V_x", "m/s", 1.0, 0, 1e5),
-    [P_VY] = COMP("vy", "from=vector: velocity V_y", "m/s", 1.0, 3938, 1e5),
-    [P_VZ] = COMP("vz", "from=vector: velocity V_z", "m/s", 1.0, 6829, 1e5),
+    [P_X] = COMP("x", "from=vector: position x", "x", "km", 1e3, 8000, 1e7),
+    [P_Y] = COMP("y", "from=vector: position y", "y", "km", 1e3, 0, 1e7),
+    [P_Z] = COMP("z", "from=vector: position z", "z", "km", 1e3, 0, 1e7),
+    [P_VX] = COMP("vx", "from=vector: velocity V_x", "V_x", "m/s", 1.0, 0, 1e5),
+    [P_VY] = COMP("vy", "from=vector: velocity V_y", "V_y", "m/s", 1.0, 3938, 1e5),
+    [P_VZ] = COMP("vz", "from=vector: velocity V_z", "V_z", "m/s", 1.0, 6829, 1e5),
     [P_E] = {"e", "from=elements: eccentricity", "e", "", 1.0, 0.1, 0, 100, 0, NULL},
     [P_I] = ANG("i", "from=elements: inclination", "i", 60, 0, 180),
     [P_RAAN] = ANG("raan", "from=elements: longitude of the ascending node", "Ω", 30, 0, 360),
