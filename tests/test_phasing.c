@@ -195,7 +195,7 @@ START_TEST(bad_inputs_are_refused)
     refused("h", 0, "h = 0 is out of range");
     refused("dphi", 0, "dphi = 0 is out of range");
     refused("dphi", 360, "dphi = 360 is out of range");
-    refused("nmax", 0, "nmax = 0 is out of range");
+    refused("nmax", 1, "nmax = 1 is out of range");
     refused("nmax", 51, "nmax = 51 is out of range");
     refused("nmax", 2.5, "nmax = 2.5 is out of range");
 }

@@ -43,8 +43,9 @@ static const tl_param_def params[NP] = {
     [P_DPHI] = {"dphi", "phase shift from the companion", "Δη", "deg", TL_DEG2RAD, 90, 0, 360,
                 TL_P_MIN_OPEN | TL_P_MAX_OPEN | TL_P_KEY, NULL},
     [P_NMAX] = {"nmax", "largest number of revolutions on the phasing orbit", "N", "", 1.0, 10,
-                1, MAX_REVS, TL_P_INTEGER, NULL,
-                "each k = 1..N is a scheme; more revolutions cost less but take longer",
+                2, MAX_REVS, TL_P_INTEGER, NULL,
+                "each k = 1..N is a scheme; more revolutions cost less but take longer; from "
+                "k = 2 on a lower phasing orbit always exists",
                 TL_PK_WHOLE, NULL, 0},
     [P_HATM] = {"h_atm", "top of the atmosphere (a lower perigee is infeasible)", "h_атм", "km",
                 1e3, 100, 0, 1000, 0, NULL},
@@ -67,9 +68,9 @@ static const tl_column dvk_cols[] = {
     {"k", "revolutions k", "", 1.0},
     {"dv_higher", "higher phasing orbit", "m/s", 1.0},
     {"dv_lower", "lower phasing orbit", "m/s", 1.0},
-    {"dv_lower_bad", "lower, perigee in the atmosphere", "m/s", 1.0},
+    {"h_lower", "perigee altitude of the lower phasing orbit", "km", 1e3},
 };
-enum { D_K, D_HIGH, D_LOW, D_BAD, DNC };
+enum { D_K, D_HIGH, D_LOW, D_HLOW, DNC };
 
 enum { S_SCHEMES, S_DVK, NS };
 static const tl_series_def series_defs[NS] = {
@@ -83,7 +84,7 @@ enum {
     O_BEST_K, O_BEST_FAM, O_BEST_DV, O_BEST_TIME, O_BEST_TPH, O_BEST_ROTHER, O_BEST_HOTHER,
     O_QUICK_K, O_QUICK_FAM, O_QUICK_DV, O_QUICK_TIME,
     O_NBAD,
-    O_R, O_BEST_P, O_BEST_E, O_BEST_OMEGA, O_ZERO, O_AX, O_AY,
+    O_HATM, O_R, O_BEST_P, O_BEST_E, O_BEST_OMEGA, O_ZERO, O_AX, O_AY,
     NO
 };
 
@@ -107,6 +108,7 @@ static const tl_output_def outputs[NO] = {
     [O_QUICK_TIME] = NUM("quick_time", "quickest feasible: duration", "h", 3600.0),
     [O_NBAD] = NUM("n_infeasible", "lower schemes infeasible (perigee in the atmosphere)", "",
                    1.0),
+    [O_HATM] = NUM("h_atm", "top of the atmosphere", "km", 1e3),
     [O_R] = NUM("R", "radius of the Earth", "km", 1e3),
     [O_BEST_P] = NUM("best_p", "sketch: focal parameter of the best phasing orbit", "km", 1e3),
     [O_BEST_E] = NUM("best_e", "sketch: its eccentricity", "", 1.0),
@@ -205,7 +207,9 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
                                c.dv, c.time, c.feasible};
             if (tl_series_append(s, row) != TL_OK)
                 return tl_result_fail(res, TL_ENOMEM, "out of memory");
-            drow[higher ? D_HIGH : c.feasible ? D_LOW : D_BAD] = c.dv;
+            drow[higher ? D_HIGH : D_LOW] = c.dv;
+            if (!higher)
+                drow[D_HLOW] = c.r_other - TL_R_EARTH;
             if (!c.feasible) {
                 nbad++;
                 continue;
@@ -223,6 +227,7 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     tl_result_set(res, O_TC, tl_period(r, TL_MU_EARTH));
     tl_result_set(res, O_LAG, lag);
     tl_result_set(res, O_NBAD, nbad);
+    tl_result_set(res, O_HATM, si[P_HATM]);
     /* a higher scheme is always feasible: both are found */
     set_best(&best, O_BEST_K, O_BEST_FAM, O_BEST_DV, O_BEST_TIME, res);
     tl_result_set(res, O_BEST_TPH, best.T_ph);
@@ -239,13 +244,19 @@ static const tl_figure_def figures[] = {
      .kind = TL_FIG_LINE,
      .xlabel = "revolutions on the phasing orbit k",
      .ylabel = "total impulse ΔV_Σ",
-     .ncurves = 3,
+     .ncurves = 2,
      .curves = {{"dv_k", "k", "dv_higher", "higher orbit (loses phase)", 0, TL_CURVE_POINTS},
-                {"dv_k", "k", "dv_lower", "lower orbit (gains phase)", 0, TL_CURVE_POINTS},
-                {"dv_k", "k", "dv_lower_bad", "lower, perigee in the atmosphere", 0,
-                 TL_CURVE_POINTS}},
+                {"dv_k", "k", "dv_lower", "lower orbit (gains phase)", 0, TL_CURVE_POINTS}},
      .nmarks = 1,
      .marks = {{"best_k", "least ΔV_Σ"}}},
+    {.id = "perigee-k",
+     .title = "Perigee of the lower phasing orbits and the top of the atmosphere",
+     .kind = TL_FIG_LINE,
+     .xlabel = "revolutions on the phasing orbit k",
+     .ylabel = "perigee altitude",
+     .ncurves = 1,
+     .curves = {{"dv_k", "k", "h_lower", "lower orbit (gains phase)", 0, TL_CURVE_POINTS}},
+     .threshold = "h_atm"},
     {.id = "orbit",
      .title = "The circular orbit and the phasing orbit of the least ΔV_Σ",
      .kind = TL_FIG_ORBIT,
