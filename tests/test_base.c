@@ -697,9 +697,9 @@ START_TEST(every_task_preset_loads_and_runs)
                           t->id, r.message);
             tl_result_free(&r);
         }
-    /* the computer tasks of chapters 1 and 4: 1.1-1.6, 4.1-4.4; of chapter 2:
-     * 2.19, 2.21-2.26 */
-    ck_assert_uint_eq(ntasks, 17);
+    /* the computer tasks: 1.1-1.6; 2.1-2.5, 2.8, 2.12, 2.13, 2.16, 2.18,
+     * 2.19, 2.21-2.26; 4.1-4.4 */
+    ck_assert_uint_eq(ntasks, 27);
 }
 END_TEST
 
