@@ -195,6 +195,29 @@ START_TEST(messages_are_said_again_in_another_language)
 }
 END_TEST
 
+/* A message may be made from the message it replaces (a clause added to
+ * the reason of a failed step): both the text and its parts hold the old
+ * message, not the half-written new one. */
+START_TEST(a_message_may_quote_the_one_it_replaces)
+{
+    tl_error err;
+    char out[TL_MSG_MAX];
+    tl_error_set(&err, TL_EINVAL, "r_a = %g km is below r_p", 6000.0);
+    tl_error_set(&err, TL_EINVAL, "%s: the given values define no orbit", err.msg);
+    ck_assert_str_eq(err.msg, "r_a = 6000 km is below r_p: the given values define no orbit");
+    tl_msg_say(err.msg, &err.parts, NULL, out, sizeof out);
+    ck_assert_str_eq(out, err.msg);
+    tl_result r;
+    tl_result_init(&r);
+    tl_result_fail(&r, TL_EINVAL, "the first reason");
+    tl_result_fail(&r, TL_EINFEASIBLE, "%s, and a second", r.message);
+    ck_assert_str_eq(r.message, "the first reason, and a second");
+    tl_msg_say(r.message, &r.message_parts, NULL, out, sizeof out);
+    ck_assert_str_eq(out, r.message);
+    tl_result_free(&r);
+}
+END_TEST
+
 /* ---- the edges over a fixture problem with every kind ------------------- */
 
 #define FX_DEG 0.017453292519943295
@@ -709,6 +732,7 @@ static Suite *suite(void)
     TCase *tc = tcase_create("core");
     tcase_add_test(tc, param_ranges_open_and_closed);
     tcase_add_test(tc, number_parsing_is_strict);
+    tcase_add_test(tc, a_message_may_quote_the_one_it_replaces);
     tcase_add_test(tc, series_store_si_and_show_units);
     tcase_add_test(tc, every_problem_is_well_formed);
     tcase_add_test(tc, set_edits_are_validated);

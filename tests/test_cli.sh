@@ -35,6 +35,9 @@ t_check "list --json has groundtrack with chapter and section" grep -q '{"id": "
 t_check "list --json ends the array" sh -c "tail -n 1 '$tmp/out' | grep -q '}]\$'"
 run "$tl" variants groundtrack
 [ "$(tail -n +2 "$tmp/out" | wc -l)" -eq 20 ] && t_ok "variants lists 20 rows" || t_not_ok "variants lists 20 rows" "$(cat "$tmp/out")"
+run "$tl" variants transfer
+t_check "variants shows the transfer lab's swept interval as lo..hi (variant 1 sweeps chi1)" \
+    grep -q '^1  *7500  *0\.1  *9000  *0\.2  *0  *0  *0\.15  *0\.\.1\.047$' "$tmp/out"
 run "$tl" variants groundtrack --json
 t_check "variants --json has variant 20 with p = 12000" grep -q '{"variant": 20, "raan": 150, "i": 28, "argp": 75, "p": 12000, "e": 0.1' "$tmp/out"
 run "$tl" show groundtrack --variant 7
@@ -108,6 +111,8 @@ run "$tl" run groundtrack --variant 7 --method book --json
 t_check "--method book is reported by id and label" grep -q '"method": "book", "method_label": "the book' "$tmp/out"
 run "$tl" run groundtrack --variant 7 --method book
 t_check "the text names the method id and the run's account of it" grep -q "^method: book, book: fixed-point Kepler iteration, tolerance 1e-3" "$tmp/out"
+run "$tl" run hohmann
+t_check "a problem of one method names no method id, only the run's account" grep -q "^method: closed forms" "$tmp/out"
 
 # every variant runs and writes its files
 all=0

@@ -93,6 +93,19 @@ const char *tl_app_value_text(const tl_problem *p, const double *shown, size_t i
     return tl_value_text(p->params, p->nparams, shown, i, buf, len);
 }
 
+const char *tl_app_cell_text(const tl_problem *p, const double *shown, size_t i, char *buf,
+                             size_t len)
+{
+    tl_param_kind kind = tl_param_kind_of(&p->params[i]);
+    if (kind == TL_PK_INTERVAL && i + 1 < p->nparams && shown[i + 1] != shown[i])
+        snprintf(buf, len, "%.4g..%.4g", shown[i], shown[i + 1]);
+    else if (kind == TL_PK_CHOICE || kind == TL_PK_SWITCH)
+        tl_app_value_text(p, shown, i, buf, len);
+    else
+        snprintf(buf, len, "%.6g", shown[i]);
+    return buf;
+}
+
 tl_status tl_app_table_load(const tl_problem *p, const char *path, tl_table *out,
                             tl_error *err)
 {

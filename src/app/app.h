@@ -43,6 +43,12 @@ tl_status tl_app_parse_param(const tl_problem *p, size_t i, const char *text, do
 const char *tl_app_value_text(const tl_problem *p, const double *shown, size_t i, char *buf,
                               size_t len);
 
+/* The short text of parameter i's value in a table of variants: "%.6g";
+ * an interval "lo..hi" (4 digits each) when it sweeps, else its one
+ * value; a choice's option name; a switch on/off. Returns buf. */
+const char *tl_app_cell_text(const tl_problem *p, const double *shown, size_t i, char *buf,
+                             size_t len);
+
 /* Where a run's values came from, for file names and metadata. */
 typedef struct tl_app_origin {
     size_t variant;        /* 1.. a lab variant; 0: none */

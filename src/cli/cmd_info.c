@@ -108,26 +108,30 @@ int cmd_list(int argc, char **argv)
     return EXIT_OK;
 }
 
+/* The variants as a table, each column as wide as its widest cell. */
 static void print_variants_text(const tl_problem *p, const tl_variants *v)
 {
+    int w[TL_MAX_PARAMS];
+    char text[128];
+    for (size_t k = 0; k < p->nparams && k < TL_MAX_PARAMS; k++) {
+        w[k] = (int)strlen(p->params[k].name);
+        for (size_t i = 1; i <= v->count && p->params[k].column; i++) {
+            int n = (int)strlen(tl_app_cell_text(p, tl_variant_row(v, i), k, text, sizeof text));
+            w[k] = n > w[k] ? n : w[k];
+        }
+        w[k] = w[k] > 10 ? w[k] : 10;
+    }
     printf("%-7s", _("variant"));
-    for (size_t k = 0; k < p->nparams; k++)
+    for (size_t k = 0; k < p->nparams && k < TL_MAX_PARAMS; k++)
         if (p->params[k].column)
-            printf(" %10s", p->params[k].name);
+            printf(" %*s", w[k], p->params[k].name);
     fputc('\n', stdout);
     for (size_t i = 1; i <= v->count; i++) {
         const double *row = tl_variant_row(v, i);
         printf("%-7zu", i);
-        for (size_t k = 0; k < p->nparams; k++) {
-            char text[128];
-            if (!p->params[k].column)
-                continue;
-            if (tl_param_kind_of(&p->params[k]) == TL_PK_NUMBER ||
-                tl_param_kind_of(&p->params[k]) == TL_PK_WHOLE)
-                printf(" %10.6g", row[k]);
-            else
-                printf(" %10s", tl_app_value_text(p, row, k, text, sizeof text));
-        }
+        for (size_t k = 0; k < p->nparams && k < TL_MAX_PARAMS; k++)
+            if (p->params[k].column)
+                printf(" %*s", w[k], tl_app_cell_text(p, row, k, text, sizeof text));
         fputc('\n', stdout);
     }
 }

@@ -135,8 +135,11 @@ static void print_text(const run_ctx *rc, const tl_result *res, const tl_export_
     const tl_method_def *m = tl_problem_methods(p, &nm);
     /* the run's own account of its method says more than the list's label
        (the tolerance, the step) */
-    printf(_("method: %s, %s\n"), m[o->method].id,
-           res->method ? _(res->method) : _(m[o->method].label));
+    const char *how = res->method ? _(res->method) : _(m[o->method].label);
+    if (p->nmethods > 1) /* a choice was made: say which */
+        printf(_("method: %s, %s\n"), m[o->method].id, how);
+    else
+        printf(_("method: %s\n"), how);
     for (size_t i = 0; i < res->nsummary; i++) {
         const tl_summary_item *it = &res->summary[i];
         int unit = it->set && it->kind == TL_VAL_NUMBER && it->unit[0];

@@ -117,11 +117,15 @@ tl_series *tl_result_series(const tl_result *r, const char *name)
 
 tl_status tl_result_fail(tl_result *r, tl_status code, const char *fmt, ...)
 {
+    /* formatted aside first: an argument may be r's own message */
+    tl_error out;
     va_list ap;
     va_start(ap, fmt);
-    r->status = code;
-    tl_msg_vset(r->message, sizeof r->message, &r->message_parts, fmt, ap);
+    tl_msg_vset(out.msg, sizeof out.msg, &out.parts, fmt, ap);
     va_end(ap);
+    r->status = code;
+    memcpy(r->message, out.msg, sizeof r->message);
+    r->message_parts = out.parts;
     return code;
 }
 

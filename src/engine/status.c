@@ -147,11 +147,15 @@ void tl_msg_vadd(char *text, size_t len, tl_msg_parts *parts, const char *fmt, v
 tl_status tl_error_set(tl_error *err, tl_status code, const char *fmt, ...)
 {
     if (err) {
+        /* formatted aside first: an argument may be err's own message
+         * ("%s: the given values define no orbit", err->msg) */
+        tl_error out;
         va_list ap;
         va_start(ap, fmt);
-        err->code = code;
-        tl_msg_vset(err->msg, sizeof err->msg, &err->parts, fmt, ap);
+        out.code = code;
+        tl_msg_vset(out.msg, sizeof out.msg, &out.parts, fmt, ap);
         va_end(ap);
+        *err = out;
     }
     return code;
 }

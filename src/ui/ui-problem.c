@@ -62,7 +62,13 @@ static void pick_columns(const ui *u, problem_priv *q)
 static void value_text(const ui *u, size_t row, size_t param, char *buf, size_t len)
 {
     const double *v = tl_variant_row(&u->m.vars, row + 1);
-    snprintf(buf, len, "%.6g", v ? v[param] : u->m.p->params[param].def);
+    double def[TL_MAX_PARAMS];
+    if (!v) {
+        for (size_t k = 0; k < u->m.p->nparams && k < TL_MAX_PARAMS; k++)
+            def[k] = u->m.p->params[k].def;
+        v = def;
+    }
+    tl_app_cell_text(u->m.p, v, param, buf, len);
 }
 
 static void column_widths(const ui *u, problem_priv *q)
