@@ -5,6 +5,7 @@
 
 #include <stddef.h>
 
+#include "constants.h"
 #include "series.h"
 #include "status.h"
 
@@ -23,6 +24,16 @@ typedef struct tl_output_def {
     double scale;      /* SI value of one shown unit (0 is read as 1) */
     tl_value_kind kind;
 } tl_output_def;
+
+/* Initialisers of the output tables, one shape for every problem: a
+ * number in unit (scale = SI value of one unit), and the usual units. */
+#define TL_OUT(nm, lab, unit, scale) {nm, lab, unit, scale, TL_VAL_NUMBER}
+#define TL_OUT_PURE(nm, lab) TL_OUT(nm, lab, "", 1.0)
+#define TL_OUT_KM(nm, lab) TL_OUT(nm, lab, "km", 1e3)
+#define TL_OUT_MS(nm, lab) TL_OUT(nm, lab, "m/s", 1.0)
+#define TL_OUT_DEG(nm, lab) TL_OUT(nm, lab, "deg", TL_DEG2RAD)
+#define TL_OUT_BOOL(nm, lab) {nm, lab, "", 1.0, TL_VAL_BOOL}
+#define TL_OUT_TEXT(nm, lab) {nm, lab, "", 1.0, TL_VAL_TEXT}
 
 /* A declared output and what the run made of it. */
 typedef struct tl_summary_item {

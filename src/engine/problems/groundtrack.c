@@ -65,19 +65,18 @@ enum {
     O_RP, O_RA, O_A, O_T_S, O_T_H, O_HP, O_SHIFT_WEST, O_SHIFT, O_LAT_MIN, O_LAT_MAX,
     O_HITS_EARTH, NO
 };
-#define OUT(nm, lab, unit, scale) {nm, lab, unit, scale, TL_VAL_NUMBER}
 static const tl_output_def outputs[NO] = {
-    [O_RP] = OUT("rp", "perigee radius r_p", "km", 1e3),
-    [O_RA] = OUT("ra", "apogee radius r_a", "km", 1e3),
-    [O_A] = OUT("a", "semi-major axis a", "km", 1e3),
-    [O_T_S] = OUT("T_s", "period T", "s", 1.0),
-    [O_T_H] = OUT("T_h", "period T", "h", TL_HOUR_S),
-    [O_HP] = OUT("hp", "perigee height h_p = r_p - R", "km", 1e3),
-    [O_SHIFT_WEST] = OUT("shift_west", "westward shift per revolution ω_e·T", "deg",
+    [O_RP] = TL_OUT("rp", "perigee radius r_p", "km", 1e3),
+    [O_RA] = TL_OUT("ra", "apogee radius r_a", "km", 1e3),
+    [O_A] = TL_OUT("a", "semi-major axis a", "km", 1e3),
+    [O_T_S] = TL_OUT("T_s", "period T", "s", 1.0),
+    [O_T_H] = TL_OUT("T_h", "period T", "h", TL_HOUR_S),
+    [O_HP] = TL_OUT("hp", "perigee height h_p = r_p - R", "km", 1e3),
+    [O_SHIFT_WEST] = TL_OUT("shift_west", "westward shift per revolution ω_e·T", "deg",
                          TL_DEG2RAD),
-    [O_SHIFT] = OUT("shift", "longitude change per revolution (east +)", "deg", TL_DEG2RAD),
-    [O_LAT_MIN] = OUT("lat_min", "lowest latitude", "deg", TL_DEG2RAD),
-    [O_LAT_MAX] = OUT("lat_max", "highest latitude", "deg", TL_DEG2RAD),
+    [O_SHIFT] = TL_OUT("shift", "longitude change per revolution (east +)", "deg", TL_DEG2RAD),
+    [O_LAT_MIN] = TL_OUT("lat_min", "lowest latitude", "deg", TL_DEG2RAD),
+    [O_LAT_MAX] = TL_OUT("lat_max", "highest latitude", "deg", TL_DEG2RAD),
     [O_HITS_EARTH] = {"hits_earth", "the orbit hits the Earth (r_p < R)", "", 1.0, TL_VAL_BOOL},
 };
 

@@ -65,15 +65,13 @@ static const tl_param_def params[NP] = {
                  MAX_ITER, TL_P_INTEGER, NULL, NULL, TL_PK_WHOLE, NULL, 0},
 };
 
-#define KM(nm, lab) {nm, lab, "km", 1e3, TL_VAL_NUMBER}
 #define CJ(nm, lab) {nm, lab, "km²/s²", 1e6, TL_VAL_NUMBER}
-#define NUM(nm, lab) {nm, lab, "", 1.0, TL_VAL_NUMBER}
 #define POINT_OUTPUTS(n)                                                                   \
-    KM("l" #n "_x", "L" #n ": X"), KM("l" #n "_y", "L" #n ": Y"),                          \
-        KM("l" #n "_rho_moon", "L" #n ": distance from the Moon |m2L" #n "|"),              \
-        KM("l" #n "_rho_earth", "L" #n ": distance from the Earth |m3L" #n "|"),            \
+    TL_OUT_KM("l" #n "_x", "L" #n ": X"), TL_OUT_KM("l" #n "_y", "L" #n ": Y"),                          \
+        TL_OUT_KM("l" #n "_rho_moon", "L" #n ": distance from the Moon |m2L" #n "|"),              \
+        TL_OUT_KM("l" #n "_rho_earth", "L" #n ": distance from the Earth |m3L" #n "|"),            \
         CJ("l" #n "_c", "L" #n ": Jacobi constant C = 2U (2.84)"),                         \
-        NUM("l" #n "_iter", "L" #n ": iterations")
+        TL_OUT_PURE("l" #n "_iter", "L" #n ": iterations")
 enum { PO_X, PO_Y, PO_RHO_MOON, PO_RHO_EARTH, PO_C, PO_ITER, NPO };
 enum {
     O_POINTS = 0,
@@ -92,14 +90,14 @@ enum {
 };
 static const tl_output_def outputs[NO] = {
     POINT_OUTPUTS(1), POINT_OUTPUTS(2), POINT_OUTPUTS(3), POINT_OUTPUTS(4), POINT_OUTPUTS(5),
-    [O_BARY] = KM("bary_earth", "distance from the Earth to the barycentre |m3O|"),
-    [O_EARTH_X] = KM("earth_x", "the Earth: X3 = -d γm2/(γm2 + γm3)"),
-    [O_MOON_X] = KM("moon_x", "the Moon: X2 = d γm3/(γm2 + γm3)"),
-    [O_ZERO] = KM("bodies_y", "the bodies: Y"),
+    [O_BARY] = TL_OUT_KM("bary_earth", "distance from the Earth to the barycentre |m3O|"),
+    [O_EARTH_X] = TL_OUT_KM("earth_x", "the Earth: X3 = -d γm2/(γm2 + γm3)"),
+    [O_MOON_X] = TL_OUT_KM("moon_x", "the Moon: X2 = d γm3/(γm2 + γm3)"),
+    [O_ZERO] = TL_OUT_KM("bodies_y", "the bodies: Y"),
     [O_OMEGA] = {"omega", "angular rate of the frame ω", "rad/s", 1.0, TL_VAL_NUMBER},
-    [O_KEPLER] = NUM("kepler_ratio", "ω² d³/(γm2 + γm3) (1 for a Keplerian circle)"),
-    [O_RHO_TRI] = KM("rho_triangular", "side of the triangles of L4, L5 ((γm2 + γm3)/ω²)^(1/3)"),
-    [O_ITER_OTHER] = NUM("iter_other", "iterations of the other method, L1-L5 together"),
+    [O_KEPLER] = TL_OUT_PURE("kepler_ratio", "ω² d³/(γm2 + γm3) (1 for a Keplerian circle)"),
+    [O_RHO_TRI] = TL_OUT_KM("rho_triangular", "side of the triangles of L4, L5 ((γm2 + γm3)/ω²)^(1/3)"),
+    [O_ITER_OTHER] = TL_OUT_PURE("iter_other", "iterations of the other method, L1-L5 together"),
     [O_RELAX_OK] = {"relax_converged", "the book's relaxation converged", "", 1.0, TL_VAL_BOOL},
     [O_DIFF] = {"method_diff", "largest difference between the two methods", "m", 1.0,
                 TL_VAL_NUMBER},

@@ -62,18 +62,17 @@ enum {
 };
 enum { T_S, T_HOURS, T_DEG, T_H, T_M, T_SEC }; /* offsets in a time's six */
 
-#define OUT(nm, lab, unit, scale) {nm, lab, unit, scale, TL_VAL_NUMBER}
 #define OUT_TIME(p, lab)                                                                 \
-    OUT(p "_s", lab, "s", 1.0), OUT(p "_hours", p " in hours", "h", TL_HOUR_S),         \
-    OUT(p "_deg", p " as an angle", "deg", TL_DEG2RAD),                                  \
-    OUT(p "_h", p " h:m:s - hours", "h", TL_HOUR_S),                                     \
-    OUT(p "_m", p " h:m:s - minutes", "min", 60.0), OUT(p "_sec", p " h:m:s - seconds", "s", 1.0)
+    TL_OUT(p "_s", lab, "s", 1.0), TL_OUT(p "_hours", p " in hours", "h", TL_HOUR_S),         \
+    TL_OUT(p "_deg", p " as an angle", "deg", TL_DEG2RAD),                                  \
+    TL_OUT(p "_h", p " h:m:s - hours", "h", TL_HOUR_S),                                     \
+    TL_OUT(p "_m", p " h:m:s - minutes", "min", 60.0), TL_OUT(p "_sec", p " h:m:s - seconds", "s", 1.0)
 
 static const tl_output_def outputs[NO] = {
-    [O_JD] = OUT("JD", "Julian date at 0h UT (1.14)", "d", 1.0),
-    [O_JD_T] = OUT("JD_t", "Julian date at the given UT", "d", 1.0),
-    [O_T] = OUT("T", "T = (JD - 2451545)/36525", "cy", 1.0),
-    [O_T_UT] = OUT("t_ut", "universal time t", "s", 1.0),
+    [O_JD] = TL_OUT("JD", "Julian date at 0h UT (1.14)", "d", 1.0),
+    [O_JD_T] = TL_OUT("JD_t", "Julian date at the given UT", "d", 1.0),
+    [O_T] = TL_OUT("T", "T = (JD - 2451545)/36525", "cy", 1.0),
+    [O_T_UT] = TL_OUT("t_ut", "universal time t", "s", 1.0),
     [O_S0] = OUT_TIME("S0", "S0, sidereal time at 0h UT (1.15)"),
     [O_S] = OUT_TIME("S", "S = S0 + 1.00273790935 t, Greenwich sidereal time"),
 };
