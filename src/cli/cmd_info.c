@@ -114,6 +114,8 @@ static void print_variants_text(const tl_problem *p, const tl_variants *v)
     for (size_t k = 0; k < p->nparams; k++)
         if (p->params[k].column)
             printf(" %10s", p->params[k].name);
+    if (v->notes)
+        printf("  %s", _("provenance (reconstructed cells)"));
     fputc('\n', stdout);
     for (size_t i = 1; i <= v->count; i++) {
         const double *row = tl_variant_row(v, i);
@@ -128,6 +130,8 @@ static void print_variants_text(const tl_problem *p, const tl_variants *v)
             else
                 printf(" %10s", tl_app_value_text(p, row, k, text, sizeof text));
         }
+        if (v->notes)
+            printf("  %s", tl_variant_note(v, i));
         fputc('\n', stdout);
     }
 }
@@ -144,6 +148,10 @@ static void print_variants_json(const tl_problem *p, const tl_variants *v)
             fputs(", ", stdout);
             json_key(stdout, p->params[k].name);
             cli_json_value(stdout, p, row, k);
+        }
+        if (v->notes) {
+            fputs(", \"provenance\": ", stdout);
+            json_str(stdout, tl_variant_note(v, i));
         }
         fputc('}', stdout);
     }
@@ -196,21 +204,25 @@ static void show_kind_text(const tl_param_def *d)
 }
 
 /* The header of show and run: where the values came from. */
-static void show_origin_text(long n, const tl_preset *task)
+static void show_origin_text(long n, const tl_preset *task, const char *note)
 {
     if (task)
         printf(_("Task %s: %s\n%s\n\n"), task->id, _(task->title), _(task->statement));
+    else if (n && note && note[0])
+        printf(_("Variant %ld: %s (the book's table is damaged: this row is partly "
+                 "reconstructed)\n\n"), n, note);
     else if (n)
         printf(_("Variant %ld.\n\n"), n);
     else
         printf("%s", _("Default values.\n\n"));
 }
 
-static void show_text(const tl_problem *p, long n, const tl_preset *task, const double *shown)
+static void show_text(const tl_problem *p, long n, const tl_preset *task, const char *note,
+                      const double *shown)
 {
     printf(_("%s (section %s, %s): %s\n%s\n"), p->id, p->section, _(p->kind),
            tl_app_problem_title(p), _(p->about));
-    show_origin_text(n, task);
+    show_origin_text(n, task, note);
     int w = 8; /* the names' column, as wide as the longest name */
     for (size_t k = 0; k < p->nparams; k++)
         if ((int)strlen(p->params[k].name) > w)
@@ -247,12 +259,17 @@ static void show_json_kind(const tl_param_def *d)
     printf("]");
 }
 
-static void show_json(const tl_problem *p, long n, const tl_preset *task, const double *shown)
+static void show_json(const tl_problem *p, long n, const tl_preset *task, const char *note,
+                      const double *shown)
 {
     printf("{\"problem\": ");
     json_str(stdout, p->id);
     printf(", \"variant\": ");
     n ? printf("%ld", n) : printf("null");
+    if (note && note[0]) {
+        printf(", \"provenance\": ");
+        json_str(stdout, note);
+    }
     printf(", \"task\": ");
     task ? json_str(stdout, task->id) : (void)printf("null");
     printf(", \"parameters\": {");
@@ -305,9 +322,9 @@ int cmd_show(int argc, char **argv)
     if (got != TL_OK)
         st = cli_fail_error(EXIT_USAGE, &err);
     else if (o.json)
-        show_json(p, n, task, shown);
+        show_json(p, n, task, n > 0 ? tl_variant_note(&v, (size_t)n) : NULL, shown);
     else
-        show_text(p, n, task, shown);
+        show_text(p, n, task, n > 0 ? tl_variant_note(&v, (size_t)n) : NULL, shown);
     tl_variants_free(&v);
     return st;
 }

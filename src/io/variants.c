@@ -44,6 +44,7 @@ typedef struct header_map {
     int col_of_param[TL_MAX_PARAMS]; /* -1: no column, use the default */
     size_t ncols;
     int sweep_col; /* the "sweep" column when no parameter reads it, or -1 */
+    int note_col;  /* the "provenance" column, or -1 */
 } header_map;
 
 static tl_status map_header(char *line, const char *fname, const tl_problem *p,
@@ -61,9 +62,13 @@ static tl_status map_header(char *line, const char *fname, const tl_problem *p,
                             fname, h.f[0][0] ? h.f[0] : "(empty)");
     hm->ncols = h.n;
     hm->sweep_col = -1;
-    for (size_t i = 1; i < h.n; i++)
+    hm->note_col = -1;
+    for (size_t i = 1; i < h.n; i++) {
         if (strcmp(h.f[i], "sweep") == 0)
             hm->sweep_col = (int)i;
+        if (strcmp(h.f[i], "provenance") == 0)
+            hm->note_col = (int)i;
+    }
     for (size_t k = 0; k < p->nparams; k++) {
         const char *want = p->params[k].column;
         hm->col_of_param[k] = -1;
@@ -139,6 +144,20 @@ static tl_status check_sweep(const char *cell, size_t lineno, const char *fname,
     return TL_OK;
 }
 
+/* A copy of the row's provenance cell (trimmed), for notes[]. */
+static char *note_of(char *line_copy, const header_map *hm)
+{
+    csv_line r;
+    const char *cell = "";
+    if (hm->note_col >= 0 && split_line(line_copy, &r) == 0 && (size_t)hm->note_col < r.n)
+        cell = tl_csv_trim(r.f[hm->note_col]);
+    size_t n = strlen(cell);
+    char *s = malloc(n + 1);
+    if (s)
+        memcpy(s, cell, n + 1);
+    return s;
+}
+
 static tl_status parse_row(char *line, size_t lineno, size_t expect_variant,
                            const char *fname, const tl_problem *p,
                            const header_map *hm, double *vals, tl_error *err)
@@ -212,10 +231,29 @@ tl_status tl_variants_parse(const char *text, size_t len, const char *fname,
             goto fail;
         }
         out->values = grown;
+        if (hm.note_col >= 0) {
+            char **gn = realloc(out->notes, (out->count + 1) * sizeof *gn);
+            if (gn)
+                out->notes = gn;
+            /* the note from a copy: parse_row splits the line in place */
+            char *copy = gn ? malloc(strlen(line) + 1) : NULL;
+            if (copy)
+                strcpy(copy, line);
+            char *note = copy ? note_of(copy, &hm) : NULL;
+            free(copy);
+            if (!note) {
+                st = tl_error_set(err, TL_ENOMEM, "%s: out of memory", fname);
+                goto fail;
+            }
+            out->notes[out->count] = note;
+        }
         st = parse_row(line, lineno, out->count + 1, fname, p, &hm,
                        out->values + out->count * p->nparams, err);
-        if (st != TL_OK)
+        if (st != TL_OK) {
+            if (out->notes)
+                free(out->notes[out->count]);
             goto fail;
+        }
         out->count++;
     }
     if (out->count == 0) {
@@ -287,9 +325,21 @@ tl_status tl_variants_load(const char *datadir, const tl_problem *p,
 
 void tl_variants_free(tl_variants *v)
 {
+    if (v->notes)
+        for (size_t i = 0; i < v->count; i++)
+            free(v->notes[i]);
+    free(v->notes);
+    v->notes = NULL;
     free(v->values);
     v->values = NULL;
     v->count = 0;
+}
+
+const char *tl_variant_note(const tl_variants *v, size_t n)
+{
+    if (n < 1 || n > v->count)
+        return NULL;
+    return v->notes ? v->notes[n - 1] : "";
 }
 
 const double *tl_variant_row(const tl_variants *v, size_t n)
