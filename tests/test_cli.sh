@@ -39,6 +39,14 @@ run "$tl" variants groundtrack --json
 t_check "variants --json has variant 20 with p = 12000" grep -q '{"variant": 20, "raan": 150, "i": 28, "argp": 75, "p": 12000, "e": 0.1' "$tmp/out"
 run "$tl" show groundtrack --variant 7
 t_check "show --variant 7 gives p = 25000 km" grep -q "^  p  *25000  *km" "$tmp/out"
+run "$tl" show navigation --variant 1
+t_check "show marks a reconstructed variant with its provenance" grep -q "^Variant 1: y4 reconstructed; d4 computed (the book's table is damaged" "$tmp/out"
+run "$tl" show groundtrack --variant 7
+t_check "show of a book variant has no provenance line" grep -q "^Variant 7\.\$" "$tmp/out"
+run "$tl" variants navigation
+t_check "variants shows the provenance column" grep -q "^18 .*synthesised" "$tmp/out"
+run "$tl" show navigation --variant 17 --json
+t_check "show --json has the provenance" grep -q '"provenance": "y4 reconstructed; d1 lost' "$tmp/out"
 run "$tl" show groundtrack --variant 7 --json
 t_check "show --json has value and unit" grep -q '"e": {"value": 0.05, "unit": ""' "$tmp/out"
 

@@ -212,6 +212,45 @@ START_TEST(transfer_file_reads)
 }
 END_TEST
 
+/* The provenance column: a note per row, "" for an empty cell, none
+ * (all "") for a file without the column; the notes of the real
+ * navigation file name what was reconstructed. */
+START_TEST(provenance_notes_are_kept)
+{
+    tl_variants v;
+    tl_error err;
+    const char *text = "variant,raan_deg,incl_deg,argp_deg,p_km,e,nu0_deg,s0_h,provenance\n"
+                       "1,120,28,30,8000,0.18,10,21, y4 reconstructed; d4 computed \n"
+                       "2,30,52,180,21000,0.6,20,4,\n";
+    ck_assert_int_eq(parse(text, &v, &err), TL_OK);
+    ck_assert_ptr_nonnull(v.notes);
+    ck_assert_str_eq(tl_variant_note(&v, 1), "y4 reconstructed; d4 computed");
+    ck_assert_str_eq(tl_variant_note(&v, 2), "");
+    ck_assert_ptr_null(tl_variant_note(&v, 3));
+    TL_ASSERT_NEAR(tl_variant_row(&v, 2)[4], 0.6, 0);
+    tl_variants_free(&v);
+    ck_assert_int_eq(parse(good, &v, &err), TL_OK);
+    ck_assert_ptr_null(v.notes);
+    ck_assert_str_eq(tl_variant_note(&v, 1), "");
+    tl_variants_free(&v);
+    /* a bad row after a note: no leak, the usual message */
+    expect_error("variant,raan_deg,incl_deg,argp_deg,p_km,e,nu0_deg,s0_h,provenance\n"
+                 "1,120,28,30,8000,0.18,10,21,note\n"
+                 "2,30,52,180,21000,x,20,4,note\n",
+                 "t.csv:3: e: \"x\" is not a number");
+    const tl_problem *p = tl_problem_find("navigation");
+    if (!p)
+        return;
+    ck_assert_msg(tl_variants_load(getenv("TRAJLAB_DATA"), p, &v, &err) == TL_OK, "%s", err.msg);
+    ck_assert_uint_eq(v.count, 20);
+    for (size_t i = 1; i <= 20; i++)
+        ck_assert_msg(strlen(tl_variant_note(&v, i)) > 0, "navigation v%zu has no note", i);
+    ck_assert_str_eq(tl_variant_note(&v, 1), "y4 reconstructed; d4 computed");
+    ck_assert_ptr_nonnull(strstr(tl_variant_note(&v, 18), "synthesised"));
+    tl_variants_free(&v);
+}
+END_TEST
+
 /* ---- trajlab tasks against the registry -------------------------------- */
 
 /* The lines of `trajlab ARGS` (stdout), up to max. */
@@ -291,6 +330,7 @@ static Suite *suite(void)
     tcase_add_test(tc, mutations_never_crash);
     tcase_add_test(tc, cells_of_every_kind);
     tcase_add_test(tc, transfer_file_reads);
+    tcase_add_test(tc, provenance_notes_are_kept);
     tcase_add_test(tc, tasks_lists_the_registry);
     suite_add_tcase(s, tc);
     return s;

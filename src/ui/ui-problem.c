@@ -112,7 +112,9 @@ static void row_name(const ui *u, const problem_priv *q, size_t r, char *buf, si
         value_text(u, r, q->col[c], vals[c], sizeof vals[c]);
         cells[c] = vals[c];
     }
-    snprintf(num, sizeof num, "%zu", r + 1);
+    /* a row rebuilt from a damaged table (a provenance note) is starred */
+    const char *note = tl_variant_note(&u->m.vars, r + 1);
+    snprintf(num, sizeof num, "%zu%s", r + 1, note && note[0] ? "*" : "");
     table_line(u, q, num, cells, buf, len);
 }
 
@@ -273,7 +275,12 @@ static void problem_draw(ui *u)
         ui_put(u, stdscr, q->top - 2, 1, COLS - 2, u->m.load_err, UI_R_ERROR);
     else
         draw_table_head(u, q, q->top - 2);
-    if (!u->msg[0]) {
+    const char *note = t ? NULL : tl_variant_note(&u->m.vars, q->cur + 1);
+    if (!u->msg[0] && note && note[0]) {
+        char line[1024];
+        snprintf(line, sizeof line, _("* variant %zu is reconstructed: %s"), q->cur + 1, note);
+        ui_put(u, stdscr, LINES - 2, 0, COLS, line, UI_R_DIM);
+    } else if (!u->msg[0]) {
         char hint[256];
         snprintf(hint, sizeof hint,
                  u->m.vars.count ? _("%zu variants: Enter takes the highlighted one; type a "
