@@ -336,9 +336,12 @@ static tl_status run_azel(const double *si, tl_series *s1, tl_series *s2, tl_res
     tl_result_set(res, O_AZ, az);
     tl_result_set(res, O_EL, el);
     tl_result_set_bool(res, O_VIS, el > si[P_GMIN]);
+    /* the plan: O1 -> C; the station's north-south axis and a short east
+     * tick (so the axis is inside the frame), a gap (NaN) between them */
     double h = hypot(topo[0], topo[2]);
     if (segment(s1, 0.0, 0.0, topo[2], topo[0]) != TL_OK ||
-        segment(s2, 0.0, 0.0, 0.0, h) != TL_OK)
+        segment(s2, 0.0, -h, 0.0, h) != TL_OK || append2(s2, NAN, NAN) != TL_OK ||
+        segment(s2, 0.0, 0.0, 0.2 * h, 0.0) != TL_OK)
         return tl_result_fail(res, TL_ENOMEM, "out of memory");
     return TL_OK;
 }
@@ -399,9 +402,12 @@ static tl_status run_velocity(const double *si, tl_series *s1, tl_series *s2, tl
 }
 
 static const char *const method_text[] = {
-    "horizontal-projection formula (3.29)", "vertical-projection formula (3.32)",
-    "vertical-cone formula (3.40)",         "azimuth and elevation (3.41), spherical Earth",
-    "velocity (3.47)-(3.50)",               "velocity from direction cosines (task 3.8)",
+    TL_N_("horizontal-projection formula (3.29)"),
+    TL_N_("vertical-projection formula (3.32)"),
+    TL_N_("vertical-cone formula (3.40)"),
+    TL_N_("azimuth and elevation (3.41), spherical Earth"),
+    TL_N_("velocity (3.47)-(3.50)"),
+    TL_N_("velocity from direction cosines (task 3.8)"),
 };
 
 static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
@@ -428,7 +434,7 @@ static const tl_figure_def figures[] = {
      .ylabel = "x (north)",
      .ncurves = 2,
      .curves = {{"line1", "z", "x", "line of sight from O1", 0, TL_CURVE_LINE},
-                {"line2", "z", "x", "O2C; north (azel); V from C (velocity)", 0,
+                {"line2", "z", "x", "O2C; N-S axis and east (azel); V from C (velocity)", 0,
                  TL_CURVE_DASHED}},
      .nmarks = 1,
      .marks = {{"Z1", "C", "X1", NULL, NULL, 0}}},
