@@ -105,6 +105,27 @@ START_TEST(variants_reproduce_the_ranges)
 }
 END_TEST
 
+/* The data's own check (tools/verify_navigation.py of the data set, an
+ * independent Python implementation of the same method, its results in
+ * the data README): heights over the 6378-km sphere to 0.1 km and the
+ * Newton iteration counts. */
+START_TEST(matches_the_independent_verification)
+{
+    static const double h6378[20] = {1000.2, 1999.5, 2984.1, 4000.7, 5000.9, 6000.5, 6999.9,
+                                     8000.2, 9001.0, 10000.8, 1000.0, 2000.7, 3000.3, 4000.5,
+                                     5000.4, 5999.8, 6999.7, 8000.1, 8998.4, 9997.1};
+    static const int iters[20] = {11, 9, 11, 8, 11, 6, 8, 8, 12, 12,
+                                  12, 12, 10, 8, 8, 8, 7, 9, 24, 12};
+    double v[TL_MAX_PARAMS];
+    load_variant((size_t)_i, v);
+    tl_result r;
+    pt_run_ok(nav(), v, NULL, &r);
+    pt_near(pt_out(&r, "r") / 1e3 - 6378.0, h6378[_i - 1], 0.05 + 1e-9, "height over 6378 km");
+    pt_near(pt_out(&r, "iterations"), iters[_i - 1], 0, "Newton iterations");
+    tl_result_free(&r);
+}
+END_TEST
+
 /* The construction's spacecraft meets the ranges it made exactly (the
  * computed ones to their rounding) and the least squares lands near it:
  * a 0.5 km range error moves the point by up to the geometry's dilution
@@ -305,6 +326,7 @@ static Suite *suite(void)
     tcase_set_timeout(tc, 60);
     tcase_add_loop_test(tc, variants_reproduce_the_ranges, 1, 21);
     tcase_add_loop_test(tc, solution_near_the_construction, 1, 21);
+    tcase_add_loop_test(tc, matches_the_independent_verification, 1, 21);
     tcase_add_test(tc, known_point_round_trip);
     tcase_add_test(tc, exact_geodetic_agrees_with_closed_form);
     tcase_add_loop_test(tc, variant_geodetic_against_closed_form, 1, 21);
