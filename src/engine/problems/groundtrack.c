@@ -14,6 +14,7 @@
 #include <stdlib.h>
 
 #include "constants.h"
+#include "constellation.h"
 #include "frames.h"
 #include "kepler.h"
 #include "problem.h"
@@ -121,15 +122,12 @@ static tl_status check(const double *si, tl_error *err)
 }
 
 /* (2.52) Earth-fixed coordinates of the satellite at argument of latitude
- * u and radius r, with delta = S0 angle + omega_e t - Omega. */
+ * u and radius r, with delta = S0 angle + omega_e t - Omega (the formula
+ * is shared with the navigation constellations: constellation.c). */
 static void earth_fixed(const orbit *o, double r, double u, double t, double xyz[3])
 {
     double delta = o->s0_angle + TL_OMEGA_EARTH * t - o->raan;
-    double cu = cos(u), su = sin(u), cd = cos(delta), sd = sin(delta);
-    double ci = cos(o->incl), si_ = sin(o->incl);
-    xyz[0] = r * (cu * cd + su * ci * sd);
-    xyz[1] = r * (-cu * sd + su * ci * cd);
-    xyz[2] = r * su * si_;
+    tl_orbit_earth_fixed(r, u, o->incl, delta, xyz);
 }
 
 /* E at time t: the book's iteration (2.46) from E_prev, or Newton on (2.45). */
