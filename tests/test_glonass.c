@@ -164,6 +164,7 @@ START_TEST(moscow_2007_outages_agree_with_brute_force)
         }
         prev_bad = bad;
     }
+    ck_assert(matched > 0);
     ck_assert_msg(matched == o->nrows, "brute force %zu outages, problem %zu", matched, o->nrows);
     pt_near(P, good / 86400.0, 10.0 * 2 * (double)matched / 86400.0, "P against brute force");
     pt_near(pt_out(&r, "outage_max"), longest, 20, "longest outage");

@@ -76,13 +76,13 @@ static const tl_column sky_cols[] = {
     {"t", "time t", "h", TL_HOUR_S},
     {"az", "azimuth A", "deg", TL_DEG2RAD},
     {"el", "elevation γ", "deg", TL_DEG2RAD},
-    {"x", "(90° − γ) sin A", "deg", TL_DEG2RAD},
-    {"y", "(90° − γ) cos A", "deg", TL_DEG2RAD},
+    {"x", "east coordinate (90° − γ) sin A", "deg", TL_DEG2RAD},
+    {"y", "north coordinate (90° − γ) cos A", "deg", TL_DEG2RAD},
 };
 enum { CS_SLOT, CS_T, CS_AZ, CS_EL, CS_X, CS_Y, NCS };
 static const tl_column ring_cols[] = {
-    {"x", "(90° − γ) sin A", "deg", TL_DEG2RAD},
-    {"y", "(90° − γ) cos A", "deg", TL_DEG2RAD},
+    {"x", "east coordinate (90° − γ) sin A", "deg", TL_DEG2RAD},
+    {"y", "north coordinate (90° − γ) cos A", "deg", TL_DEG2RAD},
 };
 
 enum { S_COUNT, S_PASSES, S_OUTAGES, S_SKY, S_GRID, S_MASK, NS };
@@ -455,7 +455,7 @@ static const tl_figure_def figures[] = {
      .curves = {{"count", "t", "n", "visible satellites n", 0}},
      .threshold = "n_min"},
     {.id = "sky",
-     .title = "Sky plot: the satellites' paths (centre: zenith, rim: horizon, N up, E right)",
+     .title = "Sky plot of the paths (zenith at the centre, N up, E right)",
      .kind = TL_FIG_ORBIT,
      .xlabel = "(90° − γ) sin A, east",
      .ylabel = "(90° − γ) cos A, north",
