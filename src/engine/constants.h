@@ -73,4 +73,6 @@
 #define TL_LAB1_TOL_H 5e3
 #define TL_LAB1_TOL_THM (5.0 * TL_DEG2RAD)
 
+/* Speed of light c of the pseudoranges (3.76) D = c t_d (L2774), m/s. */
+#define TL_C_LIGHT 299792458.0
 #endif

@@ -355,31 +355,6 @@ static tl_status sweep(const setup *w, events *ev, int n0, const series_set *ss,
     return TL_OK;
 }
 
-/* Circles of the sky plot: rings of elevation el (one per entry), and the
- * north-south and east-west diameters when axes is set; gaps between. */
-static tl_status sky_rings(tl_series *s, const double *el, size_t nel, int axes)
-{
-    double gap[2] = {NAN, NAN};
-    for (size_t j = 0; j < nel; j++) {
-        double rho = TL_PI / 2 - el[j];
-        for (int k = 0; k <= 120; k++) {
-            double a = TL_TWO_PI * k / 120.0, row[2] = {rho * sin(a), rho * cos(a)};
-            if (tl_series_append(s, row) != TL_OK)
-                return TL_ENOMEM;
-        }
-        if (tl_series_append(s, gap) != TL_OK)
-            return TL_ENOMEM;
-    }
-    if (axes) {
-        double r = TL_PI / 2, pts[6][2] = {{0, -r}, {0, r}, {NAN, NAN}, {-r, 0}, {r, 0},
-                                            {NAN, NAN}};
-        for (int k = 0; k < 6; k++)
-            if (tl_series_append(s, pts[k]) != TL_OK)
-                return TL_ENOMEM;
-    }
-    return TL_OK;
-}
-
 static tl_status make_series(tl_result *res, series_set *ss)
 {
     tl_series **all[NS] = {&ss->count, &ss->passes, &ss->outages, &ss->sky, &ss->grid,
@@ -435,9 +410,9 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     free(ev.e);
     double grid_el[3] = {0, 30 * TL_DEG2RAD, 60 * TL_DEG2RAD};
     if (st == TL_OK)
-        st = sky_rings(ss.grid, grid_el, 3, 1);
+        st = tl_nav_sky_rings(ss.grid, grid_el, 3, 1);
     if (st == TL_OK)
-        st = sky_rings(ss.mask, &w.mask, 1, 0);
+        st = tl_nav_sky_rings(ss.mask, &w.mask, 1, 0);
     if (st != TL_OK)
         return tl_result_fail(res, TL_ENOMEM, "out of memory");
     res->method = "elevation (3.72) at every step, crossings refined by bisection";

@@ -8,6 +8,7 @@
 
 #include "constellation.h"
 #include "param.h"
+#include "series.h"
 
 /* The options of the `constellation` choice (values tl_nav_constellation). */
 extern const tl_choice tl_nav_constellation_options[4];
@@ -21,5 +22,11 @@ extern const tl_choice tl_nav_constellation_options[4];
 /* The sidereal angle at t = 0 from S0 in hours of sidereal time: 15 deg
  * an hour, as in the ground track (L1412). */
 double tl_nav_theta0(double s0_si);
+
+/* Circles of a sky plot (x = (90 deg - el) sin A, y = (90 deg - el) cos A,
+ * rad): rings at the elevations el[0..nel-1] and, with axes set, the
+ * north-south and east-west diameters, separated by gap rows (NaN); into
+ * a series of the two columns x, y. */
+tl_status tl_nav_sky_rings(tl_series *s, const double *el, size_t nel, int axes);
 
 #endif
