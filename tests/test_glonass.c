@@ -7,6 +7,7 @@
  * The full constellation gives n >= 4 everywhere (P = 1). */
 #include "check_tap.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -243,6 +244,88 @@ START_TEST(nominal_layout)
 }
 END_TEST
 
+/* The compiled-in constellations against the data pack's CSV files
+ * (tests/data/glonass.csv and glonass_2007.csv, copied from the shared
+ * data of the book): every slot, plane, Omega, u, radius, inclination, and
+ * the 2007 satellites "in_system" with their numbers. */
+static FILE *open_data(const char *name)
+{
+    const char *top = getenv("top_srcdir");
+    char path[512];
+    snprintf(path, sizeof path, "%s/tests/data/%s", top && top[0] ? top : "..", name);
+    FILE *f = fopen(path, "r");
+    ck_assert_msg(f != NULL, "cannot open %s", path);
+    return f;
+}
+
+static tl_series *sats_of(int constellation, tl_result *r)
+{
+    double v[TL_MAX_PARAMS];
+    pt_defaults(gl(), v);
+    setp(v, "constellation", constellation);
+    setp(v, "hours", 1);
+    pt_run_ok(gl(), v, NULL, r);
+    tl_series *s = tl_result_series(r, "satellites");
+    ck_assert(s != NULL);
+    return s;
+}
+
+START_TEST(constellations_match_the_data_files)
+{
+    tl_result r;
+    tl_series *s = sats_of(0, &r);
+    FILE *f = open_data("glonass.csv");
+    char line[512];
+    ck_assert(fgets(line, sizeof line, f) != NULL); /* header */
+    size_t n = 0;
+    int slot, plane;
+    double raan, u, rad, inc;
+    while (fscanf(f, "%d,%d,%lf,%lf,%lf,%lf", &slot, &plane, &raan, &u, &rad, &inc) == 6) {
+        ck_assert(n < s->nrows);
+        ck_assert(tl_series_get(s, n, 0) == slot && tl_series_get(s, n, 1) == plane);
+        pt_near(tl_series_get(s, n, 3), raan * DEG, 1e-12, "raan");
+        pt_near(remainder(tl_series_get(s, n, 4) - u * DEG, 2 * PI), 0, 1e-12, "u0");
+        pt_near(tl_series_get(s, n, 5), rad * 1e3, 1e-6, "radius");
+        pt_near(tl_series_get(s, n, 6), inc * DEG, 1e-12, "inclination");
+        n++;
+    }
+    fclose(f);
+    ck_assert_uint_eq(n, 24);
+    ck_assert_uint_eq(s->nrows, 24);
+    tl_result_free(&r);
+    for (int c = 1; c <= 2; c++) {
+        s = sats_of(c, &r);
+        f = open_data("glonass_2007.csv");
+        ck_assert(fgets(line, sizeof line, f) != NULL);
+        size_t m = 0;
+        while (fgets(line, sizeof line, f)) {
+            int no = 0, pl = 0, sl = 0;
+            ck_assert(sscanf(line, "%d,%*[^,],%d,%d", &no, &pl, &sl) == 3);
+            int in_system = strstr(line, ",in_system,") != NULL;
+            if (c == 1 && !in_system)
+                continue;
+            int found = 0;
+            for (size_t i = 0; i < s->nrows; i++)
+                if (tl_series_get(s, i, 0) == sl) {
+                    found = 1;
+                    ck_assert(tl_series_get(s, i, 1) == pl && tl_series_get(s, i, 2) == no);
+                    /* the slot's orbit is the nominal one of section 3.8 */
+                    sat ns = slot_sat(sl);
+                    pt_near(tl_series_get(s, i, 3), ns.raan, 1e-12, "2007 raan");
+                    pt_near(remainder(tl_series_get(s, i, 4) - ns.u0, 2 * PI), 0, 1e-12,
+                            "2007 u0");
+                }
+            ck_assert_msg(found, "GLONASS %d (slot %d) missing", no, sl);
+            m++;
+        }
+        fclose(f);
+        ck_assert_uint_eq(m, c == 1 ? 10 : 13);
+        ck_assert_uint_eq(s->nrows, m);
+        tl_result_free(&r);
+    }
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("glonass");
@@ -253,6 +336,7 @@ static Suite *suite(void)
     tcase_add_test(tc, passes_cross_the_mask);
     tcase_add_test(tc, bad_input_is_refused);
     tcase_add_test(tc, nominal_layout);
+    tcase_add_test(tc, constellations_match_the_data_files);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -85,7 +85,18 @@ static const tl_column ring_cols[] = {
     {"y", "north coordinate (90° − γ) cos A", "deg", TL_DEG2RAD},
 };
 
-enum { S_COUNT, S_PASSES, S_OUTAGES, S_SKY, S_GRID, S_MASK, NS };
+static const tl_column sat_cols[] = {
+    {"slot", "slot (point)", "", 1.0},
+    {"plane", "plane", "", 1.0},
+    {"number", "GLONASS number", "", 1.0},
+    {"raan", "longitude of the ascending node Ω", "deg", TL_DEG2RAD},
+    {"u0", "argument of latitude u at t = 0", "deg", TL_DEG2RAD},
+    {"r", "orbit radius r", "km", 1e3},
+    {"i", "inclination i", "deg", TL_DEG2RAD},
+};
+enum { CT_SLOT, CT_PLANE, CT_NO, CT_RAAN, CT_U0, CT_R, CT_I, NCT };
+
+enum { S_COUNT, S_PASSES, S_OUTAGES, S_SKY, S_GRID, S_MASK, S_SATS, NS };
 static const tl_series_def series_defs[NS] = {
     [S_COUNT] = {"count", "visible satellites against time (steps at the crossings)",
                  count_cols, NCC},
@@ -94,6 +105,7 @@ static const tl_series_def series_defs[NS] = {
     [S_SKY] = {"sky", "the satellites' paths on the sky", sky_cols, NCS},
     [S_GRID] = {"sky_grid", "the horizon, 30° and 60° elevation circles", ring_cols, 2},
     [S_MASK] = {"sky_mask", "the elevation-mask circle", ring_cols, 2},
+    [S_SATS] = {"satellites", "the constellation: the satellites' orbits", sat_cols, NCT},
 };
 
 enum {
@@ -211,7 +223,7 @@ static int event_cmp(const void *a, const void *b)
 }
 
 typedef struct series_set {
-    tl_series *count, *passes, *outages, *sky, *grid, *mask;
+    tl_series *count, *passes, *outages, *sky, *grid, *mask, *sats;
 } series_set;
 
 static tl_status sky_row(tl_series *sky, const setup *w, const tl_nav_sat *s, double t,
@@ -358,10 +370,21 @@ static tl_status sweep(const setup *w, events *ev, int n0, const series_set *ss,
 static tl_status make_series(tl_result *res, series_set *ss)
 {
     tl_series **all[NS] = {&ss->count, &ss->passes, &ss->outages, &ss->sky, &ss->grid,
-                           &ss->mask};
+                           &ss->mask,  &ss->sats};
     for (int k = 0; k < NS; k++)
         if (!(*all[k] = tl_result_new_series(res, &series_defs[k])))
             return res->status;
+    return TL_OK;
+}
+
+static tl_status constellation_table(const setup *w, tl_series *s)
+{
+    for (size_t j = 0; j < w->nsat; j++) {
+        const tl_nav_sat *t = &w->sats[j];
+        double row[NCT] = {t->slot, t->plane, t->glonass_no, t->raan, t->u0, t->radius, t->incl};
+        if (tl_series_append(s, row) != TL_OK)
+            return TL_ENOMEM;
+    }
     return TL_OK;
 }
 
@@ -413,6 +436,8 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
         st = tl_nav_sky_rings(ss.grid, grid_el, 3, 1);
     if (st == TL_OK)
         st = tl_nav_sky_rings(ss.mask, &w.mask, 1, 0);
+    if (st == TL_OK)
+        st = constellation_table(&w, ss.sats);
     if (st != TL_OK)
         return tl_result_fail(res, TL_ENOMEM, "out of memory");
     res->method = "elevation (3.72) at every step, crossings refined by bisection";
