@@ -25,6 +25,17 @@ int main(void)
         fprintf(stderr, "coverage: no task 3.11\n");
         return 1;
     }
+    /* task 3.11's grid, at the 1-minute step over 24 h */
+    static const struct {
+        const char *name;
+        double value;
+    } set[] = {{"constellation", 0}, {"dphi", 2}, {"dlam", 2}, {"hours", 24}, {"step", 1}};
+    for (size_t k = 0; k < sizeof set / sizeof set[0]; k++) {
+        int i = tl_param_find(p->params, p->nparams, set[k].name);
+        if (i < 0)
+            return 1;
+        shown[i] = set[k].value;
+    }
     tl_result r;
     tl_result_init(&r);
     double t0 = now();
@@ -36,7 +47,7 @@ int main(void)
     if (!bad && mkdtemp(dir)) {
         tl_export_list files;
         t0 = now();
-        bad = tl_app_export(p, &r, &(tl_app_origin){.task = task}, shown, NULL, dir, "png",
+        bad = tl_app_export(p, &r, &(tl_app_origin){.task = task, .edited = 1}, shown, NULL, dir, "png",
                             &files, &err) != TL_OK;
         fig = now() - t0;
         char cmd[128];

@@ -40,9 +40,9 @@ static const tl_param_def params[NP] = {
                 "an elevation over the horizon (typically 5-10 deg, L2666)"},
     [P_NMIN] = {"n_min", "satellites needed", "n_min", "", 1.0, 4, 1, TL_NAV_MAX_SATS,
                 TL_P_INTEGER, NULL, "four for X, Y, Z and the clock (L2622)"},
-    [P_DPHI] = {"dphi", "cell size in latitude", "dφ", "deg", TL_DEG2RAD, 2, 0.25, 30, TL_P_KEY,
+    [P_DPHI] = {"dphi", "cell size in latitude", "dφ", "deg", TL_DEG2RAD, 3, 0.25, 30, TL_P_KEY,
                 NULL, "180 / dphi cells from pole to pole"},
-    [P_DLAM] = {"dlam", "cell size in longitude", "dλ", "deg", TL_DEG2RAD, 2, 0.25, 30, TL_P_KEY,
+    [P_DLAM] = {"dlam", "cell size in longitude", "dλ", "deg", TL_DEG2RAD, 3, 0.25, 30, TL_P_KEY,
                 NULL, "360 / dlam cells round the Earth"},
     [P_S0] = {"s0", "Greenwich sidereal time at t = 0", "S0", "h", TL_HOUR_S, 0, 0, 24, 0, NULL,
               NULL},
@@ -50,7 +50,7 @@ static const tl_param_def params[NP] = {
                 NULL, NULL},
     [P_HOURS] = {"hours", "averaging interval", "T", "h", TL_HOUR_S, 24, 0, MAX_HOURS,
                  TL_P_MIN_OPEN | TL_P_KEY, NULL, "up to 8 days, one repeat of the tracks"},
-    [P_STEP] = {"step", "time step", "Δt", "min", 60.0, 1, 0, 600, TL_P_MIN_OPEN, NULL,
+    [P_STEP] = {"step", "time step", "Δt", "min", 60.0, 10, 0, 600, TL_P_MIN_OPEN, NULL,
                 "a step of up to 10 hours"},
 };
 
@@ -400,9 +400,9 @@ static const tl_preset presets[] = {
     {"3.11", "GLONASS service probability over the whole Earth",
      "Find the current service probability (3.73) over the whole Earth at a given moment (taken: "
      "t = 0 with S0 = 0) on a 2° × 2° grid, for n ≥ 4 satellites above 5°, and its average "
-     "(3.74) over a day at a 1-min step. The constellation is the full one of section 3.8; "
+     "(3.74) over a day at a 5-min step. The constellation is the full one of section 3.8; "
      "choose 2007 for the state of table 3.2.",
-     "constellation=full mask=5 n_min=4 dphi=2 dlam=2 t_now=0 hours=24 step=1", NULL},
+     "constellation=full mask=5 n_min=4 dphi=2 dlam=2 t_now=0 hours=24 step=5", NULL},
 };
 
 const tl_problem tl_problem_coverage = {

@@ -324,7 +324,8 @@ static tl_status close_outage(const series_set *ss, timeline *tl, double from, d
 
 static tl_status sweep(const setup *w, events *ev, int n0, const series_set *ss, timeline *tl)
 {
-    qsort(ev->e, ev->n, sizeof *ev->e, event_cmp);
+    if (ev->n > 0) /* qsort takes no NULL, even for no elements */
+        qsort(ev->e, ev->n, sizeof *ev->e, event_cmp);
     *tl = (timeline){0, 0, 0, NAN, 0, n0, n0, 0};
     int n = n0, in_out = n0 < w->n_min, n_low = n0;
     double t = 0, out_from = 0;
