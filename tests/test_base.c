@@ -698,8 +698,8 @@ START_TEST(every_task_preset_loads_and_runs)
             tl_result_free(&r);
         }
     /* the computer tasks of chapters 1 and 4: 1.1-1.6, 4.1-4.4; of chapter 2:
-     * 2.19, 2.21-2.26; of chapter 3: 3.1, 3.2, 3.10 */
-    ck_assert_uint_eq(ntasks, 20);
+     * 2.19, 2.21-2.26; of chapter 3: 3.1, 3.2, 3.9, 3.10 */
+    ck_assert_uint_eq(ntasks, 21);
 }
 END_TEST
 
