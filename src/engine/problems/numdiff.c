@@ -100,7 +100,7 @@ static const tl_column deriv_cols[] = {
 static const tl_column curve_cols[] = {
     {"t", "time t", "s", 1.0},
     {"N", "N_4(t), the data used", "km", KM},
-    {"N_other", "N_4(t), the other reading of D(505 s)", "km", KM},
+    {"N_other", "N_4(t), the suspect value replaced", "km", KM},
 };
 
 enum { S_DIFF, S_DERIV, S_CURVE, NS };
@@ -175,6 +175,10 @@ static tl_status check_table(const tl_table *tb, tl_error *err)
 }
 
 /* ---- the computation ------------------------------------------------------ */
+/* The second curve of the figure, N_4 with the suspect value replaced: by
+ * the other reading of D(505 s) for the book's table, by the value the
+ * differences suggest for a table given (the same curve when nothing in
+ * the window is flagged). */
 
 /* The smoothness check over the whole table (finite_diff.h): the flagged
  * row into *best ((size_t)-1: none), flag[] and suggest[] per row. */
@@ -307,6 +311,9 @@ static tl_status compute(const double *si, const data *d, tl_result *res)
     double *suggest = flag + d->n, ratio;
     size_t best;
     smoothness(d, flag, suggest, &best, &ratio);
+    if (!d->book) /* the window with the suggested value, if the suspect is in it */
+        for (int i = 0; i < WIN; i++)
+            other[i] = w + i == best ? suggest[best] : d->f[w + i];
     tl_result_set_bool(res, O_FLAG, best != (size_t)-1);
     if (best != (size_t)-1) {
         tl_result_set(res, O_FLAG_T, d->t[best]);
@@ -316,7 +323,7 @@ static tl_status compute(const double *si, const data *d, tl_result *res)
     }
     tl_status st = difference_table(d, flag, suggest, res);
     free(flag);
-    return st != TL_OK ? st : window_series(d, w, h, d->book ? other : NULL, res);
+    return st != TL_OK ? st : window_series(d, w, h, other, res);
 }
 
 static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
@@ -366,7 +373,7 @@ static const tl_figure_def figures[] = {
      .ncurves = 3,
      .curves = {{"curve", "t", "N", "N_4(t), the data used", 0, TL_CURVE_LINE, NULL, NULL, NULL,
                  NULL, NULL, NULL},
-                {"curve", "t", "N_other", "N_4(t), the other reading of D(505 s)", 0,
+                {"curve", "t", "N_other", "N_4(t), the suspect value replaced", 0,
                  TL_CURVE_DASHED, NULL, NULL, NULL, NULL, NULL, NULL},
                 {"differences", "t", "f", "data D_j", 0, TL_CURVE_POINTS, NULL, NULL, NULL,
                  NULL, NULL, NULL}},
