@@ -46,6 +46,9 @@ run "$tl" show navigation --variant 1
 t_check "show marks a reconstructed variant with its provenance" grep -q "^Variant 1: y4 reconstructed; d4 computed (the book's table is damaged" "$tmp/out"
 run "$tl" show groundtrack --variant 7
 t_check "show of a book variant has no provenance line" grep -q "^Variant 7\.\$" "$tmp/out"
+run "$tl" run navigation --variant 1
+sed -n 2p "$tmp/out" >"$tmp/line"
+t_check "run says a reconstructed variant's provenance under its header" grep -q "^Variant 1: y4 reconstructed; d4 computed (the book's table is damaged" "$tmp/line"
 run "$tl" variants navigation
 t_check "variants shows the provenance column" grep -q "^18 .*synthesised" "$tmp/out"
 run "$tl" show navigation --variant 17 --json

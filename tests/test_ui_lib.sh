@@ -101,14 +101,15 @@ ui_select() {
         case "$cur" in *$1*) return 0 ;; esac
         ui_keys Down
         n=$(( 2 * 20 * ui_scale ))
+        # a pane caught mid-redraw has no highlighted line: wait for one
         while [ "$n" -gt 0 ]; do
             ui_grab
             now=$(grep "^> " "$ui_tmp/screen")
-            [ "$now" != "$cur" ] && break
+            [ -n "$now" ] && [ "$now" != "$cur" ] && break
             sleep 0.05
             n=$((n - 1))
         done
-        [ "$now" = "$cur" ] && return 1
+        [ -z "$now" ] || [ "$now" = "$cur" ] && return 1
         cur=$now
         i=$((i + 1))
     done

@@ -8,6 +8,20 @@
 . "$top_srcdir/tests/tap.sh"
 . "$top_srcdir/tests/test_ui_lib.sh"
 
+# ui_quit: F10, and "y" if trajlab asks (it asks only with edits to lose);
+# returns once it has exited.
+ui_quit() {
+    ui_keys F10
+    n=$(( 10 * 20 * ui_scale ))
+    while [ "$n" -gt 0 ] && ! ui_dead; do
+        ui_grab
+        grep -q "Quit trajlab?" "$ui_tmp/screen" && ui_keys y
+        sleep 0.05
+        n=$((n - 1))
+    done
+    ui_wait_exit 10 >/dev/null
+}
+
 heads="$ui_tmp/heads"
 : >"$heads"
 ui_start
@@ -23,7 +37,7 @@ while [ $i -lt 400 ]; do
     while [ "$n" -gt 0 ]; do
         ui_grab
         now=$(grep "^> " "$ui_tmp/screen")
-        [ "$now" != "$cur" ] && break
+        [ -n "$now" ] && [ "$now" != "$cur" ] && break
         sleep 0.05
         n=$((n - 1))
     done
@@ -52,9 +66,7 @@ while read -r task id title; do
     if in_heads "Task $task: $title"; then t_ok "the menu offers task $task ($id)"
     else t_not_ok "the menu offers task $task ($id)" "$(sed 's/^/| /' "$heads")"; fi
 done <"$ui_tmp/tasks"
-ui_keys F10
-ui_wait "Quit trajlab?" 3 >/dev/null && ui_keys y
-ui_wait_exit 10 >/dev/null
+ui_quit
 
 # every problem opens from the menu (its chapter's key, then the cursor),
 # runs with its defaults or its first variant, and shows each of its
@@ -81,9 +93,7 @@ while read -r id section kind title; do
     ui_wait "This problem draws no figures\.\|Enter or p: preview" 10 >/dev/null
     if grep -q "This problem draws no figures\." "$ui_tmp/screen"; then
         t_ok "$id: the figures pane says it draws none"
-        ui_keys F10
-        ui_wait "Quit trajlab?" 3 >/dev/null && ui_keys y
-        ui_wait_exit 10 >/dev/null
+        ui_quit
         continue
     fi
     ui_keys Enter
@@ -100,8 +110,6 @@ while read -r id section kind title; do
     else
         t_not_ok "$id: its figures preview in the interface" "$(ui_dump)"
     fi
-    ui_keys F10
-    ui_wait "Quit trajlab?" 3 >/dev/null && ui_keys y
-    ui_wait_exit 10 >/dev/null
+    ui_quit
 done <"$ui_tmp/list"
 t_done

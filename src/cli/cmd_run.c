@@ -22,6 +22,7 @@ typedef struct run_args {
     const char *table;
     int json;
     int series;
+    char note[256]; /* the variant's provenance: its reconstructed cells */
 } run_args;
 
 static int run_help(void)
@@ -117,6 +118,7 @@ typedef struct run_ctx {
     tl_app_origin origin;
     const double *shown;
     int series;
+    const char *note; /* the variant's provenance, "" if none */
 } run_ctx;
 
 static void print_text(const run_ctx *rc, const tl_result *res, const tl_export_list *files)
@@ -127,6 +129,9 @@ static void print_text(const run_ctx *rc, const tl_result *res, const tl_export_
         printf(_("%s, task %s: %s\n"), p->id, o->task->id, _(o->task->title));
     else if (o->variant)
         printf(_("%s, variant %zu: %s\n"), p->id, o->variant, tl_app_problem_title(p));
+    if (o->variant && rc->note && rc->note[0])
+        printf(_("Variant %ld: %s (the book's table is damaged: this row is partly "
+                 "reconstructed)\n"), (long)o->variant, rc->note);
     else
         printf(_("%s, default values: %s\n"), p->id, tl_app_problem_title(p));
     if (res->status != TL_OK)
@@ -281,6 +286,8 @@ static int build_values(const tl_problem *p, run_args *a, tl_app_origin *o, doub
         st = tl_app_values(p, &v, (size_t)a->variant, shown, &err);
     }
     o->variant = (size_t)a->variant;
+    const char *note = a->variant > 0 ? tl_variant_note(&v, (size_t)a->variant) : NULL;
+    snprintf(a->note, sizeof a->note, "%s", note ? note : "");
     for (size_t i = 0; st == TL_OK && i < a->nsets; i++)
         st = tl_app_set(p, shown, a->sets[i], &err);
     if (st == TL_OK)
@@ -318,6 +325,7 @@ static int prepare(run_args *a, run_ctx *rc, double *shown, tl_table *table)
         return -1;
     if (pick_method(p, a, &rc->origin) != 0 || build_values(p, a, &rc->origin, shown) != 0)
         return -1;
+    rc->note = a->note;
     rc->origin.with_table = a->table != NULL;
     if (a->table) {
         tl_error err;
@@ -334,7 +342,7 @@ int cmd_run(int argc, char **argv)
     if (r)
         return r > 0 ? EXIT_OK : EXIT_USAGE;
     double shown[TL_MAX_PARAMS];
-    run_ctx rc = {cli_problem(a.id), {0}, shown, a.series};
+    run_ctx rc = {cli_problem(a.id), {0}, shown, a.series, ""};
     tl_table table = {0};
     if (!rc.p || prepare(&a, &rc, shown, &table) != 0)
         return EXIT_USAGE;

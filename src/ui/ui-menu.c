@@ -150,6 +150,23 @@ static void find_cursor(menu_priv *m)
     m->cur = f == (size_t)-1 ? 0 : f;
 }
 
+/* Makes row m->cur current with its line on the page. The menu library
+ * alone may leave it off the page after a long jump past rows that are not
+ * selectable (seen with the cursor on the coverage task of chapter 3: the
+ * last page shown, no highlighted line), so the page is set first. */
+static void show_current(menu_priv *m)
+{
+    int top = top_row(m->menu), cur = (int)m->cur, h = m->height;
+    int nrows = (int)m->nrows;
+    if (cur < top || cur >= top + h) {
+        int t = cur < top ? cur : cur - h + 1;
+        if (t > nrows - h)
+            t = nrows - h;
+        set_top_row(m->menu, t < 0 ? 0 : t);
+    }
+    set_current_item(m->menu, m->items[m->cur]);
+}
+
 static void set_cursor(menu_priv *m, size_t i)
 {
     if (i >= m->nrows)
@@ -159,7 +176,7 @@ static void set_cursor(menu_priv *m, size_t i)
     m->cur_p = m->rows[i].p;
     m->cur_task = m->rows[i].task;
     if (m->menu)
-        set_current_item(m->menu, m->items[i]);
+        show_current(m);
 }
 
 static void menu_enter(ui *u)
