@@ -31,14 +31,10 @@ enum { P_CONST, P_LAT, P_LON, P_H, P_MASK, P_NMIN, P_S0, P_HOURS, P_STEP, NP };
 
 static const tl_param_def params[NP] = {
     [P_CONST] = TL_NAV_CONSTELLATION_PARAM,
-    [P_LAT] = {"lat", "user's geodetic latitude", "φ", "deg", TL_DEG2RAD, 55.75, -90, 90,
-               TL_P_KEY, NULL, "a latitude is between the poles"},
-    [P_LON] = {"lon", "user's longitude (east +)", "λ", "deg", TL_DEG2RAD, 37.62, -180, 360,
-               TL_P_KEY, NULL, NULL},
-    [P_H] = {"h", "user's height over the WGS-84 ellipsoid", "H", "km", 1e3, 0.2, -25, 2000, 0,
-             NULL, "from the 6371-km sphere (21 km under the ellipsoid at the poles) to a low orbit"},
-    [P_MASK] = {"mask", "elevation mask", "γ_кр", "deg", TL_DEG2RAD, 5, 0, 90, TL_P_KEY, NULL,
-                "an elevation over the horizon (typically 5-10 deg, L2666)"},
+    [P_LAT] = TL_NAV_LAT_PARAM,
+    [P_LON] = TL_NAV_LON_PARAM,
+    [P_H] = TL_NAV_H_PARAM,
+    [P_MASK] = TL_NAV_MASK_PARAM,
     [P_NMIN] = {"n_min", "satellites needed", "n_min", "", 1.0, 4, 1, TL_NAV_MAX_SATS,
                 TL_P_INTEGER, NULL, "four for X, Y, Z and the clock (L2622)"},
     [P_S0] = {"s0", "Greenwich sidereal time at t = 0", "S0", "h", TL_HOUR_S, 0, 0, 24, 0, NULL,

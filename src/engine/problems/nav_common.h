@@ -6,6 +6,7 @@
 
 #include <stddef.h>
 
+#include "constants.h"
 #include "constellation.h"
 #include "param.h"
 #include "series.h"
@@ -18,6 +19,21 @@ extern const tl_choice tl_nav_constellation_options[4];
 #define TL_NAV_CONSTELLATION_PARAM                                                      \
     {"constellation", "constellation", "", "", 1.0, TL_NAV_FULL, 0, 3, TL_P_KEY, NULL, \
      NULL, TL_PK_CHOICE, tl_nav_constellation_options, TL_NAV_N_CONSTELLATIONS}
+
+/* The user's point and elevation mask, shared by glonass and pseudorange:
+ * [P_LAT] = TL_NAV_LAT_PARAM, ... */
+#define TL_NAV_LAT_PARAM                                                                 \
+    {"lat", "user's geodetic latitude", "φ", "deg", TL_DEG2RAD, 55.75, -90, 90, TL_P_KEY, \
+     NULL, "a latitude is between the poles"}
+#define TL_NAV_LON_PARAM                                                                 \
+    {"lon", "user's longitude (east +)", "λ", "deg", TL_DEG2RAD, 37.62, -180, 360,        \
+     TL_P_KEY, NULL, NULL}
+#define TL_NAV_H_PARAM                                                                   \
+    {"h", "user's height over the WGS-84 ellipsoid", "H", "km", 1e3, 0.2, -25, 2000, 0,   \
+     NULL, "from the 6371-km sphere (21 km under the ellipsoid at the poles) to a low orbit"}
+#define TL_NAV_MASK_PARAM                                                                \
+    {"mask", "elevation mask", "γ_кр", "deg", TL_DEG2RAD, 5, 0, 90, TL_P_KEY, NULL,       \
+     "an elevation over the horizon (typically 5-10 deg, L2666)"}
 
 /* The sidereal angle at t = 0 from S0 in hours of sidereal time: 15 deg
  * an hour, as in the ground track (L1412). */
