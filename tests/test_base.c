@@ -218,6 +218,43 @@ START_TEST(a_message_may_quote_the_one_it_replaces)
 }
 END_TEST
 
+/* Whether s is whole UTF-8: no cut or stray sequence. */
+static int utf8_whole(const char *s)
+{
+    const unsigned char *p = (const unsigned char *)s;
+    while (*p) {
+        size_t need = *p < 0x80 ? 0 : *p >= 0xF0 ? 3 : *p >= 0xE0 ? 2 : *p >= 0xC0 ? 1 : 9;
+        if (need == 9)
+            return 0;
+        p++;
+        for (size_t k = 0; k < need; k++, p++)
+            if ((*p & 0xC0) != 0x80)
+                return 0;
+    }
+    return 1;
+}
+
+/* A message longer than its buffer is cut between characters, never in
+ * the middle of one (Russian text is two bytes a letter). */
+START_TEST(a_long_message_is_cut_between_characters)
+{
+    char ru[1024] = "";
+    for (int k = 0; k < 200; k++)
+        strcat(ru, "ж");
+    for (int shift = 0; shift < 4; shift++) {
+        tl_error err;
+        char out[TL_MSG_MAX];
+        tl_error_set(&err, TL_EINVAL, "%.*s%s", shift, "abc", ru);
+        ck_assert_msg(utf8_whole(err.msg), "shift %d: the message ends inside a character", shift);
+        ck_assert_uint_ge(strlen(err.msg), TL_MSG_MAX - 4);
+        tl_msg_say(err.msg, &err.parts, toy_tr, out, sizeof out);
+        ck_assert_msg(utf8_whole(out), "shift %d: the message said again is cut inside", shift);
+        tl_error_add(&err, "%s", ru);
+        ck_assert_msg(utf8_whole(err.msg), "shift %d: an added clause is cut inside", shift);
+    }
+}
+END_TEST
+
 /* ---- the edges over a fixture problem with every kind ------------------- */
 
 #define FX_DEG 0.017453292519943295
@@ -734,6 +771,7 @@ static Suite *suite(void)
     tcase_add_test(tc, param_ranges_open_and_closed);
     tcase_add_test(tc, number_parsing_is_strict);
     tcase_add_test(tc, a_message_may_quote_the_one_it_replaces);
+    tcase_add_test(tc, a_long_message_is_cut_between_characters);
     tcase_add_test(tc, series_store_si_and_show_units);
     tcase_add_test(tc, every_problem_is_well_formed);
     tcase_add_test(tc, set_edits_are_validated);

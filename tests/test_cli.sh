@@ -57,6 +57,13 @@ run "$tl" show groundtrack --variant 7 --json
 t_check "show --json has value and unit" grep -q '"e": {"value": 0.05, "unit": ""' "$tmp/out"
 
 # invalid input: exit 2 with the parameter, the value and the range
+expect 2 "help: unknown command 'foo'; the commands are: list, variants, tasks, show, run, help" \
+    "help of an unknown command is a usage error" "$tl" help foo
+run "$tl" help run
+[ "$st" -eq 0 ] && grep -q "^Usage: trajlab run ID" "$tmp/out" && t_ok "help run shows run's help" ||
+    t_not_ok "help run shows run's help" "$(cat "$tmp/out" "$tmp/err")"
+expect 2 '--out "": the directory name is empty' "an empty --out is refused by name" \
+    "$tl" run groundtrack --out ""
 expect 2 "e = 1.5 is out of range: allowed 0 <= e < 1" "e >= 1 is refused" \
     "$tl" run groundtrack --set e=1.5
 expect 2 "e = 1 is out of range" "e = 1 exactly is refused" "$tl" run groundtrack --set e=1

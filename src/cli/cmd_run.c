@@ -86,6 +86,11 @@ static int parse_run_args(int argc, char **argv, run_args *a)
     }
     if (strcmp(a->format, "png") && strcmp(a->format, "svg") && strcmp(a->format, "pdf"))
         return cli_fail(-1, "--format \"%s\": allowed png, svg, pdf", a->format);
+    if (a->out && !a->out[0])
+        return cli_fail(-1, "--out \"\": the directory name is empty (use --out . for the "
+                            "current directory)");
+    if (a->table && !a->table[0])
+        return cli_fail(-1, "--table \"\": the file name is empty");
     if (a->task && a->variant >= 0)
         return cli_fail(-1, "run: --task and --variant cannot be used together");
     if (a->series && !a->json)

@@ -25,7 +25,7 @@ static const cli_cmd commands[] = {
     {"run", "ID [--variant N | --task T] [--set NAME=VALUE]... [--method ID] [--out DIR] "
             "[--format png|svg|pdf] [--table FILE] [--json [--series]]",
      N_("run a problem; print the summary; write CSV and figures with --out"), cmd_run},
-    {"help", "", N_("show this help"), cmd_help},
+    {"help", "[COMMAND]", N_("show this help, or a command's"), cmd_help},
 };
 
 int cli_fail(int status, const char *fmt, ...)
@@ -74,12 +74,30 @@ static void usage(FILE *f)
             TL_DATADIR);
 }
 
+/* `help` alone: the whole help; `help COMMAND`: that command's --help; any
+ * other word is a usage error (exit 2), as an unknown command is. */
 static int cmd_help(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    usage(stdout);
-    return EXIT_OK;
+    if (argc < 2) {
+        usage(stdout);
+        return EXIT_OK;
+    }
+    if (argc > 2)
+        return cli_fail(EXIT_USAGE, "help: one command at a time, not '%s'", argv[2]);
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        if (strcmp(argv[1], commands[i].name) == 0) {
+            if (commands[i].fn == cmd_help)
+                return cmd_help(1, argv);
+            static char help_opt[] = "--help";
+            char *args[] = {argv[1], help_opt, NULL};
+            return commands[i].fn(2, args);
+        }
+    char names[128] = "";
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        snprintf(names + strlen(names), sizeof names - strlen(names), "%s%s", i ? ", " : "",
+                 commands[i].name);
+    return cli_fail(EXIT_USAGE, "help: unknown command '%s'; the commands are: %s", argv[1],
+                    names);
 }
 
 static int version(void)

@@ -123,11 +123,28 @@ static void capture(tl_msg_parts *parts, const char *fmt, va_list *ap)
     parts->nsegs = seg + 1;
 }
 
+/* A message cut at its buffer's end must not end inside a UTF-8 character
+ * (a Russian message, a path): the cut character goes too, so the text
+ * stays valid UTF-8 for the terminal and for --json. */
+static void utf8_cut_whole(char *text)
+{
+    size_t n = strlen(text), i = n, cont = 0;
+    while (i > 0 && cont < 3 && ((unsigned char)text[i - 1] & 0xC0) == 0x80)
+        i--, cont++;
+    if (i == 0)
+        return;
+    unsigned char lead = (unsigned char)text[i - 1];
+    size_t need = lead >= 0xF0 ? 3 : lead >= 0xE0 ? 2 : lead >= 0xC0 ? 1 : 0;
+    if (lead >= 0xC0 ? cont < need : cont > 0)
+        text[lead >= 0xC0 ? i - 1 : i] = '\0';
+}
+
 void tl_msg_vset(char *text, size_t len, tl_msg_parts *parts, const char *fmt, va_list ap)
 {
     va_list copy;
     va_copy(copy, ap);
     vsnprintf(text, len, fmt, ap);
+    utf8_cut_whole(text);
     memset(parts, 0, sizeof *parts);
     capture(parts, fmt, &copy);
     va_end(copy);
@@ -140,6 +157,7 @@ void tl_msg_vadd(char *text, size_t len, tl_msg_parts *parts, const char *fmt, v
     size_t used = strlen(text);
     if (used < len)
         vsnprintf(text + used, len - used, fmt, ap);
+    utf8_cut_whole(text);
     capture(parts, fmt, &copy);
     va_end(copy);
 }
@@ -248,6 +266,7 @@ void tl_msg_say(const char *text, const tl_msg_parts *parts,
     out[0] = '\0';
     if (!tr || !parts || parts->nsegs <= 0) {
         snprintf(out, len, "%s", text);
+        utf8_cut_whole(out);
         return;
     }
     size_t used = 0;
@@ -256,6 +275,7 @@ void tl_msg_say(const char *text, const tl_msg_parts *parts,
         const char *t = tr(own);
         say_segment(parts, seg, t && fits(parts, seg, t) ? t : own, tr, out, len, &used);
     }
+    utf8_cut_whole(out);
 }
 
 void tl_error_clear(tl_error *err)
