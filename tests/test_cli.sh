@@ -57,6 +57,14 @@ run "$tl" show groundtrack --variant 7 --json
 t_check "show --json has value and unit" grep -q '"e": {"value": 0.05, "unit": ""' "$tmp/out"
 
 # invalid input: exit 2 with the parameter, the value and the range
+# a step so small that the step count overflows a long is refused, with
+# the count in %g (not 300 digits), not run into nonsense
+expect 2 "hours / step = 8.64e+304 steps: at most" "glonass refuses a step of 1e-300 s by the count" \
+    "$tl" run glonass --set step=1e-300
+expect 2 "hours / step = 1.44e+303 steps: at most" "coverage refuses a step of 1e-300 min by the count" \
+    "$tl" run coverage --set step=1e-300
+expect 2 "periods / step = 3e+300 points: at most" "groundtrack says a huge point count in %g" \
+    "$tl" run groundtrack --set step=1e-300
 expect 2 "help: unknown command 'foo'; the commands are: list, variants, tasks, show, run, help" \
     "help of an unknown command is a usage error" "$tl" help foo
 run "$tl" help run

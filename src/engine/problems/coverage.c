@@ -116,12 +116,13 @@ static tl_status check(const double *si, tl_error *err)
         return tl_error_set(err, TL_EINVAL,
                             "dlam = %g deg: it must divide 360 deg (e.g. 1, 2, 3, 5)",
                             si[P_DLAM] * TL_RAD2DEG);
-    long n = steps_of(si[P_HOURS], si[P_STEP]);
-    if (n > MAX_STEPS)
+    /* in double: a tiny step would overflow the count as a long */
+    double n = ceil(si[P_HOURS] / si[P_STEP] - 1e-9);
+    if (!(n <= (double)MAX_STEPS))
         return tl_error_set(err, TL_EINVAL,
-                            "hours / step = %ld steps: at most %ld (raise step or shorten hours)",
+                            "hours / step = %.3g steps: at most %ld (raise step or shorten hours)",
                             n, MAX_STEPS);
-    double work = floor(nphi + 0.5) * floor(nlam + 0.5) * (double)n * TL_NAV_MAX_SATS;
+    double work = floor(nphi + 0.5) * floor(nlam + 0.5) * n * TL_NAV_MAX_SATS;
     if (work > MAX_WORK)
         return tl_error_set(err, TL_EINVAL,
                             "%.3g cell-steps of 24 satellites: at most %.3g (coarser cells or a "

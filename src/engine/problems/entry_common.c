@@ -63,7 +63,7 @@ tl_status tl_entry_check(const double *si, tl_error *err)
                             si[TL_EP_PRINT], si[TL_EP_DT]);
     if (si[TL_EP_TMAX] / si[TL_EP_DT] > MAX_STEPS)
         return tl_error_set(err, TL_EINVAL,
-                            "tmax / dt = %.10g steps: at most %.0f (raise dt or lower tmax)",
+                            "tmax / dt = %.3g steps: at most %.0f (raise dt or lower tmax)",
                             si[TL_EP_TMAX] / si[TL_EP_DT], MAX_STEPS);
     return TL_OK;
 }

@@ -152,10 +152,11 @@ static void setup_from(const double *si, setup *w)
 
 static tl_status check(const double *si, tl_error *err)
 {
-    double n = (double)steps_of(si[P_HOURS], si[P_STEP]) - 1;
-    if (n >= (double)MAX_STEPS)
+    /* in double: a tiny step would overflow the count as a long */
+    double n = ceil(si[P_HOURS] / si[P_STEP] - 1e-9);
+    if (!(n < (double)MAX_STEPS))
         return tl_error_set(err, TL_EINVAL,
-                            "hours / step = %.0f steps: at most %ld (raise step or shorten hours)",
+                            "hours / step = %.3g steps: at most %ld (raise step or shorten hours)",
                             n, MAX_STEPS - 1);
     return TL_OK;
 }

@@ -115,7 +115,7 @@ static tl_status check(const double *si, tl_error *err)
     double pts = floor(si[P_PERIODS] / si[P_STEP] + 1e-9) + 1;
     if (pts > MAX_POINTS)
         return tl_error_set(err, TL_EINVAL,
-                            "periods / step = %.0f points: at most %d (raise step or lower periods)",
+                            "periods / step = %.3g points: at most %d (raise step or lower periods)",
                             pts - 1, MAX_POINTS - 1);
     return TL_OK;
 }
