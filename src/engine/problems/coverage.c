@@ -79,20 +79,19 @@ enum {
     O_NSAT, O_NCELLS, O_AREA, O_PSI, O_E_NOW, O_E_MEAN, O_E_MIN, O_E_MAX, O_T_MIN, O_ALWAYS,
     O_NEVER, O_STEPS, NO
 };
-#define OUT(nm, lab, unit, scale) {nm, lab, unit, scale, TL_VAL_NUMBER}
 static const tl_output_def outputs[NO] = {
-    [O_NSAT] = OUT("nsat", "satellites in the constellation", "", 1.0),
-    [O_NCELLS] = OUT("cells", "cells of the grid", "", 1.0),
-    [O_AREA] = OUT("area", "sum of the cell areas S", "km²", 1e6),
-    [O_PSI] = OUT("psi", "visibility-zone angle ψ (Earth central angle)", "deg", TL_DEG2RAD),
-    [O_E_NOW] = OUT("E_now", "current service probability E (3.73) at the moment", "", 1.0),
-    [O_E_MEAN] = OUT("E_mean", "average service probability Ē (3.74)", "", 1.0),
-    [O_E_MIN] = OUT("E_min", "lowest E over the interval", "", 1.0),
-    [O_E_MAX] = OUT("E_max", "highest E over the interval", "", 1.0),
-    [O_T_MIN] = OUT("t_E_min", "time of the lowest E", "h", TL_HOUR_S),
-    [O_ALWAYS] = OUT("always", "share of the area served at all times", "", 1.0),
-    [O_NEVER] = OUT("never", "share of the area never served", "", 1.0),
-    [O_STEPS] = OUT("steps", "time steps averaged", "", 1.0),
+    [O_NSAT] = TL_OUT("nsat", "satellites in the constellation", "", 1.0),
+    [O_NCELLS] = TL_OUT("cells", "cells of the grid", "", 1.0),
+    [O_AREA] = TL_OUT("area", "sum of the cell areas S", "km²", 1e6),
+    [O_PSI] = TL_OUT("psi", "visibility-zone angle ψ (Earth central angle)", "deg", TL_DEG2RAD),
+    [O_E_NOW] = TL_OUT("E_now", "current service probability E (3.73) at the moment", "", 1.0),
+    [O_E_MEAN] = TL_OUT("E_mean", "average service probability Ē (3.74)", "", 1.0),
+    [O_E_MIN] = TL_OUT("E_min", "lowest E over the interval", "", 1.0),
+    [O_E_MAX] = TL_OUT("E_max", "highest E over the interval", "", 1.0),
+    [O_T_MIN] = TL_OUT("t_E_min", "time of the lowest E", "h", TL_HOUR_S),
+    [O_ALWAYS] = TL_OUT("always", "share of the area served at all times", "", 1.0),
+    [O_NEVER] = TL_OUT("never", "share of the area never served", "", 1.0),
+    [O_STEPS] = TL_OUT("steps", "time steps averaged", "", 1.0),
 };
 
 static long steps_of(double T, double dt)

@@ -108,20 +108,19 @@ enum {
     O_NSAT, O_PERIOD, O_P, O_NMIN, O_NLOW, O_NHIGH, O_NMEAN, O_OUT_MAX, O_OUT_FROM,
     O_OUT_COUNT, O_OUT_TOTAL, O_PASSES, NO
 };
-#define OUT(nm, lab, unit, scale) {nm, lab, unit, scale, TL_VAL_NUMBER}
 static const tl_output_def outputs[NO] = {
-    [O_NSAT] = OUT("nsat", "satellites in the constellation", "", 1.0),
-    [O_PERIOD] = OUT("T", "orbit period T", "h", TL_HOUR_S),
-    [O_P] = OUT("P", "service probability P (3.71)", "", 1.0),
-    [O_NMIN] = OUT("n_min", "n_min", "", 1.0),
-    [O_NLOW] = OUT("n_low", "fewest satellites visible", "", 1.0),
-    [O_NHIGH] = OUT("n_high", "most satellites visible", "", 1.0),
-    [O_NMEAN] = OUT("n_mean", "mean number visible", "", 1.0),
-    [O_OUT_MAX] = OUT("outage_max", "longest outage t_P", "min", 60.0),
-    [O_OUT_FROM] = OUT("outage_from", "longest outage begins at", "h", TL_HOUR_S),
-    [O_OUT_COUNT] = OUT("outages", "number of outages", "", 1.0),
-    [O_OUT_TOTAL] = OUT("outage_total", "total outage time", "min", 60.0),
-    [O_PASSES] = OUT("passes", "passes over the interval", "", 1.0),
+    [O_NSAT] = TL_OUT("nsat", "satellites in the constellation", "", 1.0),
+    [O_PERIOD] = TL_OUT("T", "orbit period T", "h", TL_HOUR_S),
+    [O_P] = TL_OUT("P", "service probability P (3.71)", "", 1.0),
+    [O_NMIN] = TL_OUT("n_min", "n_min", "", 1.0),
+    [O_NLOW] = TL_OUT("n_low", "fewest satellites visible", "", 1.0),
+    [O_NHIGH] = TL_OUT("n_high", "most satellites visible", "", 1.0),
+    [O_NMEAN] = TL_OUT("n_mean", "mean number visible", "", 1.0),
+    [O_OUT_MAX] = TL_OUT("outage_max", "longest outage t_P", "min", 60.0),
+    [O_OUT_FROM] = TL_OUT("outage_from", "longest outage begins at", "h", TL_HOUR_S),
+    [O_OUT_COUNT] = TL_OUT("outages", "number of outages", "", 1.0),
+    [O_OUT_TOTAL] = TL_OUT("outage_total", "total outage time", "min", 60.0),
+    [O_PASSES] = TL_OUT("passes", "passes over the interval", "", 1.0),
 };
 
 /* The user, the satellites and the time grid, SI. */

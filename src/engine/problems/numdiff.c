@@ -60,25 +60,24 @@ enum {
     O_N, O_H, O_T0, O_T4, O_DL, O_DM, O_DR, O_DR_PRINTED, O_DR_LIKELY, O_FLAG, O_FLAG_T,
     O_FLAG_F, O_FLAG_SUGGEST, O_FLAG_RATIO, O_DATA, NO
 };
-#define NUM(nm, lab, unit, sc) {nm, lab, unit, sc, TL_VAL_NUMBER}
 static const tl_output_def outputs[NO] = {
-    [O_N] = NUM("points", "number of points", "", 1.0),
-    [O_H] = NUM("h", "step h", "s", 1.0),
-    [O_T0] = NUM("t_left", "window: left end t_i", "s", 1.0),
-    [O_T4] = NUM("t_right", "window: right end t_i+4", "s", 1.0),
-    [O_DL] = NUM("d_left", "derivative at the left end, q = 0 (3.55)", "km/s", KM),
-    [O_DM] = NUM("d_mid", "derivative in the middle, q = 2 (3.56)", "km/s", KM),
-    [O_DR] = NUM("d_right", "derivative at the right end, q = 4", "km/s", KM),
-    [O_DR_PRINTED] = NUM("d_right_printed", "task 3.9: Ḋ(520 s) with the printed 664.92",
+    [O_N] = TL_OUT("points", "number of points", "", 1.0),
+    [O_H] = TL_OUT("h", "step h", "s", 1.0),
+    [O_T0] = TL_OUT("t_left", "window: left end t_i", "s", 1.0),
+    [O_T4] = TL_OUT("t_right", "window: right end t_i+4", "s", 1.0),
+    [O_DL] = TL_OUT("d_left", "derivative at the left end, q = 0 (3.55)", "km/s", KM),
+    [O_DM] = TL_OUT("d_mid", "derivative in the middle, q = 2 (3.56)", "km/s", KM),
+    [O_DR] = TL_OUT("d_right", "derivative at the right end, q = 4", "km/s", KM),
+    [O_DR_PRINTED] = TL_OUT("d_right_printed", "task 3.9: Ḋ(520 s) with the printed 664.92",
                          "km/s", KM),
-    [O_DR_LIKELY] = NUM("d_right_likely", "task 3.9: Ḋ(520 s) with the likely 684.92", "km/s",
+    [O_DR_LIKELY] = TL_OUT("d_right_likely", "task 3.9: Ḋ(520 s) with the likely 684.92", "km/s",
                         KM),
     [O_FLAG] = {"flagged", "a value breaks the smoothness of the differences", "", 1.0,
                 TL_VAL_BOOL},
-    [O_FLAG_T] = NUM("flag_t", "the suspect value: t", "s", 1.0),
-    [O_FLAG_F] = NUM("flag_f", "the suspect value: f", "km", KM),
-    [O_FLAG_SUGGEST] = NUM("flag_suggest", "the value the differences suggest", "km", KM),
-    [O_FLAG_RATIO] = NUM("flag_ratio", "roughness explained: r0/r_j", "", 1.0),
+    [O_FLAG_T] = TL_OUT("flag_t", "the suspect value: t", "s", 1.0),
+    [O_FLAG_F] = TL_OUT("flag_f", "the suspect value: f", "km", KM),
+    [O_FLAG_SUGGEST] = TL_OUT("flag_suggest", "the value the differences suggest", "km", KM),
+    [O_FLAG_RATIO] = TL_OUT("flag_ratio", "roughness explained: r0/r_j", "", 1.0),
     [O_DATA] = {"data", "the data", "", 1.0, TL_VAL_TEXT},
 };
 

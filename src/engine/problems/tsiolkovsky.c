@@ -85,21 +85,20 @@ enum {
     O_MUK, O_IDEAL, O_T_BURN, O_SIN_AVG, O_GRAV, O_STEER, O_THRUST, O_AERO, O_DV, O_DV_VERT,
     O_D_MUK, O_D_ISP, O_D_N0, O_DV_POSITIVE, NO
 };
-#define OUT(nm, lab, unit) {nm, lab, unit, 1.0, TL_VAL_NUMBER}
 static const tl_output_def outputs[NO] = {
-    [O_MUK] = OUT("muk", "relative final mass μ_k", ""),
-    [O_IDEAL] = OUT("dv_ideal", "ideal velocity I ln(1/μ_k) (1.70)", "m/s"),
-    [O_T_BURN] = OUT("t_burn", "burn time I (1 - μ_k)/(n0 g0)", "s"),
-    [O_SIN_AVG] = OUT("sin_theta_avg", "(sin θ)_avg over the burn", ""),
-    [O_GRAV] = OUT("dv_grav", "gravity loss (g sin θ)_avg Δt (1.73)", "m/s"),
-    [O_STEER] = OUT("dv_steer", "steering loss (1 - cos α) ΔV_id (1.71)", "m/s"),
-    [O_THRUST] = OUT("dv_thrust", "thrust-altitude loss r̄ p̄ ΔV_id (1.72)", "m/s"),
-    [O_AERO] = OUT("dv_aero", "drag loss (C_x q)/(n0 p_м) ΔV_id (1.74)", "m/s"),
-    [O_DV] = OUT("dv", "velocity gained ΔV (1.75)", "m/s"),
-    [O_DV_VERT] = OUT("dv_vertical", "vertical flight, gravity only (1.76)", "m/s"),
-    [O_D_MUK] = OUT("d_dv_d_muk", "sensitivity ∂ΔV/∂μ_k", "m/s"),
-    [O_D_ISP] = OUT("d_dv_d_isp", "sensitivity ∂ΔV/∂I_уд", ""),
-    [O_D_N0] = OUT("d_dv_d_n0", "sensitivity ∂ΔV/∂n0", "m/s"),
+    [O_MUK] = TL_OUT("muk", "relative final mass μ_k", "", 1.0),
+    [O_IDEAL] = TL_OUT("dv_ideal", "ideal velocity I ln(1/μ_k) (1.70)", "m/s", 1.0),
+    [O_T_BURN] = TL_OUT("t_burn", "burn time I (1 - μ_k)/(n0 g0)", "s", 1.0),
+    [O_SIN_AVG] = TL_OUT("sin_theta_avg", "(sin θ)_avg over the burn", "", 1.0),
+    [O_GRAV] = TL_OUT("dv_grav", "gravity loss (g sin θ)_avg Δt (1.73)", "m/s", 1.0),
+    [O_STEER] = TL_OUT("dv_steer", "steering loss (1 - cos α) ΔV_id (1.71)", "m/s", 1.0),
+    [O_THRUST] = TL_OUT("dv_thrust", "thrust-altitude loss r̄ p̄ ΔV_id (1.72)", "m/s", 1.0),
+    [O_AERO] = TL_OUT("dv_aero", "drag loss (C_x q)/(n0 p_м) ΔV_id (1.74)", "m/s", 1.0),
+    [O_DV] = TL_OUT("dv", "velocity gained ΔV (1.75)", "m/s", 1.0),
+    [O_DV_VERT] = TL_OUT("dv_vertical", "vertical flight, gravity only (1.76)", "m/s", 1.0),
+    [O_D_MUK] = TL_OUT("d_dv_d_muk", "sensitivity ∂ΔV/∂μ_k", "m/s", 1.0),
+    [O_D_ISP] = TL_OUT("d_dv_d_isp", "sensitivity ∂ΔV/∂I_уд", "", 1.0),
+    [O_D_N0] = TL_OUT("d_dv_d_n0", "sensitivity ∂ΔV/∂n0", "m/s", 1.0),
     [O_DV_POSITIVE] = {"dv_positive", "the stage gains speed (ΔV > 0)", "", 1.0, TL_VAL_BOOL},
 };
 
