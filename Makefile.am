@@ -65,6 +65,12 @@ include $(srcdir)/src/engine/problems/ch1.am
 include $(srcdir)/src/engine/problems/ch2.am
 include $(srcdir)/src/engine/problems/ch3.am
 include $(srcdir)/src/engine/problems/ch4.am
+include $(srcdir)/src/engine/problems/ch5_pontryagin.am
+include $(srcdir)/src/engine/problems/ch5_optascent.am
+include $(srcdir)/src/engine/problems/ch5_rendezvous.am
+include $(srcdir)/src/engine/problems/ch5_crossrange.am
+include $(srcdir)/src/engine/problems/ch5_minheat.am
+include $(srcdir)/src/engine/problems/ch5_lunar.am
 include $(srcdir)/src/io/io.am
 include $(srcdir)/src/app/app.am
 include $(srcdir)/src/render/render.am

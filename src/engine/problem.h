@@ -67,6 +67,12 @@ typedef struct tl_run_opts {
     tl_progress_fn progress; /* may be NULL */
     void *progress_ctx;
     const tl_table *table;   /* the problem's table input, or NULL */
+    /* Chapter 5's methods: every iterate goes to iterate (with
+     * progress_ctx; may be NULL), timed by clock (may be NULL). A nonzero
+     * answer of either callback stops the method, which then keeps its
+     * best iterate and finishes the run with it (res->interrupted). */
+    tl_iter_fn iterate;
+    tl_clock_fn clock;
 } tl_run_opts;
 
 typedef struct tl_problem {

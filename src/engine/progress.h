@@ -25,4 +25,24 @@ static inline int tl_progress_report(const tl_progress *p, double fraction, long
     return p && p->fn ? p->fn(p->ctx, fraction, iteration, functional) : 0;
 }
 
+/* One iteration of an optimisation method, as the front ends show it live
+ * (the iteration number, the functional, the constraint violation, the
+ * step from the previous iterate, the seconds since the method started)
+ * and as a row of the iteration history (optim/iterlog.h). */
+typedef struct tl_iter_info {
+    long iteration;
+    double functional;
+    double violation; /* 0 when the constraints hold (NAN: none) */
+    double step;      /* NAN at the first iterate */
+    double elapsed;   /* s, by the run's clock (NAN without one) */
+} tl_iter_info;
+
+/* Called with every iterate of a method; nonzero asks the method to stop
+ * and keep its best iterate (the result is then marked interrupted). */
+typedef int (*tl_iter_fn)(void *ctx, const tl_iter_info *it);
+
+/* Seconds on a monotonic clock, given by the front end (the engine reads
+ * no clock of its own). */
+typedef double (*tl_clock_fn)(void);
+
 #endif

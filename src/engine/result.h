@@ -59,6 +59,11 @@ typedef struct tl_result {
     tl_series *series[TL_MAX_SERIES]; /* series[0] is the main table */
     tl_series *history;               /* iteration history, or NULL */
     tl_msg_parts message_parts;       /* message as formats and arguments */
+    /* An optimisation stopped by the user (a callback's nonzero answer):
+     * status TL_OK, and the result is the best iterate, found at
+     * iteration interrupted_at (of interrupted_after made). */
+    int interrupted;
+    long interrupted_at, interrupted_after;
 } tl_result;
 
 void tl_result_init(tl_result *r);
