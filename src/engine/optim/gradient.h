@@ -123,8 +123,9 @@ tl_status tl_grad_evaluate(const tl_grad_problem *p, const tl_grad_opts *o, cons
 tl_status tl_grad_gradient(const tl_grad_problem *p, const tl_grad_opts *o, const double *u,
                            double *grad, double *J, tl_error *err);
 
-/* u(t) of a control on the grid (linear between nodes, held at the ends). */
-void tl_grad_control_at(const tl_grad_opts *o, size_t nu, const double *u, double t,
+/* u at the time s = t - t0 from the start (linear between the nodes, held
+ * at both ends) of a control on the grid of o. */
+void tl_grad_control_at(const tl_grad_opts *o, size_t nu, const double *u, double s,
                         double *ut);
 
 #endif
