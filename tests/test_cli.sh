@@ -225,6 +225,10 @@ if [ -n "$first" ]; then
     task=$(echo "$first" | awk '{print $1}') prob=$(echo "$first" | awk '{print $2}')
     run "$tl" run "$prob" --task "$task" --json
     t_check "run --task $task says the task in --json" grep -q "^{\"problem\": \"$prob\", \"variant\": null, \"task\": \"$task\"" "$tmp/out"
+    run "$tl" run "$prob" --task "$task"
+    [ "$st" -eq 0 ] && head -n 1 "$tmp/out" | grep -q "^$prob, task $task: " && ! grep -q "default values" "$tmp/out" &&
+        t_ok "run --task $task names the task, not the default values" ||
+        t_not_ok "run --task $task names the task, not the default values" "$(head -n 3 "$tmp/out")"
     run "$tl" show "$prob" --task "$task"
     t_check "show --task $task names the task" grep -q "^Task $task: " "$tmp/out"
     run "$tl" run "$prob" --task "$task" --out "$tmp/task"

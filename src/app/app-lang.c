@@ -11,6 +11,7 @@
 #include "app/app.h"
 
 #include <libintl.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -62,6 +63,18 @@ const char *tl_app_say_error(const tl_error *err, char *buf, size_t len)
 const char *tl_app_say_result(const tl_result *res, char *buf, size_t len)
 {
     tl_msg_say(res->message, &res->message_parts, tl_app_tr, buf, len);
+    return buf;
+}
+
+const char *tl_app_say_interrupted(const tl_result *res, char *buf, size_t len)
+{
+    if (!res->interrupted)
+        snprintf(buf, len, "%s", "");
+    else
+        snprintf(buf, len,
+                 tl_app_tr(TL_N_("Stopped at your request after %ld iterations; the best "
+                                 "iterate, number %ld, is shown.")),
+                 res->interrupted_after, res->interrupted_at);
     return buf;
 }
 

@@ -4,6 +4,7 @@
 #include "io/table.h"
 
 #include <stdio.h>
+#include <time.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -159,4 +160,11 @@ int tl_app_is_edited(const tl_problem *p, const tl_variants *v, const tl_app_ori
     tl_status st = o->task ? tl_app_preset_values(p, o->task, base, &err)
                            : tl_app_values(p, v, o->variant, base, &err);
     return st != TL_OK || memcmp(base, shown, p->nparams * sizeof *shown) != 0;
+}
+
+double tl_app_clock(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }

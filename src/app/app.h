@@ -14,6 +14,10 @@
  * tree's share/. */
 const char *tl_datadir(void);
 
+/* Seconds on the monotonic clock: the clock of a run's iteration log
+ * (tl_run_opts.clock). */
+double tl_app_clock(void);
+
 /* Shown values of variant n (1-based) of the table, or the schema defaults
  * when n == 0. TL_EINVAL names the valid range of n. */
 tl_status tl_app_values(const tl_problem *p, const tl_variants *v, size_t n,
@@ -114,6 +118,10 @@ const char *tl_app_tr(const char *s);
  * Returns buf. */
 const char *tl_app_say_error(const tl_error *err, char *buf, size_t len);
 const char *tl_app_say_result(const tl_result *res, char *buf, size_t len);
+/* "Stopped at your request after N iterations; the best iterate, number
+ * M, is shown." for an interrupted result, in the user's language ("" when
+ * the result was not interrupted). */
+const char *tl_app_say_interrupted(const tl_result *res, char *buf, size_t len);
 
 /* The language for a command-line option ("ru", "en"): sets LANGUAGE,
  * read by the catalogue (call before tl_app_lang_init or the interface).

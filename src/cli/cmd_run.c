@@ -1,5 +1,7 @@
 /* trajlab run: one computation, its summary, and optionally its files. */
 #include <getopt.h>
+#include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -22,6 +24,7 @@ typedef struct run_args {
     const char *table;
     int json;
     int series;
+    int iterations; /* --iterations: each iterate on stderr as it comes */
     char note[256]; /* the variant's provenance: its reconstructed cells */
 } run_args;
 
@@ -43,6 +46,8 @@ static int run_help(void)
            "                         that take one (entry2d: a roll program t [s], roll [deg])\n"
            "  -j, --json             print one JSON object instead of the summary\n"
            "  -S, --series           with --json: every series and the iteration history\n"
+           "  -i, --iterations       print each iterate of an optimisation on stderr as it\n"
+           "                         comes (Ctrl-C stops the iterations and keeps the best)\n"
            "  -h, --help             display this help and exit\n"), stdout);
     return 1;
 }
@@ -54,7 +59,7 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         {"method", required_argument, NULL, 'm'},  {"out", required_argument, NULL, 'o'},
         {"format", required_argument, NULL, 'f'},  {"json", no_argument, NULL, 'j'},
         {"table", required_argument, NULL, 't'},   {"task", required_argument, NULL, 'k'},
-        {"series", no_argument, NULL, 'S'},
+        {"series", no_argument, NULL, 'S'},        {"iterations", no_argument, NULL, 'i'},
         {"help", no_argument, NULL, 'h'},          {NULL, 0, NULL, 0},
     };
     memset(a, 0, sizeof *a);
@@ -62,7 +67,7 @@ static int parse_run_args(int argc, char **argv, run_args *a)
     a->format = "png";
     int c;
     optind = 1;
-    while ((c = getopt_long(argc, argv, "v:s:m:o:f:t:k:jSh", opts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "v:s:m:o:f:t:k:jSih", opts, NULL)) != -1) {
         switch (c) {
         case 'v':
             if ((a->variant = cli_variant_number(optarg)) < 0)
@@ -80,6 +85,7 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         case 't': a->table = optarg; break;
         case 'j': a->json = 1; break;
         case 'S': a->series = 1; break;
+        case 'i': a->iterations = 1; break;
         case 'h': return run_help();
         default: cli_usage_error("run"); return -1;
         }
@@ -134,11 +140,11 @@ static void print_text(const run_ctx *rc, const tl_result *res, const tl_export_
         printf(_("%s, task %s: %s\n"), p->id, o->task->id, _(o->task->title));
     else if (o->variant)
         printf(_("%s, variant %zu: %s\n"), p->id, o->variant, tl_app_problem_title(p));
+    else
+        printf(_("%s, default values: %s\n"), p->id, tl_app_problem_title(p));
     if (o->variant && rc->note && rc->note[0])
         printf(_("Variant %ld: %s (the book's table is damaged: this row is partly "
                  "reconstructed)\n"), (long)o->variant, rc->note);
-    else
-        printf(_("%s, default values: %s\n"), p->id, tl_app_problem_title(p));
     if (res->status != TL_OK)
         return;
     size_t nm;
@@ -150,6 +156,10 @@ static void print_text(const run_ctx *rc, const tl_result *res, const tl_export_
         printf(_("method: %s, %s\n"), m[o->method].id, how);
     else
         printf(_("method: %s\n"), how);
+    if (res->interrupted) {
+        char said[TL_MSG_MAX];
+        printf("%s\n", tl_app_say_interrupted(res, said, sizeof said));
+    }
     for (size_t i = 0; i < res->nsummary; i++) {
         const tl_summary_item *it = &res->summary[i];
         int unit = it->set && it->kind == TL_VAL_NUMBER && it->unit[0];
@@ -259,6 +269,10 @@ static void print_json(const run_ctx *rc, const tl_result *res, const tl_export_
     json_str(stdout, res->status == TL_OK ? "ok" : tl_status_name(res->status));
     printf(", \"message\": ");
     json_str(stdout, res->message);
+    printf(", \"interrupted\": %s", res->interrupted ? "true" : "false");
+    if (res->interrupted)
+        printf(", \"best_iteration\": %ld, \"iterations_made\": %ld", res->interrupted_at,
+               res->interrupted_after);
     printf(", \"method\": ");
     json_str(stdout, m[o->method].id);
     printf(", \"method_label\": ");
@@ -340,6 +354,47 @@ static int prepare(run_args *a, run_ctx *rc, double *shown, tl_table *table)
     return 0;
 }
 
+/* The first Ctrl-C of a run stops its iterations (an optimisation keeps
+ * its best iterate, any other run ends cancelled); the second one kills. */
+static volatile sig_atomic_t interrupted;
+
+static void on_sigint(int sig)
+{
+    (void)sig;
+    interrupted = 1;
+    signal(SIGINT, SIG_DFL);
+}
+
+static int run_progress(void *ctx, double fraction, long iteration, double functional)
+{
+    (void)ctx;
+    (void)fraction;
+    (void)iteration;
+    (void)functional;
+    return interrupted != 0;
+}
+
+static void print_number(const char *label, double v)
+{
+    if (isfinite(v))
+        fprintf(stderr, "  %s %.6g", label, v);
+}
+
+static int run_iterate(void *ctx, const tl_iter_info *it)
+{
+    const run_args *a = ctx;
+    if (a->iterations) {
+        fprintf(stderr, "%s %ld:", _("iteration"), it->iteration);
+        print_number(_("functional"), it->functional);
+        print_number(_("violation"), it->violation);
+        print_number(_("step"), it->step);
+        if (isfinite(it->elapsed))
+            fprintf(stderr, "  %.3f s", it->elapsed);
+        fputc('\n', stderr);
+    }
+    return interrupted != 0;
+}
+
 int cmd_run(int argc, char **argv)
 {
     run_args a;
@@ -352,10 +407,15 @@ int cmd_run(int argc, char **argv)
     if (!rc.p || prepare(&a, &rc, shown, &table) != 0)
         return EXIT_USAGE;
     const tl_problem *p = rc.p;
-    tl_run_opts opts = {.method = rc.origin.method, .table = a.table ? &table : NULL};
+    tl_run_opts opts = {.method = rc.origin.method, .table = a.table ? &table : NULL,
+                        .progress = run_progress, .progress_ctx = &a,
+                        .iterate = run_iterate, .clock = tl_app_clock};
     tl_result res;
     tl_result_init(&res);
+    interrupted = 0;
+    void (*old_int)(int) = signal(SIGINT, on_sigint);
     tl_status st = tl_problem_run(p, shown, &opts, &res);
+    signal(SIGINT, old_int == SIG_ERR ? SIG_DFL : old_int);
     tl_export_list files = {0};
     if (st == TL_OK && a.out) {
         tl_error err;

@@ -8,7 +8,9 @@
  * session can be saved. The screen shows a progress bar where the end is
  * known (fraction >= 0), the iteration and the functional, and the
  * functional's curve as the iterations come in (braille dots, or '*'
- * without UTF-8).
+ * without UTF-8). The methods of chapter 5 also report every iterate
+ * (tl_run_opts.iterate): its constraint violation and step are shown, and
+ * Esc stops them with their best iterate, which is shown as the result.
  */
 #include "ui/ui-impl.h"
 
@@ -34,6 +36,7 @@ typedef struct run_priv {
     double fraction; /* < 0: unknown */
     long iteration;
     double functional;
+    double violation, step; /* of the last iterate (NAN: none reported) */
     double t0, drawn, polled; /* ms */
     int cancel;
     curve c;
@@ -62,6 +65,7 @@ static void run_enter(ui *u)
     if (r) {
         r->fraction = -1;
         r->functional = NAN;
+        r->violation = r->step = NAN;
         r->t0 = ui_now_ms();
         r->c.every = 1;
         r->c.last_iter = -1;
@@ -163,10 +167,21 @@ static void run_draw(ui *u)
     if (isfinite(r->functional))
         ui_putf(u, stdscr, 8, 4, COLS - 8, UI_R_NORMAL, "%s %.10g", _("functional"),
                 r->functional);
-    ui_putf(u, stdscr, 9, 4, COLS - 8, UI_R_DIM, "%s %.1f s", _("time"),
+    if (isfinite(r->violation) || isfinite(r->step)) {
+        char v[40] = "", st[40] = "";
+        if (isfinite(r->violation))
+            snprintf(v, sizeof v, "%.4g", r->violation);
+        if (isfinite(r->step))
+            snprintf(st, sizeof st, "%.4g", r->step);
+        ui_putf(u, stdscr, 9, 4, COLS - 8, UI_R_NORMAL, "%s %s   %s %s", _("violation"),
+                v[0] ? v : "-", _("step"), st[0] ? st : "-");
+    }
+    ui_putf(u, stdscr, 10, 4, COLS - 8, UI_R_DIM, "%s %.1f s", _("time"),
             (ui_now_ms() - r->t0) / 1e3);
     ui_put(u, stdscr, 11, 4, COLS - 8,
-           r->cancel ? _("Cancelling...") : _("Esc cancels the run and goes back to the form."),
+           r->cancel ? _("Cancelling...")
+           : r->c.n > 0 ? _("Esc stops the iterations and keeps the best iterate.")
+                        : _("Esc cancels the run and goes back to the form."),
            UI_R_NORMAL);
     draw_curve(u, &r->c, 13, LINES - 15, COLS - 16);
 }
@@ -211,6 +226,19 @@ static int progress(void *ctx, double fraction, long iteration, double functiona
     return r->cancel || ui_signalled();
 }
 
+/* Every iterate of an optimisation: its numbers and its point of the curve;
+ * the keyboard and the screen as in progress(). */
+static int iterate(void *ctx, const tl_iter_info *it)
+{
+    ui *u = ctx;
+    run_priv *r = u->priv[UI_I_RUN];
+    if (r) {
+        r->violation = it->violation;
+        r->step = it->step;
+    }
+    return progress(ctx, -1, it->iteration, it->functional);
+}
+
 void ui_run(ui *u)
 {
     tl_result res;
@@ -218,7 +246,7 @@ void ui_run(ui *u)
     ui_push(u, &ui_screen_run);
     ui_frame(u);
     tl_run_opts o = {.method = u->m.method, .progress = progress, .progress_ctx = u,
-                     .table = ui_model_table(&u->m)};
+                     .table = ui_model_table(&u->m), .iterate = iterate, .clock = tl_app_clock};
     double t0 = ui_now_ms();
     tl_problem_run(u->m.p, u->m.val, &o, &res);
     double secs = (ui_now_ms() - t0) / 1e3;
@@ -226,7 +254,11 @@ void ui_run(ui *u)
     if (res.status == TL_OK) {
         ui_set_result(u, &res);
         ui_push(u, &ui_screen_results);
-        ui_msg(u, _("Done in %.2f s (%s)."), secs, res.method ? _(res.method) : "");
+        if (u->res.interrupted) {
+            char said[TL_MSG_MAX];
+            ui_msg(u, "%s", tl_app_say_interrupted(&u->res, said, sizeof said));
+        } else
+            ui_msg(u, _("Done in %.2f s (%s)."), secs, res.method ? _(res.method) : "");
         return;
     }
     if (res.status == TL_ECANCEL)
