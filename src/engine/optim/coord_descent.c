@@ -54,11 +54,14 @@ static int eval(cd_run *r, const double *x, double *fv, double *viol)
 static int descend(cd_run *r, double *x, double *f1, double *v1)
 {
     const tl_cd_opts *o = r->o;
+    double dd[TL_CD_MAXN], shrink = 1;
+    for (size_t i = 0; i < o->n; i++)
+        dd[i] = o->d[i];
     for (long it = 0; it < o->max_iter; it++) {
         int settled = 1;
         double step = 0;
         for (size_t i = 0; i < o->n; i++) {
-            double xi = x[i], d = o->d[i];
+            double xi = x[i], d = dd[i];
             double cand[3] = {clamp_coord(o, i, xi - d), clamp_coord(o, i, xi + d), NAN};
             double fc[3] = {NAN, NAN, NAN}, vc[3] = {NAN, NAN, NAN};
             int ok[3] = {0, 0, 0};
@@ -106,6 +109,12 @@ static int descend(cd_run *r, double *x, double *f1, double *v1)
         tl_iterlog_record(r->log, *f1, *v1, step, *f1);
         if (r->log->stop)
             return -1;
+        if (settled && o->refine > 0 && shrink * 0.1 >= o->refine * (1 - 1e-12)) {
+            shrink *= 0.1;
+            for (size_t i = 0; i < o->n; i++)
+                dd[i] = o->d[i] * shrink;
+            continue;
+        }
         if (settled)
             return 1;
     }

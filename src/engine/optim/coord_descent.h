@@ -13,6 +13,11 @@
  * f_ok, it restarts from the next of the caller's other guesses and keeps
  * the best point of all starts.
  *
+ * With a fixed d the descent settles where F(x - d) = F(x + d): the minimum
+ * of a quadratic, but O(d^2) off it for any other F. The book's method keeps
+ * d; refine > 0 instead divides every d by 10 whenever a sweep settles,
+ * down to d_i * refine, and only then stops.
+ *
  * Each sweep is one record of the iteration log (functional = the best F,
  * its violation, step = max |Δx_i| / d_i of the sweep). A stop of the log
  * (the user) ends the descent at once with the best point so far.
@@ -40,6 +45,7 @@ typedef struct tl_cd_opts {
     long max_iter;          /* sweeps per start; book 100 */
     const double *lo, *hi;  /* a box kept by every trial point, or NULL */
     double f_ok;            /* restart while the best F > f_ok (INFINITY: never) */
+    double refine;          /* 0: the book's fixed d; else down to d_i refine */
     size_t nrestarts;       /* other starting guesses, nrestarts x n, row-major */
     const double *restarts;
 } tl_cd_opts;
