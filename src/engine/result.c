@@ -112,6 +112,9 @@ tl_series *tl_result_series(const tl_result *r, const char *name)
     for (size_t i = 0; i < r->nseries; i++)
         if (strcmp(r->series[i]->name, name) == 0)
             return r->series[i];
+    /* the iteration history is a series too, for the figures that plot it */
+    if (r->history && strcmp(r->history->name, name) == 0)
+        return r->history;
     return NULL;
 }
 

@@ -99,6 +99,7 @@ tl_status tl_result_fail_error(tl_result *r, const tl_error *err);
 
 /* The declared output called name (set or not), or NULL. */
 const tl_summary_item *tl_result_find(const tl_result *r, const char *name);
+/* The series called name: one of series[], or the iteration history. */
 tl_series *tl_result_series(const tl_result *r, const char *name);
 
 #endif
