@@ -11,14 +11,28 @@
  * Sign convention (one for the whole program): theta < 0 is descent, as
  * in the variant table; section 4.2's theta > 0 is not used here.
  */
+#include <stdlib.h>
+
 #include "problem.h"
+#include "problems/entry2d.h"
 #include "problems/entry_common.h"
 
+/* The roll program of a table (run --table: the optimal programs of
+ * chapter 5, e.g. crossrange's) replaces the constant roll. */
 static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
 {
+    double *buf = NULL;
+    tl_roll_table tab;
     tl_entry_case c;
     tl_entry_case_from_params(si, opts, 0, &c);
-    return tl_entry_run(&c, si[TL_EP_CMP] != 0.0, res);
+    if (opts->table) {
+        if (tl_entry_roll_view(opts->table, &buf, &tab) != TL_OK)
+            return tl_result_fail(res, TL_ENOMEM, "out of memory");
+        c.table = &tab;
+    }
+    tl_status st = tl_entry_run(&c, si[TL_EP_CMP] != 0.0, res);
+    free(buf);
+    return st;
 }
 
 static const tl_figure_def figures[] = {
@@ -54,7 +68,9 @@ const tl_problem tl_problem_entry = {
              "descent positive); a positive entry angle would climb out and is refused. "
              "γ > 0 banks to the right (south, φ < 0). A skip-out that leaves the atmosphere "
              "is reported as an infeasible run. Methods: CVODE (accurate) or the book's RK4 "
-             "with Δt = 1 s; compare = 1 shows both.",
+             "with Δt = 1 s; compare = 1 shows both. A roll program γ(t) from a CSV file (run "
+             "--table FILE, columns t [s] and roll [deg]; the optimum of crossrange) "
+             "replaces the constant γ.",
     .params = tl_entry_params,
     .nparams = TL_EP_COUNT,
     .variant_file = "entry.csv",
@@ -63,6 +79,11 @@ const tl_problem tl_problem_entry = {
     TL_METHODS_STANDARD,
     .figures = figures,
     .nfigures = sizeof figures / sizeof figures[0],
+    .table_cols = tl_entry_table_cols,
+    .ntable_cols = 2,
+    .table_about = "roll program γ(t): columns t [s] and roll [deg], linear between the "
+                   "nodes and held at both ends (replaces the parameter roll)",
+    .table_check = tl_entry_table_check,
     .outputs = tl_entry_outputs3,
     .noutputs = TL_EO_COUNT,
     .series = tl_entry_series3,

@@ -18,15 +18,15 @@
 #include "problem.h"
 #include "problems/entry_common.h"
 
-/* The table input of the descriptor: the roll program γ(t). */
-static const tl_column table_cols[] = {
+/* The table input of the descriptor: the roll program γ(t) (entry's too). */
+const tl_column tl_entry_table_cols[2] = {
     {"t", "time t", "s", 1.0},
     {"roll", "roll angle γ", "deg", TL_DEG2RAD},
 };
 
 /* The roll program of a table (columns t, roll; SI) as the model reads
  * it; *buf (freed by the caller) holds its nodes. */
-static tl_status roll_view(const tl_table *tb, double **buf, tl_roll_table *tab)
+tl_status tl_entry_roll_view(const tl_table *tb, double **buf, tl_roll_table *tab)
 {
     *buf = malloc((tb->nrows ? 2 * tb->nrows : 1) * sizeof **buf);
     if (!*buf)
@@ -39,11 +39,11 @@ static tl_status roll_view(const tl_table *tb, double **buf, tl_roll_table *tab)
     return TL_OK;
 }
 
-static tl_status check_table(const tl_table *tb, tl_error *err)
+tl_status tl_entry_table_check(const tl_table *tb, tl_error *err)
 {
     double *buf;
     tl_roll_table tab;
-    if (roll_view(tb, &buf, &tab) != TL_OK)
+    if (tl_entry_roll_view(tb, &buf, &tab) != TL_OK)
         return tl_error_set(err, TL_ENOMEM, "out of memory");
     tl_status st = tl_roll_table_check(&tab, err);
     free(buf);
@@ -55,7 +55,7 @@ static tl_status run_with_table(const double *si, const tl_run_opts *opts, tl_re
 {
     double *buf;
     tl_roll_table tab;
-    if (roll_view(opts->table, &buf, &tab) != TL_OK)
+    if (tl_entry_roll_view(opts->table, &buf, &tab) != TL_OK)
         return tl_result_fail(res, TL_ENOMEM, "out of memory");
     tl_entry_case c;
     tl_entry_case_from_params(si, opts, 1, &c);
@@ -162,11 +162,11 @@ const tl_problem tl_problem_entry2d = {
     TL_METHODS_STANDARD,
     .figures = figures,
     .nfigures = sizeof figures / sizeof figures[0],
-    .table_cols = table_cols,
+    .table_cols = tl_entry_table_cols,
     .ntable_cols = 2,
     .table_about = "roll program γ(t): columns t [s] and roll [deg], linear between the "
                    "nodes and held at both ends (replaces the parameter roll)",
-    .table_check = check_table,
+    .table_check = tl_entry_table_check,
     .outputs = tl_entry_outputs2,
     .noutputs = TL_EO_COUNT_2D,
     .series = tl_entry_series2,

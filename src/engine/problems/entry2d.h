@@ -15,6 +15,17 @@
 
 /* The roll program tl_roll_table and its checks: models/entry_model.h. */
 
+/* The table input of entry2d and entry: columns t [s], roll [deg]. */
+extern const tl_column tl_entry_table_cols[2];
+
+/* The roll program of a table in those columns (SI) as the model reads
+ * it; *buf (freed by the caller) holds its nodes. TL_ENOMEM. */
+tl_status tl_entry_roll_view(const tl_table *tb, double **buf, tl_roll_table *tab);
+
+/* The table's own rules (tl_roll_table_check): the descriptor's
+ * table_check of entry2d and entry. */
+tl_status tl_entry_table_check(const tl_table *tb, tl_error *err);
+
 /* Runs entry2d with the roll program tab instead of the constant roll
  * parameter, exactly as tl_problem_run() does for the constant program:
  * shown[] are the entry2d parameters in shown units (schema order of
