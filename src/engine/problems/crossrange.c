@@ -196,20 +196,20 @@ enum {
     P_EPSJ, P_DELTAU, P_TMAX, P_COUNT
 };
 
-/* The book's data are lost (L4004): the vehicle and entry of variant 4 of
- * the entry lab (share/variants/entry.csv: sigma_x = 2e-4 m^2/N, K = 0.4,
- * V = 7600 m/s, theta = -2 deg) from the lab's 120 km to its 9 km. */
+/* The book's data are lost (L4004): the vehicle of variant 20 of the entry
+ * lab (share/variants/entry.csv: sigma_x = 4e-4 m^2/N, K = 0.5), entering
+ * at 7800 m/s, -1 deg from the lab's 120 km, down to its 9 km. */
 static const tl_param_def params[P_COUNT] = {
-    [P_SIGMA] = {"sigma_x", "ballistic parameter C_x S/(m g0) (4.1)", "σ_x", "m²/N", 1.0, 2e-4,
+    [P_SIGMA] = {"sigma_x", "ballistic parameter C_x S/(m g0) (4.1)", "σ_x", "m²/N", 1.0, 4e-4,
                  0, 0.01, TL_P_MIN_OPEN | TL_P_KEY, NULL,
                  "a vehicle without drag (sigma_x <= 0) never slows down"},
-    [P_K] = {"K", "lift-to-drag ratio C_y/C_x", "K", "", 1.0, 0.4, 0, 3,
+    [P_K] = {"K", "lift-to-drag ratio C_y/C_x", "K", "", 1.0, 0.5, 0, 3,
              TL_P_MIN_OPEN | TL_P_KEY, NULL, "without lift there is no crossrange to optimise"},
     [P_ROLL0] = {"roll0", "initial constant roll γ⁽⁰⁾ (> 0 banks right)", "γ⁽⁰⁾", "deg",
                  TL_DEG2RAD, 40, -179, 179, TL_P_KEY, NULL, NULL},
-    [P_V0] = {"v0", "entry speed", "V_вх", "m/s", 1.0, 7600, 100, 20000, TL_P_KEY, NULL},
+    [P_V0] = {"v0", "entry speed", "V_вх", "m/s", 1.0, 7800, 100, 20000, TL_P_KEY, NULL},
     [P_TH0] = {"theta0", "entry flight-path angle (< 0: descent)", "θ_вх", "deg", TL_DEG2RAD,
-               -2, -89, 0, TL_P_KEY | TL_P_MAX_OPEN, NULL,
+               -1, -89, 0, TL_P_KEY | TL_P_MAX_OPEN, NULL,
                "a non-negative angle means climbing out of the atmosphere"},
     [P_H0] = {"h0", "entry height (atmosphere boundary)", "h_вх", "km", 1e3, 120, 0, 1000,
               TL_P_MIN_OPEN, NULL},
@@ -219,7 +219,7 @@ static const tl_param_def params[P_COUNT] = {
                  0, 1e6, TL_P_MIN_OPEN, NULL},
     [P_DUMAX] = {"du_max", "step limit Δu₀ of (5.53)", "Δu₀", "deg", TL_DEG2RAD, 5, 0, 90,
                  TL_P_MIN_OPEN, NULL},
-    [P_ITER] = {"iterations", "iteration limit", "", "", 1.0, 60, 1, 10000, TL_P_INTEGER, NULL},
+    [P_ITER] = {"iterations", "iteration limit", "", "", 1.0, 300, 1, 10000, TL_P_INTEGER, NULL},
     [P_EPSJ] = {"eps_J", "stop (5.56): change of the crossrange below", "ε", "km", 1e3, 0.01, 0,
                 1e3, 0, NULL},
     [P_DELTAU] = {"delta_u", "stop (5.56): largest change of γ below", "δ", "deg", TL_DEG2RAD,
@@ -358,14 +358,7 @@ static size_t program_nodes(const tl_grad_opts *go, double t_end)
     return n < go->nnodes ? n : go->nnodes;
 }
 
-typedef struct cr_run {
-    tl_cr_model m;
-    tl_grad_problem gp;
-    tl_grad_opts go;
-    double alpha, du_max, umin, umax, x0[TL_CR_NX];
-} cr_run;
-
-static void setup(const double *si, cr_run *w)
+void tl_cr_setup(const double *si, tl_cr_run *w)
 {
     model_from(si, &w->m);
     w->x0[TL_CR_V] = si[P_V0];
@@ -394,7 +387,7 @@ static void setup(const double *si, cr_run *w)
 }
 
 /* Flies a program in entry's model: the table's nodes or a constant. */
-static tl_status fly(const cr_run *w, const tl_roll_table *tab, double roll, tl_series *full,
+static tl_status fly(const tl_cr_run *w, const tl_roll_table *tab, double roll, tl_series *full,
                      tl_entry_out *o, tl_result *res)
 {
     tl_entry_case c = w->m.c;
@@ -419,7 +412,7 @@ static tl_status add_program(tl_result *res, size_t k, const double *t, const do
     return TL_OK;
 }
 
-static void set_outputs(tl_result *res, const cr_run *w, const tl_grad_out *go,
+static void set_outputs(tl_result *res, const tl_cr_run *w, const tl_grad_out *go,
                         const tl_entry_out *o0, const tl_entry_out *o, double gamma_end)
 {
     double Lc0 = crossrange(&w->m, o0), Lc = crossrange(&w->m, o);
@@ -454,7 +447,7 @@ static void set_outputs(tl_result *res, const cr_run *w, const tl_grad_out *go,
 
 /* After the method: the program up to t_k, its flight in entry's model,
  * the initial program's series and the summary. */
-static tl_status finish(tl_result *res, const cr_run *w, const double *u, const tl_grad_out *go,
+static tl_status finish(tl_result *res, const tl_cr_run *w, const double *u, const tl_grad_out *go,
                         tl_series *flight, tl_series *initial, const tl_entry_out *o0)
 {
     size_t n = program_nodes(&w->go, go->t_end);
@@ -481,8 +474,8 @@ static tl_status finish(tl_result *res, const cr_run *w, const double *u, const 
 
 static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
 {
-    cr_run w;
-    setup(si, &w);
+    tl_cr_run w;
+    tl_cr_setup(si, &w);
     res->method = "gradient method (5.4): adjoint (5.101) backwards by CVODE";
     tl_series *flight = tl_result_new_series(res, &series[S_FLIGHT]);
     tl_series *initial = flight ? tl_result_new_series(res, &series[S_INITIAL]) : NULL;
@@ -568,9 +561,9 @@ static const tl_preset presets[] = {
                   "equatorial plane the largest crossrange at the end height h_k, by the "
                   "gradient method, starting from the constant γ = 40°, and give its gain over "
                   "the constant program (the book: +8.6 % for its data, which are lost; here "
-                  "the vehicle and entry of variant 4 of the entry lab: σ_x = 2·10⁻⁴ m²/N, "
-                  "K = 0.4, 7600 m/s, −2°, from 120 km to 9 km).",
-     .values = "sigma_x=0.0002 K=0.4 roll0=40 v0=7600 theta0=-2 h0=120 hk=9",
+                  "the vehicle of variant 20 of the entry lab, σ_x = 4·10⁻⁴ m²/N and "
+                  "K = 0.5, entering at 7800 m/s and −1° from 120 km, down to 9 km).",
+     .values = "sigma_x=0.0004 K=0.5 roll0=40 v0=7800 theta0=-1 h0=120 hk=9",
      .method = NULL},
 };
 
@@ -615,8 +608,8 @@ const tl_problem tl_problem_crossrange = {
         "scale and sign). The gradient method: γ on a grid of nodes every h s, the update "
         "(5.51) Δγ = α ∂H/∂γ at the nodes within |Δγ| ≤ Δu₀ (5.53) and 0 ≤ γ ≤ 180° (the "
         "side of the bank), halving (5.54), stop (5.56). The book's data are lost: here the "
-        "vehicle and entry of variant 4 of the entry lab (σ_x = 2·10⁻⁴ m²/N, K = 0.4, 7600 "
-        "m/s, −2°, 120 km to 9 km, r_н = 3 m for the flight's heating). The optimal program "
+        "vehicle of variant 20 of the entry lab (σ_x = 4·10⁻⁴ m²/N, K = 0.5), entering at "
+        "7800 m/s and −1° from 120 km, down to 9 km (r_н = 3 m for the flight's heating). The optimal program "
         "(series program: columns t [s], roll [deg]) flies again in `entry` (run entry "
         "--table FILE) with the same crossrange. The gain depends on the data, so it differs "
         "from the book's +8.6 %; the gain over the best constant roll of a scan is also "

@@ -9,6 +9,7 @@
 #define TL_CROSSRANGE_H
 
 #include "models/entry_model.h"
+#include "optim/gradient.h"
 
 enum { TL_CR_V, TL_CR_THETA, TL_CR_PSI, TL_CR_H, TL_CR_PHI, TL_CR_NX };
 
@@ -32,5 +33,17 @@ double tl_cr_dHdu(const tl_cr_model *m, const double *x, double gamma, const dou
 
 /* df_i/dx_j into A[i*5 + j]: the Jacobian the adjoint is made of. */
 void tl_cr_jacobian(const tl_cr_model *m, const double *x, double gamma, double *A);
+
+/* The whole problem for the gradient method: the model, the callbacks,
+ * the options, from the problem's parameters in SI (schema order of
+ * tl_problem_crossrange). w must stay where it is (gp points into it). */
+typedef struct tl_cr_run {
+    tl_cr_model m;
+    tl_grad_problem gp;
+    tl_grad_opts go;
+    double alpha, du_max, umin, umax, x0[TL_CR_NX];
+} tl_cr_run;
+
+void tl_cr_setup(const double *si, tl_cr_run *w);
 
 #endif
