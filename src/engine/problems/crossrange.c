@@ -351,7 +351,8 @@ static void scan_constant(const tl_cr_model *m, double *roll, double *Lc)
 }
 
 /* The nodes that reach t_k: the last one at or beyond it (linear between
- * nodes, held after the last, both in the method and in entry's table). */
+ * nodes, held after the last, both in the method and in entry's table);
+ * that last one is then moved to t_k with the program's value there. */
 static size_t program_nodes(const tl_grad_opts *go, double t_end)
 {
     size_t n = (size_t)ceil(t_end / go->h - 1e-9) + 1;
@@ -361,6 +362,7 @@ static size_t program_nodes(const tl_grad_opts *go, double t_end)
 void tl_cr_setup(const double *si, tl_cr_run *w)
 {
     model_from(si, &w->m);
+    w->roll0 = si[P_ROLL0];
     w->x0[TL_CR_V] = si[P_V0];
     w->x0[TL_CR_THETA] = si[P_TH0];
     w->x0[TL_CR_PSI] = 0.0;
@@ -451,17 +453,22 @@ static tl_status finish(tl_result *res, const tl_cr_run *w, const double *u, con
                         tl_series *flight, tl_series *initial, const tl_entry_out *o0)
 {
     size_t n = program_nodes(&w->go, go->t_end);
-    double *t = malloc(n * sizeof *t);
+    double *t = malloc(2 * n * sizeof *t), *g = t + n;
     if (!t)
         return tl_result_fail(res, TL_ENOMEM, "out of memory");
     for (size_t j = 0; j < n; j++)
-        t[j] = (double)j * w->go.h;
-    tl_roll_table tab = {n, t, u};
+        t[j] = (double)j * w->go.h, g[j] = u[j];
+    if (n >= 2 && t[n - 1] > go->t_end && go->t_end > t[n - 2]) {
+        /* the last row at t_k itself: the same program on [0, t_k] */
+        tl_grad_control_at(&w->go, 1, u, go->t_end, &g[n - 1]);
+        t[n - 1] = go->t_end;
+    }
+    tl_roll_table tab = {n, t, g};
     tl_entry_out o;
     tl_status st = fly(w, &tab, 0.0, flight, &o, res);
     if (st == TL_OK)
-        st = add_program(res, S_PROGRAM, t, u, n);
-    double t0[2] = {0.0, o0->t_end}, g0[2] = {w->m.c.roll, w->m.c.roll};
+        st = add_program(res, S_PROGRAM, t, g, n);
+    double t0[2] = {0.0, o0->t_end}, g0[2] = {w->roll0, w->roll0};
     if (st == TL_OK)
         st = add_program(res, S_PROGRAM0, t0, g0, 2);
     free(t);

@@ -41,7 +41,7 @@ typedef struct tl_cr_run {
     tl_cr_model m;
     tl_grad_problem gp;
     tl_grad_opts go;
-    double alpha, du_max, umin, umax, x0[TL_CR_NX];
+    double roll0, alpha, du_max, umin, umax, x0[TL_CR_NX];
 } tl_cr_run;
 
 void tl_cr_setup(const double *si, tl_cr_run *w);
