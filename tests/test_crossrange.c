@@ -334,6 +334,28 @@ START_TEST(bad_input_is_refused_by_name)
 }
 END_TEST
 
+START_TEST(entry_flies_a_table_and_refuses_a_bad_one)
+{
+    double shown[TL_MAX_PARAMS];
+    entry_values(shown);
+    pt_set(pt_problem("entry"), shown, "roll", 35);
+    double L = entry_crossrange(shown, NULL);
+    double rows[] = {0, 35 * TL_DEG2RAD, 500, 35 * TL_DEG2RAD};
+    tl_table t = {2, 2, rows};
+    pt_near(entry_crossrange(shown, &t), L, 1e-9 * L, "a constant table is the constant roll");
+    rows[1] = 20 * TL_DEG2RAD; /* less bank early: a different flight */
+    ck_assert(fabs(entry_crossrange(shown, &t) - L) > 1e3);
+    rows[2] = 0;
+    tl_result r;
+    tl_run_opts o = {.table = &t};
+    tl_result_init(&r);
+    ck_assert_int_eq(tl_problem_run(pt_problem("entry"), shown, &o, &r), TL_EINVAL);
+    ck_assert_str_eq(r.message, "roll table: node 2: t = 0 s is not after t = 0 s of node 1 "
+                                "(times must increase)");
+    tl_result_free(&r);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("crossrange");
@@ -341,6 +363,7 @@ static Suite *suite(void)
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, the_adjoint_is_minus_dH_dx_by_differences);
     tcase_add_test(tc, the_adjoint_gradient_matches_finite_differences);
+    tcase_add_test(tc, entry_flies_a_table_and_refuses_a_bad_one);
     suite_add_tcase(s, tc);
     TCase *to = tcase_create("optimum");
     tcase_set_timeout(to, 120);

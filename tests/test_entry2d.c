@@ -290,8 +290,9 @@ START_TEST(a_table_that_a_run_refuses_is_refused_when_loaded)
     tl_table_free(&t);
     unlink(path);
     /* a problem without a table input refuses any */
-    ck_assert_int_eq(tl_app_table_load(tl_problem_find("entry"), path, &t, &err), TL_EINVAL);
-    ck_assert_str_eq(err.msg, "entry takes no table input");
+    ck_assert_int_eq(tl_app_table_load(tl_problem_find("entryranges"), path, &t, &err),
+                     TL_EINVAL);
+    ck_assert_str_eq(err.msg, "entryranges takes no table input");
 }
 END_TEST
 
