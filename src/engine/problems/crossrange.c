@@ -450,7 +450,7 @@ static void set_outputs(tl_result *res, const tl_cr_run *w, const tl_grad_out *g
 /* After the method: the program up to t_k, its flight in entry's model,
  * the initial program's series and the summary. */
 static tl_status finish(tl_result *res, const tl_cr_run *w, const double *u, const tl_grad_out *go,
-                        tl_series *flight, tl_series *initial, const tl_entry_out *o0)
+                        tl_series *flight, const tl_entry_out *o0)
 {
     size_t n = program_nodes(&w->go, go->t_end);
     double *t = malloc(2 * n * sizeof *t), *g = t + n;
@@ -471,11 +471,11 @@ static tl_status finish(tl_result *res, const tl_cr_run *w, const double *u, con
     double t0[2] = {0.0, o0->t_end}, g0[2] = {w->roll0, w->roll0};
     if (st == TL_OK)
         st = add_program(res, S_PROGRAM0, t0, g0, 2);
+    double gamma_end = tl_roll_table_at(&tab, o.t_end);
     free(t);
     if (st != TL_OK)
         return st;
-    (void)initial;
-    set_outputs(res, w, go, o0, &o, tl_roll_table_at(&tab, o.t_end));
+    set_outputs(res, w, go, o0, &o, gamma_end);
     return TL_OK;
 }
 
@@ -512,7 +512,7 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
         res->interrupted_at = log.best_iter;
         res->interrupted_after = log.iter;
     }
-    st = finish(res, &w, u, &go, flight, initial, &o0);
+    st = finish(res, &w, u, &go, flight, &o0);
     free(u);
     return st;
 }
@@ -618,8 +618,8 @@ const tl_problem tl_problem_crossrange = {
         "(5.51) Δγ = α ∂H/∂γ at the nodes within |Δγ| ≤ Δu₀ (5.53) and 0 ≤ γ ≤ 180° (the "
         "side of the bank), halving (5.54), stop (5.56). The book's data are lost: here the "
         "vehicle of variant 20 of the entry lab (σ_x = 4·10⁻⁴ m²/N, K = 0.5), entering at "
-        "7800 m/s and −1° from 120 km, down to 9 km (r_н = 3 m for the flight's heating). The optimal program "
-        "(series program: columns t [s], roll [deg]) flies again in `entry` (run entry "
+        "7800 m/s and −1° from 120 km, down to 9 km (r_н = 3 m for the flight's heating). "
+        "The optimal program (series program: columns t [s], roll [deg]) flies again in `entry` (run entry "
         "--table FILE) with the same crossrange. The gain depends on the data, so it differs "
         "from the book's +8.6 %; the gain over the best constant roll of a scan is also "
         "given.",
