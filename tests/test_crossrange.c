@@ -286,6 +286,23 @@ START_TEST(a_left_bank_is_the_mirror_image)
 }
 END_TEST
 
+/* (5.54): every accepted iterate lowers J; the log starts with J of gamma0
+ * and ends with the optimum's. */
+START_TEST(the_history_falls_to_the_optimum)
+{
+    tl_series *h = tl_result_series(&opt, "history");
+    ck_assert(h != NULL);
+    int jc = tl_series_col(h, "functional");
+    ck_assert_int_ge(jc, 0);
+    ck_assert_uint_eq(h->nrows, (size_t)pt_out(&opt, "iterations") + 1);
+    for (size_t k = 1; k < h->nrows; k++)
+        ck_assert_msg(h->data[k * h->ncols + jc] < h->data[(k - 1) * h->ncols + jc],
+                      "iterate %zu does not lower J", k);
+    pt_near(h->data[jc], pt_out(&opt, "J0"), 1e-12, "first J");
+    pt_near(h->data[(h->nrows - 1) * h->ncols + jc], pt_out(&opt, "J"), 1e-9, "last J");
+}
+END_TEST
+
 static int stop_at_3(void *ctx, const tl_iter_info *it)
 {
     (void)ctx;
@@ -373,6 +390,7 @@ static Suite *suite(void)
     tcase_add_test(to, the_exported_program_flies_again_in_entry);
     tcase_add_test(to, a_left_bank_is_the_mirror_image);
     tcase_add_test(to, a_user_stop_keeps_the_best_iterate);
+    tcase_add_test(to, the_history_falls_to_the_optimum);
     tcase_add_test(to, bad_input_is_refused_by_name);
     suite_add_tcase(s, to);
     return s;
