@@ -526,7 +526,7 @@ static int append_xy(tl_series *s, double x, double v)
  * trajectories from NFAMILY starts on an ellipse through the size of the
  * chosen start; for 5.3 the transfers to (x_k, v_k) in 0.5..2 t_k. Each
  * trajectory is followed by a NAN row (a break in the line). */
-static int family(int c, const double *si, tl_series *s, double *vmax)
+static int family(int c, const double *si, tl_series *s)
 {
     double x0 = si[P_X0], v0 = si[P_V0];
     double R = fmax(fmax(fabs(x0), 0.5 * v0 * v0), 0.5);
@@ -534,9 +534,7 @@ static int family(int c, const double *si, tl_series *s, double *vmax)
         plan p;
         if (c == C_ENERGY) {
             double sc = 0.5 + 1.5 * j / (NFAMILY - 1);
-            double T[1];
-            T[0] = si[P_TK] * sc;
-            plan_energy(x0, v0, si[P_XK], si[P_VK], T[0], &p);
+            plan_energy(x0, v0, si[P_XK], si[P_VK], si[P_TK] * sc, &p);
         } else {
             double th = 2 * 3.14159265358979323846 * (j + 0.25) / NFAMILY;
             plan_for(c, R * cos(th), sqrt(2 * R) * sin(th), si, &p);
@@ -544,7 +542,6 @@ static int family(int c, const double *si, tl_series *s, double *vmax)
         for (int k = 0; k <= FAMILY_SAMPLES; k++) {
             double x, v;
             plan_state(&p, p.tk * k / FAMILY_SAMPLES, &x, &v, NULL);
-            *vmax = fmax(*vmax, fabs(v));
             if (append_xy(s, x, v))
                 return 1;
         }
@@ -707,10 +704,22 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
         return tl_result_fail(res, TL_ENOMEM, "out of memory");
     if (st != TL_OK)
         return st;
-    double vmax = 0.5;
-    for (size_t r = 0; r < traj->nrows; r++)
+    double vmax = 0.5, xmax = 0.5;
+    if (family(c, si, fam))
+        return tl_result_fail(res, TL_ENOMEM, "out of memory");
+    for (size_t r = 0; r < traj->nrows; r++) {
         vmax = fmax(vmax, fabs(tl_series_get(traj, r, T_V)));
-    if (family(c, si, fam, &vmax) || switching_curve(sw, 1.05 * vmax))
+        xmax = fmax(xmax, fabs(tl_series_get(traj, r, T_X)));
+    }
+    for (size_t r = 0; r < fam->nrows; r++) {
+        double x = tl_series_get(fam, r, 0), v = tl_series_get(fam, r, 1);
+        if (isfinite(x)) {
+            vmax = fmax(vmax, fabs(v));
+            xmax = fmax(xmax, fabs(x));
+        }
+    }
+    /* the curve within the plotted trajectories (|x| <= xmax too) */
+    if (switching_curve(sw, fmin(vmax, sqrt(2 * xmax)) * 1.05))
         return tl_result_fail(res, TL_ENOMEM, "out of memory");
     return TL_OK;
 }
@@ -727,11 +736,11 @@ static const tl_figure_def figures[] = {
      .xlabel = "position x",
      .ylabel = "velocity v = ẋ",
      .ncurves = 3,
-     .curves = {{"switch", "x", "v", "switching curve x = -v|v|/2", 0, TL_CURVE_DASHED},
-                {"family", "x", "v", "optimal trajectories from other starts", 0, 0},
-                {"traj", "x", "v", "the chosen start", 0, 0}},
+     .curves = {{"family", "x", "v", "optimal trajectories: other starts (5.3: other t_k)", 0, 0},
+                {"traj", "x", "v", "the chosen start", 0, 0},
+                {"switch", "x", "v", "switching curve x = -v|v|/2", 0, TL_CURVE_DASHED}},
      .nmarks = 3,
-     .marks = {{"xs", "switch", "vs"}, {"x1", "u leaves -1", "v1"}, {"x2", "u reaches +1", "v2"}}},
+     .marks = {{"xs", "switch", "vs"}, {"x1", "ramp starts", "v1"}, {"x2", "ramp ends", "v2"}}},
     {.id = "states",
      .title = "Position x(t) and velocity v(t)",
      .kind = TL_FIG_LINE,
@@ -739,8 +748,8 @@ static const tl_figure_def figures[] = {
      .ylabel = "x, v",
      .ncurves = 2,
      .curves = {{"traj", "t", "x", "position x", 0}, {"traj", "t", "v", "velocity v", 0}},
-     .nmarks = 1,
-     .marks = {{"ts", "switch"}}},
+     .nmarks = 3,
+     .marks = {{"ts", "switch"}, {"t1", "ramp starts"}, {"t2", "ramp ends"}}},
     {.id = "control",
      .title = "Control u(t) and adjoint λ2(t)",
      .kind = TL_FIG_LINE,
@@ -748,8 +757,8 @@ static const tl_figure_def figures[] = {
      .ylabel = "u, λ2",
      .ncurves = 2,
      .curves = {{"traj", "t", "u", "control u", 0}, {"traj", "t", "l2", "adjoint λ2", 0}},
-     .nmarks = 1,
-     .marks = {{"ts", "switch"}}},
+     .nmarks = 3,
+     .marks = {{"ts", "switch"}, {"t1", "ramp starts"}, {"t2", "ramp ends"}}},
 };
 
 static const tl_preset presets[] = {
