@@ -760,7 +760,7 @@ START_TEST(every_task_preset_loads_and_runs)
     /* the computer tasks: 1.1-1.6; 2.1-2.5, 2.8, 2.12, 2.13, 2.16, 2.18,
      * 2.19, 2.21-2.26; 3.1, 3.2, 3.7, 3.9, 3.10, 3.11 (glonass, coverage);
      * 4.1-4.4 */
-    ck_assert_uint_eq(ntasks, 34);
+    ck_assert_uint_eq(ntasks, 37);
 }
 END_TEST
 
