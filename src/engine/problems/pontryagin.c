@@ -826,7 +826,8 @@ const tl_problem tl_problem_pontryagin = {
         "Methods: analytic (these closed forms); shooting (5.41)-(5.42): Newton with a "
         "finite-difference Jacobian on z = (λ1, λ2(0), t_k) (5.3: (λ1, λ2(0))), the state and "
         "adjoint integrated by RK4 with the control of max H, the misses x(t_k), v(t_k) and "
-        "H(t_k) driven to zero; two guesses (either first control), the better root is kept.",
+        "H(t_k) driven to zero; guesses with either first control (then with twice the guessed "
+        "t_k), Levenberg-Marquardt from a guess where Newton stalls, the root of least J kept.",
     .params = params,
     .nparams = NP,
     .variant_file = NULL,
