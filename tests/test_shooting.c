@@ -122,6 +122,7 @@ START_TEST(test_two_unknowns_logged)
      * the last row is the best */
     ck_assert(h->nrows >= 2);
     ck_assert_int_eq((long)h->nrows, log.iter);
+    ck_assert_int_eq((long)h->nrows, rep.iterations + 1);
     ck_assert(isnan(tl_series_get(h, 0, TL_IL_STEP)));
     TL_ASSERT_NEAR(tl_series_get(h, 0, TL_IL_FUNCTIONAL), 1.0, 1e-12); /* Psi(0) = (-1, 0) */
     ck_assert(tl_series_get(h, h->nrows - 1, TL_IL_FUNCTIONAL) < 1e-9);

@@ -232,10 +232,11 @@ static int tgt_f(const double *z, double *psi, void *user)
 static int tgt_iterate(void *ctx, long iteration, const double *z, const double *psi)
 {
     shoot *s = ctx;
-    if (iteration > 0 || s->o->method == TL_SHOOT_LM)
-        s->rep->iterations++;
-    if (iteration == 0 && s->have_prev)
-        return 0; /* the start, recorded already */
+    /* Newton's iterate 0 is the start (recorded already); LM records only
+     * its accepted steps, from 0 */
+    if (iteration == 0 && s->o->method == TL_SHOOT_KINSOL)
+        return 0;
+    s->rep->iterations++;
     return record(s, z, psi);
 }
 
