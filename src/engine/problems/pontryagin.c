@@ -458,7 +458,7 @@ static void set_point(tl_result *res, const answer *an, double t, size_t ox, siz
     tl_result_set(res, ov, v);
 }
 
-static void set_outputs(tl_result *res, const answer *an, const double *si)
+static void set_outputs(tl_result *res, const answer *an)
 {
     tl_result_set(res, O_TK, an->tk);
     tl_result_set(res, O_J, an->J);
@@ -479,13 +479,13 @@ static void set_outputs(tl_result *res, const answer *an, const double *si)
     } else {
         /* l2 rises (or falls) through the ramp -1..1 */
         double s = an->l1 < 0 ? 1.0 : -1.0;
-        double t1 = crossing(an->l1, an->l20, -s, an->tk), t2 = crossing(an->l1, an->l20, s, an->tk);
+        double t1 = crossing(an->l1, an->l20, -s, an->tk);
+        double t2 = crossing(an->l1, an->l20, s, an->tk);
         tl_result_set(res, O_T1, isfinite(t1) ? t1 : 0.0);
         tl_result_set(res, O_T2, isfinite(t2) ? t2 : 0.0);
         set_point(res, an, t1, O_X1, O_V1);
         set_point(res, an, t2, O_X2, O_V2);
     }
-    (void)si;
 }
 
 #define ARC_SAMPLES 80
@@ -587,7 +587,7 @@ static tl_status run_analytic(const double *si, int c, tl_result *res, tl_series
     res->method = c == C_TIME       ? "analytic: the synthesis by the switching curve (5.2)"
                   : c == C_ENERGY ? "analytic: u = a + b t from the end conditions (5.3)"
                                   : "analytic: the synthesis -1 / ramp / +1 with H = 0 (5.4)";
-    set_outputs(res, &an, si);
+    set_outputs(res, &an);
     return TL_OK;
 }
 
@@ -656,7 +656,9 @@ static tl_status run_shooting(const double *si, const tl_run_opts *opts, int c,
             flight f;
             double tk = c == C_ENERGY ? sh.tk : z[2];
             fly(&sh, z[0], z[1], tk, &f);
-            int better = s == TL_OK ? (st != TL_OK || f.J < bestJ) : (st != TL_OK && rep.psinorm < bestv);
+            /* a root beats any stopped iterate; among roots the least J */
+            int better = s == TL_OK ? (st != TL_OK || f.J < bestJ)
+                                    : (st != TL_OK && rep.psinorm < bestv);
             if (better) {
                 memcpy(best, z, sizeof best);
                 bestJ = f.J;
@@ -685,7 +687,7 @@ static tl_status run_shooting(const double *si, const tl_run_opts *opts, int c,
     res->method = used_lm ? "shooting (5.41)-(5.42): Newton, then Levenberg-Marquardt, on λ(0) "
                             "and t_k; RK4"
                           : "shooting (5.41)-(5.42): Newton on λ(0) and t_k; RK4";
-    set_outputs(res, &an, si);
+    set_outputs(res, &an);
     tl_result_set(res, O_ITER, (double)iters);
     return TL_OK;
 }
