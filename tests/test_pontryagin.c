@@ -238,6 +238,30 @@ START_TEST(test_combined_optimal)
 }
 END_TEST
 
+/* The two methods agree from a grid of starts over the whole phase plane
+ * (both sides of the switching curve, on the ramp of 5.4, on the axes). */
+START_TEST(test_methods_agree_on_grid)
+{
+    const char *cases[] = {"timeopt", "combined"};
+    for (int c = 0; c < 2; c++)
+        for (int i = -4; i <= 4; i++)
+            for (int j = -4; j <= 4; j++) {
+                if (i == 0 && j == 0)
+                    continue;
+                double v[TL_MAX_PARAMS];
+                tl_result a, b;
+                values(cases[c], 1.3 * i, 0.9 * j, v);
+                pt_run_ok(P(), v, "analytic", &a);
+                pt_run_ok(P(), v, "shooting", &b);
+                pt_near(pt_out(&b, "tk"), pt_out(&a, "tk"), 1e-8, "t_k by both methods");
+                pt_near(pt_out(&b, "J"), pt_out(&a, "J"), 1e-8, "J by both methods");
+                ck_assert(pt_out(&b, "miss") < 1e-8 && pt_out(&a, "miss") < 1e-12);
+                tl_result_free(&a);
+                tl_result_free(&b);
+            }
+}
+END_TEST
+
 START_TEST(test_presets)
 {
     const tl_problem *p = P();
@@ -333,6 +357,7 @@ static Suite *suite(void)
     tcase_add_test(tc, test_time_on_curve);
     tcase_add_test(tc, test_energy_linear_control);
     tcase_add_test(tc, test_combined_optimal);
+    tcase_add_test(tc, test_methods_agree_on_grid);
     tcase_add_test(tc, test_presets);
     tcase_add_test(tc, test_bad_input);
     tcase_add_test(tc, test_user_stop);
