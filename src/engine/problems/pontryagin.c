@@ -758,7 +758,8 @@ static const tl_figure_def figures[] = {
      .xlabel = "time t",
      .ylabel = "u, λ2",
      .ncurves = 2,
-     .curves = {{"traj", "t", "u", "control u", 0}, {"traj", "t", "l2", "adjoint λ2", 0}},
+     .curves = {{"traj", "t", "u", "control u", 0},
+                {"traj", "t", "l2", "adjoint λ2", 0, TL_CURVE_DASHED}},
      .nmarks = 3,
      .marks = {{"ts", "switch"}, {"t1", "ramp starts"}, {"t2", "ramp ends"}}},
 };
