@@ -63,6 +63,18 @@ tl_series *tl_result_new_series(tl_result *res, const tl_series_def *def)
     return s;
 }
 
+tl_series *tl_result_new_history(tl_result *res, const tl_series_def *def)
+{
+    tl_series *s = tl_series_new(def->name, def->cols, def->ncols);
+    if (!s) {
+        tl_result_fail(res, TL_ENOMEM, "out of memory");
+        return NULL;
+    }
+    tl_series_free(res->history);
+    res->history = s;
+    return s;
+}
+
 static const tl_series_def *series_def(const tl_problem *p, const char *name)
 {
     for (size_t i = 0; i < p->nseries; i++)

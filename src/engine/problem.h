@@ -148,5 +148,9 @@ const tl_preset *tl_problem_preset(const tl_problem *p, const char *id);
  * and adds it to res; NULL (with res failed, TL_ENOMEM) when that cannot
  * be done. */
 tl_series *tl_result_new_series(tl_result *res, const tl_series_def *def);
+/* The same for the iteration history (res->history, replacing any): the
+ * declared series def, usually with the columns tl_iterlog_cols, so that a
+ * figure can plot it and the exports write it as ID-history.csv. */
+tl_series *tl_result_new_history(tl_result *res, const tl_series_def *def);
 
 #endif

@@ -486,7 +486,7 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     res->method = "gradient method (5.4): adjoint (5.101) backwards by CVODE";
     tl_series *flight = tl_result_new_series(res, &series[S_FLIGHT]);
     tl_series *initial = flight ? tl_result_new_series(res, &series[S_INITIAL]) : NULL;
-    tl_series *hist = initial ? tl_result_new_series(res, &series[S_HISTORY]) : NULL;
+    tl_series *hist = initial ? tl_result_new_history(res, &series[S_HISTORY]) : NULL;
     if (!hist)
         return res->status;
     tl_entry_out o0;
