@@ -67,11 +67,11 @@ const tl_param_def tl_minheat_params[TL_MH_COUNT] = {
                   TL_P_MIN_OPEN, NULL},
     [TL_MH_ITBOOK] = {"iter_book", "iterations of the book's method (the book: 18)", "", "",
                       1.0, 18, 1, 10000, TL_P_INTEGER, NULL},
-    [TL_MH_MAXIT] = {"max_iter", "iteration limit of the gradient and direct methods", "",
+    [TL_MH_MAXIT] = {"max_iter", "iteration limit of the gradient method", "",
                      "", 1.0, 400, 1, 100000, TL_P_INTEGER, NULL},
     [TL_MH_EPSJ] = {"eps_J", "stopping rule (5.56): |ΔJ| <= ε", "ε", "kJ/m²", 1e3, 1, 0, 1e6,
                     0, NULL},
-    [TL_MH_DELTAU] = {"delta_u", "stopping rule (5.56): max |Δu| <= δ", "δ", "deg",
+    [TL_MH_DELTAU] = {"delta_u", "stopping rule (5.56): max |Δu| <= δ (also the direct method's ε of (5.44))", "δ", "deg",
                       TL_DEG2RAD, 0.05, 0, 180, 0, NULL},
     [TL_MH_NDIRECT] = {"n_direct", "control nodes of the direct method", "", "", 1.0, 16, 2,
                        TL_CD_MAXN, TL_P_INTEGER, NULL},
@@ -378,6 +378,15 @@ static const tl_column program_cols[2] = {
     {"roll", "roll angle γ", "deg", TL_DEG2RAD},
 };
 
+/* The history's columns with the functional in MJ/m^2 and n - n_m named. */
+static const tl_column iter_cols[TL_IL_N] = {
+    [TL_IL_ITER] = {"iter", "iteration", "", 1.0},
+    [TL_IL_FUNCTIONAL] = {"functional", "functional J", "MJ/m²", 1e6},
+    [TL_IL_VIOLATION] = {"violation", "largest n - n_m (0: none)", "", 1.0},
+    [TL_IL_STEP] = {"step", "step from the previous iterate", "", 1.0},
+    [TL_IL_ELAPSED] = {"elapsed", "time since the start", "s", 1.0},
+};
+
 enum { S_FLIGHT, S_PROGRAM, S_HISTORY, S_INITIAL, S_ITER, S_N };
 static const tl_series_def series[S_N] = {
     [S_FLIGHT] = {"flight", "the flight with the final program (entry2d's columns)",
@@ -389,7 +398,7 @@ static const tl_series_def series[S_N] = {
                    TL_ENTRY_NCOLS2},
     /* the history again as an ordinary series: the figures read series
      * only (res->history is not one of res->series) */
-    [S_ITER] = {"iterations", "iteration history (for the figure)", tl_iterlog_cols, TL_IL_N},
+    [S_ITER] = {"iterations", "iteration history (for the figure)", iter_cols, TL_IL_N},
 };
 
 static const tl_figure_def figures[] = {
@@ -542,7 +551,7 @@ static tl_status run_direct(tl_minheat_model *m, const double *si, double tk0, t
     return TL_OK;
 }
 
-/* Removes row k of the history and renumbers the rows after it. */
+/* Removes row k of the history (the rows after it keep their numbers). */
 static void history_drop(tl_series *h, size_t k)
 {
     if (!h || k >= h->nrows)
@@ -550,8 +559,6 @@ static void history_drop(tl_series *h, size_t k)
     memmove(h->data + k * h->ncols, h->data + (k + 1) * h->ncols,
             (h->nrows - k - 1) * h->ncols * sizeof *h->data);
     h->nrows--;
-    for (size_t i = k; i < h->nrows; i++)
-        h->data[i * h->ncols + TL_IL_ITER] -= 1.0;
 }
 
 static tl_status run_gradient(tl_minheat_model *m, const double *si, int book, tl_iterlog *log,
@@ -745,7 +752,50 @@ const tl_problem tl_problem_minheat = {
     .title = "Minimum-heat roll program with a load-factor limit (5.9, Appendix B)",
     .title_ru = "Оптимальная программа крена для минимума суммарного теплового потока с "
                 "ограничением по перегрузке (5.9, приложение Б)",
-    .about = "ABOUT",
+    .about = "The roll program γ(t) of the gliding capsule of 4.3 that minimises the total heat "
+             "Q (4.29) at the stagnation point with the load factor limited, n ≤ n_m = 4 "
+             "(section 5.9, Appendix B). Model (5.107) = (4.27), flown exactly as entry2d "
+             "flies it: x = (V, θ, r), u = γ, with ρ = ρ0 e^{-(r-R)/h_н}, q = ρV²/2, "
+             "g = g0 (R/r)², D = σ_x q g0 (drag), L = K D. Functional (5.110): J = ∫ [f + "
+             "w (n − n_m)|_{n>n_m}] dt, f = f_k (4.28) = (5.109) with the sign of D corrected "
+             "(D = 2.6·10⁻⁵ √(ρ0/r_н) e^{+R/(2h_н)}), n = √(1+K²) σ_x q; the end (5.106) "
+             "φ = r − R − h_k = 0. "
+             "Derivation. H = λ1 f1 + λ2 f2 + λ3 f3 − F (5.111). The adjoint λ' = −∂H/∂x "
+             "(5.112), re-derived with the terms of ∂g/∂r = −2g/r that the book omits: "
+             "λ1' = 2λ1 D/V − λ2 [(L cos γ + g cos θ)/V² + "
+             "cos θ/r] − λ3 sin θ + 3.25 f/V + [n>n_m] 2wn/V; "
+             "λ2' = λ1 g cos θ − λ2 (g sin θ/V − V sin θ/r) − λ3 V cos θ; "
+             "λ3' = −λ1 (D/h_н + 2g sin θ/r) − λ2 (−L cos γ/(V h_н) + 2g cos θ/(rV) − "
+             "V cos θ/r²) − f/(2h_н) − [n>n_m] wn/h_н. "
+             "The end: G = 0, so (5.49) gives μ = −F/ṙ and (5.48) λ1 = λ2 = 0, λ3 = F/ṙ at "
+             "t_k; the book's (5.113) λ(t_k) = 0 assumes F(t_k) = 0, which is nearly but not "
+             "quite so (f_k at 10 km is small). (5.114) ∂H/∂γ = −λ2 K D sin γ/V; the update "
+             "(5.51) Δγ = α ∂H/∂γ, limited to Δu_0 (5.53), γ kept in [0, 180°] (cos γ takes "
+             "every value there). "
+             "Methods: gradient (CVODE, α doubled after a whole step and halved with (5.54), "
+             "run to (5.56)); book (Appendix B: RK4 with h = 1 s, γ one value a second, a "
+             "constant α, a fixed number of iterations, 18 as in the book); direct (γ on 16 "
+             "nodes over the starting flight, linear between them, J minimised by the "
+             "coordinate descent (5.44) with the half-step shrunk 8, 2, 0.5°: no adjoint at "
+             "all). The program is exported as the series program, columns t [s] and roll "
+             "[deg]: trajlab run entry2d --table FILE flies it (with the same σ_x, K, entry "
+             "and r_н) and gives the same Q. "
+             "Results with the book's data (K = 0.4, σ_x = 4·10⁻⁴ m²/N, 100 km, 7800 m/s, "
+             "−3°, to 10 km, r_н = 3 m, w = 1000 kW/m² per unit of n, from 45°): γ = 45° "
+             "gives Q = 112.35 MJ/m², n_max = 3.91, t_k = 528 s. The gradient method: 99.83 "
+             "MJ/m² after 18 iterations, 99.78 at its stop (5.56) after 23 (n_max = 4.004, "
+             "t_k = 410 s); run on (ε = δ = 0) it creeps down: 99.67 after 100, 99.61 after "
+             "400, 99.59 after 1000 iterations: the optimum is about 99.6 MJ/m², 11.4 % below "
+             "45°. The direct method ends at 99.99 MJ/m² (t_k = 353 s), within 0.5 %: "
+             "another local minimum of a non-convex functional, which holds n at 4 to about "
+             "280 s and then turns the lift down (γ up to 180°) to dive to h_k; the gradient "
+             "method, whose step there is proportional to λ2 → 0, does not reach it. The book's 102.9 MJ/m² after 18 "
+             "iterations (printed \"МДж/км²\"; it is MJ/m², as the 112 MJ/m² of 45° shows) is "
+             "an early stop 3 % above the optimum: its α is lost; here the book's method gives "
+             "100.5 after 18 iterations with α = 0.05 and 102.4-102.6 with α = 0.008-0.01 "
+             "deg·m²/kW. As the book says, γ barely moves at both ends: ∂H/∂γ is proportional "
+             "to q (thin air at the start) and to λ2 (zero at t_k); γ rises to about 75° "
+             "where n reaches 4 and holds n near 4 until about 230 s.",
     .params = tl_minheat_params,
     .nparams = TL_MH_COUNT,
     .check = check,
