@@ -241,6 +241,38 @@ START_TEST(entry2d_flies_the_exported_program_with_the_same_Q)
 }
 END_TEST
 
+/* A front end's stop (Esc) after 5 iterates: the run ends TL_OK with the
+ * best iterate, flown, and says so. */
+static int stop_after_5(void *ctx, const tl_iter_info *it)
+{
+    (void)ctx;
+    return it->iteration >= 5;
+}
+
+START_TEST(a_user_stop_keeps_the_best_iterate)
+{
+    static const char *const ms[] = {"gradient", "book", "direct"};
+    const tl_problem *p = pt_problem("minheat");
+    double shown[TL_MAX_PARAMS];
+    pt_defaults(p, shown);
+    tl_run_opts o = {.method = (tl_method)tl_problem_method_find(p, ms[_i]),
+                     .iterate = stop_after_5};
+    tl_result r;
+    tl_result_init(&r);
+    ck_assert_int_eq(tl_problem_run(p, shown, &o, &r), TL_OK);
+    ck_assert_int_eq(r.interrupted, 1);
+    ck_assert_int_eq(r.interrupted_after, 6);
+    ck_assert_int_le(r.interrupted_at, 5);
+    /* the best of the history is the program flown: its J */
+    double best = INFINITY;
+    for (size_t i = 0; i < r.history->nrows; i++)
+        best = fmin(best, tl_series_get(r.history, i, TL_IL_FUNCTIONAL));
+    pt_near(pt_out(&r, "J"), best, 2e-4 * best, "J of the best iterate");
+    ck_assert(Q_of(&r) < pt_out(&r, "Q0"));
+    tl_result_free(&r);
+}
+END_TEST
+
 static void refused(const char *name, double value, const char *want)
 {
     const tl_problem *p = pt_problem("minheat");
@@ -277,6 +309,7 @@ static Suite *suite(void)
     tcase_add_loop_test(tc, each_method_ends_below_the_limit_and_the_start, 0, 3);
     tcase_add_test(tc, the_direct_method_agrees_with_the_gradient_method);
     tcase_add_loop_test(tc, entry2d_flies_the_exported_program_with_the_same_Q, 0, 2);
+    tcase_add_loop_test(tc, a_user_stop_keeps_the_best_iterate, 0, 3);
     tcase_add_test(tc, bad_input_is_refused_by_name);
     suite_add_tcase(s, tc);
     return s;

@@ -316,6 +316,9 @@ static int fly_sample(double t, const double *y, int ev, void *ctx)
 tl_status tl_minheat_fly(tl_minheat_model *m, const tl_roll_table *tab, double rtol,
                          tl_minheat_flight *out, tl_error *err)
 {
+    /* n_max from samples every second (every 5 s at a loose tolerance: the
+     * direct method's many flights, where it is only shown) */
+    double out_step = rtol < 1e-7 ? 1.0 : 5.0;
     static const tl_event ev[1] = {{"altitude reaches h_k", fly_end, -1, 1}};
     fly_ctx f = {m, 0.0};
     double y0[TL_EY_N2 + 1] = {0}, atol[TL_EY_N2 + 1] = {1e-6, 1e-10, 1e-4, 1e-12, 1e-3,
@@ -329,7 +332,7 @@ tl_status tl_minheat_fly(tl_minheat_model *m, const tl_roll_table *tab, double r
     tl_ode_opts_default(&o);
     o.rtol = rtol;
     o.atol_v = atol;
-    o.out_step = 1.0;
+    o.out_step = out_step;
     tl_ode_report rep;
     tl_status st = tl_ode_solve(&pr, &o, &rep, err);
     m->c.table = NULL;
@@ -786,7 +789,7 @@ const tl_problem tl_problem_minheat = {
              "MJ/m² after 18 iterations, 99.78 at its stop (5.56) after 23 (n_max = 4.004, "
              "t_k = 410 s); run on (ε = δ = 0) it creeps down: 99.67 after 100, 99.61 after "
              "400, 99.59 after 1000 iterations: the optimum is about 99.6 MJ/m², 11.4 % below "
-             "45°. The direct method ends at 99.99 MJ/m² (t_k = 353 s), within 0.5 %: "
+             "45°. The direct method ends at 99.97 MJ/m² (t_k = 353 s), within 0.5 %: "
              "another local minimum of a non-convex functional, which holds n at 4 to about "
              "280 s and then turns the lift down (γ up to 180°) to dive to h_k; the gradient "
              "method, whose step there is proportional to λ2 → 0, does not reach it. The book's 102.9 MJ/m² after 18 "
