@@ -72,8 +72,8 @@ const char *tl_app_say_interrupted(const tl_result *res, char *buf, size_t len)
         snprintf(buf, len, "%s", "");
     else
         snprintf(buf, len,
-                 tl_app_tr(TL_N_("Stopped at your request after %ld iterations; the best "
-                                 "iterate, number %ld, is shown.")),
+                 tl_app_tr(TL_N_("Stopped at your request after %ld iterations; the best, "
+                                 "number %ld, is shown.")),
                  res->interrupted_after, res->interrupted_at);
     return buf;
 }

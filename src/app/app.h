@@ -118,8 +118,8 @@ const char *tl_app_tr(const char *s);
  * Returns buf. */
 const char *tl_app_say_error(const tl_error *err, char *buf, size_t len);
 const char *tl_app_say_result(const tl_result *res, char *buf, size_t len);
-/* "Stopped at your request after N iterations; the best iterate, number
- * M, is shown." for an interrupted result, in the user's language ("" when
+/* "Stopped at your request after N iterations; the best, number M, is
+ * shown." for an interrupted result, in the user's language ("" when
  * the result was not interrupted). */
 const char *tl_app_say_interrupted(const tl_result *res, char *buf, size_t len);
 
