@@ -672,7 +672,6 @@ static const tl_figure_def figures[] = {
      .ncurves = 1,
      .curves = {{"trajectory", "t", "y", "y", 0, TL_CURVE_AUTO, NULL, NULL, NULL, NULL, NULL,
                  NULL}},
-     SW_MARKS,
      .threshold = "h_star"},
     {.id = "switching",
      .title = "Switching function R(t) (5.73) and the thrust",
