@@ -611,9 +611,11 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
                         opts->clock);
         if (optimise(&c, si, res, u, &out, &log) != TL_OK || res->status != TL_OK)
             return res->status;
-        if (descent_series(res) != TL_OK)
-            return res->status;
     }
+    /* the descent's table; when the guess is only flown, its one row is
+     * the guess's penalty (added below) */
+    if (descent_series(res) != TL_OK)
+        return res->status;
     traj tr = {s, &c, u, 0, 0};
     oa_end e;
     tl_error err = {0};
@@ -628,6 +630,11 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
                               "without end)",
                               c.mk, T_LIMIT, u[U_L4], u[U_C2], u[U_C3]);
     summarise(res, &c, u, &e, s);
+    if (!optimising) {
+        double row[DNC] = {0.0, e.phi, e.phi > 0 ? log10(e.phi) : NAN};
+        if (tl_series_append(tl_result_series(res, series[SER_DESCENT].name), row) != TL_OK)
+            return tl_result_fail(res, TL_ENOMEM, "out of memory");
+    }
     if (optimising) {
         tl_result_set_bool(res, O_CONVERGED, out.converged);
         tl_result_set(res, O_ITER, (double)out.iterations);
