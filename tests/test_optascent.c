@@ -323,6 +323,36 @@ START_TEST(a_user_stop_keeps_the_best_iterate)
 }
 END_TEST
 
+static int stop_after_calls(void *ctx, double fraction, long it, double f)
+{
+    (void)fraction, (void)it, (void)f;
+    long *n = ctx;
+    return --*n <= 0;
+}
+
+/* Esc during a CVODE flight inside a sweep: the run stops there and hands
+ * back a point no worse than any recorded iterate. */
+START_TEST(a_stop_inside_a_flight_keeps_the_best_point)
+{
+    double v[TL_MAX_PARAMS];
+    defaults(v);
+    long calls = 400;
+    tl_run_opts o = {.method = 0, .progress = stop_after_calls, .progress_ctx = &calls};
+    tl_result r;
+    tl_result_init(&r);
+    ck_assert_int_eq(tl_problem_run(oa(), v, &o, &r), TL_OK);
+    ck_assert(r.interrupted);
+    ck_assert(r.history && r.history->nrows >= 1);
+    double best = INFINITY;
+    for (size_t i = 0; i < r.history->nrows; i++)
+        best = fmin(best, tl_series_get(r.history, i, 1));
+    ck_assert_msg(pt_out(&r, "penalty") <= best * (1 + 1e-12), "Φ %g above the best %g",
+                  pt_out(&r, "penalty"), best);
+    ck_assert_int_eq(r.interrupted_after, (long)r.history->nrows);
+    tl_result_free(&r);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("optascent");
@@ -334,6 +364,7 @@ static Suite *suite(void)
     tcase_add_test(tc, the_switching_and_the_tangent_law_hold_along_the_solution);
     tcase_add_test(tc, bad_input_is_named);
     tcase_add_test(tc, a_user_stop_keeps_the_best_iterate);
+    tcase_add_test(tc, a_stop_inside_a_flight_keeps_the_best_point);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -340,7 +340,6 @@ static int fly_accurate(const oa_case *c, const double *u, traj *tr, oa_end *e,
 typedef struct pen_ctx {
     const oa_case *c;
     tl_iterlog *log;
-    int cancelled;
 } pen_ctx;
 
 static int fly(const oa_case *c, const double *u, traj *tr, oa_end *e, tl_iterlog *log,
@@ -358,10 +357,8 @@ static int penalty_fn(void *user, const double *x, double *f, double *violation,
     pen_ctx *pc = user;
     oa_end e;
     int rc = fly(pc->c, x, NULL, &e, pc->log, err);
-    if (rc == -2) { /* the user stopped an inner solve: the log knows */
-        pc->cancelled = 1;
+    if (rc == -2) /* the user stopped an inner solve: the log knows */
         return 1;
-    }
     if (rc != 0)
         return rc;
     *f = e.phi;
@@ -447,8 +444,7 @@ static void set_message(tl_result *res, const char *fmt, ...)
     va_end(ap);
 }
 
-static void summarise(tl_result *res, const oa_case *c, const double *u, const oa_end *e,
-                      const tl_series *s)
+static void summarise(tl_result *res, const oa_case *c, const double *u, const oa_end *e)
 {
     tl_result_set(res, O_PENALTY, e->phi);
     tl_result_set(res, O_LAM4, u[U_L4]);
@@ -478,7 +474,6 @@ static void summarise(tl_result *res, const oa_case *c, const double *u, const o
         t0 = t1, on = !on;
     }
     tl_result_set(res, O_COAST, coast);
-    (void)s;
 }
 
 static tl_status check(const double *si, tl_error *err)
@@ -529,7 +524,7 @@ typedef struct opt_out {
 static tl_status optimise(const oa_case *c, const double *si, tl_result *res, double *u,
                           opt_out *oo, tl_iterlog *log)
 {
-    pen_ctx pc = {c, log, 0};
+    pen_ctx pc = {c, log};
     double lo[NU] = {-100, -1, -100}, hi[NU] = {100, 1, 100};
     *oo = (opt_out){.f = INFINITY};
     for (size_t k = 0; k < NSTARTS && !log->stop; k++) {
@@ -629,7 +624,7 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
                               "%g, C2 = %g, C3 = %g: R (5.73) stays negative (a coast "
                               "without end)",
                               c.mk, T_LIMIT, u[U_L4], u[U_C2], u[U_C3]);
-    summarise(res, &c, u, &e, s);
+    summarise(res, &c, u, &e);
     if (!optimising) {
         double row[DNC] = {0.0, e.phi, e.phi > 0 ? log10(e.phi) : NAN};
         if (tl_series_append(tl_result_series(res, series[SER_DESCENT].name), row) != TL_OK)
