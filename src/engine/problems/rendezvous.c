@@ -1,0 +1,861 @@
+/* rendezvous: section 5.7 «Оптимальная программа сближения», the in-plane
+ * rendezvous with a target on an elliptic orbit at minimum fuel, by the
+ * penalty method (5.5) minimised by the parabolic coordinate descent (5.44).
+ *
+ * Model (5.79)-(5.83), with the inventory's corrections (the thrust terms
+ * divided by x5; omega and epsilon of the target's true anomaly eta).
+ * The book's (5.86)-(5.91) are lost; they are derived here (and in the
+ * about text) from the maximum principle of 5.2:
+ *   J = -x5(t_k) (G = -x5, F = 0: the largest final mass);
+ *   H = l1 x2 + l2 (eps x3 + w^2 x1 + 2w x4 + g_x + I u3 u1/x5) + l3 x4
+ *       + l4 (mu/r^2 - eps x1 + w^2 x3 - 2w x2 + g_y + I u3 u2/x5) - l5 u3;
+ *   l' = -dH/dx (5.35), with the gravity gradient at the chaser;
+ *   u1, u2 = (l2, l4)/|(l2, l4)| (H largest on the unit circle (5.34));
+ *   u3 = mdot_max when R = I |(l2, l4)|/x5 - l5 > 0, 0 when R < 0;
+ *   l5(t_k) = 1 (5.37); x1..x4(t_k) = 0 (5.85); H(t_k) = 0 (5.39), and at
+ *   x = 0 every term of H but u3 R vanishes, so u3(t_k) R(t_k) = 0: the
+ *   last burn ends with the manoeuvre, R(t_k) = 0 (the book's L3925).
+ * The adjoint system is homogeneous in lambda (the control sees only the
+ * primer's direction and the sign of R), so lambda is normalised by
+ * l5(t0) = I/m0 instead of l5(t_k) = 1: R(t0) = (I/m0)(|p(t0)| - 1).
+ * Penalty (the book's L3929-L3933): the motion ends at (5.45) x1 = 0,
+ * Phi = w_v x2^2 + w_r x3^2 + w_v x4^2 + w_H (H/H0)^2 (the last term for
+ * the free t_k, as (5.78) of Appendix A; H0 = I mdot_max/m0), minimised
+ * over l1..l4(t0) by coordinate descent. A flight whose x stops falling
+ * before x = 0 ends there with w_r x1^2 added, so Phi stays continuous.
+ * Initial guess: the two-impulse transfer of the linearised (5.83) in the
+ * planned time, its primer vector, scaled so that the burns last about
+ * what Tsiolkovsky gives for its impulses.
+ */
+#include "problems/rendezvous.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "constants.h"
+#include "ode.h"
+#include "optim/coord_descent.h"
+#include "optim/iterlog.h"
+#include "problem.h"
+
+enum {
+    P_HP, P_E, P_ETA0, P_X0, P_Y0, P_VX0, P_VY0, P_M0, P_ISP, P_MDOT, P_TGUESS,
+    P_WR, P_WV, P_WH, P_D, P_MAXIT, P_STEP, P_DT, NP
+};
+
+static const tl_param_def params[NP] = {
+    [P_HP] = {"hp", "perigee altitude of the target's orbit", "h_π", "km", 1e3, 300, 100,
+              40000, 0, NULL},
+    [P_E] = {"e", "eccentricity of the target's orbit", "e", "", 1.0, 0.05, 0, 0.9,
+             TL_P_MAX_OPEN, NULL},
+    [P_ETA0] = {"eta0", "target's true anomaly at t0", "η0", "deg", TL_DEG2RAD, 0, -360, 360,
+                0, NULL},
+    [P_X0] = {"x0", "chaser's x at t0 (behind the target: x > 0)", "x0", "km", 1e3, 5, 0, 100,
+              TL_P_MIN_OPEN, NULL,
+              "the manoeuvre ends where x comes down to 0 (5.45): the chaser starts behind"},
+    [P_Y0] = {"y0", "chaser's y at t0 (below the target: y < 0)", "y0", "km", 1e3, -0.5, -100,
+              100, 0, NULL},
+    [P_VX0] = {"vx0", "chaser's dx/dt at t0", "ẋ0", "m/s", 1.0, 0, -200, 200, 0, NULL},
+    [P_VY0] = {"vy0", "chaser's dy/dt at t0", "ẏ0", "m/s", 1.0, 0, -200, 200, 0, NULL},
+    [P_M0] = {"m0", "chaser's initial mass", "m0", "kg", 1.0, 1000, 0, 1e6, TL_P_MIN_OPEN,
+              NULL},
+    [P_ISP] = {"isp", "specific impulse", "I_уд", "m/s", 1.0, 3000, 0, 5e5, TL_P_MIN_OPEN,
+               NULL},
+    [P_MDOT] = {"mdot", "largest mass flow", "ṁ_max", "kg/s", 1.0, 0.1, 0, 1000,
+                TL_P_MIN_OPEN, NULL},
+    [P_TGUESS] = {"tguess", "planned transfer time (the two-impulse initial guess)", "T", "s",
+                  1.0, 800, 0, 1e5, TL_P_MIN_OPEN, NULL},
+    [P_WR] = {"w_r", "penalty weight of the position miss", "w_r", "1/m²", 1.0, 1e-4, 0, 1e6,
+              TL_P_MIN_OPEN, NULL},
+    [P_WV] = {"w_v", "penalty weight of the velocity miss", "w_v", "s²/m²", 1.0, 1, 0, 1e6,
+              TL_P_MIN_OPEN, NULL},
+    [P_WH] = {"w_H", "penalty weight of H(t_k) (free end time)", "w_H", "", 1.0, 1, 0, 1e6, 0,
+              NULL},
+    [P_D] = {"d", "half-step of the coordinate descent (5.44)", "d", "", 1.0, 0.01, 0, 1,
+             TL_P_MIN_OPEN, NULL},
+    [P_MAXIT] = {"maxiter", "largest number of descent sweeps", "N", "", 1.0, 60, 1, 10000,
+                 TL_P_INTEGER, NULL},
+    [P_STEP] = {"step", "output interval of the trajectory", "Δt", "s", 1.0, 10, 0, 1e4,
+                TL_P_MIN_OPEN, NULL},
+    [P_DT] = {"dt", "RK4 step of the book method", "h_RK", "s", 1.0, 1, 0, 100, TL_P_MIN_OPEN,
+              NULL},
+};
+
+static const tl_method_def methods[] = {
+    {"accurate", "penalty (5.5) by coordinate descent (5.44), CVODE with switching events"},
+    {"book", "penalty (5.5) by coordinate descent (5.44), RK4 with a fixed step"},
+};
+
+/* ---- the model ---------------------------------------------------------- */
+
+void tl_rdv_target(const tl_rdv_model *m, double eta, double *r, double *omega,
+                   double *epsilon)
+{
+    double k = 1.0 + m->e * cos(eta);
+    double p3 = m->p * m->p * m->p;
+    *r = m->p / k;
+    *omega = sqrt(m->mu / p3) * k * k;                       /* (5.81) omega = eta' */
+    *epsilon = -2.0 * m->mu * m->e / p3 * k * k * k * sin(eta); /* epsilon = eta'' */
+}
+
+/* The primer's direction (u1, u2) and length |(l2, l4)|. */
+static double primer(const double *y, double *u1, double *u2)
+{
+    double L = hypot(y[TL_RDV_L2], y[TL_RDV_L4]);
+    *u1 = L > 0 ? y[TL_RDV_L2] / L : 1.0;
+    *u2 = L > 0 ? y[TL_RDV_L4] / L : 0.0;
+    return L;
+}
+
+double tl_rdv_switching(const tl_rdv_model *m, const double *y)
+{
+    double u1, u2;
+    return m->isp * primer(y, &u1, &u2) / y[TL_RDV_M] - y[TL_RDV_L5];
+}
+
+/* (5.83), and the adjoint system lambda' = -dH/dx of the lost (5.88). */
+int tl_rdv_rhs(double t, const double *y, double *f, void *user)
+{
+    const tl_rdv_model *m = user;
+    (void)t;
+    double r, w, eps;
+    tl_rdv_target(m, y[TL_RDV_ETA], &r, &w, &eps);
+    double X = y[TL_RDV_X], Y = r + y[TL_RDV_Y];
+    double rho2 = X * X + Y * Y, rho = sqrt(rho2), k = m->mu / (rho2 * rho);
+    double u1, u2, L = primer(y, &u1, &u2);
+    double u3 = m->burn ? m->mdot : 0.0, acc = m->isp * u3 / y[TL_RDV_M];
+    double w2 = w * w;
+    f[TL_RDV_X] = y[TL_RDV_VX];
+    f[TL_RDV_VX] = eps * y[TL_RDV_Y] + w2 * X + 2.0 * w * y[TL_RDV_VY] - k * X + acc * u1;
+    f[TL_RDV_Y] = y[TL_RDV_VY];
+    f[TL_RDV_VY] = m->mu / (r * r) - eps * X + w2 * y[TL_RDV_Y] - 2.0 * w * y[TL_RDV_VX] -
+                   k * Y + acc * u2;
+    f[TL_RDV_M] = -u3;
+    /* The gravity gradient d g/d(x1, x3) = -mu/rho^3 (I - 3 R R^T/rho^2). */
+    double g11 = -k * (1.0 - 3.0 * X * X / rho2), g12 = 3.0 * k * X * Y / rho2;
+    double g22 = -k * (1.0 - 3.0 * Y * Y / rho2);
+    double l1 = y[TL_RDV_L1], l2 = y[TL_RDV_L2], l3 = y[TL_RDV_L3], l4 = y[TL_RDV_L4];
+    f[TL_RDV_L1] = -(l2 * (w2 + g11) + l4 * (g12 - eps));
+    f[TL_RDV_L2] = -l1 + 2.0 * w * l4;
+    f[TL_RDV_L3] = -(l2 * (eps + g12) + l4 * (w2 + g22));
+    f[TL_RDV_L4] = -2.0 * w * l2 - l3;
+    f[TL_RDV_L5] = m->isp * u3 * L / (y[TL_RDV_M] * y[TL_RDV_M]);
+    f[TL_RDV_ETA] = w;
+    return 0;
+}
+
+double tl_rdv_hamiltonian(const tl_rdv_model *m, const double *y)
+{
+    double f[TL_RDV_N];
+    tl_rdv_model mm = *m;
+    tl_rdv_rhs(0.0, y, f, &mm);
+    double H = 0;
+    for (int i = 0; i < 5; i++)
+        H += y[TL_RDV_L1 + i] * f[i];
+    return H;
+}
+
+/* ---- the linearised motion: the two-impulse guess ---------------------- */
+
+/* Phi' = A(t) Phi, A: (5.83) linearised about the target, thrust off. */
+static int stm_rhs(double t, const double *y, double *f, void *user)
+{
+    const tl_rdv_model *m = user;
+    (void)t;
+    double r, w, eps;
+    tl_rdv_target(m, y[16], &r, &w, &eps);
+    double k = m->mu / (r * r * r), w2 = w * w;
+    const double A[4][4] = {{0, 1, 0, 0},
+                            {w2 - k, 0, eps, 2 * w},
+                            {0, 0, 0, 1},
+                            {-eps, -2 * w, w2 + 2 * k, 0}};
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++) {
+            double s = 0;
+            for (int l = 0; l < 4; l++)
+                s += A[i][l] * y[4 * l + j];
+            f[4 * i + j] = s;
+        }
+    f[16] = w;
+    return 0;
+}
+
+/* Phi(t0 + T, t0) of the linearised motion from eta0. */
+static tl_status stm(const tl_rdv_model *m, double eta0, double T, double P[4][4],
+                     tl_error *err)
+{
+    double y0[17] = {0};
+    for (int i = 0; i < 4; i++)
+        y0[5 * i] = 1.0;
+    y0[16] = eta0;
+    tl_ode_opts o;
+    tl_ode_opts_default(&o);
+    o.rtol = 1e-10;
+    o.atol = 1e-12;
+    tl_rdv_model mm = *m;
+    tl_ode_problem pr = {.n = 17, .t0 = 0, .tmax = T, .y0 = y0, .rhs = stm_rhs, .user = &mm};
+    tl_ode_report rep;
+    tl_status st = tl_ode_solve(&pr, &o, &rep, err);
+    if (st != TL_OK)
+        return st;
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++)
+            P[i][j] = rep.y_end[4 * i + j];
+    return TL_OK;
+}
+
+/* x = A^-1 b for 2 x 2; 0 when A is singular. */
+static int solve2(double A[2][2], const double b[2], double x[2])
+{
+    double det = A[0][0] * A[1][1] - A[0][1] * A[1][0];
+    double sc = fabs(A[0][0]) + fabs(A[0][1]) + fabs(A[1][0]) + fabs(A[1][1]);
+    if (!(fabs(det) > 1e-9 * sc * sc))
+        return 0;
+    x[0] = (A[1][1] * b[0] - A[0][1] * b[1]) / det;
+    x[1] = (A[0][0] * b[1] - A[1][0] * b[0]) / det;
+    return 1;
+}
+
+/* The blocks of a 4 x 4 matrix over (x, vx, y, vy): rows ri, columns ci
+ * of {0, 2} (position) or {1, 3} (velocity). */
+static void block(double P[4][4], int ri, int ci, double B[2][2])
+{
+    for (int i = 0; i < 2; i++)
+        for (int j = 0; j < 2; j++)
+            B[i][j] = P[2 * i + ri][2 * j + ci];
+}
+
+tl_status tl_rdv_two_impulse(const tl_rdv_model *m, double eta0, const double s0[4], double T,
+                             double dv1[2], double dv2[2], tl_error *err)
+{
+    double P[4][4], Prr[2][2], Prv[2][2], Pvr[2][2], Pvv[2][2];
+    tl_status st = stm(m, eta0, T, P, err);
+    if (st != TL_OK)
+        return st;
+    block(P, 0, 0, Prr), block(P, 0, 1, Prv), block(P, 1, 0, Pvr), block(P, 1, 1, Pvv);
+    double r0[2] = {s0[0], s0[2]}, v0[2] = {s0[1], s0[3]}, b[2], v0p[2];
+    for (int i = 0; i < 2; i++)
+        b[i] = -(Prr[i][0] * r0[0] + Prr[i][1] * r0[1]);
+    if (!solve2(Prv, b, v0p))
+        return tl_error_set(err, TL_EINFEASIBLE,
+                            "tguess = %g s: the two-impulse transfer in this time is singular "
+                            "(a whole number of revolutions); take another planned time",
+                            T);
+    for (int i = 0; i < 2; i++) {
+        dv1[i] = v0p[i] - v0[i];
+        dv2[i] = -(Pvr[i][0] * r0[0] + Pvr[i][1] * r0[1] + Pvv[i][0] * v0p[0] +
+                   Pvv[i][1] * v0p[1]);
+    }
+    return TL_OK;
+}
+
+/* A^-T of a 4 x 4 matrix (the adjoint's transition matrix); 0: singular. */
+static int inv_transpose(double P[4][4], double Q[4][4])
+{
+    double a[4][8];
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 8; j++)
+            a[i][j] = j < 4 ? P[j][i] : (j - 4 == i);
+    for (int c = 0; c < 4; c++) {
+        int piv = c;
+        for (int i = c + 1; i < 4; i++)
+            if (fabs(a[i][c]) > fabs(a[piv][c]))
+                piv = i;
+        if (!(fabs(a[piv][c]) > 0))
+            return 0;
+        for (int j = 0; j < 8; j++) {
+            double tmp = a[c][j];
+            a[c][j] = a[piv][j], a[piv][j] = tmp;
+        }
+        double d = a[c][c];
+        for (int j = 0; j < 8; j++)
+            a[c][j] /= d;
+        for (int i = 0; i < 4; i++)
+            if (i != c) {
+                double q = a[i][c];
+                for (int j = 0; j < 8; j++)
+                    a[i][j] -= q * a[c][j];
+            }
+    }
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++)
+            Q[i][j] = a[i][j + 4];
+    return 1;
+}
+
+/* |primer| at t of the adjoint lambda(t0) = l0 (Psi = Phi^-T). */
+static tl_status primer_at(const tl_rdv_model *m, double eta0, double t, const double l0[4],
+                           double *len, tl_error *err)
+{
+    double P[4][4], Q[4][4];
+    tl_status st = stm(m, eta0, t, P, err);
+    if (st != TL_OK)
+        return st;
+    if (!inv_transpose(P, Q))
+        return tl_error_set(err, TL_ESOLVER, "the transition matrix at t = %g s is singular", t);
+    double p[2];
+    for (int i = 0; i < 2; i++) {
+        p[i] = 0;
+        for (int j = 0; j < 4; j++)
+            p[i] += Q[2 * i + 1][j] * l0[j];
+    }
+    *len = hypot(p[0], p[1]);
+    return TL_OK;
+}
+
+/* ---- one flight from the initial adjoints ------------------------------ */
+
+#define MAXSW 24
+
+typedef struct rdv_case {
+    tl_rdv_model m;
+    double y0[TL_RDV_N]; /* the chaser at t0 (adjoints filled per flight) */
+    double nref;         /* scale of l1, l3: the mean motion */
+    double tmax;
+    double wr, wv, wh, h0;
+    tl_ode_opts oo;
+    tl_iterlog *log;
+    double Ai[2][2], B[2][2]; /* the unknowns' map (adjoints_of) */
+    int end_r;  /* 1: the motion ends at the end of burn nburn (R(t_k) = 0) */
+    int nburn;
+} rdv_case;
+
+enum { END_X0 = 1, END_XMIN = 2, END_TMAX = 0, END_R = 3 };
+
+typedef struct rdv_end {
+    double y[TL_RDV_N];
+    double t;
+    int how;             /* END_* */
+    int nsw;
+    double tsw[MAXSW];   /* switching times */
+    int burn0;           /* regime at t0 */
+    double H, R, phi, viol;
+} rdv_end;
+
+static double ev_x(double t, const double *y, void *u)
+{
+    (void)t, (void)u;
+    return y[TL_RDV_X];
+}
+
+static double ev_vx(double t, const double *y, void *u)
+{
+    (void)t, (void)u;
+    return y[TL_RDV_VX];
+}
+
+static double ev_R(double t, const double *y, void *u)
+{
+    (void)t;
+    return tl_rdv_switching(u, y);
+}
+
+/* The adjoints at t0 of the unknowns z: the primer (l2, l4) at t0 (z0,
+ * z1) and at the planned end T (z2, z3) of the linearised adjoint system,
+ * lambda_r(t0) = A^-1 (p_T - B p_0) (a linear change of the unknowns
+ * l1..l4(t0) that makes the two burns nearly independent); l5 = I/m0. */
+static void adjoints_of(const rdv_case *c, const double *z, double l[4])
+{
+    double b[2] = {z[2] - (c->B[0][0] * z[0] + c->B[0][1] * z[1]),
+                   z[3] - (c->B[1][0] * z[0] + c->B[1][1] * z[1])};
+    l[0] = c->Ai[0][0] * b[0] + c->Ai[0][1] * b[1];
+    l[1] = z[0];
+    l[2] = c->Ai[1][0] * b[0] + c->Ai[1][1] * b[1];
+    l[3] = z[1];
+}
+
+static void start_state(const rdv_case *c, const double *z, double *y)
+{
+    double l[4];
+    memcpy(y, c->y0, sizeof c->y0);
+    adjoints_of(c, z, l);
+    for (int i = 0; i < 4; i++)
+        y[TL_RDV_L1 + i] = l[i];
+    y[TL_RDV_L5] = c->m.isp / c->y0[TL_RDV_M];
+}
+
+/* Flies from z to the end (5.45); sample (may be NULL) gets every output
+ * with the model of the arc in ctx's first member. 1: too many switches. */
+static tl_status fly(const rdv_case *c, const double *z, tl_sample_fn sample, void *ctx,
+                     tl_rdv_model *arc, rdv_end *e, tl_error *err)
+{
+    double y[TL_RDV_N];
+    start_state(c, z, y);
+    *arc = c->m;
+    arc->burn = tl_rdv_switching(arc, y) > 0;
+    e->burn0 = arc->burn;
+    e->nsw = 0;
+    double t = 0;
+    int ends = 0;
+    for (;;) {
+        tl_event ev[3] = {{"thrust switch", ev_R, arc->burn ? -1 : +1, 1},
+                          {"x = 0 (5.45)", ev_x, -1, 1},
+                          {"x stops falling", ev_vx, +1, 1}};
+        tl_ode_problem pr = {TL_RDV_N, t, c->tmax, y, tl_rdv_rhs, arc, ev, 3,
+                             sample, ctx};
+        tl_ode_report rep;
+        tl_status st = tl_ode_solve(&pr, &c->oo, &rep, err);
+        if (st != TL_OK)
+            return st;
+        t = rep.t_end;
+        memcpy(y, rep.y_end, sizeof y);
+        if (rep.stop_event != 0) {
+            e->how = rep.stop_event == 1 ? END_X0 : rep.stop_event == 2 ? END_XMIN : END_TMAX;
+            break;
+        }
+        if (arc->burn && c->end_r && ++ends == c->nburn) {
+            e->how = END_R;
+            break;
+        }
+        if (e->nsw == MAXSW)
+            return (tl_status)-1;
+        e->tsw[e->nsw++] = t;
+        arc->burn = !arc->burn;
+    }
+    memcpy(e->y, y, sizeof y);
+    e->t = t;
+    e->H = tl_rdv_hamiltonian(arc, y);
+    e->R = tl_rdv_switching(arc, y);
+    double vx = y[TL_RDV_VX], vy = y[TL_RDV_VY], x = y[TL_RDV_X], yy = y[TL_RDV_Y];
+    e->viol = c->wv * (vx * vx + vy * vy) + c->wr * yy * yy;
+    if (e->how != END_X0)
+        e->viol += c->wr * x * x;
+    double hn = e->H / c->h0;
+    e->phi = e->viol + (c->end_r ? 0.0 : c->wh * hn * hn);
+    return TL_OK;
+}
+
+static int penalty_fn(void *user, const double *z, double *f, double *viol, tl_error *err)
+{
+    rdv_case *c = user;
+    tl_rdv_model arc;
+    rdv_end e;
+    tl_error e2;
+    tl_status st = fly(c, z, NULL, NULL, &arc, &e, &e2);
+    if (st == (tl_status)-1 || st == TL_ECANCEL || c->log->stop)
+        return 1; /* undefined here (a chattering switch) or stopped */
+    if (st != TL_OK) {
+        *err = e2;
+        return st == TL_ESOLVER ? 1 : -1;
+    }
+    *f = e.phi;
+    *viol = e.viol;
+    return 0;
+}
+
+/* ---- series, outputs ----------------------------------------------------- */
+
+static const tl_column traj_cols[] = {
+    {"t", "time t", "s", 1.0},
+    {"x", "x (behind the target)", "km", 1e3},
+    {"vx", "dx/dt", "m/s", 1.0},
+    {"y", "y (above the target)", "km", 1e3},
+    {"vy", "dy/dt", "m/s", 1.0},
+    {"m", "mass m", "kg", 1.0},
+    {"mdot", "mass flow ṁ", "kg/s", 1.0},
+    {"ubar", "throttle ṁ/ṁ_max", "", 1.0},
+    {"sigma", "thrust angle σ1 to Dx", "deg", TL_DEG2RAD},
+    {"R", "switching function R m0/I_уд", "", 1.0},
+    {"H", "Hamiltonian H/H0", "", 1.0},
+};
+enum { C_T, C_X, C_VX, C_Y, C_VY, C_M, C_MDOT, C_UBAR, C_SIGMA, C_R, C_H, NC };
+
+static const tl_column burn_cols[] = {
+    {"t", "time t", "s", 1.0},
+    {"x", "x (behind the target)", "km", 1e3},
+    {"y", "y (above the target)", "km", 1e3},
+};
+
+enum { SER_TRAJ, SER_BURNS, SER_HISTORY, SER_DESCENT, NSER };
+
+static const tl_series_def series[NSER] = {
+    [SER_TRAJ] = {"trajectory", "relative trajectory, thrust and switching function",
+                  traj_cols, NC},
+    [SER_BURNS] = {"burns", "the points of the trajectory with the engine on", burn_cols, 3},
+    [SER_HISTORY] = {"history", "coordinate descent: the penalty at each sweep",
+                     tl_iterlog_cols, TL_IL_N},
+    [SER_DESCENT] = {"descent", "the iteration history, as a series of the result (figures)",
+                     tl_iterlog_cols, TL_IL_N},
+};
+
+enum {
+    O_CONVERGED, O_FUEL, O_M_K, O_DV, O_T_K, O_NBURNS, O_B1ON, O_B1OFF, O_B2ON, O_B2OFF, O_B3ON,
+    O_B3OFF, O_MISS_R, O_MISS_V, O_X_K, O_VX_K, O_Y_K, O_VY_K, O_H_K, O_R_K, O_END, O_PENALTY,
+    O_ITER, O_NFEV, O_L1, O_L2, O_L3, O_L4, O_DV2, O_FUEL2, O_PERIOD, O_NO
+};
+
+static const tl_output_def outputs[O_NO] = {
+    [O_CONVERGED] = TL_OUT_BOOL("converged", "descent converged (every |x_m - x| < ε)"),
+    [O_FUEL] = TL_OUT("fuel", "fuel used m0 - m(t_k)", "kg", 1.0),
+    [O_M_K] = TL_OUT("m_k", "final mass m(t_k)", "kg", 1.0),
+    [O_DV] = TL_OUT_MS("dv", "characteristic velocity I_уд ln(m0/m_k)"),
+    [O_T_K] = TL_OUT("t_k", "end of the manoeuvre t_k", "s", 1.0),
+    [O_NBURNS] = TL_OUT_PURE("nburns", "number of burns"),
+    [O_B1ON] = TL_OUT("burn1_on", "burn 1: engine on", "s", 1.0),
+    [O_B1OFF] = TL_OUT("burn1_off", "burn 1: engine off", "s", 1.0),
+    [O_B2ON] = TL_OUT("burn2_on", "burn 2: engine on", "s", 1.0),
+    [O_B2OFF] = TL_OUT("burn2_off", "burn 2: engine off", "s", 1.0),
+    [O_B3ON] = TL_OUT("burn3_on", "burn 3: engine on", "s", 1.0),
+    [O_B3OFF] = TL_OUT("burn3_off", "burn 3: engine off", "s", 1.0),
+    [O_MISS_R] = TL_OUT("miss_r", "final miss in position", "m", 1.0),
+    [O_MISS_V] = TL_OUT_MS("miss_v", "final miss in velocity"),
+    [O_X_K] = TL_OUT("x_k", "x(t_k)", "m", 1.0),
+    [O_VX_K] = TL_OUT_MS("vx_k", "dx/dt(t_k)"),
+    [O_Y_K] = TL_OUT("y_k", "y(t_k)", "m", 1.0),
+    [O_VY_K] = TL_OUT_MS("vy_k", "dy/dt(t_k)"),
+    [O_H_K] = TL_OUT_PURE("H_k", "H(t_k)/H0 (0: free end time met)"),
+    [O_R_K] = TL_OUT_PURE("R_k", "switching function R(t_k) m0/I_уд"),
+    [O_END] = TL_OUT_TEXT("end", "end of the motion"),
+    [O_PENALTY] = TL_OUT_PURE("penalty", "penalty Φ"),
+    [O_ITER] = TL_OUT_PURE("iterations", "descent sweeps"),
+    [O_NFEV] = TL_OUT_PURE("evaluations", "flights computed"),
+    [O_L1] = TL_OUT_PURE("lambda1", "λ1(t0)/n (λ5(t0) = I_уд/m0)"),
+    [O_L2] = TL_OUT_PURE("lambda2", "λ2(t0)"),
+    [O_L3] = TL_OUT_PURE("lambda3", "λ3(t0)/n"),
+    [O_L4] = TL_OUT_PURE("lambda4", "λ4(t0)"),
+    [O_DV2] = TL_OUT_MS("dv_2imp", "two-impulse Δv in the same time (linearised)"),
+    [O_FUEL2] = TL_OUT("fuel_2imp", "fuel of that Δv by Tsiolkovsky", "kg", 1.0),
+    [O_PERIOD] = TL_OUT("period", "target's orbital period", "s", 1.0),
+};
+
+/* The final flight's rows: every output, with the regime of its arc. */
+typedef struct sampler {
+    tl_rdv_model *arc; /* the arc being flown */
+    const rdv_case *c;
+    tl_series *s, *b;
+    int fail;
+} sampler;
+
+static int sample_row(double t, const double *y, int event, void *ctx)
+{
+    sampler *sm = ctx;
+    (void)event;
+    const tl_rdv_model *m = sm->arc;
+    double u1, u2;
+    primer(y, &u1, &u2);
+    double md = m->burn ? m->mdot : 0.0;
+    double row[NC] = {t, y[TL_RDV_X], y[TL_RDV_VX], y[TL_RDV_Y], y[TL_RDV_VY], y[TL_RDV_M], md,
+                      md / m->mdot, atan2(u2, u1),
+                      tl_rdv_switching(m, y) * sm->c->y0[TL_RDV_M] / m->isp,
+                      tl_rdv_hamiltonian(m, y) / sm->c->h0};
+    if (tl_series_append(sm->s, row) != TL_OK)
+        sm->fail = 1;
+    if (m->burn) {
+        double br[3] = {t, y[TL_RDV_X], y[TL_RDV_Y]};
+        if (tl_series_append(sm->b, br) != TL_OK)
+            sm->fail = 1;
+    }
+    return sm->fail;
+}
+
+static const char *end_text(int how)
+{
+    switch (how) {
+    case END_R: return TL_N_("the last burn ended: R(t_k) = 0");
+    case END_X0: return TL_N_("x = 0 reached (5.45)");
+    case END_XMIN: return TL_N_("x stopped falling before x = 0 (miss counted)");
+    default: return TL_N_("the end was not reached in 3 planned times (miss counted)");
+    }
+}
+
+static void model_from(const double *si, tl_rdv_model *m)
+{
+    double rp = TL_R_EARTH + si[P_HP];
+    *m = (tl_rdv_model){.mu = TL_MU_EARTH, .p = rp * (1.0 + si[P_E]), .e = si[P_E],
+                        .isp = si[P_ISP], .mdot = si[P_MDOT]};
+}
+
+static tl_status check(const double *si, tl_error *err)
+{
+    if (si[P_Y0] <= -si[P_HP] + 100e3)
+        return tl_error_set(err, TL_EINVAL,
+                            "y0 = %g km: the chaser would start within 100 km of the Earth's "
+                            "surface (perigee altitude hp = %g km)",
+                            si[P_Y0] / 1e3, si[P_HP] / 1e3);
+    return TL_OK;
+}
+
+/* The two-impulse guess: z0 and the restarts (k: scale of the primer). */
+static tl_status guess(rdv_case *c, const double *si, double *dv, double z[4][4],
+                       tl_error *err)
+{
+    double s0[4] = {si[P_X0], si[P_VX0], si[P_Y0], si[P_VY0]}, dv1[2], dv2[2];
+    double T = si[P_TGUESS], eta0 = si[P_ETA0];
+    tl_status st = tl_rdv_two_impulse(&c->m, eta0, s0, T, dv1, dv2, err);
+    if (st != TL_OK)
+        return st;
+    double a1 = hypot(dv1[0], dv1[1]), a2 = hypot(dv2[0], dv2[1]);
+    *dv = a1 + a2;
+    double m0 = si[P_M0], I = si[P_ISP], md = si[P_MDOT];
+    double tau1 = m0 / md * (1.0 - exp(-a1 / I));
+    double tau2 = (m0 - md * tau1) / md * (1.0 - exp(-a2 / I));
+    if (tau1 + tau2 >= 0.8 * T)
+        return tl_error_set(err, TL_EINFEASIBLE,
+                            "mdot = %g kg/s: the engine is too weak for tguess = %g s: the "
+                            "two-impulse Δv = %.3g m/s takes burns of %.0f s, more than 0.8 of "
+                            "the planned time",
+                            md, T, *dv, tau1 + tau2);
+    if (a1 == 0 || a2 == 0)
+        return tl_error_set(err, TL_EINFEASIBLE,
+                            "the chaser is on a coasting arc to the target in tguess = %g s: "
+                            "there is nothing to optimise",
+                            T);
+    double P[4][4], Q[4][4];
+    if ((st = stm(&c->m, eta0, T, P, err)) != TL_OK)
+        return st;
+    if (!inv_transpose(P, Q))
+        return tl_error_set(err, TL_ESOLVER, "the transition matrix is singular");
+    double p0[2] = {dv1[0] / a1, dv1[1] / a1}, pT[2] = {dv2[0] / a2, dv2[1] / a2};
+    double A[2][2] = {{Q[1][0], Q[1][2]}, {Q[3][0], Q[3][2]}};
+    double det = A[0][0] * A[1][1] - A[0][1] * A[1][0];
+    double sc = fabs(A[0][0]) + fabs(A[0][1]) + fabs(A[1][0]) + fabs(A[1][1]);
+    if (!(fabs(det) > 1e-9 * sc * sc))
+        return tl_error_set(err, TL_EINFEASIBLE,
+                            "tguess = %g s: the primer of the two-impulse transfer cannot be "
+                            "fitted; take another planned time",
+                            T);
+    c->Ai[0][0] = A[1][1] / det, c->Ai[0][1] = -A[0][1] / det;
+    c->Ai[1][0] = -A[1][0] / det, c->Ai[1][1] = A[0][0] / det;
+    c->B[0][0] = Q[1][1], c->B[0][1] = Q[1][3], c->B[1][0] = Q[3][1], c->B[1][1] = Q[3][3];
+    double zg[4] = {p0[0], p0[1], pT[0], pT[1]}, l0[4], q1, q2;
+    adjoints_of(c, zg, l0);
+    if ((st = primer_at(&c->m, eta0, fmax(tau1, 1e-3 * T), l0, &q1, err)) != TL_OK ||
+        (st = primer_at(&c->m, eta0, T - fmax(tau2, 1e-3 * T), l0, &q2, err)) != TL_OK)
+        return st;
+    double k1 = fmax(1.0 / q1, 1.0 + 1e-4), k2 = fmax(1.0 / q2, 1.0 + 1e-4);
+    double ks[4] = {0.5 * (k1 + k2), k1, k2, fmax(k1, k2)};
+    for (int s = 0; s < 4; s++)
+        for (int i = 0; i < 4; i++)
+            z[s][i] = ks[s] * zg[i];
+    return TL_OK;
+}
+
+static void summarise(tl_result *res, const rdv_case *c, const rdv_end *e, const double *z,
+                      const tl_cd_out *out)
+{
+    const double *y = e->y;
+    double m0 = c->y0[TL_RDV_M];
+    tl_result_set_bool(res, O_CONVERGED, out->converged);
+    tl_result_set(res, O_FUEL, m0 - y[TL_RDV_M]);
+    tl_result_set(res, O_M_K, y[TL_RDV_M]);
+    tl_result_set(res, O_DV, c->m.isp * log(m0 / y[TL_RDV_M]));
+    tl_result_set(res, O_T_K, e->t);
+    /* Burns from the switching times: on at t0 when burn0, then alternating. */
+    double on[MAXSW + 1], off[MAXSW + 1];
+    int nb = 0, burning = e->burn0;
+    double t_on = 0;
+    for (int k = 0; k <= e->nsw; k++) {
+        double t = k < e->nsw ? e->tsw[k] : e->t;
+        if (burning) {
+            on[nb] = t_on, off[nb] = t;
+            nb++;
+        } else
+            t_on = t;
+        burning = !burning;
+    }
+    tl_result_set(res, O_NBURNS, nb);
+    for (int k = 0; k < nb && k < 3; k++) {
+        tl_result_set(res, O_B1ON + 2 * k, on[k]);
+        tl_result_set(res, O_B1OFF + 2 * k, off[k]);
+    }
+    tl_result_set(res, O_MISS_R, hypot(y[TL_RDV_X], y[TL_RDV_Y]));
+    tl_result_set(res, O_MISS_V, hypot(y[TL_RDV_VX], y[TL_RDV_VY]));
+    tl_result_set(res, O_X_K, y[TL_RDV_X]);
+    tl_result_set(res, O_VX_K, y[TL_RDV_VX]);
+    tl_result_set(res, O_Y_K, y[TL_RDV_Y]);
+    tl_result_set(res, O_VY_K, y[TL_RDV_VY]);
+    tl_result_set(res, O_H_K, e->H / c->h0);
+    tl_result_set(res, O_R_K, e->R * m0 / c->m.isp);
+    tl_result_set_text(res, O_END, end_text(e->how));
+    tl_result_set(res, O_PENALTY, e->phi);
+    tl_result_set(res, O_ITER, (double)out->iterations);
+    tl_result_set(res, O_NFEV, (double)out->nfev);
+    double l[4];
+    adjoints_of(c, z, l);
+    tl_result_set(res, O_L1, l[0] / c->nref);
+    tl_result_set(res, O_L2, l[1]);
+    tl_result_set(res, O_L3, l[2] / c->nref);
+    tl_result_set(res, O_L4, l[3]);
+}
+
+static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
+{
+    rdv_case c;
+    memset(&c, 0, sizeof c);
+    model_from(si, &c.m);
+    double a = c.m.p / (1.0 - c.m.e * c.m.e);
+    c.nref = sqrt(c.m.mu / (a * a * a));
+    c.y0[TL_RDV_X] = si[P_X0], c.y0[TL_RDV_VX] = si[P_VX0];
+    c.y0[TL_RDV_Y] = si[P_Y0], c.y0[TL_RDV_VY] = si[P_VY0];
+    c.y0[TL_RDV_M] = si[P_M0];
+    c.y0[TL_RDV_ETA] = si[P_ETA0];
+    c.tmax = 3.0 * si[P_TGUESS];
+    c.wr = si[P_WR], c.wv = si[P_WV], c.wh = si[P_WH];
+    c.h0 = si[P_ISP] * si[P_MDOT] / si[P_M0];
+    tl_ode_opts_default(&c.oo);
+    static const double atol[TL_RDV_N] = {1e-6, 1e-9, 1e-6, 1e-9, 1e-9, 1e-12,
+                                          1e-10, 1e-12, 1e-10, 1e-10, 1e-12};
+    int book = opts->method == 1;
+    c.oo.method = book ? TL_ODE_RK4 : TL_ODE_CVODE;
+    c.oo.rtol = 1e-9;
+    c.oo.atol_v = atol;
+    c.oo.rk4_step = si[P_DT];
+    c.oo.out_step = 0;
+    c.end_r = !book;
+    c.nburn = 2;
+    res->method = book ? methods[1].label : methods[0].label;
+    tl_result_set(res, O_PERIOD, TL_TWO_PI / c.nref);
+
+    tl_error err = {0};
+    double dv2, z0[4][4];
+    if (guess(&c, si, &dv2, z0, &err) != TL_OK)
+        return tl_result_fail_error(res, &err);
+    tl_result_set(res, O_DV2, dv2);
+    tl_result_set(res, O_FUEL2, si[P_M0] * (1.0 - exp(-dv2 / si[P_ISP])));
+
+    res->history = tl_series_new("history", tl_iterlog_cols, TL_IL_N);
+    if (!res->history)
+        return tl_result_fail(res, TL_ENOMEM, "out of memory");
+    tl_iterlog log;
+    tl_iterlog_init(&log, res->history, opts->progress, opts->progress_ctx, opts->iterate,
+                    opts->clock);
+    c.log = &log;
+    c.oo.progress = tl_iterlog_inner_progress;
+    c.oo.progress_ctx = &log;
+    double d[4] = {si[P_D], si[P_D], si[P_D], si[P_D]};
+    tl_cd_opts co = {.n = 4, .d = d, .eps = 1e-6, .max_iter = (long)si[P_MAXIT],
+                     .f_ok = 1e-4, .nrestarts = 3, .restarts = &z0[1][0]};
+    tl_cd_out out;
+    tl_status st = tl_cd_minimize(penalty_fn, &c, z0[0], &co, &log, &out, &err);
+    if (st != TL_OK)
+        return tl_result_fail_error(res, &err);
+    if (tl_iterlog_user_stopped(&log)) {
+        res->interrupted = 1;
+        res->interrupted_at = log.best_iter;
+        res->interrupted_after = log.iter;
+    }
+
+    /* The best flight again, with its time history. */
+    c.oo.progress = NULL;
+    c.oo.out_step = si[P_STEP];
+    tl_rdv_model arc;
+    sampler sm = {.arc = &arc, .c = &c};
+    sm.s = tl_result_new_series(res, &series[SER_TRAJ]);
+    sm.b = sm.s ? tl_result_new_series(res, &series[SER_BURNS]) : NULL;
+    if (!sm.b)
+        return res->status;
+    rdv_end e;
+    st = fly(&c, out.x, sample_row, &sm, &arc, &e, &err);
+    if (sm.fail)
+        return tl_result_fail(res, TL_ENOMEM, "out of memory");
+    if (st == (tl_status)-1)
+        return tl_result_fail(res, TL_ESOLVER,
+                              "the best flight switches the engine more than %d times", MAXSW);
+    if (st != TL_OK)
+        return tl_result_fail_error(res, &err);
+    summarise(res, &c, &e, out.x, &out);
+    tl_series *ds = tl_result_new_series(res, &series[SER_DESCENT]);
+    if (!ds)
+        return res->status;
+    for (size_t r = 0; r < res->history->nrows; r++)
+        if (tl_series_append(ds, res->history->data + r * TL_IL_N) != TL_OK)
+            return tl_result_fail(res, TL_ENOMEM, "out of memory");
+    return TL_OK;
+}
+
+/* ---- figures ------------------------------------------------------------- */
+
+static const tl_figure_def figures[] = {
+    {.id = "trajectory",
+     .title = "Relative trajectory in the target's frame (the target at the origin)",
+     .kind = TL_FIG_LINE,
+     .xlabel = "x (behind the target)",
+     .ylabel = "y (above the target)",
+     .ncurves = 2,
+     .curves = {{.series = "trajectory", .x = "x", .y = "y", .label = "coast"},
+                {.series = "burns", .x = "x", .y = "y", .label = "engine on",
+                 .style = TL_CURVE_POINTS}},
+     .nmarks = 1,
+     .marks = {{.label = "start"}}},
+    {.id = "thrust",
+     .title = "Thrust program: ṁ/ṁ_max and the thrust angle σ1",
+     .kind = TL_FIG_LINE,
+     .xlabel = "time t",
+     .ylabel = "ṁ/ṁ_max",
+     .y2label = "σ1",
+     .ncurves = 2,
+     .curves = {{.series = "trajectory", .x = "t", .y = "ubar", .label = "ṁ/ṁ_max",
+                 .style = TL_CURVE_STEP},
+                {.series = "trajectory", .x = "t", .y = "sigma", .label = "σ1 (primer)",
+                 .right_axis = 1, .style = TL_CURVE_DASHED}}},
+    {.id = "switching",
+     .title = "Switching function R and the thrust",
+     .kind = TL_FIG_LINE,
+     .xlabel = "time t",
+     .ylabel = "R m0/I_уд",
+     .y2label = "ṁ/ṁ_max",
+     .ncurves = 2,
+     .curves = {{.series = "trajectory", .x = "t", .y = "R", .label = "R m0/I_уд"},
+                {.series = "trajectory", .x = "t", .y = "ubar", .label = "ṁ/ṁ_max",
+                 .right_axis = 1, .style = TL_CURVE_STEP}}},
+    {.id = "history",
+     .title = "Penalty Φ against the descent sweep",
+     .kind = TL_FIG_LINE,
+     .xlabel = "iteration",
+     .ylabel = "penalty Φ",
+     .ncurves = 1,
+     .curves = {{.series = "descent", .x = "iter", .y = "functional", .label = "Φ"}}},
+};
+
+const tl_problem tl_problem_rendezvous = {
+    .id = "rendezvous",
+    .chapter = 5,
+    .section = "5.7",
+    .kind = "task",
+    .title = "Minimum-fuel rendezvous with a target on an elliptic orbit",
+    .title_ru = "Оптимальная программа сближения",
+    .about =
+        "The chaser's motion in the target's orbital frame D x y (origin at the target, Dy "
+        "along its radius vector, Dx opposite to its motion), (5.79)-(5.83): x1 = x, x2 = ẋ, "
+        "x3 = y, x4 = ẏ, x5 = m; ẍ = ε y + ω² x + 2ω ẏ - μ x/r_KA³ + I u3 u1/m, ÿ = μ/r² - "
+        "ε x + ω² y - 2ω ẋ - μ (r + y)/r_KA³ + I u3 u2/m, ṁ = -u3, with ω = η̇ = √(μ/p³)(1 + "
+        "e cos η)², ε = η̈ = -(2μe/p³)(1 + e cos η)³ sin η of the target's true anomaly η. "
+        "Soft rendezvous (5.85): x1..x4 = 0 at a free t_k. The book's (5.86)-(5.91) are "
+        "lost; derived from the maximum principle (5.2): minimum fuel is J = -x5(t_k) (G = "
+        "-x5, F = 0); H = λ1 x2 + λ2 ẍ + λ3 x4 + λ4 ÿ - λ5 u3; the adjoint system λ̇ = -∂H/∂x: "
+        "λ̇1 = -λ2 (ω² + g11) - λ4 (g12 - ε), λ̇2 = -λ1 + 2ω λ4, λ̇3 = -λ2 (ε + g12) - λ4 (ω² "
+        "+ g22), λ̇4 = -2ω λ2 - λ3, λ̇5 = I u3 |λ_v|/m², where g = -μ (∂/∂x)(R/|R|³) is the "
+        "gravity gradient at the chaser; H is largest over u1² + u2² = 1 for the thrust "
+        "along the primer λ_v = (λ2, λ4): u1 = λ2/|λ_v|, u2 = λ4/|λ_v|; H = u3 R + ..., so "
+        "the thrust is bang-bang, u3 = ṁ_max when the switching function R = I |λ_v|/m - λ5 "
+        "> 0 and 0 when R < 0 (Ṙ = I |λ_v|'/m: the mass terms cancel). Transversality: λ5(t_k) "
+        "= 1, and for the free t_k H(t_k) = 0; at x = 0 every term of H but u3 R vanishes, so "
+        "u3 R = 0 at t_k: the manoeuvre ends with a burn whose end is the last switch, "
+        "R(t_k) = 0 (the book's conclusion). λ enters the control only by its direction "
+        "and the sign of R, so it is normalised by λ5(t0) = I/m0 (R(t0) = (I/m0)(|λ_v(t0)| "
+        "- 1)). Penalty method (5.5) as the book's: the motion ends at (5.45) x = 0 and Φ = "
+        "w_v ẋ² + w_r y² + w_v ẏ² + w_H (H/H0)² (H0 = I ṁ_max/m0; the H term for the free "
+        "t_k, as (5.78) of Appendix A), minimised over λ1/n, λ2, λ3/n, λ4 at t0 by the "
+        "parabolic coordinate descent (5.44); a flight whose x stops falling before 0 ends "
+        "there with w_r x² added. Initial guess: the two-impulse transfer of the "
+        "linearised equations in the planned time T and its primer, scaled so that the "
+        "burns last what Tsiolkovsky gives; the other scalings are the restarts. The book's "
+        "data are lost; ours: the target's perigee 300 km, e = 0.05, at perigee; the chaser "
+        "5 km behind, 0.5 km below, at rest in the frame; m0 = 1000 kg, I = 3000 m/s, ṁ_max "
+        "= 0.1 kg/s (300 N), the planned time 800 s. The two-impulse Δv in the same time and its Tsiolkovsky fuel are "
+        "shown for comparison. Task 5.5 (minimum time, controls ṁ and the thrust angle): J "
+        "= t_k, H = λ·f - 1, the same adjoint system, the thrust along the primer, u3 = ṁ_max "
+        "throughout while R > 0, and the same penalty with H(t_k) = 0.",
+    .params = params,
+    .nparams = NP,
+    .check = check,
+    .run = run,
+    .methods = methods,
+    .nmethods = 2,
+    .outputs = outputs,
+    .noutputs = O_NO,
+    .series = series,
+    .nseries = NSER,
+    .figures = figures,
+    .nfigures = sizeof figures / sizeof figures[0],
+};
