@@ -40,7 +40,15 @@
 
 enum {
     P_HP, P_E, P_ETA0, P_X0, P_Y0, P_VX0, P_VY0, P_M0, P_ISP, P_MDOT, P_TGUESS,
-    P_WR, P_WV, P_WH, P_D, P_MAXIT, P_STEP, P_DT, NP
+    P_END, P_WR, P_WV, P_WH, P_D, P_MAXIT, P_STEP, P_DT, NP
+};
+
+/* How the motion ends (the values are the engine's). */
+enum { ENDM_FIXED = 0, ENDM_XMIN = 1, ENDM_X0 = 2 };
+static const tl_choice end_options[] = {
+    {"fixed", "at the planned time T (t_k = T fixed)", ENDM_FIXED},
+    {"xmin", "where x stops falling, ẋ = 0 (t_k free)", ENDM_XMIN},
+    {"x0", "at x = 0, the book's (5.45) (t_k free)", ENDM_X0},
 };
 
 static const tl_param_def params[NP] = {
@@ -65,6 +73,8 @@ static const tl_param_def params[NP] = {
                 TL_P_MIN_OPEN, NULL},
     [P_TGUESS] = {"tguess", "planned transfer time (the two-impulse initial guess)", "T", "s",
                   1.0, 800, 0, 1e5, TL_P_MIN_OPEN, NULL},
+    [P_END] = {"end", "end of the motion and of the penalty's terms", "t_k", "", 1.0,
+               ENDM_FIXED, 0, 2, 0, NULL, NULL, TL_PK_CHOICE, end_options, 3},
     [P_WR] = {"w_r", "penalty weight of the position miss", "w_r", "1/m²", 1.0, 1e-4, 0, 1e6,
               TL_P_MIN_OPEN, NULL},
     [P_WV] = {"w_v", "penalty weight of the velocity miss", "w_v", "s²/m²", 1.0, 1, 0, 1e6,
@@ -73,7 +83,7 @@ static const tl_param_def params[NP] = {
               NULL},
     [P_D] = {"d", "half-step of the coordinate descent (5.44)", "d", "", 1.0, 0.01, 0, 1,
              TL_P_MIN_OPEN, NULL},
-    [P_MAXIT] = {"maxiter", "largest number of descent sweeps", "N", "", 1.0, 60, 1, 10000,
+    [P_MAXIT] = {"maxiter", "largest number of descent sweeps per round", "N", "", 1.0, 20, 1, 10000,
                  TL_P_INTEGER, NULL},
     [P_STEP] = {"step", "output interval of the trajectory", "Δt", "s", 1.0, 10, 0, 1e4,
                 TL_P_MIN_OPEN, NULL},
@@ -316,11 +326,11 @@ typedef struct rdv_case {
     tl_ode_opts oo;
     tl_iterlog *log;
     double Ai[2][2], B[2][2]; /* the unknowns' map (adjoints_of) */
-    int end_r;  /* 1: the motion ends at the end of burn nburn (R(t_k) = 0) */
-    int nburn;
+    double zb[4], Tm[4][4];   /* the descent's coordinates u: z = zb + Tm u */
+    int endm;   /* ENDM_* */
 } rdv_case;
 
-enum { END_X0 = 1, END_XMIN = 2, END_TMAX = 0, END_R = 3 };
+enum { END_X0 = 1, END_XMIN = 2, END_TMAX = 0, END_T = 3 };
 
 typedef struct rdv_end {
     double y[TL_RDV_N];
@@ -330,6 +340,7 @@ typedef struct rdv_end {
     double tsw[MAXSW];   /* switching times */
     int burn0;           /* regime at t0 */
     double H, R, phi, viol;
+    double res[5]; /* Phi = sum res_i^2 */
 } rdv_end;
 
 static double ev_x(double t, const double *y, void *u)
@@ -386,12 +397,12 @@ static tl_status fly(const rdv_case *c, const double *z, tl_sample_fn sample, vo
     e->burn0 = arc->burn;
     e->nsw = 0;
     double t = 0;
-    int ends = 0;
+    size_t nev = c->endm == ENDM_FIXED ? 1 : c->endm == ENDM_XMIN ? 2 : 3;
     for (;;) {
         tl_event ev[3] = {{"thrust switch", ev_R, arc->burn ? -1 : +1, 1},
-                          {"x = 0 (5.45)", ev_x, -1, 1},
-                          {"x stops falling", ev_vx, +1, 1}};
-        tl_ode_problem pr = {TL_RDV_N, t, c->tmax, y, tl_rdv_rhs, arc, ev, 3,
+                          {"x stops falling", ev_vx, +1, 1},
+                          {"x = 0 (5.45)", ev_x, -1, 1}};
+        tl_ode_problem pr = {TL_RDV_N, t, c->tmax, y, tl_rdv_rhs, arc, ev, nev,
                              sample, ctx};
         tl_ode_report rep;
         tl_status st = tl_ode_solve(&pr, &c->oo, &rep, err);
@@ -400,11 +411,10 @@ static tl_status fly(const rdv_case *c, const double *z, tl_sample_fn sample, vo
         t = rep.t_end;
         memcpy(y, rep.y_end, sizeof y);
         if (rep.stop_event != 0) {
-            e->how = rep.stop_event == 1 ? END_X0 : rep.stop_event == 2 ? END_XMIN : END_TMAX;
-            break;
-        }
-        if (arc->burn && c->end_r && ++ends == c->nburn) {
-            e->how = END_R;
+            e->how = rep.stop_event == 2   ? END_X0
+                     : rep.stop_event == 1 ? END_XMIN
+                     : c->endm == ENDM_FIXED ? END_T
+                                             : END_TMAX;
             break;
         }
         if (e->nsw == MAXSW)
@@ -417,20 +427,37 @@ static tl_status fly(const rdv_case *c, const double *z, tl_sample_fn sample, vo
     e->H = tl_rdv_hamiltonian(arc, y);
     e->R = tl_rdv_switching(arc, y);
     double vx = y[TL_RDV_VX], vy = y[TL_RDV_VY], x = y[TL_RDV_X], yy = y[TL_RDV_Y];
-    e->viol = c->wv * (vx * vx + vy * vy) + c->wr * yy * yy;
-    if (e->how != END_X0)
-        e->viol += c->wr * x * x;
     double hn = e->H / c->h0;
-    e->phi = e->viol + (c->end_r ? 0.0 : c->wh * hn * hn);
+    e->res[0] = e->how != END_X0 ? sqrt(c->wr) * x : 0.0;
+    e->res[1] = sqrt(c->wv) * vx;
+    e->res[2] = sqrt(c->wr) * yy;
+    e->res[3] = sqrt(c->wv) * vy;
+    e->res[4] = c->endm == ENDM_FIXED ? 0.0 : sqrt(c->wh) * hn;
+    e->viol = 0;
+    for (int i = 0; i < 4; i++)
+        e->viol += e->res[i] * e->res[i];
+    e->phi = e->viol + e->res[4] * e->res[4];
     return TL_OK;
 }
 
-static int penalty_fn(void *user, const double *z, double *f, double *viol, tl_error *err)
+static void z_of_u(const rdv_case *c, const double *u, double *z)
+{
+    for (int i = 0; i < 4; i++) {
+        z[i] = c->zb[i];
+        for (int j = 0; j < 4; j++)
+            z[i] += c->Tm[i][j] * u[j];
+    }
+}
+
+/* Phi at the descent's coordinates u. */
+static int penalty_fn(void *user, const double *u, double *f, double *viol, tl_error *err)
 {
     rdv_case *c = user;
     tl_rdv_model arc;
     rdv_end e;
     tl_error e2;
+    double z[4];
+    z_of_u(c, u, z);
     tl_status st = fly(c, z, NULL, NULL, &arc, &e, &e2);
     if (st == (tl_status)-1 || st == TL_ECANCEL || c->log->stop)
         return 1; /* undefined here (a chattering switch) or stopped */
@@ -441,6 +468,106 @@ static int penalty_fn(void *user, const double *z, double *f, double *viol, tl_e
     *f = e.phi;
     *viol = e.viol;
     return 0;
+}
+
+/* The descent's coordinates at zc: z = zc + L^-T u with J^T J = L L^T, J the
+ * misses' derivatives by finite differences, so that near zc the penalty
+ * is |res + Q u|^2 with Q's columns orthonormal: a unit step along any
+ * coordinate changes sqrt(Phi) by at most 1 and the coordinates do not
+ * fight each other (the plain l1..l4 make a valley too narrow for a
+ * coordinate-wise descent). The identity when J is rank-deficient. */
+static void basis(rdv_case *c, const double *zc, tl_error *err)
+{
+    memcpy(c->zb, zc, sizeof c->zb);
+    memset(c->Tm, 0, sizeof c->Tm);
+    for (int i = 0; i < 4; i++)
+        c->Tm[i][i] = 1.0;
+    tl_rdv_model arc;
+    rdv_end e0, e1;
+    if (fly(c, zc, NULL, NULL, &arc, &e0, err) != TL_OK)
+        return;
+    double J[5][4];
+    for (int j = 0; j < 4; j++) {
+        double z[4], h = 1e-6 * fmax(1.0, fabs(zc[j]));
+        memcpy(z, zc, sizeof z);
+        z[j] += h;
+        if (fly(c, z, NULL, NULL, &arc, &e1, err) != TL_OK || e1.how != e0.how ||
+            e1.nsw != e0.nsw)
+            return;
+        for (int i = 0; i < 5; i++)
+            J[i][j] = (e1.res[i] - e0.res[i]) / h;
+    }
+    double N[4][4], L[4][4] = {{0}}, tr = 0;
+    for (int a = 0; a < 4; a++)
+        for (int b = 0; b < 4; b++) {
+            N[a][b] = 0;
+            for (int i = 0; i < 5; i++)
+                N[a][b] += J[i][a] * J[i][b];
+        }
+    for (int a = 0; a < 4; a++)
+        tr += N[a][a];
+    for (int a = 0; a < 4; a++)
+        N[a][a] += 1e-10 * tr;
+    for (int a = 0; a < 4; a++) /* Cholesky N = L L^T */
+        for (int b = 0; b <= a; b++) {
+            double sum = N[a][b];
+            for (int k = 0; k < b; k++)
+                sum -= L[a][k] * L[b][k];
+            if (a == b) {
+                if (!(sum > 0))
+                    return;
+                L[a][a] = sqrt(sum);
+            } else
+                L[a][b] = sum / L[b][b];
+        }
+    /* Tm = L^-T: solve L^T Tm = I (upper triangular) */
+    double T[4][4];
+    for (int col = 0; col < 4; col++)
+        for (int a = 3; a >= 0; a--) {
+            double sum = a == col;
+            for (int k = a + 1; k < 4; k++)
+                sum -= L[k][a] * T[k][col];
+            T[a][col] = sum / L[a][a];
+        }
+    memcpy(c->Tm, T, sizeof T);
+}
+
+/* The descent in rounds: each from the best point so far, in coordinates
+ * made there (basis); a round that gains less than half stops them. */
+static tl_status descend(rdv_case *c, const double z0[4][4], const tl_cd_opts *co,
+                         tl_iterlog *log, tl_cd_out *out, tl_error *err)
+{
+    tl_cd_out best = {.f = INFINITY}, o;
+    long iters = 0, nfev = 0;
+    for (int s = 0; s < 4 && !log->stop; s++) {
+        double z[4];
+        memcpy(z, z0[s], sizeof z);
+        double fprev = INFINITY;
+        for (int round = 0; round < 8 && !log->stop; round++) {
+            basis(c, z, err);
+            double u0[4] = {0, 0, 0, 0};
+            tl_status st = tl_cd_minimize(penalty_fn, c, u0, co, log, &o, err);
+            iters += o.iterations, nfev += o.nfev + 5;
+            if (st != TL_OK)
+                return st;
+            z_of_u(c, o.x, z);
+            if (o.f < best.f) {
+                best = o;
+                memcpy(best.x, z, sizeof z);
+            }
+            if (!(o.f < 0.5 * fprev) || o.f < 1e-14)
+                break;
+            fprev = o.f;
+        }
+        if (best.f <= co->f_ok)
+            break;
+    }
+    *out = best;
+    out->iterations = iters, out->nfev = nfev;
+    return isfinite(best.f) || log->stop
+               ? TL_OK
+               : tl_error_set(err, TL_EINFEASIBLE,
+                              "the penalty is undefined at every initial guess");
 }
 
 /* ---- series, outputs ----------------------------------------------------- */
@@ -551,7 +678,7 @@ static int sample_row(double t, const double *y, int event, void *ctx)
 static const char *end_text(int how)
 {
     switch (how) {
-    case END_R: return TL_N_("the last burn ended: R(t_k) = 0");
+    case END_T: return TL_N_("the planned time T reached");
     case END_X0: return TL_N_("x = 0 reached (5.45)");
     case END_XMIN: return TL_N_("x stopped falling before x = 0 (miss counted)");
     default: return TL_N_("the end was not reached in 3 planned times (miss counted)");
@@ -689,7 +816,8 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     c.y0[TL_RDV_Y] = si[P_Y0], c.y0[TL_RDV_VY] = si[P_VY0];
     c.y0[TL_RDV_M] = si[P_M0];
     c.y0[TL_RDV_ETA] = si[P_ETA0];
-    c.tmax = 3.0 * si[P_TGUESS];
+    c.endm = (int)si[P_END];
+    c.tmax = (c.endm == ENDM_FIXED ? 1.0 : 3.0) * si[P_TGUESS];
     c.wr = si[P_WR], c.wv = si[P_WV], c.wh = si[P_WH];
     c.h0 = si[P_ISP] * si[P_MDOT] / si[P_M0];
     tl_ode_opts_default(&c.oo);
@@ -701,8 +829,6 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     c.oo.atol_v = atol;
     c.oo.rk4_step = si[P_DT];
     c.oo.out_step = 0;
-    c.end_r = !book;
-    c.nburn = 2;
     res->method = book ? methods[1].label : methods[0].label;
     tl_result_set(res, O_PERIOD, TL_TWO_PI / c.nref);
 
@@ -723,10 +849,11 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     c.oo.progress = tl_iterlog_inner_progress;
     c.oo.progress_ctx = &log;
     double d[4] = {si[P_D], si[P_D], si[P_D], si[P_D]};
-    tl_cd_opts co = {.n = 4, .d = d, .eps = 1e-6, .max_iter = (long)si[P_MAXIT],
-                     .f_ok = 1e-4, .nrestarts = 3, .restarts = &z0[1][0]};
+    tl_cd_opts co = {.n = 4, .d = d, .eps = 1e-5, .max_iter = (long)si[P_MAXIT],
+                     .f_ok = INFINITY};
+    co.f_ok = 1e-6;
     tl_cd_out out;
-    tl_status st = tl_cd_minimize(penalty_fn, &c, z0[0], &co, &log, &out, &err);
+    tl_status st = descend(&c, (const double(*)[4])z0, &co, &log, &out, &err);
     if (st != TL_OK)
         return tl_result_fail_error(res, &err);
     if (tl_iterlog_user_stopped(&log)) {
