@@ -193,6 +193,41 @@ START_TEST(the_fuel_is_not_below_the_impulsive_bound)
 }
 END_TEST
 
+/* The defaults end at the planned time: the misses of the final state (the
+ * trajectory's last row, not the summary) are what the penalty left; both
+ * methods find the same flight; the fuel is above the two-impulse bound. */
+START_TEST(the_rendezvous_conditions_hold_to_the_penalty)
+{
+    double v[TL_MAX_PARAMS];
+    pt_defaults(rdv(), v);
+    tl_result r[2];
+    pt_run_ok(rdv(), v, "accurate", &r[0]);
+    pt_run_ok(rdv(), v, "book", &r[1]);
+    for (int k = 0; k < 2; k++) {
+        tl_series *s = tl_result_series(&r[k], "trajectory");
+        size_t last = s->nrows - 1;
+        double x = tl_series_get(s, last, (size_t)tl_series_col(s, "x"));
+        double y = tl_series_get(s, last, (size_t)tl_series_col(s, "y"));
+        double vx = tl_series_get(s, last, (size_t)tl_series_col(s, "vx"));
+        double vy = tl_series_get(s, last, (size_t)tl_series_col(s, "vy"));
+        double phi = pt_out(&r[k], "penalty");
+        double wr = pt_get(rdv(), v, "w_r"), wv = pt_get(rdv(), v, "w_v");
+        TL_ASSERT_NEAR(wr * (x * x + y * y) + wv * (vx * vx + vy * vy), phi, 1e-3 * phi + 1e-15);
+        /* 1 cm and 0.1 mm/s: far inside what a docking needs */
+        ck_assert_msg(hypot(x, y) < 0.01 && hypot(vx, vy) < 1e-4, "miss %g m, %g m/s",
+                      hypot(x, y), hypot(vx, vy));
+        TL_ASSERT_NEAR(tl_series_get(s, last, 0), pt_get(rdv(), v, "tguess"), 1e-9);
+        ck_assert(pt_out(&r[k], "fuel") >= pt_out(&r[k], "fuel_2imp"));
+        ck_assert(pt_out(&r[k], "fuel") <= 1.2 * pt_out(&r[k], "fuel_2imp"));
+    }
+    double f0 = pt_out(&r[0], "fuel"), f1 = pt_out(&r[1], "fuel");
+    TL_ASSERT_NEAR(f1, f0, 1e-4 * f0);
+    TL_ASSERT_NEAR(pt_out(&r[1], "burn2_on"), pt_out(&r[0], "burn2_on"), 0.05);
+    tl_result_free(&r[0]);
+    tl_result_free(&r[1]);
+}
+END_TEST
+
 static void refused(const char *name, double value, const char *word)
 {
     double v[TL_MAX_PARAMS];
@@ -228,6 +263,7 @@ static Suite *suite(void)
     tcase_add_test(tc, the_two_impulse_guess_arrives_in_the_full_equations);
     tcase_add_loop_test(tc, the_thrust_follows_the_switching_function, 0, 2);
     tcase_add_test(tc, the_fuel_is_not_below_the_impulsive_bound);
+    tcase_add_test(tc, the_rendezvous_conditions_hold_to_the_penalty);
     tcase_add_test(tc, bad_input_is_refused_by_name);
     suite_add_tcase(s, tc);
     return s;
