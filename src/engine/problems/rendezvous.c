@@ -85,7 +85,7 @@ static const tl_param_def params[NP] = {
              TL_P_MIN_OPEN, NULL},
     [P_MAXIT] = {"maxiter", "largest number of descent sweeps per round", "N", "", 1.0, 20, 1, 10000,
                  TL_P_INTEGER, NULL},
-    [P_STEP] = {"step", "output interval of the trajectory", "Δt", "s", 1.0, 10, 0, 1e4,
+    [P_STEP] = {"step", "output interval of the trajectory", "Δt", "s", 1.0, 2, 0, 1e4,
                 TL_P_MIN_OPEN, NULL},
     [P_DT] = {"dt", "RK4 step of the book method", "h_RK", "s", 1.0, 1, 0, 100, TL_P_MIN_OPEN,
               NULL},
@@ -593,6 +593,14 @@ static const tl_column burn_cols[] = {
     {"y", "y (above the target)", "km", 1e3},
 };
 
+/* The history again as a series of the result, with lg Φ for the figure
+ * (Φ falls by orders of magnitude). */
+static const tl_column descent_cols[] = {
+    {"iter", "iteration", "", 1.0},
+    {"functional", "penalty Φ", "", 1.0},
+    {"lg_phi", "lg Φ", "", 1.0},
+};
+
 enum { SER_TRAJ, SER_BURNS, SER_HISTORY, SER_DESCENT, NSER };
 
 static const tl_series_def series[NSER] = {
@@ -602,7 +610,7 @@ static const tl_series_def series[NSER] = {
     [SER_HISTORY] = {"history", "coordinate descent: the penalty at each sweep",
                      tl_iterlog_cols, TL_IL_N},
     [SER_DESCENT] = {"descent", "the iteration history, as a series of the result (figures)",
-                     tl_iterlog_cols, TL_IL_N},
+                     descent_cols, 3},
 };
 
 enum {
@@ -884,9 +892,13 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     tl_series *ds = tl_result_new_series(res, &series[SER_DESCENT]);
     if (!ds)
         return res->status;
-    for (size_t r = 0; r < res->history->nrows; r++)
-        if (tl_series_append(ds, res->history->data + r * TL_IL_N) != TL_OK)
+    for (size_t r = 0; r < res->history->nrows; r++) {
+        double phi = tl_series_get(res->history, r, TL_IL_FUNCTIONAL);
+        double row[3] = {tl_series_get(res->history, r, TL_IL_ITER), phi,
+                         phi > 0 ? log10(phi) : NAN};
+        if (tl_series_append(ds, row) != TL_OK)
             return tl_result_fail(res, TL_ENOMEM, "out of memory");
+    }
     return TL_OK;
 }
 
@@ -894,12 +906,12 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
 
 static const tl_figure_def figures[] = {
     {.id = "trajectory",
-     .title = "Relative trajectory in the target's frame (the target at the origin)",
+     .title = "Relative trajectory (the target at the origin)",
      .kind = TL_FIG_LINE,
      .xlabel = "x (behind the target)",
      .ylabel = "y (above the target)",
      .ncurves = 2,
-     .curves = {{.series = "trajectory", .x = "x", .y = "y", .label = "coast"},
+     .curves = {{.series = "trajectory", .x = "x", .y = "y", .label = "trajectory"},
                 {.series = "burns", .x = "x", .y = "y", .label = "engine on",
                  .style = TL_CURVE_POINTS}},
      .nmarks = 1,
@@ -929,9 +941,9 @@ static const tl_figure_def figures[] = {
      .title = "Penalty Φ against the descent sweep",
      .kind = TL_FIG_LINE,
      .xlabel = "iteration",
-     .ylabel = "penalty Φ",
+     .ylabel = "lg Φ",
      .ncurves = 1,
-     .curves = {{.series = "descent", .x = "iter", .y = "functional", .label = "Φ"}}},
+     .curves = {{.series = "descent", .x = "iter", .y = "lg_phi", .label = "lg Φ"}}},
 };
 
 const tl_problem tl_problem_rendezvous = {
