@@ -30,6 +30,8 @@
 #include "problems/rendezvous.h"
 
 #include <math.h>
+#include <stdarg.h>
+#include <stdio.h> /* vsnprintf into memory only */
 #include <string.h>
 
 #include "constants.h"
@@ -616,7 +618,7 @@ static const tl_series_def series[NSER] = {
 enum {
     O_CONVERGED, O_FUEL, O_M_K, O_DV, O_T_K, O_NBURNS, O_B1ON, O_B1OFF, O_B2ON, O_B2OFF, O_B3ON,
     O_B3OFF, O_MISS_R, O_MISS_V, O_X_K, O_VX_K, O_Y_K, O_VY_K, O_H_K, O_R_K, O_END, O_PENALTY,
-    O_ITER, O_NFEV, O_L1, O_L2, O_L3, O_L4, O_DV2, O_FUEL2, O_PERIOD, O_NO
+    O_ITER, O_NFEV, O_L1, O_L2, O_L3, O_L4, O_DV2, O_FUEL2, O_PMAX, O_PERIOD, O_NO
 };
 
 static const tl_output_def outputs[O_NO] = {
@@ -650,6 +652,8 @@ static const tl_output_def outputs[O_NO] = {
     [O_L4] = TL_OUT_PURE("lambda4", "λ4(t0)"),
     [O_DV2] = TL_OUT_MS("dv_2imp", "two-impulse Δv in the same time (linearised)"),
     [O_FUEL2] = TL_OUT("fuel_2imp", "fuel of that Δv by Tsiolkovsky", "kg", 1.0),
+    [O_PMAX] = TL_OUT_PURE("primer_max",
+                           "largest |primer| of that transfer (≤ 1: two impulses optimal)"),
     [O_PERIOD] = TL_OUT("period", "target's orbital period", "s", 1.0),
 };
 
@@ -683,6 +687,21 @@ static int sample_row(double t, const double *y, int event, void *ctx)
     return sm->fail;
 }
 
+/* The run's message without changing its status. */
+static void set_message(tl_result *res, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+static void set_message(tl_result *res, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(res->message, sizeof res->message, fmt, ap);
+    va_end(ap);
+}
+
 static const char *end_text(int how)
 {
     switch (how) {
@@ -711,14 +730,125 @@ static tl_status check(const double *si, tl_error *err)
 }
 
 /* The two-impulse guess: z0 and the restarts (k: scale of the primer). */
-static tl_status guess(rdv_case *c, const double *si, double *dv, double z[4][4],
-                       tl_error *err)
+/* x = A^-1 b for 4 x 4 by Gauss elimination with pivoting; 0: singular. */
+static int solve4(double A[4][4], double b[4], double x[4])
 {
-    double s0[4] = {si[P_X0], si[P_VX0], si[P_Y0], si[P_VY0]}, dv1[2], dv2[2];
+    double a[4][5];
+    for (int i = 0; i < 4; i++) {
+        for (int j = 0; j < 4; j++)
+            a[i][j] = A[i][j];
+        a[i][4] = b[i];
+    }
+    for (int c = 0; c < 4; c++) {
+        int piv = c;
+        for (int i = c + 1; i < 4; i++)
+            if (fabs(a[i][c]) > fabs(a[piv][c]))
+                piv = i;
+        if (!(fabs(a[piv][c]) > 0))
+            return 0;
+        for (int j = 0; j < 5; j++) {
+            double t = a[c][j];
+            a[c][j] = a[piv][j], a[piv][j] = t;
+        }
+        for (int i = c + 1; i < 4; i++) {
+            double q = a[i][c] / a[c][c];
+            for (int j = c; j < 5; j++)
+                a[i][j] -= q * a[c][j];
+        }
+    }
+    for (int i = 3; i >= 0; i--) {
+        double sum = a[i][4];
+        for (int j = i + 1; j < 4; j++)
+            sum -= a[i][j] * x[j];
+        x[i] = sum / a[i][i];
+    }
+    return 1;
+}
+
+/* The two impulses of the linearised motion: dv1 at the state s (x, vx,
+ * y, vy) and dv2 on arrival at the origin, with F the transition matrix
+ * of the transfer; 0 when F's position-velocity block is singular. */
+static int two_impulse_F(double F[4][4], const double s[4], double dv1[2], double dv2[2])
+{
+    double Prr[2][2], Prv[2][2], Pvr[2][2], Pvv[2][2];
+    block(F, 0, 0, Prr), block(F, 0, 1, Prv), block(F, 1, 0, Pvr), block(F, 1, 1, Pvv);
+    double r0[2] = {s[0], s[2]}, v0[2] = {s[1], s[3]}, b[2], vp[2];
+    for (int i = 0; i < 2; i++)
+        b[i] = -(Prr[i][0] * r0[0] + Prr[i][1] * r0[1]);
+    if (!solve2(Prv, b, vp))
+        return 0;
+    for (int i = 0; i < 2; i++) {
+        dv1[i] = vp[i] - v0[i];
+        dv2[i] = -(Pvr[i][0] * r0[0] + Pvr[i][1] * r0[1] + Pvv[i][0] * vp[0] +
+                   Pvv[i][1] * vp[1]);
+    }
+    return 1;
+}
+
+#define NCOAST 24
+
+/* The guess: the cheapest of the two-impulse transfers of the linearised
+ * motion that coast from t0 to t1 = j T/NCOAST (j = 0..NCOAST-1), burn,
+ * and arrive at T (when the primer of the transfer that burns at t0
+ * exceeds 1 later on, waiting first is cheaper); the primer with
+ * p(t1) = dv1/|dv1|, p(T) = dv2/|dv2|, scaled by k so that k |p| = 1 where
+ * the burns of the Tsiolkovsky durations end: z0 and the restarts. */
+static tl_status guess(rdv_case *c, const double *si, double *dv, double *pmax,
+                       double z[4][4], tl_error *err)
+{
+    double Qs[NCOAST][4][4];
+    double s0[4] = {si[P_X0], si[P_VX0], si[P_Y0], si[P_VY0]};
     double T = si[P_TGUESS], eta0 = si[P_ETA0];
-    tl_status st = tl_rdv_two_impulse(&c->m, eta0, s0, T, dv1, dv2, err);
+    double PT[4][4], QT[4][4], P1[4][4], Q1[4][4];
+    tl_status st = stm(&c->m, eta0, T, PT, err);
     if (st != TL_OK)
         return st;
+    if (!inv_transpose(PT, QT))
+        return tl_error_set(err, TL_ESOLVER, "the transition matrix is singular");
+    double best = INFINITY, t1 = 0, dv1[2] = {0, 0}, dv2[2] = {0, 0}, Qb[4][4];
+    int singular0 = 0;
+    for (int j = 0; j < NCOAST; j++) {
+        double t = j * T / NCOAST, Q1T[4][4], F[4][4], s1[4], d1[2], d2[2];
+        if (j == 0) {
+            memset(P1, 0, sizeof P1);
+            for (int i = 0; i < 4; i++)
+                P1[i][i] = 1.0;
+        } else if ((st = stm(&c->m, eta0, t, P1, err)) != TL_OK)
+            return st;
+        if (!inv_transpose(P1, Q1)) {
+            memset(Qs[j], 0, sizeof Qs[j]);
+            continue;
+        }
+        memcpy(Qs[j], Q1, sizeof Q1);
+        /* F = Phi(T, t1) = PT P1^-1 = PT Q1^T; s1 = P1 s0 */
+        for (int i = 0; i < 4; i++) {
+            s1[i] = 0;
+            for (int k = 0; k < 4; k++)
+                s1[i] += P1[i][k] * s0[k];
+            for (int k = 0; k < 4; k++) {
+                F[i][k] = 0;
+                for (int l = 0; l < 4; l++)
+                    F[i][k] += PT[i][l] * Q1[k][l];
+            }
+        }
+        (void)Q1T;
+        if (!two_impulse_F(F, s1, d1, d2)) {
+            singular0 |= j == 0;
+            continue;
+        }
+        double tot = hypot(d1[0], d1[1]) + hypot(d2[0], d2[1]);
+        if (tot < best) {
+            best = tot, t1 = t;
+            dv1[0] = d1[0], dv1[1] = d1[1], dv2[0] = d2[0], dv2[1] = d2[1];
+            memcpy(Qb, Q1, sizeof Qb);
+        }
+    }
+    if (!isfinite(best))
+        return tl_error_set(err, TL_EINFEASIBLE,
+                            "tguess = %g s: the two-impulse transfer in this time is singular "
+                            "(a whole number of revolutions); take another planned time",
+                            T);
+    (void)singular0;
     double a1 = hypot(dv1[0], dv1[1]), a2 = hypot(dv2[0], dv2[1]);
     *dv = a1 + a2;
     double m0 = si[P_M0], I = si[P_ISP], md = si[P_MDOT];
@@ -735,13 +865,8 @@ static tl_status guess(rdv_case *c, const double *si, double *dv, double z[4][4]
                             "the chaser is on a coasting arc to the target in tguess = %g s: "
                             "there is nothing to optimise",
                             T);
-    double P[4][4], Q[4][4];
-    if ((st = stm(&c->m, eta0, T, P, err)) != TL_OK)
-        return st;
-    if (!inv_transpose(P, Q))
-        return tl_error_set(err, TL_ESOLVER, "the transition matrix is singular");
-    double p0[2] = {dv1[0] / a1, dv1[1] / a1}, pT[2] = {dv2[0] / a2, dv2[1] / a2};
-    double A[2][2] = {{Q[1][0], Q[1][2]}, {Q[3][0], Q[3][2]}};
+    /* The unknowns' map (adjoints_of) from Psi(T) = QT. */
+    double A[2][2] = {{QT[1][0], QT[1][2]}, {QT[3][0], QT[3][2]}};
     double det = A[0][0] * A[1][1] - A[0][1] * A[1][0];
     double sc = fabs(A[0][0]) + fabs(A[0][1]) + fabs(A[1][0]) + fabs(A[1][1]);
     if (!(fabs(det) > 1e-9 * sc * sc))
@@ -751,10 +876,31 @@ static tl_status guess(rdv_case *c, const double *si, double *dv, double z[4][4]
                             T);
     c->Ai[0][0] = A[1][1] / det, c->Ai[0][1] = -A[0][1] / det;
     c->Ai[1][0] = -A[1][0] / det, c->Ai[1][1] = A[0][0] / det;
-    c->B[0][0] = Q[1][1], c->B[0][1] = Q[1][3], c->B[1][0] = Q[3][1], c->B[1][1] = Q[3][3];
-    double zg[4] = {p0[0], p0[1], pT[0], pT[1]}, l0[4], q1, q2;
-    adjoints_of(c, zg, l0);
-    if ((st = primer_at(&c->m, eta0, fmax(tau1, 1e-3 * T), l0, &q1, err)) != TL_OK ||
+    c->B[0][0] = QT[1][1], c->B[0][1] = QT[1][3], c->B[1][0] = QT[3][1], c->B[1][1] = QT[3][3];
+    /* lambda(t0): the velocity rows of Psi(t1) and Psi(T) give p1 and pT. */
+    double M[4][4], rhs[4] = {dv1[0] / a1, dv1[1] / a1, dv2[0] / a2, dv2[1] / a2}, l0[4];
+    for (int j = 0; j < 4; j++) {
+        M[0][j] = Qb[1][j], M[1][j] = Qb[3][j];
+        M[2][j] = QT[1][j], M[3][j] = QT[3][j];
+    }
+    if (!solve4(M, rhs, l0))
+        return tl_error_set(err, TL_EINFEASIBLE,
+                            "tguess = %g s: the primer of the two-impulse transfer cannot be "
+                            "fitted; take another planned time",
+                            T);
+    /* Lawden's test on the grid: the primer of an optimal impulsive
+     * transfer never exceeds 1 between its impulses. */
+    *pmax = 1.0;
+    for (int j = 0; j < NCOAST; j++) {
+        double pv[2] = {0, 0};
+        for (int k = 0; k < 4; k++)
+            pv[0] += Qs[j][1][k] * l0[k], pv[1] += Qs[j][3][k] * l0[k];
+        if (j * T / NCOAST >= t1)
+            *pmax = fmax(*pmax, hypot(pv[0], pv[1]));
+    }
+    double zg[4] = {l0[1], l0[3], rhs[2], rhs[3]}, q1, q2;
+    double ta = t1 > 0 ? t1 + 0.5 * tau1 : tau1;
+    if ((st = primer_at(&c->m, eta0, fmax(ta, 1e-3 * T), l0, &q1, err)) != TL_OK ||
         (st = primer_at(&c->m, eta0, T - fmax(tau2, 1e-3 * T), l0, &q2, err)) != TL_OK)
         return st;
     double k1 = fmax(1.0 / q1, 1.0 + 1e-4), k2 = fmax(1.0 / q2, 1.0 + 1e-4);
@@ -841,10 +987,11 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     tl_result_set(res, O_PERIOD, TL_TWO_PI / c.nref);
 
     tl_error err = {0};
-    double dv2, z0[4][4];
-    if (guess(&c, si, &dv2, z0, &err) != TL_OK)
+    double dv2 = NAN, pmax = NAN, z0[4][4];
+    if (guess(&c, si, &dv2, &pmax, z0, &err) != TL_OK)
         return tl_result_fail_error(res, &err);
     tl_result_set(res, O_DV2, dv2);
+    tl_result_set(res, O_PMAX, pmax);
     tl_result_set(res, O_FUEL2, si[P_M0] * (1.0 - exp(-dv2 / si[P_ISP])));
 
     res->history = tl_series_new("history", tl_iterlog_cols, TL_IL_N);
@@ -889,6 +1036,17 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     if (st != TL_OK)
         return tl_result_fail_error(res, &err);
     summarise(res, &c, &e, out.x, &out);
+    double mr = hypot(e.y[TL_RDV_X], e.y[TL_RDV_Y]), mv = hypot(e.y[TL_RDV_VX], e.y[TL_RDV_VY]);
+    if (mr > 10.0 || mv > 0.1)
+        set_message(res,
+                    "target NOT reached: miss %.3g m, %.3g m/s (Φ = %.3g)%s", mr, mv, e.phi,
+                    pmax > 1.0 + 1e-6 ? "; the two-impulse guess is not optimal (its primer "
+                                        "exceeds 1: a third burn is needed), take a shorter "
+                                        "planned time"
+                                      : "");
+    else
+        set_message(res, "rendezvous: miss %.3g m, %.3g m/s, fuel %.4g kg, t_k = %.1f s, %s", mr,
+                    mv, c.y0[TL_RDV_M] - e.y[TL_RDV_M], e.t, end_text(e.how));
     tl_series *ds = tl_result_new_series(res, &series[SER_DESCENT]);
     if (!ds)
         return res->status;
