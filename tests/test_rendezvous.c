@@ -182,6 +182,10 @@ START_TEST(the_fuel_is_not_below_the_impulsive_bound)
     /* the book's x = -along-track, y = radial */
     double r0[2] = {pt_get(rdv(), v, "y0") * 1e3, -pt_get(rdv(), v, "x0") * 1e3};
     double v0[2] = {pt_get(rdv(), v, "vy0"), -pt_get(rdv(), v, "vx0")};
+    /* Lawden: with the primer <= 1 two impulses are the impulsive optimum,
+     * a lower bound for finite burns of the same duration */
+    ck_assert_msg(pt_out(&r, "primer_max") <= 1.0 + 1e-9, "primer %g",
+                  pt_out(&r, "primer_max"));
     double tk = pt_out(&r, "t_k"), dv = cw_dv(n, r0, v0, tk);
     double m0 = pt_get(rdv(), v, "m0"), I = pt_get(rdv(), v, "isp");
     double bound = m0 * (1 - exp(-dv / I)), fuel = pt_out(&r, "fuel");
