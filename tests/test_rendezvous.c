@@ -232,6 +232,34 @@ START_TEST(the_rendezvous_conditions_hold_to_the_penalty)
 }
 END_TEST
 
+/* Esc: an iterate callback asking to stop at the second sweep ends the run
+ * with the best iterate so far, marked interrupted. */
+static int stop_at_two(void *ctx, const tl_iter_info *it)
+{
+    long *n = ctx;
+    ++*n;
+    return it->iteration >= 1;
+}
+
+START_TEST(a_user_stop_keeps_the_best_iterate)
+{
+    double v[TL_MAX_PARAMS];
+    pt_defaults(rdv(), v);
+    long calls = 0;
+    tl_run_opts o = {.iterate = stop_at_two, .progress_ctx = &calls};
+    tl_result r;
+    tl_result_init(&r);
+    ck_assert(tl_problem_run(rdv(), v, &o, &r) == TL_OK);
+    ck_assert(r.interrupted);
+    ck_assert_int_eq(r.interrupted_after, 2);
+    ck_assert(r.history && r.history->nrows == 2);
+    double f0 = tl_series_get(r.history, 0, 1), f1 = tl_series_get(r.history, 1, 1);
+    /* the final flight samples the output, so CVODE steps differently */
+    TL_ASSERT_NEAR(pt_out(&r, "penalty"), fmin(f0, f1), 1e-4 * fmin(f0, f1));
+    tl_result_free(&r);
+}
+END_TEST
+
 static void refused(const char *name, double value, const char *word)
 {
     double v[TL_MAX_PARAMS];
@@ -268,6 +296,7 @@ static Suite *suite(void)
     tcase_add_loop_test(tc, the_thrust_follows_the_switching_function, 0, 2);
     tcase_add_test(tc, the_fuel_is_not_below_the_impulsive_bound);
     tcase_add_test(tc, the_rendezvous_conditions_hold_to_the_penalty);
+    tcase_add_test(tc, a_user_stop_keeps_the_best_iterate);
     tcase_add_test(tc, bad_input_is_refused_by_name);
     suite_add_tcase(s, tc);
     return s;

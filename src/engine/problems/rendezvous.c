@@ -388,7 +388,8 @@ static void start_state(const rdv_case *c, const double *z, double *y)
 }
 
 /* Flies from z to the end (5.45); sample (may be NULL) gets every output
- * with the model of the arc in ctx's first member. 1: too many switches. */
+ * (sm->arc is the model of the arc being flown). TL_EINFEASIBLE: more than
+ * MAXSW switches. */
 static tl_status fly(const rdv_case *c, const double *z, tl_sample_fn sample, void *ctx,
                      tl_rdv_model *arc, rdv_end *e, tl_error *err)
 {
@@ -420,7 +421,7 @@ static tl_status fly(const rdv_case *c, const double *z, tl_sample_fn sample, vo
             break;
         }
         if (e->nsw == MAXSW)
-            return (tl_status)-1;
+            return TL_EINFEASIBLE; /* chattering: more than MAXSW switches */
         e->tsw[e->nsw++] = t;
         arc->burn = !arc->burn;
     }
@@ -461,7 +462,7 @@ static int penalty_fn(void *user, const double *u, double *f, double *viol, tl_e
     double z[4];
     z_of_u(c, u, z);
     tl_status st = fly(c, z, NULL, NULL, &arc, &e, &e2);
-    if (st == (tl_status)-1 || st == TL_ECANCEL || c->log->stop)
+    if (st == TL_EINFEASIBLE || st == TL_ECANCEL || c->log->stop)
         return 1; /* undefined here (a chattering switch) or stopped */
     if (st != TL_OK) {
         *err = e2;
@@ -1030,7 +1031,7 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     st = fly(&c, out.x, sample_row, &sm, &arc, &e, &err);
     if (sm.fail)
         return tl_result_fail(res, TL_ENOMEM, "out of memory");
-    if (st == (tl_status)-1)
+    if (st == TL_EINFEASIBLE)
         return tl_result_fail(res, TL_ESOLVER,
                               "the best flight switches the engine more than %d times", MAXSW);
     if (st != TL_OK)
