@@ -232,6 +232,28 @@ START_TEST(the_rendezvous_conditions_hold_to_the_penalty)
 }
 END_TEST
 
+/* The free ends: the motion stops where x stops falling (xmin) or at x = 0
+ * (the book's (5.45)), seen in the trajectory's last row, and the misses
+ * are smaller than where the descent started. */
+START_TEST(the_free_ends_stop_where_they_say)
+{
+    double v[TL_MAX_PARAMS];
+    pt_defaults(rdv(), v);
+    pt_set(rdv(), v, "end", _i ? 2 : 1);
+    tl_result r;
+    pt_run_ok(rdv(), v, "book", &r);
+    tl_series *s = tl_result_series(&r, "trajectory");
+    size_t last = s->nrows - 1;
+    double x = tl_series_get(s, last, (size_t)tl_series_col(s, "x"));
+    double vx = tl_series_get(s, last, (size_t)tl_series_col(s, "vx"));
+    ck_assert_msg(fabs(vx) < 1e-8 || (_i && fabs(x) < 1e-6), "end %d: x %g m, vx %g m/s", _i,
+                  x, vx);
+    ck_assert(fabs(pt_out(&r, "t_k") - pt_get(rdv(), v, "tguess")) > 1e-3);
+    ck_assert(pt_out(&r, "penalty") < tl_series_get(r.history, 0, 1));
+    tl_result_free(&r);
+}
+END_TEST
+
 /* Esc: an iterate callback asking to stop at the second sweep ends the run
  * with the best iterate so far, marked interrupted. */
 static int stop_at_two(void *ctx, const tl_iter_info *it)
@@ -296,6 +318,7 @@ static Suite *suite(void)
     tcase_add_loop_test(tc, the_thrust_follows_the_switching_function, 0, 2);
     tcase_add_test(tc, the_fuel_is_not_below_the_impulsive_bound);
     tcase_add_test(tc, the_rendezvous_conditions_hold_to_the_penalty);
+    tcase_add_loop_test(tc, the_free_ends_stop_where_they_say, 0, 2);
     tcase_add_test(tc, a_user_stop_keeps_the_best_iterate);
     tcase_add_test(tc, bad_input_is_refused_by_name);
     suite_add_tcase(s, tc);
