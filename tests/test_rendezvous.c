@@ -5,7 +5,8 @@
  * sign of the switching function along the solution; the fuel is not
  * below the Tsiolkovsky mass of the Clohessy-Wiltshire two-impulse
  * transfer of the same duration (circular target) and not far above it;
- * bad input is refused by name. */
+ * H(t_k) is the derivative of the optimal fuel by the end time (the
+ * adjoint system's check); bad input is refused by name. */
 #include "check_tap.h"
 
 #include <string.h>
@@ -232,6 +233,30 @@ START_TEST(the_rendezvous_conditions_hold_to_the_penalty)
 }
 END_TEST
 
+/* The sensitivity theorem checks the adjoint system, the transversality
+ * and the optimality together: for the optimum of a fixed end time,
+ * dm_k/dt_k = H(t_k)/lambda5(t_k); here against the central difference of
+ * the fuel of three optimal rendezvous 20 s apart. */
+START_TEST(h_at_the_end_is_the_derivative_of_the_fuel_by_the_end_time)
+{
+    double v[TL_MAX_PARAMS], fuel[3], T0 = 800, h = 20;
+    tl_result r;
+    double dmdt = NAN;
+    for (int k = 0; k < 3; k++) {
+        pt_defaults(rdv(), v);
+        pt_set(rdv(), v, "tguess", T0 + (k - 1) * h);
+        pt_run_ok(rdv(), v, "accurate", &r);
+        fuel[k] = pt_out(&r, "fuel");
+        if (k == 1)
+            dmdt = pt_out(&r, "dmk_dtk");
+        tl_result_free(&r);
+    }
+    double fd = (fuel[0] - fuel[2]) / (2 * h);
+    ck_assert(fd > 0);
+    TL_ASSERT_NEAR(dmdt, fd, 0.01 * fd);
+}
+END_TEST
+
 /* The free ends: the motion stops where x stops falling (xmin) or at x = 0
  * (the book's (5.45)), seen in the trajectory's last row, and the misses
  * are smaller than where the descent started. */
@@ -318,6 +343,7 @@ static Suite *suite(void)
     tcase_add_loop_test(tc, the_thrust_follows_the_switching_function, 0, 2);
     tcase_add_test(tc, the_fuel_is_not_below_the_impulsive_bound);
     tcase_add_test(tc, the_rendezvous_conditions_hold_to_the_penalty);
+    tcase_add_test(tc, h_at_the_end_is_the_derivative_of_the_fuel_by_the_end_time);
     tcase_add_loop_test(tc, the_free_ends_stop_where_they_say, 0, 2);
     tcase_add_test(tc, a_user_stop_keeps_the_best_iterate);
     tcase_add_test(tc, bad_input_is_refused_by_name);

@@ -619,7 +619,7 @@ static const tl_series_def series[NSER] = {
 enum {
     O_CONVERGED, O_FUEL, O_M_K, O_DV, O_T_K, O_NBURNS, O_B1ON, O_B1OFF, O_B2ON, O_B2OFF, O_B3ON,
     O_B3OFF, O_MISS_R, O_MISS_V, O_X_K, O_VX_K, O_Y_K, O_VY_K, O_H_K, O_R_K, O_END, O_PENALTY,
-    O_ITER, O_NFEV, O_L1, O_L2, O_L3, O_L4, O_DV2, O_FUEL2, O_PMAX, O_PERIOD, O_NO
+    O_DMDT, O_ITER, O_NFEV, O_L1, O_L2, O_L3, O_L4, O_DV2, O_FUEL2, O_PMAX, O_PERIOD, O_NO
 };
 
 static const tl_output_def outputs[O_NO] = {
@@ -644,6 +644,8 @@ static const tl_output_def outputs[O_NO] = {
     [O_H_K] = TL_OUT_PURE("H_k", "H(t_k)/H0 (0: free end time met)"),
     [O_R_K] = TL_OUT_PURE("R_k", "switching function R(t_k) m0/I_уд"),
     [O_END] = TL_OUT_TEXT("end", "end of the motion"),
+    [O_DMDT] = TL_OUT("dmk_dtk", "H(t_k)/λ5(t_k) = dm_k/dt_k: mass a later end saves",
+                      "kg/s", 1.0),
     [O_PENALTY] = TL_OUT_PURE("penalty", "penalty Φ"),
     [O_ITER] = TL_OUT_PURE("iterations", "descent sweeps"),
     [O_NFEV] = TL_OUT_PURE("evaluations", "flights computed"),
@@ -948,6 +950,9 @@ static void summarise(tl_result *res, const rdv_case *c, const rdv_end *e, const
     tl_result_set(res, O_VY_K, y[TL_RDV_VY]);
     tl_result_set(res, O_H_K, e->H / c->h0);
     tl_result_set(res, O_R_K, e->R * m0 / c->m.isp);
+    /* The sensitivity of the optimum to the end time: with l5(t_k) = 1,
+     * dJ_opt/dt_k = -H(t_k), J = -m_k (the free-time condition asks for 0). */
+    tl_result_set(res, O_DMDT, e->H / y[TL_RDV_L5]);
     tl_result_set_text(res, O_END, end_text(e->how));
     tl_result_set(res, O_PENALTY, e->phi);
     tl_result_set(res, O_ITER, (double)out->iterations);
