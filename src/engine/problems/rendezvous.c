@@ -18,14 +18,20 @@
  * The adjoint system is homogeneous in lambda (the control sees only the
  * primer's direction and the sign of R), so lambda is normalised by
  * l5(t0) = I/m0 instead of l5(t_k) = 1: R(t0) = (I/m0)(|p(t0)| - 1).
- * Penalty (the book's L3929-L3933): the motion ends at (5.45) x1 = 0,
- * Phi = w_v x2^2 + w_r x3^2 + w_v x4^2 + w_H (H/H0)^2 (the last term for
- * the free t_k, as (5.78) of Appendix A; H0 = I mdot_max/m0), minimised
- * over l1..l4(t0) by coordinate descent. A flight whose x stops falling
- * before x = 0 ends there with w_r x1^2 added, so Phi stays continuous.
- * Initial guess: the two-impulse transfer of the linearised (5.83) in the
- * planned time, its primer vector, scaled so that the burns last about
- * what Tsiolkovsky gives for its impulses.
+ * Penalty (5.5): Phi = w_r x1^2 + w_v x2^2 + w_r x3^2 + w_v x4^2 at the
+ * end, minimised over l1..l4(t0) by coordinate descent. The end (param
+ * end): t_k = T fixed (default); or t_k free where x stops falling, or at
+ * the book's (5.45) x1 = 0 (L3929-L3933; a flight whose x stops short of 0
+ * ends there with w_r x1^2 counted), both with w_H (H/H0)^2 added for
+ * H(t_k) = 0 as (5.78) of Appendix A (H0 = I mdot_max/m0). (5.45) is a
+ * tangency at a soft rendezvous (x2 = 0 where x1 = 0), so the penalty has
+ * a kink there on which a coordinate-wise descent stalls: hence the fixed
+ * end by default. For the fixed end, H(t_k)/l5(t_k) = dm_k/dt_k (the
+ * sensitivity of the optimum), reported and tested.
+ * Initial guess: the cheapest two-impulse transfer of the linearised
+ * (5.83) that arrives at T (possibly coasting first), its primer vector,
+ * scaled so that the burns last about what Tsiolkovsky gives; the descent
+ * works in coordinates orthonormal for the misses (basis()).
  */
 #include "problems/rendezvous.h"
 
@@ -809,9 +815,8 @@ static tl_status guess(rdv_case *c, const double *si, double *dv, double *pmax,
     if (!inv_transpose(PT, QT))
         return tl_error_set(err, TL_ESOLVER, "the transition matrix is singular");
     double best = INFINITY, t1 = 0, dv1[2] = {0, 0}, dv2[2] = {0, 0}, Qb[4][4];
-    int singular0 = 0;
     for (int j = 0; j < NCOAST; j++) {
-        double t = j * T / NCOAST, Q1T[4][4], F[4][4], s1[4], d1[2], d2[2];
+        double t = j * T / NCOAST, F[4][4], s1[4], d1[2], d2[2];
         if (j == 0) {
             memset(P1, 0, sizeof P1);
             for (int i = 0; i < 4; i++)
@@ -834,11 +839,8 @@ static tl_status guess(rdv_case *c, const double *si, double *dv, double *pmax,
                     F[i][k] += PT[i][l] * Q1[k][l];
             }
         }
-        (void)Q1T;
-        if (!two_impulse_F(F, s1, d1, d2)) {
-            singular0 |= j == 0;
+        if (!two_impulse_F(F, s1, d1, d2))
             continue;
-        }
         double tot = hypot(d1[0], d1[1]) + hypot(d2[0], d2[1]);
         if (tot < best) {
             best = tot, t1 = t;
@@ -851,7 +853,6 @@ static tl_status guess(rdv_case *c, const double *si, double *dv, double *pmax,
                             "tguess = %g s: the two-impulse transfer in this time is singular "
                             "(a whole number of revolutions); take another planned time",
                             T);
-    (void)singular0;
     double a1 = hypot(dv1[0], dv1[1]), a2 = hypot(dv2[0], dv2[1]);
     *dv = a1 + a2;
     double m0 = si[P_M0], I = si[P_ISP], md = si[P_MDOT];
