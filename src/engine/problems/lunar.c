@@ -140,11 +140,29 @@ static const tl_output_def outputs[NO] = {
     [O_DVID] = TL_OUT_MS("dv_ideal", "ideal velocity I ln(m0/m_k)"),
 };
 
-enum { SER_TRAJ, SER_HISTORY, NSER };
+/* The history is res->history; the figures read only res->series, so the
+ * run also copies it into "iterations" for the figure of J(iteration). */
+enum { SER_TRAJ, SER_ITER, SER_HISTORY, NSER };
 static const tl_series_def series[NSER] = {
     [SER_TRAJ] = {"landing", "the landing: state, control, switching function", traj_cols, NC},
+    [SER_ITER] = {"iterations", "the iterates (a copy of the history)", tl_iterlog_cols,
+                  TL_IL_N},
     [SER_HISTORY] = {"history", "iteration history", tl_iterlog_cols, TL_IL_N},
 };
+
+static tl_status copy_history(tl_result *res)
+{
+    if (res->status != TL_OK)
+        return res->status;
+    tl_series *s = tl_result_new_series(res, &series[SER_ITER]);
+    if (!s)
+        return res->status;
+    const tl_series *h = res->history;
+    for (size_t r = 0; r < h->nrows; r++)
+        if (tl_series_append(s, h->data + r * h->ncols) != TL_OK)
+            return tl_result_fail(res, TL_ENOMEM, "out of memory");
+    return TL_OK;
+}
 
 static const tl_method_def methods[NM] = {
     [M_EXACT] = {"exact", "exact: maximum principle, shooting (coast, full thrust)"},
@@ -356,7 +374,8 @@ static int shoot_fn(const double *z, double *F, void *user)
 }
 
 /* Each accepted iterate into the log: the functional -m_k, the violation
- * the scaled miss (1 = the tolerances: 1 mm/s, 1 cm, 1e-9 /s). */
+ * the touchdown speed (m/s); the best is the smallest scaled miss (1 = the
+ * tolerances: 1 mm/s, 1 cm, 1e-9 /s). */
 static int shoot_iterate(void *ctx, long iteration, const double *z, const double *F)
 {
     (void)iteration;
@@ -369,7 +388,7 @@ static int shoot_iterate(void *ctx, long iteration, const double *z, const doubl
             step = fmax(step, fabs(z[i] - s->tg.prev_x[i]) * s->tg.xscale[i]);
     }
     double mk = s->L->m0 - s->L->mdot_max * z[1];
-    if (tl_iterlog_record(s->log, -mk, fn, step, fn)) {
+    if (tl_iterlog_record(s->log, -mk, hypot(F[0], F[1]), step, fn)) {
         memcpy(s->best_z, z, sizeof s->best_z);
         s->have_best = 1;
     }
@@ -858,10 +877,34 @@ static tl_status run_penalty(lunar *L, const double *si, tl_result *res, tl_iter
 
 /* ---- the run -------------------------------------------------------------- */
 
+/* The start must be a descent: the coast orbit's periapsis below the
+ * surface (else no landing needs the engine at all, and none ends), and
+ * the engine must hold the vehicle up at the start (I ṁ_max > m0 g). */
 static tl_status check(const double *si, tl_error *err)
 {
-    (void)si;
-    (void)err;
+    double mu = si[P_MU], R = si[P_RL], r0 = R + si[P_H0], v = si[P_V0], th = si[P_TH0];
+    double hh = r0 * v * cos(th), E = 0.5 * v * v - mu / r0;
+    double e = sqrt(fmax(0.0, 1.0 + 2.0 * E * hh * hh / (mu * mu)));
+    double rp = hh * hh / mu / (1.0 + e);
+    if (E >= 0)
+        return tl_error_set(err, TL_EINVAL,
+                            "v0 = %g m/s: at h0 = %g km the escape speed is %.1f m/s; the "
+                            "landing starts from a closed orbit (v0 below it)",
+                            v, si[P_H0] / 1e3, sqrt(2 * mu / r0));
+    if (rp >= R)
+        return tl_error_set(err, TL_EINVAL,
+                            "v0 = %g m/s, theta0 = %g deg: the orbit's periapsis is %.1f km "
+                            "above the surface, it never comes down; lower v0 (below %.1f m/s "
+                            "for theta0 = 0) or steepen theta0",
+                            v, th * TL_RAD2DEG, (rp - R) / 1e3,
+                            sqrt(2 * mu * R / (r0 * (r0 + R))));
+    double w0 = si[P_M0] * mu / (R * R);
+    if (si[P_ISP] * si[P_MDOT] <= w0)
+        return tl_error_set(err, TL_EINVAL,
+                            "mdot_max = %g kg/s: the thrust I ṁ_max = %.4g N does not exceed "
+                            "the weight on the surface m0 μ/R² = %.4g N; the range is above "
+                            "%.4g kg/s",
+                            si[P_MDOT], si[P_ISP] * si[P_MDOT], w0, w0 / si[P_ISP]);
     return TL_OK;
 }
 
@@ -878,10 +921,12 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
                     opts->clock);
     if (opts->method == M_PENALTY) {
         res->method = "penalty: gradient method (5.4) on (5.119)";
-        return run_penalty(&L, si, res, &log);
+        run_penalty(&L, si, res, &log);
+        return copy_history(res);
     }
     res->method = "exact: maximum principle, shooting by LM and Newton (KINSOL)";
-    return run_exact(&L, si, res, &log);
+    run_exact(&L, si, res, &log);
+    return copy_history(res);
 }
 
 /* ---- figures ---------------------------------------------------------------- */
@@ -931,8 +976,8 @@ static const tl_figure_def figures[] = {
      .ylabel = "functional J",
      .y2label = "violation",
      .ncurves = 2,
-     .curves = {{.series = "history", .x = "iter", .y = "functional", .label = "J"},
-                {.series = "history", .x = "iter", .y = "violation", .label = "violation",
+     .curves = {{.series = "iterations", .x = "iter", .y = "functional", .label = "J"},
+                {.series = "iterations", .x = "iter", .y = "violation", .label = "violation",
                  .right_axis = 1, .style = TL_CURVE_DASHED}}},
 };
 
