@@ -59,6 +59,7 @@
 #include "optim/iterlog.h"
 #include "optim/targeting.h"
 #include "problem.h"
+#include "problems/lunar.h"
 
 enum {
     P_H0, P_V0, P_TH0, P_M0, P_ISP, P_MDOT, P_W, P_MU, P_RL, P_ADJ, P_HU, P_ITER, P_STEP, NP
@@ -84,7 +85,7 @@ static const tl_param_def params[NP] = {
                NULL},
     [P_MDOT] = {"mdot_max", "largest mass flow (5.118)", "ṁ_max", "kg/s", 1.0, 20, 0, 1e4,
                 TL_P_MIN_OPEN, NULL},
-    [P_W] = {"w", "penalty weight of (5.119), J in tonnes", "w", "t·s²/m²", 1e3, 0.01, 0, 1e3,
+    [P_W] = {"w", "penalty weight of (5.119)", "w", "kg·s²/m²", 1.0, 0.01, 0, 1e6,
              TL_P_MIN_OPEN, NULL},
     [P_MU] = {"mu", "gravitational parameter of the Moon", "μ_Л", "km³/s²", 1e9, 4902.65, 0,
               1e6, TL_P_MIN_OPEN, NULL},
@@ -117,7 +118,7 @@ enum { C_T, C_X, C_VX, C_Y, C_VY, C_H, C_M, C_MDOT, C_U, C_TG, C_S, C_V, NC };
 
 enum {
     O_MK, O_FUEL, O_TK, O_TS, O_TB, O_VK, O_VXK, O_VYK, O_HK, O_RANGE, O_ITER, O_J, O_CONV,
-    O_HAM, O_SCOAST, O_SBURN, O_DVID, NO
+    O_HAM, O_SCOAST, O_SBURN, O_DVID, O_JOPT, O_MOPT, O_VOPT, NO
 };
 
 static const tl_output_def outputs[NO] = {
@@ -138,6 +139,9 @@ static const tl_output_def outputs[NO] = {
     [O_SCOAST] = TL_OUT_PURE("S_coast_max", "largest S on the coast (< 0: engine off right)"),
     [O_SBURN] = TL_OUT_PURE("S_burn_min", "smallest S on the burn (> 0: full thrust right)"),
     [O_DVID] = TL_OUT_MS("dv_ideal", "ideal velocity I ln(m0/m_k)"),
+    [O_JOPT] = TL_OUT("J_opt", "optimum of (5.119) by the maximum principle: J", "kg", 1.0),
+    [O_MOPT] = TL_OUT("m_k_opt", "optimum of (5.119): final mass", "kg", 1.0),
+    [O_VOPT] = TL_OUT_MS("V_k_opt", "optimum of (5.119): touchdown speed"),
 };
 
 /* The history is res->history; the figures read only res->series, so the
@@ -171,11 +175,6 @@ static const tl_method_def methods[NM] = {
 
 /* ---- the model ----------------------------------------------------------- */
 
-typedef struct lunar {
-    double mu, R, I, mdot_max, m0, w;
-    double x0[5];
-    int book_adjoint;
-} lunar;
 
 static void lunar_from(const double *si, lunar *L)
 {
@@ -326,6 +325,8 @@ typedef struct shoot {
     double best_z[4];
     int have_best;
     long nfev;
+    double w_end; /* 0: V(t_k) = 0 (5.117); > 0: the end of the penalty
+                     problem (5.119), λ2 = -2w x2 λ5, λ4 = -2w x4 λ5 (5.124) */
 } shoot;
 
 /* The coast from t0 to t_s and the adjoint there (|p| = 1, S = 0, H = 0),
@@ -366,8 +367,13 @@ static int shoot_fn(const double *z, double *F, void *user)
     if (fly_arc(L, 1, z[0], z[0] + z[1], y, 0, NULL, NULL, s->pf, s->pctx, &err) != TL_OK)
         return err.code == TL_ECANCEL ? -1 : 1;
     double Y = y[2] + L->R, r = hypot(y[0], Y);
-    F[0] = y[1];
-    F[1] = y[3];
+    if (s->w_end > 0) {
+        F[0] = y[1] + y[6] / (2 * s->w_end * y[9]);
+        F[1] = y[3] + y[8] / (2 * s->w_end * y[9]);
+    } else {
+        F[0] = y[1];
+        F[1] = y[3];
+    }
     F[2] = r - L->R;
     F[3] = (y[5] * Y - y[7] * y[0]) / r;
     return 0;
@@ -541,6 +547,15 @@ static tl_status fail_err(tl_result *res, tl_error *err)
     return tl_result_fail_error(res, err);
 }
 
+/* The state and adjoint at t_k of z into y (nonzero: not defined). */
+static int shoot_end(const shoot *s, const double *z, double *y)
+{
+    tl_error err;
+    if (coast_to(s, z, y, &err))
+        return 1;
+    return fly_arc(s->L, 1, z[0], z[0] + z[1], y, 0, NULL, NULL, NULL, NULL, &err) != TL_OK;
+}
+
 /* The final flight of z: the trajectory, the checks of the structure and
  * the summary. */
 static tl_status exact_final(const lunar *L, shoot *s, const double *z, double step,
@@ -589,39 +604,72 @@ static tl_status exact_final(const lunar *L, shoot *s, const double *z, double s
     return TL_OK;
 }
 
-static tl_status run_exact(lunar *L, const double *si, tl_result *res, tl_iterlog *ilog)
+/* The shooting for the end w_end (0: the soft landing) from z (guess = 1:
+ * from the first guess instead), LM then Newton; *hit when converged.
+ * -1 when the targeting had to stop (s->tg.err). */
+static int shoot_solve(shoot *s, const lunar *L, double w_end, tl_iterlog *ilog, double t_imp,
+                       int from_guess, double *z)
 {
-    tl_error err = {0};
-    double t_imp;
-    if (coast_impact(L, &t_imp, &err) != TL_OK)
-        return fail_err(res, &err);
-    shoot s = {.L = L, .log = ilog, .pf = tl_iterlog_inner_progress, .pctx = ilog};
-    s.lo[0] = 0, s.hi[0] = t_imp;
-    s.lo[1] = 1.0, s.hi[1] = 0.99 * L->m0 / L->mdot_max;
-    s.lo[2] = -TL_PI, s.hi[2] = 3 * TL_PI;
-    s.lo[3] = -1.0, s.hi[3] = 1.0;
-    tl_tgt_init(&s.tg, 4, shoot_fn, &s, shoot_xscale, shoot_fscale, s.lo, s.hi, 1.0);
-    s.tg.progress = (tl_progress){tl_iterlog_inner_progress, ilog};
-    s.tg.iterate = shoot_iterate;
-    s.tg.iterate_ctx = &s;
-    double z[4], F[4];
-    guess(&s, t_imp, z);
+    *s = (shoot){.L = L, .log = ilog, .pf = tl_iterlog_inner_progress, .pctx = ilog,
+                 .w_end = w_end};
+    s->lo[0] = 0, s->hi[0] = t_imp;
+    s->lo[1] = 1.0, s->hi[1] = 0.99 * L->m0 / L->mdot_max;
+    s->lo[2] = -TL_PI, s->hi[2] = 3 * TL_PI;
+    s->lo[3] = -1.0, s->hi[3] = 1.0;
+    tl_tgt_init(&s->tg, 4, shoot_fn, s, shoot_xscale, shoot_fscale, s->lo, s->hi, 1.0);
+    s->tg.progress = (tl_progress){tl_iterlog_inner_progress, ilog};
+    s->tg.iterate = shoot_iterate;
+    s->tg.iterate_ctx = s;
+    double F[4];
+    if (from_guess)
+        guess(s, t_imp, z);
     int hit = 0, defined = 0;
-    if (!s.tg.stop) {
-        defined = tl_tgt_lm(&s.tg, z, F, 200);
-        hit = defined && tl_tgt_fnorm(&s.tg, F) <= s.tg.tol;
+    if (!s->tg.stop) {
+        defined = tl_tgt_lm(&s->tg, z, F, 200);
+        hit = defined && tl_tgt_fnorm(&s->tg, F) <= s->tg.tol;
     }
-    if (!hit && !s.tg.stop) {
+    if (!hit && !s->tg.stop) {
         tl_nl_opts no;
         tl_nl_opts_default(&no);
         no.fnormtol = 1.0;
         no.max_iter = 50;
         no.relfunc = 1e-12;
         double zn[4];
-        int r = tl_tgt_newton(&s.tg, z, &no, zn, F, &defined);
+        int r = tl_tgt_newton(&s->tg, z, &no, zn, F, &defined);
         if (r >= 0 && defined)
-            memcpy(z, zn, sizeof z), hit = r == 1;
+            memcpy(z, zn, 4 * sizeof *z), hit = r == 1;
     }
+    return s->tg.stop ? -1 : hit;
+}
+
+/* The optimum of the penalty problem (5.119) itself, by the maximum
+ * principle: the soft landing's shooting, then the penalty's end from
+ * there (a second, independent answer to what the gradient method
+ * minimises). Sets O_JOPT, O_MOPT, O_VOPT when both converge. */
+static void penalty_optimum(const lunar *L, tl_result *res)
+{
+    tl_iterlog quiet;
+    tl_iterlog_init(&quiet, NULL, NULL, NULL, NULL, NULL);
+    tl_error err;
+    double t_imp, z[4], y[10];
+    shoot s;
+    if (coast_impact(L, &t_imp, &err) != TL_OK || shoot_solve(&s, L, 0.0, &quiet, t_imp, 1, z) != 1 ||
+        shoot_solve(&s, L, L->w, &quiet, t_imp, 0, z) != 1 || shoot_end(&s, z, y))
+        return;
+    double v2 = y[1] * y[1] + y[3] * y[3];
+    tl_result_set(res, O_JOPT, -y[4] + L->w * v2);
+    tl_result_set(res, O_MOPT, y[4]);
+    tl_result_set(res, O_VOPT, sqrt(v2));
+}
+
+static tl_status run_exact(lunar *L, const double *si, tl_result *res, tl_iterlog *ilog)
+{
+    tl_error err = {0};
+    double t_imp, z[4];
+    if (coast_impact(L, &t_imp, &err) != TL_OK)
+        return fail_err(res, &err);
+    shoot s;
+    int hit = shoot_solve(&s, L, 0.0, ilog, t_imp, 1, z) == 1;
     int user = tl_iterlog_user_stopped(ilog);
     if (s.tg.stop && !user && s.tg.err.code != TL_ECANCEL)
         return fail_err(res, &s.tg.err);
@@ -722,13 +770,6 @@ static double pen_end_violation(void *user, const double *x)
     return hypot(x[1], x[3]);
 }
 
-/* The grid reaches twice the burn-to-empty time past the coast's impact. */
-typedef struct pen_setup {
-    tl_grad_problem p;
-    tl_grad_opts o;
-    double alpha[2], du_max[2], umin[2], umax[2];
-    size_t nnodes;
-} pen_setup;
 
 static tl_status pen_init(lunar *L, const double *si, double t_imp, pen_setup *ps)
 {
@@ -748,25 +789,65 @@ static tl_status pen_init(lunar *L, const double *si, double t_imp, pen_setup *p
     ps->o.h = h;
     /* alpha: ∂H/∂ϑ ~ I ṁ/m |λ| ~ 4 kg/rad, ∂H/∂ṁ ~ 0.1 s */
     ps->alpha[0] = 1e-3, ps->alpha[1] = 10.0;
-    ps->du_max[0] = 2 * TL_DEG2RAD, ps->du_max[1] = 0.1 * L->mdot_max;
+    ps->du_max[0] = 10 * TL_DEG2RAD, ps->du_max[1] = 0.25 * L->mdot_max;
     ps->o.alpha = ps->alpha;
     ps->o.du_max = ps->du_max;
     ps->o.adapt = 1;
-    ps->o.eps_J = 1e-3;
-    ps->o.delta_u = 1e-4;
+    ps->o.eps_J = 0.05;
+    ps->o.delta_u = 0.01;
     ps->o.max_iter = (long)si[P_ITER];
+    static const double atol_x[5] = {1e-3, 1e-6, 1e-3, 1e-6, 1e-6};
+    static const double atol_l[5] = {1e-10, 1e-7, 1e-10, 1e-7, 1e-8};
+    ps->o.atol_x = atol_x;
+    ps->o.atol_lam = atol_l;
     return TL_OK;
 }
 
-/* The book's start: full thrust from t0, the thrust against the velocity
- * of the start turned 30° up. */
-static void pen_start(const lunar *L, const pen_setup *ps, double *u)
+/* The start u^(0) (step 0 of 5.4: the end (5.45) within reach): engine
+ * off to t_on, then full thrust at a constant angle ϑ: the braking against
+ * the velocity of the start lifted by 0..40°, and t_on before the coast's
+ * impact, the best of a grid by J. */
+static void pen_fill(const pen_setup *ps, double th, double t_on, double mdot, double *u)
 {
-    double th = atan2(-L->x0[3], L->x0[1]) + 30 * TL_DEG2RAD;
     for (size_t j = 0; j < ps->nnodes; j++) {
+        double t = (double)j * ps->o.h;
         u[2 * j] = th;
-        u[2 * j + 1] = L->mdot_max;
+        u[2 * j + 1] = t < t_on ? 0.0 : mdot;
     }
+}
+
+static void pen_start(const lunar *L, const pen_setup *ps, double t_imp, double *u)
+{
+    double th0 = atan2(-L->x0[3], L->x0[1]);
+    double best = INFINITY, t_best = 0, th_best = th0;
+    for (int a = 0; a <= 8; a++)
+        for (int k = 0; k < 10; k++) {
+            double t_on = t_imp * k / 10.0, th = th0 + a * 5 * TL_DEG2RAD;
+            tl_grad_out o;
+            tl_error err;
+            pen_fill(ps, th, t_on, L->mdot_max, u);
+            if (tl_grad_evaluate(&ps->p, &ps->o, u, &o, &err) == TL_OK && o.J < best)
+                best = o.J, t_best = t_on, th_best = th;
+        }
+    pen_fill(ps, th_best, t_best, L->mdot_max, u);
+}
+
+tl_status tl_lunar_penalty_setup(const double *shown, lunar *L, pen_setup *ps, double **u,
+                                 tl_error *err)
+{
+    double si[NP], t_imp;
+    for (size_t i = 0; i < NP; i++)
+        si[i] = shown[i] * params[i].scale;
+    lunar_from(si, L);
+    tl_status st = coast_impact(L, &t_imp, err);
+    if (st != TL_OK)
+        return st;
+    pen_init(L, si, t_imp, ps);
+    *u = malloc(ps->nnodes * 2 * sizeof **u);
+    if (!*u)
+        return tl_error_set(err, TL_ENOMEM, "out of memory");
+    pen_start(L, ps, t_imp, *u);
+    return TL_OK;
 }
 
 /* The trajectory of the final control, flown again to t_k. */
@@ -828,7 +909,7 @@ static tl_status run_penalty(lunar *L, const double *si, tl_result *res, tl_iter
     double *u = malloc(ps.nnodes * 2 * sizeof *u);
     if (!u)
         return tl_result_fail(res, TL_ENOMEM, "out of memory");
-    pen_start(L, &ps, u);
+    pen_start(L, &ps, t_imp, u);
     tl_grad_out out;
     tl_status st = tl_grad_minimize(&ps.p, &ps.o, u, ilog, &out, &err);
     if (st != TL_OK) {
@@ -869,6 +950,7 @@ static tl_status run_penalty(lunar *L, const double *si, tl_result *res, tl_iter
     tl_result_set(res, O_ITER, (double)out.iterations);
     tl_result_set_bool(res, O_CONV, out.converged);
     tl_result_set(res, O_DVID, L->I * log(L->m0 / mk));
+    penalty_optimum(L, res);
     set_message(res, "penalty: m_k = %.1f kg, touchdown |V| = %.3g m/s after %ld iterations%s",
                 mk, hypot(xk[1], xk[3]), out.iterations,
                 out.converged ? "" : " (not converged)");
