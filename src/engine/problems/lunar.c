@@ -1070,7 +1070,38 @@ const tl_problem tl_problem_lunar = {
     .kind = "task",
     .title = "Minimum-fuel soft landing on the Moon",
     .title_ru = "Задача о выборе оптимальной программы управления при посадке на Луну",
-    .about = "TODO",
+    .about = "The landing of section 5.10 from a descent orbit (H0 = 100 km, V0 = 1600 m/s, θ0 = -5°, "
+             "m0 = 15 t) in the central field μ_Л = 4902.65 km³/s², R_Л = 1736.7 km as printed "
+             "(today's mean radius is 1737.4 km). States x1 = x, x2 = V_x, x3 = y, x4 = V_y, x5 = m "
+             "in the frame on the surface under the start; controls ϑ and ṁ, 0 ≤ ṁ ≤ ṁ_max "
+             "(5.115)-(5.118). End: r = R_Л with V_x = V_y = 0 at the free t_k (5.117). "
+             "Maximum principle: H (5.122) is largest for the thrust along the primer (λ2, λ4) "
+             "(-cos ϑ = λ2/Λ, sin ϑ = λ4/Λ) and for ṁ = ṁ_max where S = I Λ/m - λ5 > 0, ṁ = 0 "
+             "where S < 0; λ' = -∂H/∂x (5.123) with the exact gravity gradient, λ5' = I ṁ Λ/m² "
+             "[corr: m²]; λ5(t_k) = 1, (λ1, λ3) along the radius at t_k (the surface), H = 0 "
+             "(free t_k). The book's (5.123) keeps the gradient of x1 = 0; the landing flies "
+             "about 1000 km (0.6 R_Л), where that is far off: adjoint = book shows what it does "
+             "(a soft landing with about 100 kg less, H ≠ 0 and S of the wrong sign: not "
+             "optimal). Method exact: coast, then full thrust to touchdown; at the switch t_s "
+             "S = 0 fixes λ5 and H = 0 gives λ1; with |p(t_s)| = 1 the unknowns t_s, the burn "
+             "time, the primer angle and λ3(t_s) meet V_x = V_y = 0, r = R_Л and the "
+             "transversality at t_k: Levenberg-Marquardt, then Newton (KINSOL). The structure is "
+             "checked along the answer: S < 0 on the coast, S > 0 on the burn, H(t_k) = 0. "
+             "Method penalty (the book's): the gradient method (5.4) on J = -x5 + w(x2² + x4²) "
+             "(5.119) with the end φ = x1² + x3² + 2 x3 R_Л = 0 (5.120), μ (5.49), λ(t_k) "
+             "(5.124) [corr: w in λ2, λ4], the gradients (5.125); the control (ϑ, ṁ) on a grid "
+             "of h_u; the start: engine off, then full thrust at a constant angle, the best of a "
+             "grid. w is taken as printed, in kg·s²/m² (the book's programs are in SI): then "
+             "(5.119) is minimal for a touchdown at about 160 m/s with 8862 kg (its optimum by "
+             "the maximum principle is given beside the gradient method's answer). For every w "
+             "the optimum of (5.119) carries at least the exact final mass (it may trade "
+             "velocity for fuel), so the book's 8220 kg, 150 kg below the exact 8368.6 kg, is "
+             "no optimum of (5.119) for any w: an early stop, or the book's adjoint (which "
+             "alone gives 8268 kg). A large w (say 10) makes the velocity errors small but the "
+             "gradient method very slow (the end's μ (5.49) grows as the vertical speed at "
+             "touchdown goes to 0). Figures: ū = ṁ/ṁ_max and tg ϑ_г, ϑ_г = ϑ - β the thrust "
+             "angle to the local horizon (Fig. 5.7; on a coast, the primer's direction), the "
+             "altitude, the switching function, J against the iteration.",
     .params = params,
     .nparams = NP,
     .check = check,
