@@ -110,7 +110,7 @@ static const tl_column traj_cols[] = {
     {"m", "mass m", "kg", 1.0},
     {"mdot", "mass flow ṁ", "kg/s", 1.0},
     {"u", "relative flow ū = ṁ/ṁ_max", "", 1.0},
-    {"tg", "tg ϑ_г (thrust to the local horizon)", "", 1.0},
+    {"tg", "tan ϑ_г (thrust to the local horizon)", "", 1.0},
     {"S", "switching function I Λ/m - λ5", "", 1.0},
     {"V", "speed V", "m/s", 1.0},
 };
@@ -1015,13 +1015,13 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
 
 static const tl_figure_def figures[] = {
     {.id = "program",
-     .title = "Thrust program ū(t) = ṁ/ṁ_max and tg ϑ_г(t) (Fig. 5.7)",
+     .title = "Thrust program ū(t) = ṁ/ṁ_max and tan ϑ_г(t) (Fig. 5.7)",
      .kind = TL_FIG_LINE,
      .xlabel = "time t",
-     .ylabel = "ū, tg ϑ_г",
+     .ylabel = "ū, tan ϑ_г",
      .ncurves = 2,
      .curves = {{.series = "landing", .x = "t", .y = "u", .label = "ū = ṁ/ṁ_max"},
-                {.series = "landing", .x = "t", .y = "tg", .label = "tg ϑ_г",
+                {.series = "landing", .x = "t", .y = "tg", .label = "tan ϑ_г",
                  .style = TL_CURVE_DASHED}},
      .nmarks = 1,
      .marks = {{"t_s", "engine on", NULL, NULL, NULL, 0}}},
@@ -1099,7 +1099,7 @@ const tl_problem tl_problem_lunar = {
              "no optimum of (5.119) for any w: an early stop, or the book's adjoint (which "
              "alone gives 8268 kg). A large w (say 10) makes the velocity errors small but the "
              "gradient method very slow (the end's μ (5.49) grows as the vertical speed at "
-             "touchdown goes to 0). Figures: ū = ṁ/ṁ_max and tg ϑ_г, ϑ_г = ϑ - β the thrust "
+             "touchdown goes to 0). Figures: ū = ṁ/ṁ_max and tan ϑ_г, ϑ_г = ϑ - β the thrust "
              "angle to the local horizon (Fig. 5.7; on a coast, the primer's direction), the "
              "altitude, the switching function, J against the iteration.",
     .params = params,
