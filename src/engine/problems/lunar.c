@@ -857,6 +857,7 @@ typedef struct pen_traj {
     const double *u;
     tl_series *s;
     double *ts_on;
+    const double *S; /* the switching function at the nodes (NAN: none) */
 } pen_traj;
 
 static int pen_traj_rhs(double t, const double *y, double *yd, void *user)
@@ -878,13 +879,41 @@ static int pen_traj_sample(double t, const double *y, int event, void *ctx)
     tl_grad_control_at(&pt->ps->o, 2, pt->u, t, uc);
     if (isnan(*pt->ts_on) && uc[1] > 0.5 * pt->L->mdot_max)
         *pt->ts_on = t;
-    return traj_row(pt->s, pt->L, t, y, uc[1], -cos(uc[0]), sin(uc[0]), NAN) != TL_OK;
+    double S = NAN;
+    if (pt->S) {
+        double q = t / pt->ps->o.h;
+        size_t j = (size_t)q;
+        if (j + 1 < pt->ps->nnodes)
+            S = pt->S[j] + (q - (double)j) * (pt->S[j + 1] - pt->S[j]);
+    }
+    return traj_row(pt->s, pt->L, t, y, uc[1], -cos(uc[0]), sin(uc[0]), S) != TL_OK;
+}
+
+/* The switching function S = ∂H/∂ṁ (5.125) of the final control at the
+ * nodes, from the adjoint gradient: dJ/du_j = -int S hat_j dt, and the
+ * hat integrates to h (h/2 at the first node) for a linear S; NAN where
+ * the hat reaches past t_k. NULL when it cannot be had (then no S). */
+static double *pen_switching(const pen_setup *ps, const double *u, double tk)
+{
+    size_t n = ps->nnodes;
+    double *g = malloc(2 * n * sizeof *g), *S = malloc(n * sizeof *S), J;
+    tl_error err;
+    if (!g || !S || tl_grad_gradient(&ps->p, &ps->o, u, g, &J, &err) != TL_OK) {
+        free(g);
+        free(S);
+        return NULL;
+    }
+    double h = ps->o.h;
+    for (size_t j = 0; j < n; j++)
+        S[j] = (double)(j + 1) * h > tk ? NAN : -g[2 * j + 1] / (j == 0 ? 0.5 * h : h);
+    free(g);
+    return S;
 }
 
 static tl_status pen_fly(const lunar *L, const pen_setup *ps, const double *u, double tk,
-                         double step, tl_series *s, double *ts_on)
+                         double step, const double *S, tl_series *s, double *ts_on)
 {
-    pen_traj pt = {L, ps, u, s, ts_on};
+    pen_traj pt = {L, ps, u, s, ts_on, S};
     tl_ode_problem pr = {.n = 5, .t0 = 0, .tmax = tk, .y0 = L->x0, .rhs = pen_traj_rhs,
                          .user = &pt, .sample = pen_traj_sample, .sample_ctx = &pt};
     tl_ode_opts o;
@@ -928,7 +957,10 @@ static tl_status run_penalty(lunar *L, const double *si, tl_result *res, tl_iter
         return res->status;
     }
     double ts_on = NAN;
-    if (pen_fly(L, &ps, u, out.t_end, si[P_STEP], ts, &ts_on) != TL_OK) {
+    double *S = pen_switching(&ps, u, out.t_end);
+    tl_status fs = pen_fly(L, &ps, u, out.t_end, si[P_STEP], S, ts, &ts_on);
+    free(S);
+    if (fs != TL_OK) {
         free(u);
         return tl_result_fail(res, TL_ENOMEM, "out of memory");
     }
