@@ -1088,10 +1088,10 @@ static const tl_figure_def figures[] = {
      .kind = TL_FIG_LINE,
      .xlabel = "iteration",
      .ylabel = "functional J",
-     .y2label = "violation",
+     .y2label = "touchdown speed |V(t_k)|, m/s",
      .ncurves = 2,
      .curves = {{.series = "iterations", .x = "iter", .y = "functional", .label = "J"},
-                {.series = "iterations", .x = "iter", .y = "violation", .label = "violation",
+                {.series = "iterations", .x = "iter", .y = "violation", .label = "|V(t_k)|",
                  .right_axis = 1, .style = TL_CURVE_DASHED}}},
 };
 
