@@ -244,6 +244,35 @@ START_TEST(the_books_adjoint_is_not_optimal_here)
 }
 END_TEST
 
+/* Esc: the iterate hook asks to stop after a few iterates; the run ends
+ * TL_OK with the best iterate, marked interrupted. */
+static int stop_after_3(void *ctx, const tl_iter_info *it)
+{
+    (void)ctx;
+    return it->iteration >= 3;
+}
+
+START_TEST(a_user_stop_keeps_the_best_iterate)
+{
+    static const char *const m[] = {"exact", "penalty"};
+    for (int k = 0; k < 2; k++) {
+        double v[TL_MAX_PARAMS];
+        tl_result r;
+        pt_defaults(lun(), v);
+        tl_run_opts o = {.method = (tl_method)tl_problem_method_find(lun(), m[k]),
+                         .iterate = stop_after_3};
+        tl_result_init(&r);
+        ck_assert_msg(tl_problem_run(lun(), v, &o, &r) == TL_OK, "%s: %s", m[k], r.message);
+        ck_assert_msg(r.interrupted, "%s: not marked interrupted", m[k]);
+        ck_assert_int_eq(r.interrupted_after, 4);
+        ck_assert(r.interrupted_at >= 0 && r.interrupted_at <= 3);
+        ck_assert(r.history && r.history->nrows == 4);
+        ck_assert(pt_out(&r, "m_k") > 0 && pt_out(&r, "m_k") < 15000);
+        tl_result_free(&r);
+    }
+}
+END_TEST
+
 static void refused(const char *name, double value, const char *name2, double value2,
                     const char *word)
 {
@@ -282,6 +311,7 @@ static Suite *suite(void)
     tcase_add_test(tc, penalty_gradient_matches_finite_differences);
     tcase_add_test(tc, penalty_against_the_optimum_of_its_functional);
     tcase_add_test(tc, the_books_adjoint_is_not_optimal_here);
+    tcase_add_test(tc, a_user_stop_keeps_the_best_iterate);
     tcase_add_test(tc, bad_input_is_named);
     suite_add_tcase(s, tc);
     return s;

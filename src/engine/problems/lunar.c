@@ -684,6 +684,7 @@ static tl_status run_exact(lunar *L, const double *si, tl_result *res, tl_iterlo
     tl_series *ts = tl_result_new_series(res, &series[SER_TRAJ]);
     if (!ts)
         return res->status;
+    s.pf = NULL; /* the final flight runs after a stop too */
     if (exact_final(L, &s, z, si[P_STEP], ts, res) != TL_OK)
         return res->status;
     tl_result_set(res, O_ITER, (double)ilog->iter);
