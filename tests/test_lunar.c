@@ -47,6 +47,10 @@ START_TEST(exact_lands_softly_on_the_surface)
     /* H = 0 is imposed at the switch only: its value at t_k checks the
      * adjoint integrated over the burn (H is constant on an optimum) */
     pt_near(pt_out(&r, "H_k"), 0.0, 1e-5, "H(t_k)/λ5");
+    /* the book's penalty answer (L4270: 8220 kg) is a soft landing no
+     * optimum can fall below */
+    ck_assert_msg(pt_out(&r, "m_k") >= 8220.0, "m_k = %g below the book's 8220 kg",
+                  pt_out(&r, "m_k"));
     /* the last row is the touchdown */
     const tl_series *s = landing(&r);
     pt_near(col(s, s->nrows - 1, "h"), 0.0, 0.1, "series: h at t_k");
