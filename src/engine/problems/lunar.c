@@ -324,7 +324,6 @@ typedef struct shoot {
     double lo[4], hi[4];
     double best_z[4];
     int have_best;
-    long nfev;
     double w_end; /* 0: V(t_k) = 0 (5.117); > 0: the end of the penalty
                      problem (5.119), λ2 = -2w x2 λ5, λ4 = -2w x4 λ5 (5.124) */
 } shoot;
@@ -358,7 +357,6 @@ static int shoot_fn(const double *z, double *F, void *user)
     const lunar *L = s->L;
     tl_error err;
     double y[10];
-    s->nfev++;
     if (z[1] <= 0 || L->m0 - L->mdot_max * z[1] <= 0.01 * L->m0)
         return 1;
     int c = coast_to(s, z, y, &err);
@@ -771,8 +769,11 @@ static double pen_end_violation(void *user, const double *x)
     return hypot(x[1], x[3]);
 }
 
-
-static tl_status pen_init(lunar *L, const double *si, double t_imp, pen_setup *ps)
+/* The gradient method's set-up (5.4) for (5.119)-(5.120): the grid of
+ * h_u to twice the burn-to-empty time past the coast's impact, the box
+ * (5.118), the steps (5.51) with the limits (5.53), the stop (5.56) at
+ * |ΔJ| <= 0.05 kg and max |Δu| <= 0.01 (rad or kg/s). */
+static void pen_init(lunar *L, const double *si, double t_imp, pen_setup *ps)
 {
     double h = si[P_HU];
     double tmax = t_imp + 2 * L->m0 / L->mdot_max;
@@ -788,7 +789,9 @@ static tl_status pen_init(lunar *L, const double *si, double t_imp, pen_setup *p
     tl_grad_opts_default(&ps->o);
     ps->o.nnodes = ps->nnodes;
     ps->o.h = h;
-    /* alpha: ∂H/∂ϑ ~ I ṁ/m |λ| ~ 4 kg/rad, ∂H/∂ṁ ~ 0.1 s */
+    /* alpha: ∂H/∂ϑ ~ (I ṁ/m) |λ| reaches 1e3..1e5 kg/rad (the velocity
+     * penalty), ∂H/∂ṁ = S ~ 0.1 s/kg: steps of about 0.1 rad and 1 kg/s,
+     * then adapted */
     ps->alpha[0] = 1e-3, ps->alpha[1] = 10.0;
     ps->du_max[0] = 10 * TL_DEG2RAD, ps->du_max[1] = 0.25 * L->mdot_max;
     ps->o.alpha = ps->alpha;
@@ -801,7 +804,6 @@ static tl_status pen_init(lunar *L, const double *si, double t_imp, pen_setup *p
     static const double atol_l[5] = {1e-10, 1e-7, 1e-10, 1e-7, 1e-8};
     ps->o.atol_x = atol_x;
     ps->o.atol_lam = atol_l;
-    return TL_OK;
 }
 
 /* The start u^(0) (step 0 of 5.4: the end (5.45) within reach): engine
