@@ -59,6 +59,27 @@ START_TEST(exact_lands_softly_on_the_surface)
 }
 END_TEST
 
+/* From 5 km at 1690 m/s no coast fits: full thrust from t0 to touchdown,
+ * S > 0 all the way, H(t_k) = 0. */
+START_TEST(a_low_start_burns_from_t0)
+{
+    double v[TL_MAX_PARAMS];
+    tl_result r;
+    pt_defaults(lun(), v);
+    pt_set(lun(), v, "h0", 5);
+    pt_set(lun(), v, "v0", 1690);
+    pt_run_ok(lun(), v, "exact", &r);
+    ck_assert(pt_out(&r, "converged") == 1);
+    ck_assert(pt_out(&r, "V_k") < 1.0);
+    pt_near(pt_out(&r, "t_s"), 0.0, 0.0, "t_s");
+    ck_assert(pt_out(&r, "S_burn_min") > 0);
+    pt_near(pt_out(&r, "H_k"), 0.0, 1e-5, "H(t_k)/λ5");
+    /* a burn from t0 at ṁ_max: t_k is the burn time, m_k = m0 - ṁ_max t_k */
+    pt_near(pt_out(&r, "m_k"), 15000 - 20 * pt_out(&r, "t_k"), 1e-6, "m_k");
+    tl_result_free(&r);
+}
+END_TEST
+
 /* (5.72)-like bang-bang: ṁ = ṁ_max where S > 0, 0 where S < 0. */
 START_TEST(switching_function_has_the_sign_of_the_thrust)
 {
@@ -310,6 +331,7 @@ static Suite *suite(void)
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, exact_lands_softly_on_the_surface);
     tcase_add_test(tc, switching_function_has_the_sign_of_the_thrust);
+    tcase_add_test(tc, a_low_start_burns_from_t0);
     tcase_add_test(tc, coast_conserves_energy_and_angular_momentum);
     tcase_add_test(tc, mass_follows_tsiolkovsky);
     tcase_add_test(tc, penalty_gradient_matches_finite_differences);

@@ -324,22 +324,36 @@ typedef struct shoot {
     double lo[4], hi[4];
     double best_z[4];
     int have_best;
+    int burn_only; /* 1: full thrust from t0, z[0] = λ1(t0) (H(t0) = 0
+                      gives λ5(t0)); 0: coast to t_s = z[0] first */
     double w_end; /* 0: V(t_k) = 0 (5.117); > 0: the end of the penalty
                      problem (5.119), λ2 = -2w x2 λ5, λ4 = -2w x4 λ5 (5.124) */
 } shoot;
 
 /* The coast from t0 to t_s and the adjoint there (|p| = 1, S = 0, H = 0),
  * into y; nonzero where that cannot be (V_x = 0 at t_s). */
+static double t_switch(const shoot *s, const double *z)
+{
+    return s->burn_only ? 0.0 : z[0];
+}
+
 static int coast_to(const shoot *s, const double *z, double *y, tl_error *err)
 {
     const lunar *L = s->L;
     memcpy(y, L->x0, 5 * sizeof *y);
     memset(y + 5, 0, 5 * sizeof *y);
-    if (fly_arc(L, 0, 0.0, z[0], y, 0, NULL, NULL, s->pf, s->pctx, err) != TL_OK)
+    if (fly_arc(L, 0, 0.0, t_switch(s, z), y, 0, NULL, NULL, s->pf, s->pctx, err) != TL_OK)
         return -1;
     double ga[2];
     field(L, y, ga, NULL);
     double l2 = cos(z[2]), l4 = sin(z[2]), l3 = z[3];
+    if (s->burn_only) {
+        /* H(t0) = A + ṁ_max (I/m0 - λ5) = 0, A = λ1 x2 + λ3 x4 + λ2 g_x + λ4 g_y */
+        double A = z[0] * y[1] + l3 * y[3] + l2 * ga[0] + l4 * ga[1];
+        y[5] = z[0], y[6] = l2, y[7] = l3, y[8] = l4;
+        y[9] = L->I / y[4] + A / L->mdot_max;
+        return 0;
+    }
     if (fabs(y[1]) < 1.0)
         return 1;
     /* H(t_s) = λ1 x2 + λ3 x4 + λ2 g_x + λ4 g_y = 0 (S(t_s) = 0) */
@@ -362,7 +376,8 @@ static int shoot_fn(const double *z, double *F, void *user)
     int c = coast_to(s, z, y, &err);
     if (c)
         return c < 0 && err.code == TL_ECANCEL ? -1 : 1;
-    if (fly_arc(L, 1, z[0], z[0] + z[1], y, 0, NULL, NULL, s->pf, s->pctx, &err) != TL_OK)
+    double ts = t_switch(s, z);
+    if (fly_arc(L, 1, ts, ts + z[1], y, 0, NULL, NULL, s->pf, s->pctx, &err) != TL_OK)
         return err.code == TL_ECANCEL ? -1 : 1;
     double Y = y[2] + L->R, r = hypot(y[0], Y);
     if (s->w_end > 0) {
@@ -431,6 +446,7 @@ static tl_status coast_impact(const lunar *L, double *t_imp, tl_error *err)
 }
 
 static const double shoot_xscale[4] = {1e-2, 1e-2, 1.0, 1e3};
+static const double burn_xscale[4] = {1e3, 1e-2, 1.0, 1e3};
 static const double shoot_fscale[4] = {1e3, 1e3, 1e2, 1e9};
 
 /* The first guess: thrust along -V at t_s with a still primer (λ3 = 0),
@@ -516,6 +532,8 @@ static int traj_sample(double t, const double *y, int event, void *ctx)
 static void reverse_rows(tl_series *s, size_t from)
 {
     size_t n = s->nrows, nc = s->ncols;
+    if (n < from + 2)
+        return; /* no coast (t_s = 0) or one row */
     for (size_t i = from, j = n - 1; i < j; i++, j--)
         for (size_t c = 0; c < nc; c++) {
             double tmp = s->data[i * nc + c];
@@ -551,7 +569,8 @@ static int shoot_end(const shoot *s, const double *z, double *y)
     tl_error err;
     if (coast_to(s, z, y, &err))
         return 1;
-    return fly_arc(s->L, 1, z[0], z[0] + z[1], y, 0, NULL, NULL, NULL, NULL, &err) != TL_OK;
+    double ts = t_switch(s, z);
+    return fly_arc(s->L, 1, ts, ts + z[1], y, 0, NULL, NULL, NULL, NULL, &err) != TL_OK;
 }
 
 /* The final flight of z: the trajectory, the checks of the structure and
@@ -561,22 +580,23 @@ static tl_status exact_final(const lunar *L, shoot *s, const double *z, double s
 {
     tl_error err = {0};
     double y[10], yk[10];
+    double t_s = t_switch(s, z);
     if (coast_to(s, z, y, &err))
         return fail_err(res, &err);
     memcpy(yk, y, sizeof y);
-    if (fly_arc(L, 1, z[0], z[0] + z[1], yk, 0, NULL, NULL, NULL, NULL, &err) != TL_OK)
+    if (fly_arc(L, 1, t_s, t_s + z[1], yk, 0, NULL, NULL, NULL, NULL, &err) != TL_OK)
         return fail_err(res, &err);
-    traj tr = {.L = L, .s = ts, .lam_scale = 1.0 / yk[9], .t_switch = z[0], .S_coast_max = -INFINITY,
+    traj tr = {.L = L, .s = ts, .lam_scale = 1.0 / yk[9], .t_switch = t_s, .S_coast_max = -INFINITY,
                .S_burn_min = INFINITY};
     /* the coast backwards from t_s to t0 */
     double yb[10];
     memcpy(yb, y, sizeof y);
-    if (fly_arc(L, 0, z[0], 0.0, yb, step, traj_sample, &tr, NULL, NULL, &err) != TL_OK)
+    if (fly_arc(L, 0, t_s, 0.0, yb, step, traj_sample, &tr, NULL, NULL, &err) != TL_OK)
         return fail_err(res, &err);
     reverse_rows(ts, 0);
     tr.burn = 1;
     memcpy(yb, y, sizeof y);
-    if (fly_arc(L, 1, z[0], z[0] + z[1], yb, step, traj_sample, &tr, NULL, NULL, &err) !=
+    if (fly_arc(L, 1, t_s, t_s + z[1], yb, step, traj_sample, &tr, NULL, NULL, &err) !=
         TL_OK)
         return fail_err(res, &err);
     double ex, ey, lam[5];
@@ -586,8 +606,8 @@ static tl_status exact_final(const lunar *L, shoot *s, const double *z, double s
     double mk = yk[4];
     tl_result_set(res, O_MK, mk);
     tl_result_set(res, O_FUEL, L->m0 - mk);
-    tl_result_set(res, O_TK, z[0] + z[1]);
-    tl_result_set(res, O_TS, z[0]);
+    tl_result_set(res, O_TK, t_s + z[1]);
+    tl_result_set(res, O_TS, t_s);
     tl_result_set(res, O_TB, z[1]);
     tl_result_set(res, O_VK, hypot(yk[1], yk[3]));
     tl_result_set(res, O_VXK, yk[1]);
@@ -596,7 +616,8 @@ static tl_status exact_final(const lunar *L, shoot *s, const double *z, double s
     tl_result_set(res, O_RANGE, L->R * atan2(yk[0], yk[2] + L->R));
     tl_result_set(res, O_J, -mk);
     tl_result_set(res, O_HAM, hamiltonian(L, yk, lam, L->mdot_max, ex, ey));
-    tl_result_set(res, O_SCOAST, tr.S_coast_max);
+    if (isfinite(tr.S_coast_max)) /* no coast when the burn starts at t0 */
+        tl_result_set(res, O_SCOAST, tr.S_coast_max);
     tl_result_set(res, O_SBURN, tr.S_burn_min);
     tl_result_set(res, O_DVID, L->I * log(L->m0 / mk));
     return TL_OK;
@@ -606,15 +627,16 @@ static tl_status exact_final(const lunar *L, shoot *s, const double *z, double s
  * from the first guess instead), LM then Newton; *hit when converged.
  * -1 when the targeting had to stop (s->tg.err). */
 static int shoot_solve(shoot *s, const lunar *L, double w_end, tl_iterlog *ilog, double t_imp,
-                       int from_guess, double *z)
+                       int from_guess, int burn_only, double *z)
 {
     *s = (shoot){.L = L, .log = ilog, .pf = tl_iterlog_inner_progress, .pctx = ilog,
-                 .w_end = w_end};
-    s->lo[0] = 0, s->hi[0] = t_imp;
+                 .w_end = w_end, .burn_only = burn_only};
+    s->lo[0] = burn_only ? -1.0 : 0, s->hi[0] = burn_only ? 1.0 : t_imp;
     s->lo[1] = 1.0, s->hi[1] = 0.99 * L->m0 / L->mdot_max;
     s->lo[2] = -TL_PI, s->hi[2] = 3 * TL_PI;
     s->lo[3] = -1.0, s->hi[3] = 1.0;
-    tl_tgt_init(&s->tg, 4, shoot_fn, s, shoot_xscale, shoot_fscale, s->lo, s->hi, 1.0);
+    tl_tgt_init(&s->tg, 4, shoot_fn, s, burn_only ? burn_xscale : shoot_xscale, shoot_fscale,
+                s->lo, s->hi, 1.0);
     s->tg.progress = (tl_progress){tl_iterlog_inner_progress, ilog};
     s->tg.iterate = shoot_iterate;
     s->tg.iterate_ctx = s;
@@ -637,6 +659,8 @@ static int shoot_solve(shoot *s, const lunar *L, double w_end, tl_iterlog *ilog,
         if (r >= 0 && defined)
             memcpy(z, zn, 4 * sizeof *z), hit = r == 1;
     }
+    if (hit && (z[0] < s->lo[0] || z[0] > s->hi[0]))
+        hit = 0; /* Newton left the box: t_s < 0, no coast */
     return s->tg.stop ? -1 : hit;
 }
 
@@ -651,8 +675,8 @@ static void penalty_optimum(const lunar *L, tl_result *res)
     tl_error err;
     double t_imp, z[4], y[10];
     shoot s;
-    if (coast_impact(L, &t_imp, &err) != TL_OK || shoot_solve(&s, L, 0.0, &quiet, t_imp, 1, z) != 1 ||
-        shoot_solve(&s, L, L->w, &quiet, t_imp, 0, z) != 1 || shoot_end(&s, z, y))
+    if (coast_impact(L, &t_imp, &err) != TL_OK || shoot_solve(&s, L, 0.0, &quiet, t_imp, 1, 0, z) != 1 ||
+        shoot_solve(&s, L, L->w, &quiet, t_imp, 0, 0, z) != 1 || shoot_end(&s, z, y))
         return;
     double v2 = y[1] * y[1] + y[3] * y[3];
     tl_result_set(res, O_JOPT, -y[4] + L->w * v2);
@@ -667,7 +691,20 @@ static tl_status run_exact(lunar *L, const double *si, tl_result *res, tl_iterlo
     if (coast_impact(L, &t_imp, &err) != TL_OK)
         return fail_err(res, &err);
     shoot s;
-    int hit = shoot_solve(&s, L, 0.0, ilog, t_imp, 1, z) == 1;
+    int hit = shoot_solve(&s, L, 0.0, ilog, t_imp, 1, 0, z) == 1;
+    if (!hit && !s.tg.stop) {
+        /* no coast: the burn from t0, from where the coast-burn ended */
+        double y[10], zc[4] = {fmax(z[0], 0.0), z[1], z[2], z[3]};
+        if (coast_to(&s, zc, y, &err) == 0) {
+            double zb[4] = {y[5], z[1], z[2], z[3]};
+            shoot sb;
+            if (shoot_solve(&sb, L, 0.0, ilog, t_imp, 0, 1, zb) == 1) {
+                s = sb, hit = 1;
+                memcpy(z, zb, sizeof zb);
+            } else if (sb.tg.stop)
+                s = sb;
+        }
+    }
     int user = tl_iterlog_user_stopped(ilog);
     if (s.tg.stop && !user && s.tg.err.code != TL_ECANCEL)
         return fail_err(res, &s.tg.err);
@@ -692,14 +729,15 @@ static tl_status run_exact(lunar *L, const double *si, tl_result *res, tl_iterlo
     if (!hit && !user)
         set_message(res, "shooting did NOT converge: touchdown |V| = %.3g m/s, h = %.3g m",
                     vk, tl_result_get(res, O_HK));
-    else if (!(sc < 0 && sb > 0))
+    else if (!(sb > 0) || (tl_result_is_set(res, O_SCOAST) && !(sc < 0)))
         set_message(res, "the structure coast-burn fails the maximum principle: S on the "
                          "coast up to %.3g, on the burn down to %.3g",
                     sc, sb);
     else
         set_message(res, "exact: m_k = %.2f kg, coast to t_s = %.2f s, full thrust to t_k = "
                          "%.2f s, |V| = %.2g m/s",
-                    tl_result_get(res, O_MK), z[0], z[0] + z[1], vk);
+                    tl_result_get(res, O_MK), tl_result_get(res, O_TS), tl_result_get(res, O_TK),
+                    vk);
     return TL_OK;
 }
 
@@ -1120,7 +1158,9 @@ const tl_problem tl_problem_lunar = {
              "optimal). Method exact: coast, then full thrust to touchdown; at the switch t_s "
              "S = 0 fixes λ5 and H = 0 gives λ1; with |p(t_s)| = 1 the unknowns t_s, the burn "
              "time, the primer angle and λ3(t_s) meet V_x = V_y = 0, r = R_Л and the "
-             "transversality at t_k: Levenberg-Marquardt, then Newton (KINSOL). The structure is "
+             "transversality at t_k: Levenberg-Marquardt, then Newton (KINSOL); where no coast "
+             "fits (the burn must start at once: a low start), the burn from t0 with λ5(t0) from "
+             "H(t0) = 0 and λ1(t0) the unknown instead of t_s. The structure is "
              "checked along the answer: S < 0 on the coast, S > 0 on the burn, H(t_k) = 0. "
              "Method penalty (the book's): the gradient method (5.4) on J = -x5 + w(x2² + x4²) "
              "(5.119) with the end φ = x1² + x3² + 2 x3 R_Л = 0 (5.120), μ (5.49), λ(t_k) "
