@@ -178,8 +178,8 @@ run "$tl" run entry2d --variant 3 --table "$tmp/long.csv" --out "$tmp/long"
 LC_ALL=C grep -aq "; 1 1; 2 2; .* \.\.\. (3000 rows in all)" "$tmp/long/entry2d-v3-table-roll.png" &&
     t_ok "a long table's metadata ends with its row count" ||
     t_not_ok "a long table's metadata ends with its row count" "status $st"
-expect 2 "entry takes no table input" "a table for a problem without one is refused" \
-    "$tl" run entry --table "$tmp/roll30.csv"
+expect 2 "entryranges takes no table input" "a table for a problem without one is refused" \
+    "$tl" run entryranges --table "$tmp/roll30.csv"
 printf 't,rol\n0,1\n' >"$tmp/bad.csv"
 expect 2 "bad.csv:1: roll: missing column" "a table without its column is refused" \
     "$tl" run entry2d --table "$tmp/bad.csv"
