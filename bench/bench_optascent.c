@@ -3,32 +3,9 @@
  * limits or the penalty goal f_ok), in under 1 s; and the longest gap
  * between two progress reports, which bounds how long Esc may wait. */
 #include <stdio.h>
-#include <time.h>
 
+#include "bench_progress.h"
 #include "problem.h"
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-typedef struct gap_log {
-    double last, worst;
-    long calls;
-} gap_log;
-
-static int note_gap(void *ctx, double fraction, long it, double f)
-{
-    (void)fraction, (void)it, (void)f;
-    gap_log *g = ctx;
-    double t = now();
-    if (g->calls++ > 0 && t - g->last > g->worst)
-        g->worst = t - g->last;
-    g->last = t;
-    return 0;
-}
 
 int main(void)
 {

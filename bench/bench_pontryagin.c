@@ -3,19 +3,12 @@
  * runs over a ring of starts is shown too. Best of several repetitions. */
 #include <math.h>
 #include <stdio.h>
-#include <time.h>
 
 #include "app/app.h"
+#include "bench_progress.h"
 #include "problem.h"
 
 #define GOAL 0.1
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static double time_run(const tl_problem *p, const double *shown, int m, int reps, int *bad)
 {
