@@ -430,9 +430,11 @@ tl_status tl_grad_minimize(const tl_grad_problem *p, const tl_grad_opts *o, doub
             break;
         /* (5.54): the whole step, then halves of it, until J decreases. */
         int taken = -1;
-        double moved = 0, frac = 1;
+        double moved = 0, whole = 0, frac = 1;
         for (int k = 0; k <= maxh && !log->stop; k++, frac *= 0.5) {
             apply_step(p, o->nnodes, u, du, frac, trial, &moved);
+            if (k == 0)
+                whole = moved;
             tl_error e2;
             tl_status s2 = forward(&tr, &e2);
             out->nforward++;
@@ -468,7 +470,10 @@ tl_status tl_grad_minimize(const tl_grad_problem *p, const tl_grad_opts *o, doub
         if (o->adapt)
             for (size_t i = 0; i < p->nu; i++)
                 alpha[i] *= taken == 0 ? 2.0 : ldexp(1.0, -taken);
-        if (dJ <= o->eps_J && moved <= o->delta_u) { /* (5.56) */
+        /* (5.56), with the step u^(k+1) - u^(k) read as the whole step the
+         * gradient asks for: a step halved many times is small and changes
+         * J little far from the optimum too, and must not stop the method */
+        if (dJ <= o->eps_J && whole <= o->delta_u) {
             out->converged = 1;
             break;
         }

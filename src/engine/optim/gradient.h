@@ -16,7 +16,9 @@
  *   5. (5.54): when J does not decrease, the step is halved (u^(k-1) +
  *      du/2, du/4, ...);
  *   6. the stopping rule (5.56): |J^(k+1) - J^(k)| <= eps_J and
- *      max_t |u^(k+1) - u^(k)| <= delta_u, or the iteration limit.
+ *      max_t |u^(k+1) - u^(k)| <= delta_u, or the iteration limit; the step
+ *      there is the whole step of (5.51)-(5.55), before any halving (a much
+ *      halved step is small away from the optimum too).
  *
  * The first variation is dJ = -int dH/du du dt ((5.50), for an F, G and phi
  * as above), so tl_grad_gradient gives the gradient of J with respect to the
