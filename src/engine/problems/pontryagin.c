@@ -684,9 +684,15 @@ static tl_status run_shooting(const double *si, const tl_run_opts *opts, int c,
     answer an = {.c = c, .tk = tk, .J = f.J, .l1 = best[0], .l20 = best[1], .Hdev = f.Hdev,
                  .traj = traj};
     an.miss = fmax(fabs(f.x - sh.xk), fabs(f.v - sh.vk));
-    res->method = used_lm ? "shooting (5.41)-(5.42): Newton, then Levenberg-Marquardt, on λ(0) "
-                            "and t_k; RK4"
-                          : "shooting (5.41)-(5.42): Newton on λ(0) and t_k; RK4";
+    /* t_k is an unknown only where it is free (5.4, 5.2); 5.3 gives it */
+    if (c == C_ENERGY)
+        res->method = used_lm ? "shooting (5.41)-(5.42): Newton, then Levenberg-Marquardt, on "
+                                "λ(0), t_k given; RK4"
+                              : "shooting (5.41)-(5.42): Newton on λ(0), t_k given; RK4";
+    else
+        res->method = used_lm ? "shooting (5.41)-(5.42): Newton, then Levenberg-Marquardt, on "
+                                "λ(0) and t_k; RK4"
+                              : "shooting (5.41)-(5.42): Newton on λ(0) and t_k; RK4";
     set_outputs(res, &an);
     tl_result_set(res, O_ITER, (double)iters);
     return TL_OK;
