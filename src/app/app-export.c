@@ -312,7 +312,8 @@ static void figure_path(const char *dir, const char *base, const tl_figure_def *
 static tl_status export_figures(const tl_problem *p, const tl_result *res,
                                 const tl_app_origin *o, const double *shown,
                                 const tl_table *table, const char *dir, const char *base,
-                                const char *format, tl_export_list *out, tl_error *err)
+                                const char *format, const tl_export_opts *eo,
+                                tl_export_list *out, tl_error *err)
 {
     tl_render_opts ro;
     tl_render_opts_default(&ro);
@@ -325,6 +326,9 @@ static tl_status export_figures(const tl_problem *p, const tl_result *res,
         ro.lang = "ru";
     /* the words of the figure (titles, labels, units): the catalogue's */
     ro.translate = tl_app_tr;
+    ro.mono = eo->mono;
+    if (eo->dpi > 0)
+        ro.dpi = eo->dpi;
     meta_buf meta;
     build_meta(p, o, shown, table, &meta);
     ro.meta = meta.items;
@@ -374,6 +378,17 @@ tl_status tl_app_export(const tl_problem *p, const tl_result *res, const tl_app_
                         const double *shown, const tl_table *table, const char *dir,
                         const char *format, tl_export_list *out, tl_error *err)
 {
+    return tl_app_export_with(p, res, o, shown, table, dir, format, NULL, out, err);
+}
+
+tl_status tl_app_export_with(const tl_problem *p, const tl_result *res, const tl_app_origin *o,
+                             const double *shown, const tl_table *table, const char *dir,
+                             const char *format, const tl_export_opts *eo,
+                             tl_export_list *out, tl_error *err)
+{
+    static const tl_export_opts defaults;
+    if (!eo)
+        eo = &defaults;
     export_plan pl;
     out->count = 0;
     if (tl_mkdir_p(dir) != 0)
@@ -391,7 +406,7 @@ tl_status tl_app_export(const tl_problem *p, const tl_result *res, const tl_app_
             return st;
         snprintf(out->paths[out->count++], sizeof out->paths[0], "%s", pl.parts[i].path);
     }
-    return export_figures(p, res, o, shown, table, dir, base, format, out, err);
+    return export_figures(p, res, o, shown, table, dir, base, format, eo, out, err);
 }
 
 /* Whether the file at path holds exactly the text of b. */

@@ -84,6 +84,22 @@ typedef struct tl_export_list {
     char paths[TL_EXPORT_MAX][4096];
 } tl_export_list;
 
+/* What an export writes besides the defaults (issue 13); a zeroed struct
+ * (or NULL) is the default export: every figure, no caption, colour, the
+ * renderer's size and resolution, the portable CSV. */
+typedef struct tl_export_opts {
+    const char *figures;   /* comma-separated figure ids to write, or NULL: all */
+    int caption;           /* figure titles say the variant or task and the
+                              values changed from it */
+    int mono;              /* black-and-white line styles */
+    double dpi;            /* PNG resolution (0: the renderer's default) */
+    int width_px, height_px; /* PNG size in pixels (0: from the default size) */
+    const tl_result *overlay;       /* a second run drawn on the same axes */
+    const tl_app_origin *overlay_origin; /* where its values came from */
+    const char *overlay_method;     /* its method id, when that differs */
+    int csv_ru;            /* ';'-separated CSV with decimal commas */
+} tl_export_opts;
+
 /* Writes dir/<base>.csv (main series, names and units in the header) and
  * dir/<base>-<figure>.<fmt> for every figure. Each file is written whole
  * or not at all. format is "png", "svg" or "pdf". table: the table input
@@ -92,6 +108,11 @@ typedef struct tl_export_list {
 tl_status tl_app_export(const tl_problem *p, const tl_result *res, const tl_app_origin *o,
                         const double *shown, const tl_table *table, const char *dir,
                         const char *format, tl_export_list *out, tl_error *err);
+/* The same with the export options eo (NULL: the defaults). */
+tl_status tl_app_export_with(const tl_problem *p, const tl_result *res, const tl_app_origin *o,
+                             const double *shown, const tl_table *table, const char *dir,
+                             const char *format, const tl_export_opts *eo,
+                             tl_export_list *out, tl_error *err);
 
 /* The files of an export into dir that exist already and were made from
  * other values (another variant, edits, method or table): the interface

@@ -25,6 +25,7 @@ typedef struct run_args {
     int json;
     int series;
     int iterations; /* --iterations: each iterate on stderr as it comes */
+    tl_export_opts eo; /* what --out writes besides the defaults */
     char note[256]; /* the variant's provenance: its reconstructed cells */
 } run_args;
 
@@ -420,8 +421,8 @@ int cmd_run(int argc, char **argv)
     tl_export_list files = {0};
     if (st == TL_OK && a.out) {
         tl_error err;
-        st = tl_app_export(p, &res, &rc.origin, shown, a.table ? &table : NULL, a.out,
-                           a.format, &files, &err);
+        st = tl_app_export_with(p, &res, &rc.origin, shown, a.table ? &table : NULL, a.out,
+                                a.format, &a.eo, &files, &err);
         if (st != TL_OK)
             tl_result_fail_error(&res, &err);
     }

@@ -347,3 +347,9 @@ tl_status tl_problem_validate(const tl_problem *p, tl_error *err)
         TRY(validate_preset(p, &p->presets[i], err));
     return TL_OK;
 }
+
+const char *const *tl_problem_report_items(const tl_problem *p, size_t *count)
+{
+    *count = p->report_items ? p->nreport_items : 0;
+    return p->report_items;
+}

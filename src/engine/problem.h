@@ -112,6 +112,15 @@ typedef struct tl_problem {
     size_t nmethods;
     const tl_preset *presets;     /* the book's computer tasks it serves */
     size_t npresets;
+    /* Issue 13: the summary items a lab report must contain (the lab's
+     * methodological notes; names of declared outputs), in the report's
+     * order; NULL: every output the run sets. The report, the answer key
+     * and `check` all read this one list. */
+    const char *const *report_items;
+    size_t nreport_items;
+    /* The print interval of the report's time-history table, s (the lab's:
+     * 10-15 s where the book says so); 0: the problem's own print series. */
+    double report_print;
 } tl_problem;
 
 /* The registry: all problems, in book order (src/engine/problems/list.h). */
@@ -140,6 +149,10 @@ int tl_problem_method_find(const tl_problem *p, const char *id);
  * assignment after *s into one (NUL-terminated) and moves *s past it.
  * Returns 1 for an assignment, 0 at the end, -1 when one does not fit. */
 int tl_preset_next(const char **s, char *one, size_t len);
+
+/* The report items of p (report_items, or NULL with *count 0 when the
+ * problem declares none: then every output the run sets). */
+const char *const *tl_problem_report_items(const tl_problem *p, size_t *count);
 
 /* The preset of task id ("1.2"), or NULL. */
 const tl_preset *tl_problem_preset(const tl_problem *p, const char *id);

@@ -76,6 +76,18 @@ typedef struct tl_render_opts {
      * as whole strings ("km/s"). Must return a string (not NULL) that
      * lives while the figure is drawn. */
     const char *(*translate)(const char *text);
+    /* Issue 13 (figures a report wants); all off by default: */
+    const char *caption;        /* added to the title: what the figure shows
+                                   ("variant 7, e = 0.3"), already in the
+                                   user's language; NULL: none */
+    int mono;                   /* line styles (dashes, markers) that
+                                   survive black-and-white printing */
+    const tl_result *overlay;   /* a second run drawn on the same axes
+                                   (the other method, another variant), or
+                                   NULL */
+    const char *label;          /* the legend's name of res ("variant 7",
+                                   "accurate"), with an overlay */
+    const char *overlay_label;  /* and of the overlay ("variant 9", "book") */
 } tl_render_opts;
 
 void tl_render_opts_default(tl_render_opts *o);
