@@ -320,6 +320,22 @@ run "$tl" --lang ru run groundtrack --set i=x
 [ "$st" -eq 2 ] && cyr "$tmp/err" && grep -q '«x»\|"x"' "$tmp/err" &&
     t_ok "--lang ru: a value that is not a number is refused in Russian" ||
     t_not_ok "--lang ru: a value that is not a number is refused in Russian" "$(cat "$tmp/err")"
+# a message with a clause of its own (the advice) is said whole, in both
+# languages: deorbit's dv = 0 from its circular 300 km orbit names the
+# smallest retro dv that reaches the 120 km boundary, V_c(300) minus the
+# apogee speed of the 120 x 300 km ellipse (vis-viva; mu = 3.986e14)
+need=$(awk 'BEGIN { mu = 3.986e14; ra = 6671e3; rp = 6491e3;
+    printf "%.1f", sqrt(mu / ra) - sqrt(mu * (2 / ra - 2 / (ra + rp))) }')
+run "$tl" run deorbit --set dv=0
+got=$(grep -o "the smallest dv that reaches it at this chi is [0-9.]*" "$tmp/err" | grep -o "[0-9.]*$")
+[ "$st" -eq 1 ] && grep -q "above h_atm = 120 km; the smallest dv" "$tmp/err" &&
+    awk -v a="$got" -v b="$need" 'BEGIN { exit !(a != "" && a - b < 0.05 && b - a < 0.05) }' &&
+    t_ok "deorbit dv=0: the message names the smallest dv that reaches the atmosphere" ||
+    t_not_ok "deorbit dv=0: the message names the smallest dv that reaches the atmosphere" "status $st, wanted $need m/s" "$(cat "$tmp/err")"
+run "$tl" --lang ru run deorbit --set dv=0
+[ "$st" -eq 1 ] && grep -q "120 км; наименьший импульс, достигающий её при этом χ, равен $got" "$tmp/err" &&
+    t_ok "--lang ru: deorbit dv=0 says the whole message in Russian" ||
+    t_not_ok "--lang ru: deorbit dv=0 says the whole message in Russian" "status $st" "$(cat "$tmp/err")"
 run "$tl" run groundtrack --variant 7
 cp "$tmp/out" "$tmp/en"
 run "$tl" --lang ru run groundtrack --variant 7

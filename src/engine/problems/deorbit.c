@@ -454,17 +454,19 @@ static double dv_to_reach(const double *si)
 static tl_status not_reaching(const double *si, const arc *c, tl_result *res)
 {
     double need = dv_to_reach(si);
-    const char *fmt = "the burn does not reach the atmosphere: after dv = %.6g m/s at chi = "
-                      "%.6g deg the perigee is at h = %.6g km, above h_atm = %.6g km; ";
-    tl_result_fail(res, TL_EINFEASIBLE, fmt, si[P_DV], si[P_CHI] * TL_RAD2DEG,
-                   (c->rp - TL_R_EARTH) / 1e3, si[P_HATM] / 1e3);
-    size_t n = strlen(res->message);
+    tl_error e;
+    tl_error_set(&e, TL_EINFEASIBLE,
+                 "the burn does not reach the atmosphere: after dv = %.6g m/s at chi = %.6g "
+                 "deg the perigee is at h = %.6g km, above h_atm = %.6g km; ",
+                 si[P_DV], si[P_CHI] * TL_RAD2DEG, (c->rp - TL_R_EARTH) / 1e3,
+                 si[P_HATM] / 1e3);
+    /* the advice is a clause of its own, so it is said in the user's
+     * language with the rest */
     if (isfinite(need))
-        snprintf(res->message + n, sizeof res->message - n,
-                 "the smallest dv that reaches it at this chi is %.6g m/s", need);
+        tl_error_add(&e, "the smallest dv that reaches it at this chi is %.6g m/s", need);
     else
-        snprintf(res->message + n, sizeof res->message - n, "no dv at this chi reaches it");
-    return res->status;
+        tl_error_add(&e, "no dv at this chi reaches it");
+    return tl_result_fail_error(res, &e);
 }
 
 /* Entry angle (shown convention, < 0) at (dv, chi), NaN if not reaching. */
