@@ -24,7 +24,7 @@ basename "$descr" >>"$tmp/files"
     --add-comments=TL: --package-name=trajlab --copyright-holder='the trajlab authors' \
     --msgid-bugs-address='the trajlab authors' \
     --keyword=_ --keyword=N_ --keyword=TL_N_ --keyword=tl_error_set:3 --keyword=tl_error_add:2 \
-    --keyword=tl_result_fail:3 --keyword=cli_fail:2 --keyword=tl_result_set_text:3 \
+    --keyword=tl_result_fail:3 --keyword=tl_result_note:2 --keyword=cli_fail:2 --keyword=tl_result_set_text:3 \
     --directory="$srcdir" --directory="$(dirname "$descr")" \
     -f "$tmp/files" -o "$tmp/out.pot"
 mv "$tmp/out.pot" "$out"

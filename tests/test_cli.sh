@@ -336,6 +336,14 @@ run "$tl" --lang ru run deorbit --set dv=0
 [ "$st" -eq 1 ] && grep -q "120 км; наименьший импульс, достигающий её при этом χ, равен $got" "$tmp/err" &&
     t_ok "--lang ru: deorbit dv=0 says the whole message in Russian" ||
     t_not_ok "--lang ru: deorbit dv=0 says the whole message in Russian" "status $st" "$(cat "$tmp/err")"
+# a successful run's note (how the targeting converged) is printed, and said
+# in Russian with its arguments
+run "$tl" run ascent
+grep -q "^note: converged (Newton): Δh = " "$tmp/out" && t_ok "run prints a successful run's note" ||
+    t_not_ok "run prints a successful run's note" "$(cat "$tmp/out")"
+run "$tl" --lang ru run ascent
+grep -q "^примечание: сошёлся (метод Ньютона): Δh = .* м, " "$tmp/out" &&
+    t_ok "--lang ru: the note is said in Russian" || t_not_ok "--lang ru: the note is said in Russian" "$(grep примеч "$tmp/out")"
 run "$tl" run groundtrack --variant 7
 cp "$tmp/out" "$tmp/en"
 run "$tl" --lang ru run groundtrack --variant 7

@@ -162,6 +162,10 @@ static void print_text(const run_ctx *rc, const tl_result *res, const tl_export_
         char said[TL_MSG_MAX];
         printf("%s\n", tl_app_say_interrupted(res, said, sizeof said));
     }
+    if (res->message[0]) { /* a successful run's note: how it converged, what it missed */
+        char said[TL_MSG_MAX];
+        printf(_("note: %s\n"), tl_app_say_result(res, said, sizeof said));
+    }
     for (size_t i = 0; i < res->nsummary; i++) {
         const tl_summary_item *it = &res->summary[i];
         int unit = it->set && it->kind == TL_VAL_NUMBER && it->unit[0];

@@ -132,6 +132,17 @@ tl_status tl_result_fail(tl_result *r, tl_status code, const char *fmt, ...)
     return code;
 }
 
+void tl_result_note(tl_result *r, const char *fmt, ...)
+{
+    tl_error out;
+    va_list ap;
+    va_start(ap, fmt);
+    tl_msg_vset(out.msg, sizeof out.msg, &out.parts, fmt, ap);
+    va_end(ap);
+    memcpy(r->message, out.msg, sizeof r->message);
+    r->message_parts = out.parts;
+}
+
 tl_status tl_result_fail_error(tl_result *r, const tl_error *err)
 {
     r->status = err->code;

@@ -94,6 +94,15 @@ tl_status tl_result_fail(tl_result *r, tl_status code, const char *fmt, ...)
 #endif
     ;
 
+/* Sets the message of a run without changing its status (a note on a
+ * successful run: "shooting did not converge: ..."), kept as its format
+ * and arguments like a failure's, so it is said in the user's language. */
+void tl_result_note(tl_result *r, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
 /* Fails r with the code and the whole message (text and parts) of err. */
 tl_status tl_result_fail_error(tl_result *r, const tl_error *err);
 

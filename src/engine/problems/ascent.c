@@ -649,21 +649,6 @@ static void summarise(tl_result *res, const tl_asc_vehicle *v, const double *y1,
     tl_result_set(res, O_MDOT2, v->mdot2);
 }
 
-/* The run's message without changing its status (a long message is cut). */
-static void set_message(tl_result *res, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
-
-static void set_message(tl_result *res, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(res->message, sizeof res->message, fmt, ap);
-    va_end(ap);
-}
-
 static tl_status check(const double *si, tl_error *err)
 {
     tl_asc_vehicle v;
@@ -802,12 +787,12 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     int missed = tg.kind == TGT_MISS_EDGE || tg.kind == TGT_MISS_LOCAL ||
                  tg.kind == TGT_NOVSTAR;
     if (missed || e2.kind != TL_ASC_END_VSTAR)
-        set_message(res, "%s; end: %s; Δh = %.3f km, θ_m = %.4f° at Δϑ = %.6f rad, ϑ̇2 = %.7f rad/s",
+        tl_result_note(res, "%s; end: %s; Δh = %.3f km, θ_m = %.4f° at Δϑ = %.6f rad, ϑ̇2 = %.7f rad/s",
                  missed ? "target NOT reached (closest approach; see 'targeting')"
                         : target_text(tg.kind),
                  end_text(e2.kind), dh / 1e3, thm, x[0], x[1]);
     else
-        set_message(res, "%s: Δh = %.3g m, θ_m = %.3g° at Δϑ = %.6f rad, ϑ̇2 = %.7f rad/s",
+        tl_result_note(res, "%s: Δh = %.3g m, θ_m = %.3g° at Δϑ = %.6f rad, ϑ̇2 = %.7f rad/s",
                  target_text(tg.kind), dh, thm, x[0], x[1]);
     return TL_OK;
 }

@@ -542,20 +542,6 @@ static void reverse_rows(tl_series *s, size_t from)
         }
 }
 
-static void set_message(tl_result *res, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
-
-static void set_message(tl_result *res, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(res->message, sizeof res->message, fmt, ap);
-    va_end(ap);
-}
-
 static tl_status fail_err(tl_result *res, tl_error *err)
 {
     if (!err->code)
@@ -727,14 +713,14 @@ static tl_status run_exact(lunar *L, const double *si, tl_result *res, tl_iterlo
     double vk = tl_result_get(res, O_VK), sc = tl_result_get(res, O_SCOAST),
            sb = tl_result_get(res, O_SBURN);
     if (!hit && !user)
-        set_message(res, "shooting did NOT converge: touchdown |V| = %.3g m/s, h = %.3g m",
+        tl_result_note(res, "shooting did NOT converge: touchdown |V| = %.3g m/s, h = %.3g m",
                     vk, tl_result_get(res, O_HK));
     else if (!(sb > 0) || (tl_result_is_set(res, O_SCOAST) && !(sc < 0)))
-        set_message(res, "the structure coast-burn fails the maximum principle: S on the "
+        tl_result_note(res, "the structure coast-burn fails the maximum principle: S on the "
                          "coast up to %.3g, on the burn down to %.3g",
                     sc, sb);
     else
-        set_message(res, "exact: m_k = %.2f kg, coast to t_s = %.2f s, full thrust to t_k = "
+        tl_result_note(res, "exact: m_k = %.2f kg, coast to t_s = %.2f s, full thrust to t_k = "
                          "%.2f s, |V| = %.2g m/s",
                     tl_result_get(res, O_MK), tl_result_get(res, O_TS), tl_result_get(res, O_TK),
                     vk);
@@ -1024,7 +1010,7 @@ static tl_status run_penalty(lunar *L, const double *si, tl_result *res, tl_iter
     tl_result_set_bool(res, O_CONV, out.converged);
     tl_result_set(res, O_DVID, L->I * log(L->m0 / mk));
     penalty_optimum(L, res);
-    set_message(res, "penalty: m_k = %.1f kg, touchdown |V| = %.3g m/s after %ld iterations%s",
+    tl_result_note(res, "penalty: m_k = %.1f kg, touchdown |V| = %.3g m/s after %ld iterations%s",
                 mk, hypot(xk[1], xk[3]), out.iterations,
                 out.converged ? "" : " (not converged)");
     return TL_OK;

@@ -430,20 +430,6 @@ static const char *structure_text(const oa_end *e)
     return TL_N_("several switches");
 }
 
-static void set_message(tl_result *res, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
-
-static void set_message(tl_result *res, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(res->message, sizeof res->message, fmt, ap);
-    va_end(ap);
-}
-
 static void summarise(tl_result *res, const oa_case *c, const double *u, const oa_end *e)
 {
     tl_result_set(res, O_PENALTY, e->phi);
@@ -641,7 +627,7 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
             res->interrupted_after = log.iter;
         }
     }
-    set_message(res, "Φ = %.3g: y - h* = %.3g m, V_y = %.3g m/s, H = %.3g m/s²; V_x = %.2f m/s "
+    tl_result_note(res, "Φ = %.3g: y - h* = %.3g m, V_y = %.3g m/s, H = %.3g m/s²; V_x = %.2f m/s "
                      "at t_k = %.2f s",
                 e.phi, e.y[Y_Y] - c.h, e.y[Y_VY], e.H, e.y[Y_VX], e.t);
     return TL_OK;

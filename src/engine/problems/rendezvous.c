@@ -696,21 +696,6 @@ static int sample_row(double t, const double *y, int event, void *ctx)
     return sm->fail;
 }
 
-/* The run's message without changing its status. */
-static void set_message(tl_result *res, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
-
-static void set_message(tl_result *res, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(res->message, sizeof res->message, fmt, ap);
-    va_end(ap);
-}
-
 static const char *end_text(int how)
 {
     switch (how) {
@@ -1045,14 +1030,14 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     summarise(res, &c, &e, out.x, &out);
     double mr = hypot(e.y[TL_RDV_X], e.y[TL_RDV_Y]), mv = hypot(e.y[TL_RDV_VX], e.y[TL_RDV_VY]);
     if (mr > 10.0 || mv > 0.1)
-        set_message(res,
+        tl_result_note(res,
                     "target NOT reached: miss %.3g m, %.3g m/s (Φ = %.3g)%s", mr, mv, e.phi,
                     pmax > 1.0 + 1e-6 ? "; the two-impulse guess is not optimal (its primer "
                                         "exceeds 1: a third burn is needed), take a shorter "
                                         "planned time"
                                       : "");
     else
-        set_message(res, "rendezvous: miss %.3g m, %.3g m/s, fuel %.4g kg, t_k = %.1f s, %s", mr,
+        tl_result_note(res, "rendezvous: miss %.3g m, %.3g m/s, fuel %.4g kg, t_k = %.1f s, %s", mr,
                     mv, c.y0[TL_RDV_M] - e.y[TL_RDV_M], e.t, end_text(e.how));
     tl_series *ds = tl_result_new_series(res, &series[SER_DESCENT]);
     if (!ds)
