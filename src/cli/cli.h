@@ -23,6 +23,9 @@ int cmd_variants(int argc, char **argv);
 int cmd_show(int argc, char **argv);
 int cmd_run(int argc, char **argv);
 int cmd_tasks(int argc, char **argv);
+/* run --preview: every figure of res (or those in the comma-separated
+ * list figures) as text on stdout; nonzero if one could not be drawn. */
+int cli_run_preview(const tl_problem *p, const tl_result *res, const char *figures);
 
 /* The catalogue's translation (the language of --lang or the locale). */
 #define _(s) tl_app_tr(s)

@@ -25,6 +25,7 @@ typedef struct run_args {
     int json;
     int series;
     int iterations; /* --iterations: each iterate on stderr as it comes */
+    int preview;    /* --preview: the figures as text after the summary */
     tl_export_opts eo; /* what --out writes besides the defaults */
     char note[256]; /* the variant's provenance: its reconstructed cells */
 } run_args;
@@ -50,6 +51,11 @@ static int run_help(void)
            "  -S, --series           with --json: every series and the iteration history\n"
            "  -i, --iterations       print each iterate of an optimisation on stderr as it\n"
            "                         comes (Ctrl-C stops the iterations and keeps the best)\n"
+           "      --preview          after the summary, draw the figures in the terminal\n"
+           "                         (braille, ASCII under a non-UTF-8 locale; sized to\n"
+           "                         COLUMNS and LINES, else 80 x 24)\n"
+           "      --mono             with --out: figures in black line styles (dashes,\n"
+           "                         markers) that survive black-and-white printing\n"
            "  -h, --help             display this help and exit\n"), stdout);
     return 1;
 }
@@ -62,7 +68,9 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         {"format", required_argument, NULL, 'f'},  {"json", no_argument, NULL, 'j'},
         {"table", required_argument, NULL, 't'},   {"task", required_argument, NULL, 'k'},
         {"series", no_argument, NULL, 'S'},        {"iterations", no_argument, NULL, 'i'},
-        {"help", no_argument, NULL, 'h'},          {NULL, 0, NULL, 0},
+        {"help", no_argument, NULL, 'h'},          {"preview", no_argument, NULL, 'P'},
+        {"mono", no_argument, NULL, 'M'},
+        {NULL, 0, NULL, 0},
     };
     memset(a, 0, sizeof *a);
     a->variant = -1;
@@ -88,6 +96,8 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         case 'j': a->json = 1; break;
         case 'S': a->series = 1; break;
         case 'i': a->iterations = 1; break;
+        case 'P': a->preview = 1; break;
+        case 'M': a->eo.mono = 1; break;
         case 'h': return run_help();
         default: cli_usage_error("run"); return -1;
         }
@@ -103,6 +113,10 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         return cli_fail(-1, "run: --task and --variant cannot be used together");
     if (a->series && !a->json)
         return cli_fail(-1, "run: --series goes with --json");
+    if (a->preview && a->json)
+        return cli_fail(-1, "run: --preview does not go with --json (it draws text)");
+    if (a->eo.mono && !a->out)
+        return cli_fail(-1, "run: --mono goes with --out (it changes the figure files)");
     if (argc - optind != 1) {
         cli_fail(-1, "run: expected one problem ID");
         cli_usage_error("run");
@@ -430,11 +444,13 @@ int cmd_run(int argc, char **argv)
         print_json(&rc, &res, &files);
     else
         print_text(&rc, &res, &files);
+    int preview_bad = a.preview && st == TL_OK && res.status == TL_OK &&
+                      cli_run_preview(p, &res, a.eo.figures) != 0;
     if (st != TL_OK) {
         char said[TL_MSG_MAX];
         cli_fail(0, "%s", tl_app_say_result(&res, said, sizeof said));
     }
     tl_result_free(&res);
     tl_table_free(&table);
-    return exit_status(st);
+    return preview_bad ? EXIT_COMPUTE : exit_status(st);
 }

@@ -25,6 +25,61 @@ static void pal(cairo_t *cr, int i)
     cairo_set_source_rgb(cr, c[0], c[1], c[2]);
 }
 
+/* Mono figures (black-and-white printing): curve or group i is drawn in
+ * black with dash pattern i mod 4 (solid, dashed, dotted, dash-dot) and,
+ * from i = 4 on, a marker every RD_MARK_GAP points along it: a circle,
+ * a square, a triangle for (i / 4) mod 4 = 1, 2, 3: 16 distinct styles. */
+#define RD_MARK_GAP 28
+
+static int mono_dash(int i, double u, double d[4])
+{
+    int k = ((i % 4) + 4) % 4;
+    static const double pat[4][4] = {{0, 0, 0, 0}, {6, 3, 0, 0}, {0.1, 2.6, 0, 0},
+                                     {6, 2.6, 0.1, 2.6}};
+    static const int n[4] = {0, 2, 2, 4};
+    for (int j = 0; j < 4; j++)
+        d[j] = pat[k][j] * u;
+    return n[k];
+}
+
+static int mono_marker(int i)
+{
+    return i < 0 ? 0 : (i / 4) % 4;
+}
+
+static void marker_at(cairo_t *cr, const rd_layout *L, int kind, double x, double y)
+{
+    double r = 2.4 * L->u;
+    cairo_save(cr);
+    cairo_set_dash(cr, NULL, 0, 0);
+    cairo_new_path(cr);
+    if (kind == 1) {
+        cairo_arc(cr, x, y, r, 0, 2 * RD_PI);
+    } else if (kind == 2) {
+        cairo_rectangle(cr, x - r, y - r, 2 * r, 2 * r);
+    } else if (kind == 3) {
+        cairo_move_to(cr, x, y - 1.2 * r);
+        cairo_line_to(cr, x + 1.1 * r, y + 0.8 * r);
+        cairo_line_to(cr, x - 1.1 * r, y + 0.8 * r);
+        cairo_close_path(cr);
+    }
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 0.8 * L->u);
+    cairo_stroke(cr);
+    cairo_restore(cr);
+}
+
+/* Colour i, or black in a mono figure. */
+static void ink(cairo_t *cr, const rd_layout *L, int i)
+{
+    if (L->mono)
+        cairo_set_source_rgb(cr, 0, 0, 0);
+    else
+        pal(cr, i);
+}
+
 /* Viridis, sampled at 9 points, linear in between; v in [0, 1]. */
 static void viridis(double v, double rgb[3])
 {
@@ -331,8 +386,17 @@ static void line_style(cairo_t *cr, const rd_layout *L, tl_curve_style st, int c
     if (st == TL_CURVE_DASHED) {
         double d[2] = {5 * L->u, 3 * L->u};
         cairo_set_dash(cr, d, 2, 0);
-        cairo_set_source_rgb(cr, 0, 0, 0);
+        if (L->mono) /* grey: the black dashes are the curves' */
+            cairo_set_source_rgb(cr, 0.45, 0.45, 0.45);
+        else
+            cairo_set_source_rgb(cr, 0, 0, 0);
         cairo_set_line_width(cr, 0.9 * L->u);
+    } else if (L->mono) {
+        double d[4];
+        int n = mono_dash(color, L->u, d);
+        cairo_set_dash(cr, n ? d : NULL, n, 0);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        cairo_set_line_width(cr, L->lw);
     } else {
         cairo_set_dash(cr, NULL, 0, 0);
         pal(cr, color);
@@ -345,6 +409,10 @@ typedef struct curve_ctx {
     const rd_layout *L;
     const rd_curve *c;
     int color; /* colour of the path being built, -1 none */
+    /* mono markers: every RD_MARK_GAP points of the way, after stroking */
+    double acc, *mk;
+    size_t nmk, cap;
+    int mkind;
 } curve_ctx;
 
 static void curve_flush(curve_ctx *k)
@@ -355,7 +423,33 @@ static void curve_flush(curve_ctx *k)
         cairo_fill(k->cr);
     else
         cairo_stroke(k->cr);
+    for (size_t i = 0; i < k->nmk; i++)
+        marker_at(k->cr, k->L, k->mkind, k->mk[2 * i], k->mk[2 * i + 1]);
+    k->nmk = 0;
     k->color = -1;
+}
+
+/* Markers of a mono line along the segment a-b, every RD_MARK_GAP points
+ * of the way from the curve's start (the first one half a gap in). */
+static void curve_markers(curve_ctx *k, double ax, double ay, double bx, double by)
+{
+    double gap = RD_MARK_GAP * k->L->u, len = hypot(bx - ax, by - ay), at = 0;
+    while (len > 0 && k->acc + (len - at) >= gap) {
+        at += gap - k->acc;
+        k->acc = 0;
+        if (k->nmk == k->cap) {
+            size_t cap = k->cap ? 2 * k->cap : 64;
+            double *m = realloc(k->mk, 2 * cap * sizeof *m);
+            if (!m)
+                return;
+            k->mk = m;
+            k->cap = cap;
+        }
+        k->mk[2 * k->nmk] = ax + (bx - ax) * at / len;
+        k->mk[2 * k->nmk + 1] = ay + (by - ay) * at / len;
+        k->nmk++;
+    }
+    k->acc += len - at;
 }
 
 static void curve_piece(void *ctx, const double *x, const double *y, size_t n,
@@ -367,10 +461,18 @@ static void curve_piece(void *ctx, const double *x, const double *y, size_t n,
         curve_flush(k);
         line_style(cr, k->L, k->c->style, color);
         k->color = color;
+        k->mkind = k->L->mono && k->c->style != TL_CURVE_DASHED &&
+                   k->c->style != TL_CURVE_POINTS ? mono_marker(color) : 0;
+        k->acc = RD_MARK_GAP * k->L->u / 2;
     }
+    double qx = 0, qy = 0;
     for (size_t i = 0; i < n; i++) {
         double px, py;
         rd_project(k->L, x[i], y[i], k->c->right, &px, &py);
+        if (k->mkind && i > 0)
+            curve_markers(k, qx, qy, px, py);
+        qx = px;
+        qy = py;
         if (k->c->style == TL_CURVE_POINTS) {
             cairo_new_sub_path(cr);
             cairo_arc(cr, px, py, 1.6 * k->L->u, 0, 2 * RD_PI);
@@ -392,11 +494,23 @@ static void draw_curves(cairo_t *cr, const rd_fig *f, const rd_layout *L)
         const rd_curve *c = &f->c[k];
         if (c->heat)
             continue;
-        curve_ctx ctx = {cr, L, c, -1};
+        curve_ctx ctx = {cr, L, c, -1, 0, NULL, 0, 0, 0};
         rd_curve_pieces(f, c, curve_piece, &ctx);
         curve_flush(&ctx);
+        free(ctx.mk);
     }
     cairo_restore(cr);
+}
+
+/* A bar's fill: its colour, or in a mono figure a grey of four levels. */
+static void bar_fill(cairo_t *cr, const rd_layout *L, int i)
+{
+    if (L->mono) {
+        double g = 0.15 + 0.25 * (((i % 4) + 4) % 4);
+        cairo_set_source_rgb(cr, g, g, g);
+    } else {
+        pal(cr, i);
+    }
 }
 
 /* Bar charts: each bar one filled rectangle with edges on whole pixels
@@ -418,7 +532,7 @@ static void draw_bars(cairo_t *cr, const rd_fig *f, const rd_layout *L)
             double y0 = floor(b[1] + 0.5), y1 = floor(b[1] + b[3] + 0.5);
             if (x1 <= x0 || y1 <= y0)
                 continue;
-            pal(cr, c->base_color);
+            bar_fill(cr, L, c->base_color);
             cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
             cairo_fill(cr);
         }
@@ -478,7 +592,8 @@ static void draw_threshold(cairo_t *cr, const rd_fig *f, const rd_layout *L)
     cairo_move_to(cr, p[0], y);
     cairo_line_to(cr, p[0] + p[2], y);
     cairo_stroke(cr);
-    text_at(cr, L->fs_tick, p[0] + p[2] - 4 * L->u, y - 1.5 * L->u, 1, 1, f->thr_label, 1);
+    if (L->thr_lab[2] > 0)
+        text_at(cr, L->fs_tick, L->thr_lab[0], L->thr_lab[1], 0, 0, f->thr_label, 1);
     cairo_restore(cr);
 }
 
@@ -500,135 +615,237 @@ static void arrow(cairo_t *cr, const rd_layout *L, double ax, double ay,
     cairo_fill(cr);
 }
 
-/* Does a label placed (ox, oy) units from (x, y) towards quadrant
- * (sx, sy) fit in the plot? */
-static int label_fits(cairo_t *cr, const rd_layout *L, const char *s, double x, double y,
-                      int sx, int sy, double ox, double oy)
-{
-    const double *p = L->pub.plot;
-    cairo_save(cr);
-    rd_font(cr, L->fs_tick);
-    cairo_font_extents_t fe;
-    cairo_text_extents_t te;
-    cairo_font_extents(cr, &fe);
-    cairo_text_extents(cr, s, &te);
-    cairo_restore(cr);
-    double x0 = x + sx * ox * L->u, w = te.x_advance, h = fe.ascent + fe.descent;
-    double y0 = y + sy * oy * L->u;
-    double left = sx > 0 ? x0 : x0 - w, top = sy < 0 ? y0 - h : y0;
-    return left >= p[0] && left + w <= p[0] + p[2] && top >= p[1] && top + h <= p[1] + p[3];
-}
+/* ---- labels inside the plot: placed at layout time -------------------- */
 
-/* What the mark labels must not cover: the boxes of the labels placed so
- * far and the dots of every point mark. A label goes to the first
- * quadrant (in its usual order) that fits in the plot and is clear of
- * them; when none is clear, where it went before (close marks, e.g. the
- * libration points round the Moon, would overlap otherwise). */
+/* What a label must not cover: the labels placed so far, the dots of every
+ * point mark, the legend inside the plot, and (where any such place
+ * exists) the curves. */
 typedef struct label_room {
-    double box[RD_MAX_MARKS][4]; /* left, top, width, height */
+    cairo_t *cr;
+    const rd_fig *f;
+    const rd_layout *L;
+    double box[RD_MAX_MARKS + 1][4]; /* x, y, w, h */
     size_t nbox;
     double dot[RD_MAX_MARKS][2];
     size_t ndot;
 } label_room;
 
-static void label_box(cairo_t *cr, const rd_layout *L, const char *s, double x, double y,
-                      int sx, int sy, double ox, double oy, double *b)
+static void text_size(cairo_t *cr, double fs, const char *s, double *w, double *h)
 {
     cairo_save(cr);
-    rd_font(cr, L->fs_tick);
+    rd_font(cr, fs);
     cairo_font_extents_t fe;
     cairo_text_extents_t te;
     cairo_font_extents(cr, &fe);
     cairo_text_extents(cr, s, &te);
     cairo_restore(cr);
-    double x0 = x + sx * ox * L->u, w = te.x_advance, h = fe.ascent + fe.descent;
-    double y0 = y + sy * oy * L->u;
-    b[0] = sx > 0 ? x0 : x0 - w;
-    b[1] = sy < 0 ? y0 - h : y0;
-    b[2] = w;
-    b[3] = h;
+    *w = te.x_advance;
+    *h = fe.ascent + fe.descent;
 }
 
-static int label_clear(cairo_t *cr, const rd_layout *L, const label_room *room, const char *s,
-                       double x, double y, int sx, int sy, double ox, double oy)
+static int box_inside(const rd_layout *L, const double b[4])
 {
-    double b[4], r = 3 * L->u;
-    if (!room)
-        return 1;
-    label_box(cr, L, s, x, y, sx, sy, ox, oy, b);
-    for (size_t i = 0; i < room->nbox; i++) {
-        const double *o = room->box[i];
-        if (b[0] < o[0] + o[2] && o[0] < b[0] + b[2] && b[1] < o[1] + o[3] && o[1] < b[1] + b[3])
-            return 0;
+    const double *p = L->pub.plot;
+    return b[0] >= p[0] && b[0] + b[2] <= p[0] + p[2] && b[1] >= p[1] &&
+           b[1] + b[3] <= p[1] + p[3];
+}
+
+static int boxes_meet(const double a[4], const double b[4])
+{
+    return a[0] < b[0] + b[2] && b[0] < a[0] + a[2] && a[1] < b[1] + b[3] && b[1] < a[1] + a[3];
+}
+
+/* 0: clear of everything; 1: covers only curves; 2: covers a label, a
+ * dot or the legend (own: the dot the label belongs to, or NULL). */
+static int label_cost(const label_room *r, const double b[4], const double *own)
+{
+    double d = 3 * r->L->u;
+    for (size_t i = 0; i < r->nbox; i++)
+        if (boxes_meet(b, r->box[i]))
+            return 2;
+    for (size_t i = 0; i < r->ndot; i++) {
+        if (own && fabs(r->dot[i][0] - own[0]) < 1e-9 && fabs(r->dot[i][1] - own[1]) < 1e-9)
+            continue;
+        double q[4] = {r->dot[i][0] - d, r->dot[i][1] - d, 2 * d, 2 * d};
+        if (boxes_meet(b, q))
+            return 2;
     }
-    for (size_t i = 0; i < room->ndot; i++) {
-        double dx = room->dot[i][0], dy = room->dot[i][1];
-        if (fabs(dx - x) < 1e-9 && fabs(dy - y) < 1e-9)
-            continue; /* its own dot */
-        if (dx + r > b[0] && dx - r < b[0] + b[2] && dy + r > b[1] && dy - r < b[1] + b[3])
-            return 0;
+    if (r->L->legend_inside && boxes_meet(b, r->L->pub.legend))
+        return 2;
+    /* a little air between a label and a curve, so they do not seem to touch */
+    double g[4] = {b[0] - 2 * r->L->u, b[1] - 2 * r->L->u, b[2] + 4 * r->L->u,
+                   b[3] + 4 * r->L->u};
+    return rd_curve_hits(r->f, r->L, g) > 0;
+}
+
+/* The first candidate inside the plot of the lowest cost; -1 if none is
+ * inside. */
+static int best_box(const label_room *r, double (*cand)[4], int n, const double *own)
+{
+    int best = -1, bc = 3;
+    for (int i = 0; i < n && bc > 0; i++) {
+        if (!box_inside(r->L, cand[i]))
+            continue;
+        int c = label_cost(r, cand[i], own);
+        if (c < bc) {
+            bc = c;
+            best = i;
+        }
     }
-    return 1;
+    return best;
 }
 
-static void label_taken(cairo_t *cr, const rd_layout *L, label_room *room, const char *s,
-                        double x, double y, int sx, int sy, double ox, double oy)
+static void room_take(label_room *r, const double b[4])
 {
-    if (room && room->nbox < RD_MAX_MARKS)
-        label_box(cr, L, s, x, y, sx, sy, ox, oy, room->box[room->nbox++]);
+    if (r->nbox < RD_MAX_MARKS + 1)
+        memcpy(r->box[r->nbox++], b, 4 * sizeof b[0]);
 }
 
-/* The label of a start mark, in the quadrant most across the curve's way
- * among those where it fits inside the plot (ties: the first of up-right,
- * down-right, up-left, down-left). */
-static void start_label(cairo_t *cr, const rd_layout *L, const rd_mark *m,
-                        double x, double y, label_room *room)
+/* Quadrant boxes round (x, y), ox, oy points off, in the order given. */
+static int quad_boxes(const rd_layout *L, double x, double y, double w, double h,
+                      const int (*q)[2], double ox, double oy, double (*cand)[4])
 {
-    static const int q[4][2] = {{1, -1}, {1, 1}, {-1, -1}, {-1, 1}};
-    double x2, y2, u = L->u;
+    for (int i = 0; i < 4; i++) {
+        double x0 = x + q[i][0] * ox * L->u, y0 = y + q[i][1] * oy * L->u;
+        cand[i][0] = q[i][0] > 0 ? x0 : x0 - w;
+        cand[i][1] = q[i][1] < 0 ? y0 - h : y0;
+        cand[i][2] = w;
+        cand[i][3] = h;
+    }
+    return 4;
+}
+
+/* A start mark's label: the quadrants ordered from the most across the
+ * curve's way (ties: up-right, down-right, up-left, down-left). */
+static void place_start(label_room *r, const rd_mark *m, double x, double y, double *out)
+{
+    static const int q0[4][2] = {{1, -1}, {1, 1}, {-1, -1}, {-1, 1}};
+    const rd_layout *L = r->L;
+    double x2, y2, w, h, cost[4];
     rd_project(L, m->x2, m->y2, m->right, &x2, &y2);
     double dx = x2 - x, dy = y2 - y, d = hypot(dx, dy);
-    int across = d > 0 && fabs(m->x2 - m->x) <= 180.0;
-    int best = -1;
-    double bc = INFINITY;
-    for (int pass = 0; pass < 3 && best < 0; pass++)
-        for (int i = 0; i < 4; i++) {
-            if (pass < 2 && !label_fits(cr, L, m->label, x, y, q[i][0], q[i][1], 5, 3))
-                continue;
-            if (pass == 0 && !label_clear(cr, L, room, m->label, x, y, q[i][0], q[i][1], 5, 3))
-                continue;
-            double c = across ? fabs(q[i][0] * dx + q[i][1] * dy) / (d * sqrt(2.0)) : 0.0;
-            if (c < bc - 1e-9) {
-                bc = c;
-                best = i;
-            }
+    int across = d > 0 && fabs(m->x2 - m->x) <= 180.0, q[4][2], ord[4] = {0, 1, 2, 3};
+    for (int i = 0; i < 4; i++)
+        cost[i] = across ? fabs(q0[i][0] * dx + q0[i][1] * dy) / (d * sqrt(2.0)) : 0.0;
+    for (int i = 1; i < 4; i++) /* stable insertion sort by cost */
+        for (int j = i; j > 0 && cost[ord[j]] < cost[ord[j - 1]] - 1e-9; j--) {
+            int t = ord[j];
+            ord[j] = ord[j - 1];
+            ord[j - 1] = t;
         }
-    int sx = q[best][0], sy = q[best][1];
-    text_at(cr, L->fs_tick, x + sx * 5 * u, y + sy * 3 * u, sx > 0 ? 0 : 1,
-            sy < 0 ? 1 : 0, m->label, 1);
-    label_taken(cr, L, room, m->label, x, y, sx, sy, 5, 3);
+    for (int i = 0; i < 4; i++) {
+        q[i][0] = q0[ord[i]][0];
+        q[i][1] = q0[ord[i]][1];
+    }
+    double cand[4][4], own[2] = {x, y};
+    text_size(r->cr, L->fs_tick, m->label, &w, &h);
+    quad_boxes(L, x, y, w, h, (const int(*)[2])q, 5, 3, cand);
+    int k = best_box(r, cand, 4, own);
+    memcpy(out, cand[k < 0 ? 0 : k], 4 * sizeof *out);
 }
 
-/* The label of a labelled point: up-right of it, or in the first other
- * quadrant (up-left, down-right, down-left) where it stays in the plot. */
-static void point_label(cairo_t *cr, const rd_layout *L, const char *label, double x,
-                        double y, label_room *room)
+static void place_point(label_room *r, const char *label, double x, double y, double *out)
 {
     static const int q[4][2] = {{1, -1}, {-1, -1}, {1, 1}, {-1, 1}};
-    int k = 0;
-    while (k < 4 && !(label_fits(cr, L, label, x, y, q[k][0], q[k][1], 4, 2) &&
-                      label_clear(cr, L, room, label, x, y, q[k][0], q[k][1], 4, 2)))
-        k++;
-    if (k == 4) {
-        k = 0;
-        while (k < 4 && !label_fits(cr, L, label, x, y, q[k][0], q[k][1], 4, 2))
-            k++;
+    double cand[4][4], own[2] = {x, y}, w, h;
+    text_size(r->cr, r->L->fs_tick, label, &w, &h);
+    quad_boxes(r->L, x, y, w, h, q, 4, 2, cand);
+    int k = best_box(r, cand, 4, own);
+    memcpy(out, cand[k < 0 ? 0 : k], 4 * sizeof *out);
+}
+
+#define RD_SLIDE 24
+
+/* An event line's label reads upwards beside the line: right of it from
+ * the top first, then left of it, then lower down, where no curve passes. */
+static void place_vline(label_room *r, const char *label, double x, double *out)
+{
+    const rd_layout *L = r->L;
+    const double *p = L->pub.plot;
+    double w, h, u = L->u, cand[2 * RD_SLIDE][4];
+    text_size(r->cr, L->fs_tick, label, &h, &w); /* turned: w across, h along */
+    double room = p[3] - 6 * u - h;
+    int n = 0;
+    for (int i = 0; i < RD_SLIDE; i++) {
+        double y = p[1] + 3 * u + (room > 0 ? room * i / (RD_SLIDE - 1) : 0);
+        double b0[4] = {x + 1 * u, y, w, h}, b1[4] = {x - 1 * u - w, y, w, h};
+        memcpy(cand[n++], b0, sizeof b0);
+        memcpy(cand[n++], b1, sizeof b1);
     }
-    if (k == 4)
-        k = 0;
-    text_at(cr, L->fs_tick, x + q[k][0] * 4 * L->u, y + q[k][1] * 2 * L->u,
-            q[k][0] > 0 ? 0 : 1, q[k][1] < 0 ? 1 : 0, label, 1);
-    label_taken(cr, L, room, label, x, y, q[k][0], q[k][1], 4, 2);
+    int k = best_box(r, cand, n, NULL);
+    memcpy(out, cand[k < 0 ? 0 : k], 4 * sizeof *out);
+}
+
+/* The threshold's label: above the line at the right end first, then
+ * below it, then further left. */
+static void place_threshold(label_room *r, double *out)
+{
+    const rd_layout *L = r->L;
+    const rd_fig *f = r->f;
+    const double *p = L->pub.plot;
+    double w, h, u = L->u, x, y, cand[2 * RD_SLIDE][4];
+    text_size(r->cr, L->fs_tick, f->thr_label, &w, &h);
+    rd_project(L, 0, f->thr, 0, &x, &y);
+    double right = p[0] + p[2] - 4 * u - w, room = right - (p[0] + 4 * u);
+    int n = 0;
+    for (int i = 0; i < RD_SLIDE; i++) {
+        double x0 = right - (room > 0 ? room * i / (RD_SLIDE - 1) : 0);
+        double b0[4] = {x0, y - 1.5 * u - h, w, h}, b1[4] = {x0, y + 1.5 * u, w, h};
+        memcpy(cand[n++], b0, sizeof b0);
+        memcpy(cand[n++], b1, sizeof b1);
+    }
+    int k = best_box(r, cand, n, NULL);
+    memcpy(out, cand[k < 0 ? 0 : k], 4 * sizeof *out);
+}
+
+void rd_place_labels(cairo_t *cr, const rd_fig *f, rd_layout *L)
+{
+    label_room *r = calloc(1, sizeof *r);
+    memset(L->mlab, 0, sizeof L->mlab);
+    memset(L->thr_lab, 0, sizeof L->thr_lab);
+    L->pub.nlabels = 0;
+    if (!r)
+        return;
+    r->cr = cr;
+    r->f = f;
+    r->L = L;
+    for (size_t i = 0; i < f->nmarks && r->ndot < RD_MAX_MARKS; i++)
+        if (f->m[i].kind != RD_MARK_VLINE) {
+            rd_project(L, f->m[i].x, f->m[i].y, f->m[i].right, &r->dot[r->ndot][0],
+                       &r->dot[r->ndot][1]);
+            r->ndot++;
+        }
+    for (size_t i = 0; i < f->nmarks; i++) {
+        const rd_mark *m = &f->m[i];
+        double x, y, x2, y2, w, h, *b = L->mlab[i];
+        if (!m->label[0])
+            continue;
+        rd_project(L, m->x, m->y, m->right, &x, &y);
+        switch (m->kind) {
+        case RD_MARK_VLINE: place_vline(r, m->label, x, b); break;
+        case RD_MARK_START: place_start(r, m, x, y, b); break;
+        case RD_MARK_POINT: place_point(r, m->label, x, y, b); break;
+        case RD_MARK_ARROW:
+            rd_project(L, m->x2, m->y2, 0, &x2, &y2);
+            text_size(cr, L->fs_tick, m->label, &w, &h);
+            b[0] = x2 + 3 * L->u;
+            b[1] = y2 - h / 2;
+            b[2] = w;
+            b[3] = h;
+            break;
+        }
+        room_take(r, b);
+    }
+    if (f->has_thr && f->thr_label[0]) {
+        place_threshold(r, L->thr_lab);
+        room_take(r, L->thr_lab);
+    }
+    for (size_t i = 0; i < f->nmarks && L->pub.nlabels < TL_RENDER_MAX_LABELS; i++)
+        if (L->mlab[i][2] > 0)
+            memcpy(L->pub.labels[L->pub.nlabels++], L->mlab[i], 4 * sizeof(double));
+    if (L->thr_lab[2] > 0 && L->pub.nlabels < TL_RENDER_MAX_LABELS)
+        memcpy(L->pub.labels[L->pub.nlabels++], L->thr_lab, 4 * sizeof(double));
+    free(r);
 }
 
 /* Under the curves: event lines and every mark label, so that no label
@@ -637,23 +854,16 @@ static void draw_marks_under(cairo_t *cr, const rd_fig *f, const rd_layout *L)
 {
     const double *p = L->pub.plot;
     double u = L->u;
-    label_room room = {.nbox = 0, .ndot = 0};
-    for (size_t i = 0; i < f->nmarks && room.ndot < RD_MAX_MARKS; i++)
-        if (f->m[i].kind != RD_MARK_VLINE) {
-            rd_project(L, f->m[i].x, f->m[i].y, f->m[i].right, &room.dot[room.ndot][0],
-                       &room.dot[room.ndot][1]);
-            room.ndot++;
-        }
     cairo_save(cr);
     clip_plot(cr, L);
     for (size_t i = 0; i < f->nmarks; i++) {
         const rd_mark *m = &f->m[i];
-        double x, y, x2, y2;
+        const double *b = L->mlab[i];
+        double x, y;
         rd_project(L, m->x, m->y, m->right, &x, &y);
         cairo_save(cr);
         cairo_set_source_rgb(cr, 0, 0, 0);
-        switch (m->kind) {
-        case RD_MARK_VLINE: {
+        if (m->kind == RD_MARK_VLINE) {
             double d[2] = {3 * u, 2 * u};
             cairo_set_dash(cr, d, 2, 0);
             rgb255(cr, 90, 90, 90);
@@ -661,23 +871,11 @@ static void draw_marks_under(cairo_t *cr, const rd_fig *f, const rd_layout *L)
             cairo_move_to(cr, x, p[1]);
             cairo_line_to(cr, x, p[1] + p[3]);
             cairo_stroke(cr);
-            /* the label reads upwards beside the line, from the top */
-            double b[4] = {x + 1 * u, p[1] + 3 * u, L->fs_tick * 1.2,
-                           rd_text_width(cr, L->fs_tick, m->label)};
             rgb255(cr, 40, 40, 40);
-            text_up(cr, L->fs_tick, b, m->label);
-            break;
-        }
-        case RD_MARK_START:
-            start_label(cr, L, m, x, y, &room);
-            break;
-        case RD_MARK_POINT:
-            point_label(cr, L, m->label, x, y, &room);
-            break;
-        case RD_MARK_ARROW:
-            rd_project(L, m->x2, m->y2, 0, &x2, &y2);
-            text_at(cr, L->fs_tick, x2 + 3 * u, y2, 0, 0.5, m->label, 1);
-            break;
+            if (b[2] > 0)
+                text_up(cr, L->fs_tick, b, m->label);
+        } else if (b[2] > 0) {
+            text_at(cr, L->fs_tick, b[0], b[1], 0, 0, m->label, 1);
         }
         cairo_restore(cr);
     }
@@ -700,7 +898,9 @@ static void draw_marks_over(cairo_t *cr, const rd_fig *f, const rd_layout *L)
             break;
         case RD_MARK_START:
             cairo_arc(cr, x, y, 3.5 * u, 0, 2 * RD_PI);
-            if (m->color >= 0)
+            if (L->mono)
+                cairo_set_source_rgb(cr, 1, 1, 1);
+            else if (m->color >= 0)
                 pal(cr, m->color);
             else
                 cairo_set_source_rgb(cr, 0, 0, 0);
@@ -788,18 +988,29 @@ static void draw_legend(cairo_t *cr, const rd_fig *f, const rd_layout *L)
         double x = b[0] + L->leg_x[i], y = b[1] + L->leg_y[i];
         cairo_save(cr);
         if (f->kind == TL_FIG_BARS) {
-            pal(cr, e->color);
+            bar_fill(cr, L, e->color);
             cairo_rectangle(cr, x + 3 * u, y - 3.5 * u, 10 * u, 7 * u);
             cairo_fill(cr);
         } else if (e->style == TL_CURVE_POINTS) {
-            pal(cr, e->color);
+            ink(cr, L, e->color);
             cairo_arc(cr, x + 8 * u, y, 2 * u, 0, 2 * RD_PI);
             cairo_fill(cr);
+        } else if (e->ncolors > 1 && !L->mono) {
+            /* a range of groups: the run of their colours */
+            for (int j = 0; j < e->ncolors; j++) {
+                double a = x + 16 * u * j / e->ncolors, z = x + 16 * u * (j + 1) / e->ncolors;
+                pal(cr, e->color + j);
+                cairo_rectangle(cr, a, y - 1.5 * u, z - a, 3 * u);
+                cairo_fill(cr);
+            }
         } else {
             line_style(cr, L, e->style, e->color);
             cairo_move_to(cr, x, y);
             cairo_line_to(cr, x + 16 * u, y);
             cairo_stroke(cr);
+            int mk = L->mono && e->style != TL_CURVE_DASHED ? mono_marker(e->color) : 0;
+            if (mk)
+                marker_at(cr, L, mk, x + 8 * u, y);
         }
         cairo_set_source_rgb(cr, 0, 0, 0);
         text_at(cr, L->fs_leg, x + 20 * u, y, 0, 0.5, e->text, 0);

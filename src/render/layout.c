@@ -13,6 +13,7 @@
 
 #define PX_MIN 32
 #define PX_MAX 20000
+#define RD_TWIN_ROOM 0.3
 
 void rd_font(cairo_t *cr, double size)
 {
@@ -289,8 +290,13 @@ static void y_axes(lay_ctx *c, double ah)
     } else if (f->kind != TL_FIG_ORBIT || L->y.nt == 0) {
         axis_vertical(&L->y, f->ymin, f->ymax, ah, c->th * 1.8, 1, f->y_int);
     }
-    if (f->has_right)
-        axis_vertical(&L->y2, f->y2min, f->y2max, ah, c->th * 1.8, 1, f->y2_int);
+    if (f->has_right) {
+        /* each curve of a twin-axis plot peaks at its own top: the right
+         * axis reaches RD_TWIN_ROOM of its span higher, so that the two
+         * maxima lie apart and the curves do not seem to touch */
+        double top = f->y2max + RD_TWIN_ROOM * (f->y2max - f->y2min);
+        axis_vertical(&L->y2, f->y2min, top, ah, c->th * 1.8, 1, f->y2_int);
+    }
     if (f->has_heat)
         axis_vertical(&L->z, f->zmin, f->zmax, ah, fmax(c->th * 1.8, ah / 6), 0, 0);
 }
@@ -627,6 +633,21 @@ static size_t legend_hits(const rd_fig *f, const rd_layout *L, const double b[4]
     return h.hits;
 }
 
+size_t rd_curve_hits(const rd_fig *f, const rd_layout *L, const double b[4])
+{
+    double m = L->lw;
+    hit_ctx h = {L, {b[0] - m, b[1] - m, b[0] + b[2] + m, b[1] + b[3] + m}, 0, 0};
+    if (f->kind == TL_FIG_BARS)
+        return bar_hits(f, L, h.box);
+    for (size_t k = 0; k < f->ncurves; k++) {
+        if (f->c[k].heat)
+            continue;
+        h.right = f->c[k].right;
+        rd_curve_pieces(f, &f->c[k], hit_piece, &h);
+    }
+    return h.hits;
+}
+
 static int place_legend_inside(lay_ctx *c)
 {
     rd_layout *L = c->L;
@@ -698,6 +719,7 @@ tl_status rd_layout_make(const rd_fig *f, const tl_render_opts *o,
     c.W = L->pub.width_px = (int)lround(o->width_mm / 25.4 * o->dpi);
     c.H = L->pub.height_px = (int)lround(o->height_mm / 25.4 * o->dpi);
     double u = L->u = o->dpi / 72.0;
+    L->mono = o->mono != 0;
     L->fs_title = 11 * u;
     L->fs_label = 9 * u;
     L->fs_tick = 8 * u;
@@ -724,6 +746,7 @@ tl_status rd_layout_make(const rd_fig *f, const tl_render_opts *o,
             }
         }
     }
+    rd_place_labels(cr, f, L);
     cairo_destroy(cr);
     cairo_surface_destroy(s);
     return TL_OK;

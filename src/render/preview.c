@@ -231,8 +231,12 @@ static void pv_cell(pv_buf *b, const pv_canvas *c, int cx, int cy, int utf8)
     }
 }
 
+typedef struct pv_styled pv_styled;
+static void ps_cell(pv_buf *b, const pv_styled *p, int cx, int cy);
+
+/* st: the styled preview's cells instead of c's dots */
 static void pv_compose(pv_buf *b, const rd_fig *f, const pv_canvas *c, int cols,
-                       int rows, int utf8)
+                       int rows, int utf8, const pv_styled *st)
 {
     char ytop[32], ybot[32], xl[32], xr[32];
     snprintf(ytop, sizeof ytop, "%.4g", c->ymax);
@@ -249,7 +253,7 @@ static void pv_compose(pv_buf *b, const rd_fig *f, const pv_canvas *c, int cols,
     for (int r = 0; r < rows; r++) {
         pv_add(b, "%*s ", gw, r == 0 ? ytop : r == rows - 1 ? ybot : "");
         for (int k = 0; k < cols; k++)
-            pv_cell(b, c, k, r, utf8);
+            st ? ps_cell(b, st, k, r) : pv_cell(b, c, k, r, utf8);
         pv_add(b, "\n");
     }
     if (f->kind == TL_FIG_BARS) {
@@ -300,7 +304,7 @@ char *tl_render_preview(const tl_figure_def *fig, const tl_result *res,
     pv_buf b = {NULL, 0, 0, c.dot != NULL};
     if (c.dot && f.kind == TL_FIG_BARS) {
         pv_bars(&c, &f);
-        pv_compose(&b, &f, &c, cols, rows, utf8);
+        pv_compose(&b, &f, &c, cols, rows, utf8, NULL);
     } else if (c.dot) {
         for (size_t k = 0; k < f.ncurves; k++) {
             if (f.c[k].heat) {
@@ -310,9 +314,211 @@ char *tl_render_preview(const tl_figure_def *fig, const tl_result *res,
             c.right = f.c[k].right;
             rd_curve_pieces(&f, &f.c[k], pv_piece, &c);
         }
-        pv_compose(&b, &f, &c, cols, rows, utf8);
+        pv_compose(&b, &f, &c, cols, rows, utf8, NULL);
     }
     free(c.dot);
+    rd_fig_free(&f);
+    if (!b.ok) {
+        free(b.s);
+        tl_error_set(err, TL_ENOMEM, "preview: out of memory");
+        return NULL;
+    }
+    return b.s;
+}
+
+/* ---- the styled preview: one dot pattern (ASCII: one character) a curve */
+
+#define PV_HEAT 0x100 /* owner bit of heat-map cells */
+
+static const unsigned pv_patterns[8] = {0xFF, 0x3F, 0x55, 0x2F, 0x0F, 0x11, 0x77, 0x33};
+static const char pv_sym[] = "*o+x%@=~";
+
+unsigned tl_render_preview_pattern(int k)
+{
+    return pv_patterns[((k % 8) + 8) % 8];
+}
+
+struct pv_styled {
+    pv_canvas c;
+    unsigned short *own; /* per dot: the curves (bit k) that set it */
+    unsigned pattern;
+    unsigned bit;
+    unsigned long step; /* dots visited along the current curve */
+    int utf8;
+};
+
+static void ps_visit(pv_styled *p, long i, long j)
+{
+    unsigned on = !p->utf8 || ((p->pattern >> (p->step % 8)) & 1u);
+    p->step++;
+    if (on && i >= 0 && i < p->c.w && j >= 0 && j < p->c.h)
+        p->own[(size_t)j * (size_t)p->c.w + (size_t)i] |= (unsigned short)p->bit;
+}
+
+/* Bresenham from (x0, y0), not visited again, to (x1, y1). */
+static void ps_line(pv_styled *p, long x0, long y0, long x1, long y1)
+{
+    long dx = labs(x1 - x0), dy = -labs(y1 - y0);
+    long sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1, e = dx + dy;
+    while (!(x0 == x1 && y0 == y1)) {
+        long e2 = 2 * e;
+        if (e2 >= dy) {
+            e += dy;
+            x0 += sx;
+        }
+        if (e2 <= dx) {
+            e += dx;
+            y0 += sy;
+        }
+        ps_visit(p, x0, y0);
+    }
+}
+
+static void ps_piece(void *ctx, const double *x, const double *y, size_t n, int color)
+{
+    pv_styled *p = ctx;
+    (void)color;
+    long pi = 0, pj = 0;
+    for (size_t k = 0; k < n; k++) {
+        long i, j;
+        pv_dot_of(&p->c, x[k], y[k], &i, &j);
+        if (k == 0)
+            ps_visit(p, i, j);
+        else
+            ps_line(p, pi, pj, i, j);
+        pi = i;
+        pj = j;
+    }
+}
+
+static void ps_cell(pv_buf *b, const pv_styled *p, int cx, int cy)
+{
+    static const unsigned bit[4][2] = {{0x01, 0x08}, {0x02, 0x10}, {0x04, 0x20}, {0x40, 0x80}};
+    unsigned v = 0, owners = 0;
+    for (int r = 0; r < 4; r++)
+        for (int k = 0; k < 2; k++) {
+            unsigned o = p->own[(size_t)(4 * cy + r) * (size_t)p->c.w + (size_t)(2 * cx + k)];
+            if (o) {
+                v |= bit[r][k];
+                owners |= o;
+            }
+        }
+    if (p->utf8) {
+        unsigned cp = 0x2800 + v;
+        pv_add(b, "%c%c%c", (char)(0xE0 | (cp >> 12)), (char)(0x80 | ((cp >> 6) & 0x3F)),
+               (char)(0x80 | (cp & 0x3F)));
+        return;
+    }
+    int k = -1, n = 0;
+    for (int i = 0; i < 9; i++)
+        if (owners & (1u << i)) {
+            k = i;
+            n++;
+        }
+    pv_add(b, "%c", n == 0 ? ' ' : n > 1 ? '#' : (owners & PV_HEAT) ? ':' : pv_sym[k % 8]);
+}
+
+/* The legend's name of curve c: its legend entry, else its label, else the
+ * y axis label. */
+static const char *ps_name(const rd_fig *f, const rd_curve *c)
+{
+    for (size_t i = 0; i < f->nleg; i++)
+        if (f->leg[i].color == c->base_color)
+            return f->leg[i].text;
+    return f->ylabel;
+}
+
+static void ps_legend(pv_buf *b, const rd_fig *f, int utf8)
+{
+    int k = 0, n = 0;
+    for (size_t i = 0; i < f->ncurves; i++)
+        n += !f->c[i].heat;
+    if (n < 2 && f->nleg == 0)
+        return;
+    for (size_t i = 0; i < f->ncurves; i++) {
+        const rd_curve *c = &f->c[i];
+        if (c->heat)
+            continue;
+        pv_add(b, "  ");
+        unsigned pat = tl_render_preview_pattern(k);
+        for (int cell = 0; cell < 4; cell++) {
+            if (utf8) {
+                unsigned v = (((pat >> (2 * cell)) & 1u) ? 0x02u : 0u) |
+                             (((pat >> (2 * cell + 1)) & 1u) ? 0x10u : 0u);
+                unsigned cp = 0x2800 + v;
+                pv_add(b, "%c%c%c", (char)(0xE0 | (cp >> 12)),
+                       (char)(0x80 | ((cp >> 6) & 0x3F)), (char)(0x80 | (cp & 0x3F)));
+            } else {
+                pv_add(b, "%c", pv_sym[k % 8]);
+            }
+        }
+        pv_add(b, " ");
+        pv_text(b, ps_name(f, c), utf8);
+        if (c->right && f->has_right) {
+            char r[80];
+            snprintf(r, sizeof r, " (%s %.4g..%.4g)", f->ru ? "правая ось" : "right axis",
+                     f->y2min, f->y2max);
+            pv_text(b, r, utf8);
+        }
+        pv_add(b, "\n");
+        k++;
+    }
+}
+
+char *tl_render_preview_styled(const tl_figure_def *fig, const tl_result *res,
+                               const tl_render_opts *o, int cols, int rows,
+                               int utf8, tl_error *err)
+{
+    if (cols < 2 || rows < 2 || cols > PV_MAX_CELLS || rows > PV_MAX_CELLS) {
+        tl_error_set(err, TL_EINVAL,
+                     "preview: %d x %d cells; each side must be 2 to %d", cols,
+                     rows, PV_MAX_CELLS);
+        return NULL;
+    }
+    rd_fig f;
+    if (rd_resolve(fig, res, o, &f, err) != TL_OK)
+        return NULL;
+    pv_styled p = {{2 * cols, 4 * rows, NULL, f.xmin, f.xmax, f.ymin, f.ymax, f.y2min,
+                    f.y2max, 0},
+                   NULL, 0, 0, 0, utf8};
+    widen(&p.c.xmin, &p.c.xmax);
+    widen(&p.c.ymin, &p.c.ymax);
+    if (f.has_right) {
+        widen(&p.c.y2min, &p.c.y2max);
+        /* as in the figure files: the right axis reaches higher, so that
+         * the two curves' maxima lie apart */
+        p.c.y2max += 0.3 * (p.c.y2max - p.c.y2min);
+    }
+    size_t nd = (size_t)p.c.w * (size_t)p.c.h;
+    p.own = calloc(nd, sizeof *p.own);
+    p.c.dot = calloc(nd, 1);
+    pv_buf b = {NULL, 0, 0, p.own != NULL && p.c.dot != NULL};
+    if (b.ok && f.kind == TL_FIG_BARS) {
+        /* bars: the plain picture, every bar solid */
+        pv_bars(&p.c, &f);
+        pv_compose(&b, &f, &p.c, cols, rows, utf8, NULL);
+    } else if (b.ok) {
+        int k = 0;
+        for (size_t i = 0; i < f.ncurves; i++) {
+            if (f.c[i].heat) {
+                pv_heat(&p.c, &f, &f.c[i]);
+                continue;
+            }
+            p.c.right = f.c[i].right;
+            p.pattern = tl_render_preview_pattern(k);
+            p.bit = 1u << (k % 8);
+            p.step = 0;
+            rd_curve_pieces(&f, &f.c[i], ps_piece, &p);
+            k++;
+        }
+        for (size_t i = 0; i < nd; i++)
+            if (p.c.dot[i])
+                p.own[i] |= PV_HEAT;
+        pv_compose(&b, &f, &p.c, cols, rows, utf8, &p);
+        ps_legend(&b, &f, utf8);
+    }
+    free(p.own);
+    free(p.c.dot);
     rd_fig_free(&f);
     if (!b.ok) {
         free(b.s);

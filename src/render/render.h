@@ -97,6 +97,8 @@ tl_status tl_render_file(const tl_figure_def *fig, const tl_result *res,
                          const tl_render_opts *o, const char *path,
                          tl_error *err);
 
+#define TL_RENDER_MAX_LABELS 24
+
 /* The geometry of a figure, in pixels of the PNG (y down), for tests and
  * for tools that annotate figures. A box is {x, y, w, h}; w = 0: absent. */
 typedef struct tl_render_layout {
@@ -110,6 +112,11 @@ typedef struct tl_render_layout {
     double colorbar[4]; /* the heat-map colour bar with its ticks */
     double xmin, xmax, ymin, ymax; /* axis ranges in shown units */
     double y2min, y2max;           /* second y axis (if any) */
+    /* The boxes of the labels the renderer places inside the plot (marks,
+     * the threshold, the body disc), in mark order, then the threshold's:
+     * each is put where no curve passes when such a place exists. */
+    size_t nlabels;
+    double labels[TL_RENDER_MAX_LABELS][4];
 } tl_render_layout;
 
 tl_status tl_render_layout_get(const tl_figure_def *fig, const tl_result *res,
@@ -174,6 +181,27 @@ void tl_render_color(int i, double rgb[3]);
  * (caller frees) or NULL with err set. */
 char *tl_render_preview(const tl_figure_def *fig, const tl_result *res,
                         int cols, int rows, int utf8, tl_error *err);
+
+/* The preview with line styles, for the command line (run --preview): as
+ * tl_render_preview (the right axis, though, reaches 0.3 of its span
+ * higher, as in the figure files), but in braille curve k (the k-th curve
+ * that is not a heat map) sets only the dots of its pattern along its way:
+ * counting the dots it visits (a piece's first point, then every
+ * Bresenham step after it; the count runs on over all its pieces), the
+ * s-th (from 0) is set when tl_render_preview_pattern(k) has bit s mod 8
+ * set. In ASCII every dot is set, and a cell with dots of curve k only
+ * shows the character "*o+x%@=~"[k mod 8], of heat cells only ':', of
+ * more than one '#'. After the x line, unless the figure has one curve and
+ * no legend: a line per curve, two spaces, a sample (braille: 4 cells
+ * with its pattern's dots 0-7 on the cells' second dot row; ASCII: its
+ * character 4 times), a space and its legend text (with the translate
+ * hook and language of o, which may be NULL); a right-axis curve adds
+ * that axis's data range. Bar charts come out as in tl_render_preview. */
+char *tl_render_preview_styled(const tl_figure_def *fig, const tl_result *res,
+                               const tl_render_opts *o, int cols, int rows,
+                               int utf8, tl_error *err);
+/* The 8-dot pattern of curve k: solid, dashed, dotted, dash-dot, ... */
+unsigned tl_render_preview_pattern(int k);
 
 /* Frees the font and surface caches of cairo and fontconfig: call once at
  * exit, after the last figure, so leak checkers see a clean process. */

@@ -51,9 +51,13 @@ typedef struct rd_curve {
     double cell_w, cell_h; /* heat-map cell size */
 } rd_curve;
 
+/* a grouped curve with more groups gets one legend entry for them all */
+#define RD_LEG_GROUPS 6
+
 typedef struct rd_legend_entry {
     char text[RD_TEXT];
     int color;
+    int ncolors; /* > 1: a range of groups, colours color .. color + ncolors - 1 */
     tl_curve_style style;
 } rd_legend_entry;
 
@@ -108,6 +112,11 @@ typedef struct rd_layout {
     double fs_title, fs_label, fs_tick, fs_leg, lw;
     rd_axis x, y, y2, z;
     int legend_inside;
+    int mono; /* black lines with dashes and markers */
+    /* the labels inside the plot: mark i's box (w = 0: none), and the
+     * threshold's; text boxes {x, y, w, h}, upright ones rotated */
+    double mlab[RD_MAX_MARKS][4];
+    double thr_lab[4];
     double leg_x[RD_MAX_LEG], leg_y[RD_MAX_LEG]; /* baseline-left of sample */
     double leg_row;
 } rd_layout;
@@ -129,6 +138,13 @@ void rd_bar_span(size_t n, size_t i, double k, double *x0, double *x1);
  * is no bar (k or v not finite). */
 int rd_bar_box(const tl_render_layout *l, size_t n, size_t i, double k,
                double v, double box[4]);
+
+/* How many curve segments (and points) of the figure meet the box
+ * {x, y, w, h} in pixels, widened by a line's width. */
+size_t rd_curve_hits(const rd_fig *f, const rd_layout *L, const double b[4]);
+/* Places the labels inside the plot (L->mlab, L->thr_lab, L->pub.labels)
+ * once the plot and the legend are placed; cr measures the text. */
+void rd_place_labels(cairo_t *cr, const rd_fig *f, rd_layout *L);
 
 /* Draws the whole figure on cr in pixel units (origin top left). */
 void rd_draw(cairo_t *cr, const rd_fig *f, const rd_layout *L);

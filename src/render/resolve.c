@@ -22,9 +22,23 @@ void tl_render_color(int i, double rgb[3])
         {255, 127, 14}, {148, 103, 189}, {140, 86, 75},
         {227, 119, 194}, {23, 190, 207}, {188, 189, 34},
     };
-    int k = ((i % RD_NPAL) + RD_NPAL) % RD_NPAL;
-    for (int j = 0; j < 3; j++)
-        rgb[j] = pal[k][j] / 255.0;
+    if (i >= 0 && i < RD_NPAL) {
+        for (int j = 0; j < 3; j++)
+            rgb[j] = pal[i][j] / 255.0;
+        return;
+    }
+    /* beyond the palette (15 revolutions of a ground track): hues a golden
+     * angle apart never repeat, and three value/saturation levels keep
+     * neighbours apart (no two of the first 15 colours are closer than 55
+     * of 255 in RGB) */
+    static const double sv[3][2] = {{0.85, 0.55}, {0.65, 0.80}, {0.90, 0.40}};
+    int j = i < 0 ? -i : i - RD_NPAL;
+    double h = fmod(j * 137.508 + 15.0, 360.0) / 60.0, s = sv[j % 3][0], v = sv[j % 3][1];
+    int sector = (int)floor(h);
+    double fr = h - sector, p = v * (1 - s), q = v * (1 - s * fr), t = v * (1 - s * (1 - fr));
+    double c[6][3] = {{v, t, p}, {q, v, p}, {p, v, t}, {p, q, v}, {t, p, v}, {v, p, q}};
+    for (int k = 0; k < 3; k++)
+        rgb[k] = c[sector % 6][k];
 }
 
 void rd_fig_free(rd_fig *f)
@@ -168,6 +182,35 @@ static double cell_size(const double *v, size_t n)
     return isfinite(best) ? best : 1.0;
 }
 
+/* Many groups (15 revolutions of a ground track) would fill a quarter of
+ * the figure with legend rows: more than RD_LEG_GROUPS become one entry,
+ * "revolution 1-15", whose sample shows the run of their colours. */
+static void compact_groups(rd_fig *f, const rd_curve *c, const tl_series *s, size_t cg,
+                           size_t leg0)
+{
+    double first = NAN, last = NAN, prev = NAN;
+    int ng = 0;
+    for (size_t r = 0; r < c->n; r++) {
+        double g = tl_series_shown(s, r, cg);
+        if (r == 0 || !(g == prev || (isnan(g) && isnan(prev)))) {
+            if (ng++ == 0)
+                first = g;
+            last = g;
+        }
+        prev = g;
+    }
+    if (ng <= RD_LEG_GROUPS || leg0 >= RD_MAX_LEG)
+        return;
+    rd_legend_entry *e = &f->leg[leg0];
+    snprintf(e->text, RD_TEXT, "%s %g\xe2\x80\x93%g",
+             tr(f, s->cols[cg].label ? s->cols[cg].label : s->cols[cg].name), first, last);
+    utf8_trim(e->text);
+    e->color = c->base_color;
+    e->ncolors = ng;
+    e->style = TL_CURVE_LINE;
+    f->nleg = leg0 + 1;
+}
+
 static tl_status series_curve(rd_fig *f, size_t k, const tl_result *res,
                               rd_units *un, tl_error *err)
 {
@@ -251,6 +294,7 @@ static tl_status series_curve(rd_fig *f, size_t k, const tl_result *res,
         }
     }
     /* groups: a new colour at every change of the group column */
+    size_t leg0 = f->nleg;
     if (cg >= 0) {
         double prev = NAN;
         int gi = c->base_color - 1;
@@ -272,6 +316,7 @@ static tl_status series_curve(rd_fig *f, size_t k, const tl_result *res,
             prev = g;
             c->color[r] = gi;
         }
+        compact_groups(f, c, s, (size_t)cg, leg0);
     }
     if (!un->xunit) {
         un->xs = s->cols[cx].scale != 0 ? s->cols[cx].scale : 1.0;
