@@ -378,8 +378,11 @@ START_TEST(line_plot)
     TL_ASSERT_NEAR(L.xmax, 600, 1e-9);
     TL_ASSERT_NEAR(L.ymin, -8, 1e-9);
     TL_ASSERT_NEAR(L.ymax, 208, 1e-9);
-    TL_ASSERT_NEAR(L.y2min, -3.6, 1e-9);
-    TL_ASSERT_NEAR(L.y2max, 93.6, 1e-9);
+    /* the right axis (theta, 0..90 deg) reaches 0.3 of its span higher
+     * (to 117), so that the maxima of the two axes' curves lie apart, and
+     * has the same 4 % margin: -4.68 .. 121.68 */
+    TL_ASSERT_NEAR(L.y2min, -4.68, 1e-9);
+    TL_ASSERT_NEAR(L.y2max, 121.68, 1e-9);
     const tl_series *s = r.series[0];
     const char *ys[] = {"h", "L", "theta"};
     double *x[3], *y[3];
