@@ -51,12 +51,15 @@ static int run_help(void)
            "  -S, --series           with --json: every series and the iteration history\n"
            "  -i, --iterations       print each iterate of an optimisation on stderr as it\n"
            "                         comes (Ctrl-C stops the iterations and keeps the best)\n"
-           "      --preview          after the summary, draw the figures in the terminal\n"
-           "                         (braille, ASCII under a non-UTF-8 locale; sized to\n"
-           "                         COLUMNS and LINES, else 80 x 24)\n"
-           "      --mono             with --out: figures in black line styles (dashes,\n"
-           "                         markers) that survive black-and-white printing\n"
            "  -h, --help             display this help and exit\n"), stdout);
+    /* issue 13's figure options: their own entry, so that the catalogue's
+       translation of the block above stays as it is */
+    fputs(_("      --preview          after the summary, draw the figures in the terminal\n"
+            "                         (braille, ASCII under a non-UTF-8 locale; sized to\n"
+            "                         COLUMNS and LINES, else 80 x 24)\n"
+            "      --mono             with --out: figures in black line styles (dashes,\n"
+            "                         markers) that survive black-and-white printing\n"),
+          stdout);
     return 1;
 }
 
