@@ -376,11 +376,12 @@ START_TEST(line_plot)
     /* x: a loose nice range 0..600 s; y: the data with a margin */
     TL_ASSERT_NEAR(L.xmin, 0, 1e-9);
     TL_ASSERT_NEAR(L.xmax, 600, 1e-9);
+    /* twin axes: the right one (theta, 0..90 deg) reaches 0.3 of its span
+     * higher (to 117), so that the maxima of the two axes' curves lie
+     * apart; neither reaches below 0 (their data start there); then the
+     * 4 % margin: -8 .. 208 and -4.68 .. 121.68 */
     TL_ASSERT_NEAR(L.ymin, -8, 1e-9);
     TL_ASSERT_NEAR(L.ymax, 208, 1e-9);
-    /* the right axis (theta, 0..90 deg) reaches 0.3 of its span higher
-     * (to 117), so that the maxima of the two axes' curves lie apart, and
-     * has the same 4 % margin: -4.68 .. 121.68 */
     TL_ASSERT_NEAR(L.y2min, -4.68, 1e-9);
     TL_ASSERT_NEAR(L.y2max, 121.68, 1e-9);
     const tl_series *s = r.series[0];

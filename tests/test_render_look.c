@@ -248,24 +248,30 @@ static void check_labels(const tl_problem *p, const tl_result *res, size_t v,
         }
     }
     /* twin axes: the two curves' highest points lie apart (at least 10 %
-     * of the plot's height) */
+     * of the plot's height), and their lowest (3 %: an axis of data that
+     * are not negative stops at 0) */
     if (f->ncurves == 2 && f->curves[1].right_axis && !f->curves[0].right_axis) {
-        double top[2];
+        double top[2], bottom[2];
         for (int k = 0; k < 2; k++) {
             const tl_fig_curve *c = &f->curves[k];
             const tl_series *s = tl_result_series(res, c->series);
             int cx = tl_series_col(s, c->x), cy = tl_series_col(s, c->y);
             top[k] = INFINITY;
+            bottom[k] = -INFINITY;
             for (size_t r = 0; r < s->nrows; r++) {
                 double x, y;
                 tl_render_project(&L, tl_series_shown(s, r, (size_t)cx),
                                   tl_series_shown(s, r, (size_t)cy), k, &x, &y);
                 top[k] = fmin(top[k], y);
+                bottom[k] = fmax(bottom[k], y);
             }
         }
         ck_assert_msg(fabs(top[0] - top[1]) > 0.1 * L.plot[3],
                       "%s variant %zu figure %s: maxima at %g and %g px", p->id, v, f->id,
                       top[0], top[1]);
+        ck_assert_msg(fabs(bottom[0] - bottom[1]) > 0.03 * L.plot[3],
+                      "%s variant %zu figure %s: minima at %g and %g px", p->id, v, f->id,
+                      bottom[0], bottom[1]);
     }
 }
 

@@ -276,6 +276,19 @@ static void set_box(double b[4], double x, double y, double w, double h)
     b[3] = h;
 }
 
+/* Each curve of a twin-axis plot reaches its own top and bottom: the
+ * right axis reaches RD_TWIN_ROOM of its span higher, and the left one as
+ * much lower, so that the maxima and the minima of the two lie apart and
+ * the curves do not seem to touch there. An axis of data that are not
+ * negative never goes below 0 (no negative heat flux on the scale). */
+static double twin_bottom(double lo, double hi, int twin)
+{
+    if (!twin)
+        return lo;
+    double b = lo - RD_TWIN_ROOM * (hi - lo);
+    return lo >= 0 && b < 0 ? 0 : b;
+}
+
 static void y_axes(lay_ctx *c, double ah)
 {
     rd_layout *L = c->L;
@@ -288,14 +301,17 @@ static void y_axes(lay_ctx *c, double ah)
     } else if (f->kind == TL_FIG_BARS) {
         axis_bars_y(&L->y, f, ah, c->th * 1.8);
     } else if (f->kind != TL_FIG_ORBIT || L->y.nt == 0) {
-        axis_vertical(&L->y, f->ymin, f->ymax, ah, c->th * 1.8, 1, f->y_int);
+        axis_vertical(&L->y, twin_bottom(f->ymin, f->ymax, f->has_right), f->ymax, ah,
+                      c->th * 1.8, 1, f->y_int);
     }
     if (f->has_right) {
-        /* each curve of a twin-axis plot peaks at its own top: the right
-         * axis reaches RD_TWIN_ROOM of its span higher, so that the two
-         * maxima lie apart and the curves do not seem to touch */
+        /* the left axis could not reach lower (its data start at 0): the
+         * right one does, so that the minima lie apart all the same */
+        double lo = f->y2min;
+        if (twin_bottom(f->ymin, f->ymax, 1) > f->ymin - 0.5 * RD_TWIN_ROOM * (f->ymax - f->ymin))
+            lo = twin_bottom(f->y2min, f->y2max, 1);
         double top = f->y2max + RD_TWIN_ROOM * (f->y2max - f->y2min);
-        axis_vertical(&L->y2, f->y2min, top, ah, c->th * 1.8, 1, f->y2_int);
+        axis_vertical(&L->y2, lo, top, ah, c->th * 1.8, 1, f->y2_int);
     }
     if (f->has_heat)
         axis_vertical(&L->z, f->zmin, f->zmax, ah, fmax(c->th * 1.8, ah / 6), 0, 0);

@@ -32,7 +32,7 @@ void tl_render_color(int i, double rgb[3])
      * neighbours apart (no two of the first 15 colours are closer than 55
      * of 255 in RGB) */
     static const double sv[3][2] = {{0.85, 0.55}, {0.65, 0.80}, {0.90, 0.40}};
-    int j = i < 0 ? -i : i - RD_NPAL;
+    unsigned j = i < 0 ? 0u - (unsigned)i : (unsigned)(i - RD_NPAL);
     double h = fmod(j * 137.508 + 15.0, 360.0) / 60.0, s = sv[j % 3][0], v = sv[j % 3][1];
     int sector = (int)floor(h);
     double fr = h - sector, p = v * (1 - s), q = v * (1 - s * fr), t = v * (1 - s * (1 - fr));
