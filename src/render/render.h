@@ -111,7 +111,14 @@ typedef struct tl_render_layout {
     double y2label[4];
     double colorbar[4]; /* the heat-map colour bar with its ticks */
     double xmin, xmax, ymin, ymax; /* axis ranges in shown units */
-    double y2min, y2max;           /* second y axis (if any) */
+    double y2min, y2max;           /* second y axis (if any); with one,
+                                      the right axis reaches 0.3 of its
+                                      data span higher and the left one
+                                      as much lower (not below 0 for data
+                                      that are not negative; then the
+                                      right one lower), before the 4 %
+                                      margin: the two curves' maxima and
+                                      minima lie apart */
     /* The boxes of the labels the renderer places inside the plot (marks,
      * the threshold, the body disc), in mark order, then the threshold's:
      * each is put where no curve passes when such a place exists. */
