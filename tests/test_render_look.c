@@ -457,6 +457,32 @@ START_TEST(preview_styled_ascii)
 }
 END_TEST
 
+/* A dashed guide between two curves takes no colour: the legend still
+ * names each curve by its own entry, in order. */
+START_TEST(preview_styled_names)
+{
+    static const tl_figure_def fig = {
+        .id = "names", .title = "N", .kind = TL_FIG_LINE, .ncurves = 3,
+        .curves = {{"s", "x", "a", "bottom", 0},
+                   {"s", "x", "b", "guide", 0, TL_CURVE_DASHED},
+                   {"s", "x", "b", "diagonal", 0}}};
+    tl_result r;
+    diag_result(&r);
+    tl_error err;
+    char *t = tl_render_preview_styled(&fig, &r, NULL, 8, 4, 0, &err);
+    ck_assert_msg(t != NULL, "%s", err.msg);
+    char got[64];
+    line_of(t, 6, got, sizeof got);
+    ck_assert_str_eq(got, "  **** bottom");
+    line_of(t, 7, got, sizeof got);
+    ck_assert_str_eq(got, "  oooo guide");
+    line_of(t, 8, got, sizeof got);
+    ck_assert_str_eq(got, "  ++++ diagonal");
+    free(t);
+    tl_result_free(&r);
+}
+END_TEST
+
 static Suite *look_suite(void)
 {
     Suite *s = suite_create("render_look");
@@ -469,6 +495,7 @@ static Suite *look_suite(void)
     tcase_add_loop_test(tc, entry_labels_clear, 1, 21);
     tcase_add_test(tc, preview_styled_braille);
     tcase_add_test(tc, preview_styled_ascii);
+    tcase_add_test(tc, preview_styled_names);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -418,13 +418,11 @@ static void ps_cell(pv_buf *b, const pv_styled *p, int cx, int cy)
     pv_add(b, "%c", n == 0 ? ' ' : n > 1 ? '#' : (owners & PV_HEAT) ? ':' : pv_sym[k % 8]);
 }
 
-/* The legend's name of curve c: its legend entry, else its label, else the
- * y axis label. */
+/* The legend's name of curve c: its legend entry, else the y axis label. */
 static const char *ps_name(const rd_fig *f, const rd_curve *c)
 {
-    for (size_t i = 0; i < f->nleg; i++)
-        if (f->leg[i].color == c->base_color)
-            return f->leg[i].text;
+    if (c->leg >= 0 && (size_t)c->leg < f->nleg)
+        return f->leg[c->leg].text;
     return f->ylabel;
 }
 

@@ -46,6 +46,7 @@ typedef struct rd_curve {
     double *x, *y, *z; /* shown units, owned; z for heat maps only */
     int *color;        /* palette index per point when grouped, or NULL */
     int base_color;
+    int leg; /* index of its (first) legend entry, -1: none */
     int right, heat, conic;
     tl_curve_style style; /* resolved: never TL_CURVE_AUTO */
     double cell_w, cell_h; /* heat-map cell size */

@@ -295,6 +295,7 @@ static tl_status series_curve(rd_fig *f, size_t k, const tl_result *res,
     }
     /* groups: a new colour at every change of the group column */
     size_t leg0 = f->nleg;
+    c->leg = cg >= 0 && leg0 < RD_MAX_LEG ? (int)leg0 : -1;
     if (cg >= 0) {
         double prev = NAN;
         int gi = c->base_color - 1;
@@ -333,6 +334,7 @@ static tl_status series_curve(rd_fig *f, size_t k, const tl_result *res,
         un->ylab = s->cols[cy].label;
     }
     if (!c->heat && cg < 0 && f->nleg < RD_MAX_LEG) {
+        c->leg = (int)f->nleg;
         rd_legend_entry *e = &f->leg[f->nleg++];
         copy_text(e->text, tr(f, d->label ? d->label : s->cols[cy].label));
         e->color = c->base_color;
@@ -411,6 +413,7 @@ static tl_status conic_curve(rd_fig *f, size_t k, const tl_result *res,
         c->y[i] = r * sin(w + nu);
     }
     if (f->nleg < RD_MAX_LEG) {
+        c->leg = (int)f->nleg;
         rd_legend_entry *le = &f->leg[f->nleg++];
         if (d->label)
             copy_text(le->text, tr(f, d->label));
@@ -787,6 +790,7 @@ static tl_status resolve_curves(rd_fig *f, const tl_result *res, rd_units *un,
         if (c->style == TL_CURVE_AUTO)
             c->style = d->kind == TL_FIG_STEP ? TL_CURVE_STEP : TL_CURVE_LINE;
         c->base_color = color;
+        c->leg = -1;
         f->ncurves = k + 1;
         tl_status st = conic ? conic_curve(f, k, res, un, err)
                              : series_curve(f, k, res, un, err);
