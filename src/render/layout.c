@@ -13,6 +13,7 @@
 
 #define PX_MIN 32
 #define PX_MAX 20000
+#define RD_TWIN_ROOM 0.3
 
 void rd_font(cairo_t *cr, double size)
 {
@@ -275,6 +276,19 @@ static void set_box(double b[4], double x, double y, double w, double h)
     b[3] = h;
 }
 
+/* Each curve of a twin-axis plot reaches its own top and bottom: the
+ * right axis reaches RD_TWIN_ROOM of its span higher, and the left one as
+ * much lower, so that the maxima and the minima of the two lie apart and
+ * the curves do not seem to touch there. An axis of data that are not
+ * negative never goes below 0 (no negative heat flux on the scale). */
+static double twin_bottom(double lo, double hi, int twin)
+{
+    if (!twin)
+        return lo;
+    double b = lo - RD_TWIN_ROOM * (hi - lo);
+    return lo >= 0 && b < 0 ? 0 : b;
+}
+
 static void y_axes(lay_ctx *c, double ah)
 {
     rd_layout *L = c->L;
@@ -287,10 +301,18 @@ static void y_axes(lay_ctx *c, double ah)
     } else if (f->kind == TL_FIG_BARS) {
         axis_bars_y(&L->y, f, ah, c->th * 1.8);
     } else if (f->kind != TL_FIG_ORBIT || L->y.nt == 0) {
-        axis_vertical(&L->y, f->ymin, f->ymax, ah, c->th * 1.8, 1, f->y_int);
+        axis_vertical(&L->y, twin_bottom(f->ymin, f->ymax, f->has_right), f->ymax, ah,
+                      c->th * 1.8, 1, f->y_int);
     }
-    if (f->has_right)
-        axis_vertical(&L->y2, f->y2min, f->y2max, ah, c->th * 1.8, 1, f->y2_int);
+    if (f->has_right) {
+        /* the left axis could not reach lower (its data start at 0): the
+         * right one does, so that the minima lie apart all the same */
+        double lo = f->y2min;
+        if (twin_bottom(f->ymin, f->ymax, 1) > f->ymin - 0.5 * RD_TWIN_ROOM * (f->ymax - f->ymin))
+            lo = twin_bottom(f->y2min, f->y2max, 1);
+        double top = f->y2max + RD_TWIN_ROOM * (f->y2max - f->y2min);
+        axis_vertical(&L->y2, lo, top, ah, c->th * 1.8, 1, f->y2_int);
+    }
     if (f->has_heat)
         axis_vertical(&L->z, f->zmin, f->zmax, ah, fmax(c->th * 1.8, ah / 6), 0, 0);
 }
@@ -627,6 +649,21 @@ static size_t legend_hits(const rd_fig *f, const rd_layout *L, const double b[4]
     return h.hits;
 }
 
+size_t rd_curve_hits(const rd_fig *f, const rd_layout *L, const double b[4])
+{
+    double m = L->lw;
+    hit_ctx h = {L, {b[0] - m, b[1] - m, b[0] + b[2] + m, b[1] + b[3] + m}, 0, 0};
+    if (f->kind == TL_FIG_BARS)
+        return bar_hits(f, L, h.box);
+    for (size_t k = 0; k < f->ncurves; k++) {
+        if (f->c[k].heat)
+            continue;
+        h.right = f->c[k].right;
+        rd_curve_pieces(f, &f->c[k], hit_piece, &h);
+    }
+    return h.hits;
+}
+
 static int place_legend_inside(lay_ctx *c)
 {
     rd_layout *L = c->L;
@@ -698,6 +735,7 @@ tl_status rd_layout_make(const rd_fig *f, const tl_render_opts *o,
     c.W = L->pub.width_px = (int)lround(o->width_mm / 25.4 * o->dpi);
     c.H = L->pub.height_px = (int)lround(o->height_mm / 25.4 * o->dpi);
     double u = L->u = o->dpi / 72.0;
+    L->mono = o->mono != 0;
     L->fs_title = 11 * u;
     L->fs_label = 9 * u;
     L->fs_tick = 8 * u;
@@ -724,6 +762,7 @@ tl_status rd_layout_make(const rd_fig *f, const tl_render_opts *o,
             }
         }
     }
+    rd_place_labels(cr, f, L);
     cairo_destroy(cr);
     cairo_surface_destroy(s);
     return TL_OK;
