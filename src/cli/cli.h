@@ -23,6 +23,9 @@ int cmd_variants(int argc, char **argv);
 int cmd_show(int argc, char **argv);
 int cmd_run(int argc, char **argv);
 int cmd_tasks(int argc, char **argv);
+/* `help ID`: prints the theory page of problem id; -1 when id names no
+ * problem (cmd_help.c). */
+int cli_help_page(const char *id);
 
 /* The catalogue's translation (the language of --lang or the locale). */
 #define _(s) tl_app_tr(s)

@@ -25,7 +25,8 @@ static const cli_cmd commands[] = {
     {"run", "ID [--variant N | --task T] [--set NAME=VALUE]... [--method ID] [--out DIR] "
             "[--format png|svg|pdf] [--table FILE] [--json [--series]]",
      N_("run a problem; print the summary; write CSV and figures with --out"), cmd_run},
-    {"help", "[COMMAND]", N_("show this help, or a command's"), cmd_help},
+    {"help", "[COMMAND | ID]", N_("show this help, a command's, or the theory page of problem ID"),
+     cmd_help},
 };
 
 int cli_fail(int status, const char *fmt, ...)
@@ -74,7 +75,8 @@ static void usage(FILE *f)
             TL_DATADIR);
 }
 
-/* `help` alone: the whole help; `help COMMAND`: that command's --help; any
+/* `help` alone: the whole help; `help COMMAND`: that command's --help;
+ * `help ID`: the theory page of a problem (a command's name wins); any
  * other word is a usage error (exit 2), as an unknown command is. */
 static int cmd_help(int argc, char **argv)
 {
@@ -92,12 +94,22 @@ static int cmd_help(int argc, char **argv)
             char *args[] = {argv[1], help_opt, NULL};
             return commands[i].fn(2, args);
         }
-    char names[128] = "";
+    int page = cli_help_page(argv[1]);
+    if (page >= 0)
+        return page;
+    char names[128] = "", ids[1024] = "";
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         snprintf(names + strlen(names), sizeof names - strlen(names), "%s%s", i ? ", " : "",
                  commands[i].name);
-    return cli_fail(EXIT_USAGE, "help: unknown command '%s'; the commands are: %s", argv[1],
-                    names);
+    size_t np = 0;
+    const tl_problem *const *all = tl_registry(&np);
+    for (size_t i = 0; i < np; i++)
+        snprintf(ids + strlen(ids), sizeof ids - strlen(ids), "%s%s", i ? ", " : "",
+                 all[i]->id);
+    return cli_fail(EXIT_USAGE,
+                    "help: '%s' is neither a command nor a problem; the commands are: %s; "
+                    "the problems are: %s",
+                    argv[1], names, ids);
 }
 
 static int version(void)

@@ -1,7 +1,9 @@
 /* trajlab ui: help for the screen below (F1 or ?): what it is for and all
- * its keys, from the key table; and the screen shown when the terminal is
- * smaller than 80 x 24. */
+ * its keys, from the key table; over the problem screen, the problem's
+ * theory page first (app-help.h); and the screen shown when the terminal
+ * is smaller than 80 x 24. */
 #include "ui/ui-impl.h"
+#include "app/app-help.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,16 +12,27 @@
 typedef struct help_priv {
     int top; /* first line shown */
     int nlines;
+    char *page; /* the theory page of the open problem, or NULL */
+    char why[TL_MSG_MAX]; /* why there is none, or "" */
 } help_priv;
 
 static void help_enter(ui *u)
 {
-    u->priv[UI_I_HELP] = calloc(1, sizeof(help_priv));
+    help_priv *h = calloc(1, sizeof(help_priv));
+    u->priv[UI_I_HELP] = h;
+    if (!h || ui_below(u) != &ui_screen_problem || !u->m.p)
+        return;
+    tl_error err;
+    if (tl_app_help_page(u->m.p->id, &h->page, &err) != TL_OK)
+        tl_app_say_error(&err, h->why, sizeof h->why);
 }
 
 static void help_leave(ui *u)
 {
-    free(u->priv[UI_I_HELP]);
+    help_priv *h = u->priv[UI_I_HELP];
+    if (h)
+        free(h->page);
+    free(h);
     u->priv[UI_I_HELP] = NULL;
 }
 
@@ -61,6 +74,20 @@ static void help_text(help_ctx *c, const char *s, ui_role r)
     }
 }
 
+/* The page line by line as written (its lines fit 76 columns), so that
+ * its tables and equations keep their layout. */
+static void page_lines(help_ctx *c, const char *s)
+{
+    while (*s) {
+        const char *nl = strchr(s, '\n');
+        size_t n = nl ? (size_t)(nl - s) : strlen(s);
+        char line[1024];
+        ui_text_copy(line, sizeof line, s, n);
+        help_line(c, NULL, line, UI_R_NORMAL);
+        s += n + (nl != NULL);
+    }
+}
+
 static void help_draw(ui *u)
 {
     help_priv *h = u->priv[UI_I_HELP];
@@ -68,9 +95,20 @@ static void help_draw(ui *u)
     char where[128];
     if (!h || !s)
         return;
-    snprintf(where, sizeof where, "%s  >  %s", _("help"), _(s->name));
+    if (s == &ui_screen_problem && u->m.p)
+        snprintf(where, sizeof where, "%s  >  %s", _("theory"), u->m.p->id);
+    else
+        snprintf(where, sizeof where, "%s  >  %s", _("help"), _(s->name));
     ui_draw_header(u, where);
     help_ctx c = {u, 1, h->top, LINES - 2, 0};
+    if (h->page) {
+        page_lines(&c, h->page);
+        help_line(&c, NULL, "", UI_R_NORMAL);
+        help_line(&c, NULL, _("This screen:"), UI_R_TITLE);
+    } else if (h->why[0]) {
+        help_text(&c, h->why, UI_R_ERROR);
+        help_line(&c, NULL, "", UI_R_NORMAL);
+    }
     help_text(&c, _(s->help), UI_R_NORMAL);
     help_line(&c, NULL, "", UI_R_NORMAL);
     help_line(&c, NULL, _("Keys:"), UI_R_TITLE);

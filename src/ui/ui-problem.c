@@ -405,7 +405,8 @@ const ui_screen ui_screen_problem = {
                "variant (type its number, or move to it) and press Enter: the parameter "
                "form opens with that variant's values. The book's tasks the problem solves "
                "follow the variants: on a task the text above is its statement, and Enter "
-               "opens the form with the task's data."),
+               "opens the form with the task's data. F1 shows the problem's theory page "
+               "(the model, its equations and symbols, what to look at) above these keys."),
     .enter = problem_enter,
     .leave = problem_leave,
     .layout = problem_layout,
