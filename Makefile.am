@@ -76,6 +76,7 @@ include $(srcdir)/src/app/app.am
 include $(srcdir)/src/render/render.am
 include $(srcdir)/src/ui/ui.am
 include $(srcdir)/src/cli/cli.am
+include $(srcdir)/share/help/help.am
 include $(srcdir)/tests/tests.am
 include $(srcdir)/tests/fuzz/fuzz.am
 include $(srcdir)/po/po.am
@@ -100,6 +101,8 @@ installcheck-local:
 	test -f '$(DESTDIR)$(man1dir)/trajlab.1'
 	test -f '$(DESTDIR)$(variantsdir)/groundtrack.csv'
 	test -f '$(DESTDIR)$(mapsdir)/ne_110m_land_outlines.txt'
+	test -f '$(DESTDIR)$(helpdir)/entry.ru.txt'
+	env -u TRAJLAB_DATA '$(DESTDIR)$(bindir)/trajlab' help entry | grep -q '^What is computed$$'
 	env -u TRAJLAB_DATA '$(DESTDIR)$(bindir)/trajlab' --help | grep -q -- '$(pkgdatadir)'
 	d=`mktemp -d` && env -u TRAJLAB_DATA '$(DESTDIR)$(bindir)/trajlab' run groundtrack --variant 3 --out "$$d" >/dev/null && \
 	  test -s "$$d/groundtrack-v3-map.png" && rm -rf "$$d"
