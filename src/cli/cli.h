@@ -26,6 +26,9 @@ int cmd_tasks(int argc, char **argv);
 /* run --preview: every figure of res (or those in the comma-separated
  * list figures) as text on stdout; nonzero if one could not be drawn. */
 int cli_run_preview(const tl_problem *p, const tl_result *res, const char *figures);
+/* `help ID`: prints the theory page of problem id; -1 when id names no
+ * problem (cmd_help.c). */
+int cli_help_page(const char *id);
 
 /* The catalogue's translation (the language of --lang or the locale). */
 #define _(s) tl_app_tr(s)
