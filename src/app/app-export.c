@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "io/atomic.h"
+#include "io/csv.h"
 #include "render/render.h"
 
 /* The parts of an export besides the figures, in the order written. */
@@ -104,15 +105,16 @@ static void tb_printf(text_buf *b, const char *fmt, ...)
     }
 }
 
-/* One CSV field: quoted (with doubled quotes) when it holds a comma, a
- * quote or a line break, as spreadsheets read it. */
-static void tb_field(text_buf *b, const char *s, int first)
+/* One CSV field of the style ru (tl_csv_sep): quoted (with doubled
+ * quotes) when it holds the separator, a quote or a line break, as
+ * spreadsheets read it. */
+static void tb_field_as(text_buf *b, const char *s, int first, int ru)
 {
     if (!first)
-        tb_printf(b, ",");
+        tb_printf(b, "%c", tl_csv_sep(ru));
     if (!s)
         return;
-    if (!strpbrk(s, ",\"\r\n")) {
+    if (!tl_csv_needs_quotes(s, ru)) {
         tb_printf(b, "%s", s);
         return;
     }
@@ -122,42 +124,51 @@ static void tb_field(text_buf *b, const char *s, int first)
     tb_printf(b, "\"");
 }
 
-static void series_text(const tl_series *s, text_buf *b)
+static void tb_field(text_buf *b, const char *s, int first)
+{
+    tb_field_as(b, s, first, 0);
+}
+
+static void series_text(const tl_series *s, text_buf *b, int ru)
 {
     for (size_t c = 0; c < s->ncols; c++) {
         const tl_column *col = &s->cols[c];
-        tb_printf(b, "%s%s", c ? "," : "", col->name);
-        if (col->unit && col->unit[0])
-            tb_printf(b, " [%s]", col->unit);
+        char head[160];
+        snprintf(head, sizeof head, "%s%s%s%s", col->name, col->unit && col->unit[0] ? " [" : "",
+                 col->unit ? col->unit : "", col->unit && col->unit[0] ? "]" : "");
+        tb_field_as(b, head, c == 0, ru);
     }
     tb_printf(b, "\n");
     for (size_t r = 0; r < s->nrows; r++) {
-        for (size_t c = 0; c < s->ncols; c++)
-            tb_printf(b, "%s%.10g", c ? "," : "", tl_series_shown(s, r, c));
+        for (size_t c = 0; c < s->ncols; c++) {
+            char v[40];
+            tb_printf(b, "%s%s", c ? (ru ? ";" : ",") : "",
+                      tl_csv_number(tl_series_shown(s, r, c), ru, v, sizeof v));
+        }
         tb_printf(b, "\n");
     }
 }
 
 /* name,label,value,unit: the value in the shown unit, a yes/no as 1/0, a
  * text as itself; empty for an output the run did not compute. */
-static void summary_text(const tl_result *res, text_buf *b)
+static void summary_text(const tl_result *res, text_buf *b, int ru)
 {
-    tb_printf(b, "name,label,value,unit\n");
+    tb_printf(b, ru ? "name;label;value;unit\n" : "name,label,value,unit\n");
     for (size_t i = 0; i < res->nsummary; i++) {
         const tl_summary_item *it = &res->summary[i];
         char value[64] = "";
         const char *v = value;
         if (it->set && it->kind == TL_VAL_NUMBER)
-            snprintf(value, sizeof value, "%.10g",
-                     it->value / (it->scale != 0.0 ? it->scale : 1.0));
+            tl_csv_number(it->value / (it->scale != 0.0 ? it->scale : 1.0), ru, value,
+                          sizeof value);
         else if (it->set && it->kind == TL_VAL_BOOL)
             snprintf(value, sizeof value, "%d", it->value != 0.0);
         else if (it->set)
             v = it->text ? it->text : "";
-        tb_field(b, it->name, 1);
-        tb_field(b, it->label, 0);
-        tb_field(b, v, 0);
-        tb_field(b, it->kind == TL_VAL_NUMBER ? it->unit : "", 0);
+        tb_field_as(b, it->name, 1, ru);
+        tb_field_as(b, it->label, 0, ru);
+        tb_field_as(b, v, 0, ru);
+        tb_field_as(b, it->kind == TL_VAL_NUMBER ? it->unit : "", 0, ru);
         tb_printf(b, "\n");
     }
 }
@@ -218,8 +229,14 @@ static tl_status write_text(const char *path, const text_buf *b, tl_error *err)
 
 tl_status tl_write_series_csv(const tl_series *s, const char *path, tl_error *err)
 {
+    return tl_write_series_csv_as(s, path, 0, err);
+}
+
+tl_status tl_write_series_csv_as(const tl_series *s, const char *path, int csv_ru,
+                                 tl_error *err)
+{
     text_buf b = {0};
-    series_text(s, &b);
+    series_text(s, &b, csv_ru);
     tl_status st = write_text(path, &b, err);
     free(b.s);
     return st;
@@ -362,14 +379,16 @@ static tl_status export_figures(const tl_problem *p, const tl_result *res,
 
 /* ---- the export and its conflicts ---------------------------------------- */
 
+/* The params file stays portable under csv_ru: trajlab reads it back
+ * (tl_app_export_conflicts), a spreadsheet has no use for it. */
 static void part_text(const tl_problem *p, const tl_result *res, const tl_app_origin *o,
                       const double *shown, const tl_table *table, const export_part *e,
-                      text_buf *b)
+                      int ru, text_buf *b)
 {
     switch (e->kind) {
     case PART_SERIES:
-    case PART_HISTORY: series_text(e->series, b); break;
-    case PART_SUMMARY: summary_text(res, b); break;
+    case PART_HISTORY: series_text(e->series, b, ru); break;
+    case PART_SUMMARY: summary_text(res, b, ru); break;
     case PART_PARAMS: params_text(p, o, shown, table, b); break;
     }
 }
@@ -399,7 +418,7 @@ tl_status tl_app_export_with(const tl_problem *p, const tl_result *res, const tl
     plan_export(res, dir, base, &pl);
     for (size_t i = 0; i < pl.nparts; i++) {
         text_buf b = {0};
-        part_text(p, res, o, shown, table, &pl.parts[i], &b);
+        part_text(p, res, o, shown, table, &pl.parts[i], eo->csv_ru, &b);
         tl_status st = write_text(pl.parts[i].path, &b, err);
         free(b.s);
         if (st != TL_OK)

@@ -124,6 +124,11 @@ tl_status tl_app_export_conflicts(const tl_problem *p, const tl_result *res,
 
 /* Writes one series as CSV (shown units) through an atomic file. */
 tl_status tl_write_series_csv(const tl_series *s, const char *path, tl_error *err);
+/* The same in the CSV style csv_ru (1: ';' and decimal commas, as
+ * --csv ru asks; 0: the portable CSV). Cells of other tables: tl_csv_number
+ * and tl_csv_needs_quotes in io/csv.h. */
+tl_status tl_write_series_csv_as(const tl_series *s, const char *path, int csv_ru,
+                                 tl_error *err);
 
 /* Binds the message catalogue (domain "trajlab"): $TRAJLAB_LOCALEDIR,
  * else the installed localedir, else the build tree's po/. May be called

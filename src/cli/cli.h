@@ -23,6 +23,7 @@ int cmd_variants(int argc, char **argv);
 int cmd_show(int argc, char **argv);
 int cmd_run(int argc, char **argv);
 int cmd_tasks(int argc, char **argv);
+int cmd_replay(int argc, char **argv);
 
 /* The catalogue's translation (the language of --lang or the locale). */
 #define _(s) tl_app_tr(s)
@@ -64,6 +65,11 @@ int cli_method(const tl_problem *p, const char *id, tl_method *m);
 
 /* The task preset id of p; else prints the known tasks, NULL. */
 const tl_preset *cli_task(const tl_problem *p, const char *id);
+
+/* --csv STYLE, for every command that writes CSV: "portable" (0) or "ru"
+ * (1: ';' and decimal commas) into *csv_ru (tl_export_opts.csv_ru);
+ * else prints the allowed styles and returns -1. */
+int cli_csv_style(const char *text, int *csv_ru);
 
 /* Reports unknown options and missing arguments the getopt way. */
 int cli_usage_error(const char *cmd);

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "app/app.h"
+#include "app/app-record.h"
 #include "cli/cli.h"
 #include "cli/json.h"
 #include "io/table.h"
@@ -27,6 +28,7 @@ typedef struct run_args {
     int iterations; /* --iterations: each iterate on stderr as it comes */
     tl_export_opts eo; /* what --out writes besides the defaults */
     char note[256]; /* the variant's provenance: its reconstructed cells */
+    const char *record; /* --record FILE */
 } run_args;
 
 static int run_help(void)
@@ -48,6 +50,10 @@ static int run_help(void)
            "                         roll [deg])\n"
            "  -j, --json             print one JSON object instead of the summary\n"
            "  -S, --series           with --json: every series and the iteration history\n"
+           "  -r, --record FILE      write a record of the run (version, values, method,\n"
+           "                         results, the SHA-256 of the files): trajlab replay\n"
+           "  -c, --csv STYLE        the CSV written: portable (default: ',' and a decimal\n"
+           "                         point) or ru (';' and decimal commas)\n"
            "  -i, --iterations       print each iterate of an optimisation on stderr as it\n"
            "                         comes (Ctrl-C stops the iterations and keeps the best)\n"
            "  -h, --help             display this help and exit\n"), stdout);
@@ -62,6 +68,7 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         {"format", required_argument, NULL, 'f'},  {"json", no_argument, NULL, 'j'},
         {"table", required_argument, NULL, 't'},   {"task", required_argument, NULL, 'k'},
         {"series", no_argument, NULL, 'S'},        {"iterations", no_argument, NULL, 'i'},
+        {"record", required_argument, NULL, 'r'}, {"csv", required_argument, NULL, 'c'},
         {"help", no_argument, NULL, 'h'},          {NULL, 0, NULL, 0},
     };
     memset(a, 0, sizeof *a);
@@ -69,7 +76,7 @@ static int parse_run_args(int argc, char **argv, run_args *a)
     a->format = "png";
     int c;
     optind = 1;
-    while ((c = getopt_long(argc, argv, "v:s:m:o:f:t:k:jSih", opts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "v:s:m:o:f:t:k:r:c:jSih", opts, NULL)) != -1) {
         switch (c) {
         case 'v':
             if ((a->variant = cli_variant_number(optarg)) < 0)
@@ -88,6 +95,11 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         case 'j': a->json = 1; break;
         case 'S': a->series = 1; break;
         case 'i': a->iterations = 1; break;
+        case 'r': a->record = optarg; break;
+        case 'c':
+            if (cli_csv_style(optarg, &a->eo.csv_ru) != 0)
+                return -1;
+            break;
         case 'h': return run_help();
         default: cli_usage_error("run"); return -1;
         }
@@ -97,6 +109,8 @@ static int parse_run_args(int argc, char **argv, run_args *a)
     if (a->out && !a->out[0])
         return cli_fail(-1, "--out \"\": the directory name is empty (use --out . for the "
                             "current directory)");
+    if (a->record && !a->record[0])
+        return cli_fail(-1, "--record \"\": the file name is empty");
     if (a->table && !a->table[0])
         return cli_fail(-1, "--table \"\": the file name is empty");
     if (a->task && a->variant >= 0)
@@ -426,10 +440,19 @@ int cmd_run(int argc, char **argv)
         if (st != TL_OK)
             tl_result_fail_error(&res, &err);
     }
+    if (st == TL_OK && a.record) {
+        tl_error err;
+        tl_record_in in = {p, &rc.origin, shown, a.table, &res, a.out ? a.format : NULL,
+                           &a.eo, &files};
+        if ((st = tl_record_write(a.record, &in, &err)) != TL_OK)
+            tl_result_fail_error(&res, &err);
+    }
     if (a.json)
         print_json(&rc, &res, &files);
     else
         print_text(&rc, &res, &files);
+    if (st == TL_OK && a.record && !a.json)
+        printf(_("wrote the record %s\n"), a.record);
     if (st != TL_OK) {
         char said[TL_MSG_MAX];
         cli_fail(0, "%s", tl_app_say_result(&res, said, sizeof said));

@@ -124,3 +124,12 @@ const tl_preset *cli_task(const tl_problem *p, const char *id)
     cli_fail(0, "--task \"%s\": unknown task for %s; known: %s", id, p->id, ids);
     return NULL;
 }
+
+int cli_csv_style(const char *text, int *csv_ru)
+{
+    if (strcmp(text, "ru") == 0 || strcmp(text, "portable") == 0) {
+        *csv_ru = text[0] == 'r';
+        return 0;
+    }
+    return cli_fail(-1, "--csv \"%s\": allowed portable, ru", text);
+}

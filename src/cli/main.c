@@ -23,8 +23,12 @@ static const cli_cmd commands[] = {
     {"show", "ID [--variant N | --task T] [--json]",
      N_("show a problem's parameters with values, units and kinds"), cmd_show},
     {"run", "ID [--variant N | --task T] [--set NAME=VALUE]... [--method ID] [--out DIR] "
-            "[--format png|svg|pdf] [--table FILE] [--json [--series]]",
+            "[--format png|svg|pdf] [--table FILE] [--json [--series]] [--record FILE] "
+            "[--csv portable|ru]",
      N_("run a problem; print the summary; write CSV and figures with --out"), cmd_run},
+    {"replay", "FILE [--tolerance REL]",
+     N_("recompute a run's record and report whether every result and file matches"),
+     cmd_replay},
     {"help", "[COMMAND]", N_("show this help, or a command's"), cmd_help},
 };
 
@@ -64,7 +68,7 @@ static void usage(FILE *f)
                 _(commands[i].summary));
     fprintf(f, _("\nOptions:\n"
                "  --lang LANG    language of the interface, the output and the figures:\n"
-               "                 en, ru (before the command; LANGUAGE=ru works too)\n"
+               "                 en, ru (anywhere on the line; LANGUAGE=ru works too)\n"
                "  -h, --help     display this help and exit\n"
                "  -V, --version  output version information and exit\n\n"
                "Environment:\n"
@@ -136,32 +140,41 @@ static int no_command(void)
     return st;
 }
 
-/* --lang LANG (or --lang=LANG) before the command: the language of the
- * interface and of the words the figures add. Returns how many
- * arguments it took, or -1 after an error message. */
+/* --lang LANG (or --lang=LANG) anywhere on the command line: the
+ * language of the interface and of the words the figures add. It is taken
+ * out of argv (before the command's own options are read, which do not
+ * know it); an argument after "--" is left alone. Returns the new argc,
+ * or -1 after an error message. */
 static int lang_option(int argc, char **argv)
 {
-    const char *v = NULL;
-    int used = 0;
-    if (argc >= 2 && strncmp(argv[1], "--lang=", 7) == 0)
-        v = argv[1] + 7, used = 1;
-    else if (argc >= 2 && strcmp(argv[1], "--lang") == 0)
-        v = argc >= 3 ? argv[2] : "", used = 2;
-    if (!used)
-        return 0;
-    if (strcmp(v, "en") != 0 && strcmp(v, "ru") != 0)
-        return cli_fail(-1, "--lang \"%s\": allowed en, ru", v);
-    tl_app_set_lang(v);
-    return used;
+    int out = 1;
+    for (int i = 1; i < argc; i++) {
+        const char *v = NULL;
+        if (strcmp(argv[i], "--") == 0) {
+            while (i < argc)
+                argv[out++] = argv[i++];
+            break;
+        }
+        if (strncmp(argv[i], "--lang=", 7) == 0)
+            v = argv[i] + 7;
+        else if (strcmp(argv[i], "--lang") == 0)
+            v = i + 1 < argc ? argv[++i] : "";
+        if (!v) {
+            argv[out++] = argv[i];
+            continue;
+        }
+        if (strcmp(v, "en") != 0 && strcmp(v, "ru") != 0)
+            return cli_fail(-1, "--lang \"%s\": allowed en, ru", v);
+        tl_app_set_lang(v);
+    }
+    argv[out] = NULL;
+    return out;
 }
 
 static int dispatch(int argc, char **argv)
 {
-    int shift = lang_option(argc, argv);
-    if (shift < 0)
+    if ((argc = lang_option(argc, argv)) < 0)
         return EXIT_USAGE;
-    argc -= shift;
-    argv += shift;
     if (argc < 2)
         return no_command();
     const char *a = argv[1];

@@ -1,5 +1,6 @@
 #include "io/csv.h"
 
+#include <stdio.h>
 #include <string.h>
 
 char *tl_csv_trim(char *s)
@@ -26,4 +27,24 @@ int tl_csv_split(char *line, char **f)
             return n;
         line = c + 1;
     }
+}
+
+char tl_csv_sep(int ru)
+{
+    return ru ? ';' : ',';
+}
+
+char *tl_csv_number(double v, int ru, char *buf, size_t len)
+{
+    snprintf(buf, len, "%.10g", v);
+    if (ru) /* the C locale's printf writes the one decimal point */
+        for (char *c = buf; *c; c++)
+            if (*c == '.')
+                *c = ',';
+    return buf;
+}
+
+int tl_csv_needs_quotes(const char *s, int ru)
+{
+    return strpbrk(s, ru ? ";\"\r\n" : ",\"\r\n") != NULL;
 }

@@ -1,0 +1,79 @@
+/* trajlab: reproducible records of a run (trajlab run --record FILE, the
+ * interface's "save record"; read back by trajlab replay FILE).
+ *
+ * A record is UTF-8 text, one item a line, its fields separated by a tab:
+ *   trajlab-record<TAB>1           the format (first line)
+ *   version<TAB>0.13               trajlab's version that wrote it
+ *   problem<TAB>ID
+ *   variant<TAB>N | task<TAB>T | custom
+ *   edited<TAB>yes|no               values differ from the variant's or task's
+ *   method<TAB>ID
+ *   method-text<TAB>TEXT            the run's account of its method (tolerances)
+ *   param<TAB>NAME<TAB>VALUE<TAB>UNIT   every parameter, shown unit, "%.17g"
+ *   table<TAB>PATH<TAB>SHA256       the table input (absolute path) and its digest
+ *   export<TAB>FMT<TAB>CSV<TAB>OPTS the export: png|svg|pdf, portable|ru, options
+ *   tolerance<TAB>1e-12             the relative tolerance of the results
+ *   result<TAB>NAME<TAB>VALUE<TAB>UNIT  every summary result, shown unit, "%.17g"
+ *   file<TAB>NAME<TAB>SHA256        each CSV and figure written (base name)
+ *   record-sha256<TAB>SHA256        of all the lines above (last line)
+ * Lines starting with '#' are comments. */
+#ifndef TL_APP_RECORD_H
+#define TL_APP_RECORD_H
+
+#include "app/app.h"
+
+#define TL_RECORD_VERSION 1
+#define TL_RECORD_TOL 1e-12
+#define TL_RECORD_MAX_RESULTS 128
+
+/* What a record is written from. */
+typedef struct tl_record_in {
+    const tl_problem *p;
+    const tl_app_origin *o;
+    const double *shown;
+    const char *table_path;      /* the table input's file, or NULL */
+    const tl_result *res;
+    const char *format;          /* of the figures, or NULL when nothing was exported */
+    const tl_export_opts *eo;    /* the export's options, or NULL */
+    const tl_export_list *files; /* the files written, or NULL */
+} tl_record_in;
+
+/* Writes the record of in to path, atomically (io/atomic.h). */
+tl_status tl_record_write(const char *path, const tl_record_in *in, tl_error *err);
+
+typedef struct tl_record_item {
+    char name[128];
+    char value[512];
+    char unit[64];
+    int line;
+} tl_record_item;
+
+/* A record as read back (texts as written). */
+typedef struct tl_record {
+    char version[64], problem[64], task[64], method[64], method_text[512];
+    long variant; /* 0: none (a task or custom values) */
+    int edited;
+    char table[4096], table_sha[65];
+    int exported;
+    char format[8];
+    int csv_ru, mono, caption, width_px, height_px;
+    double dpi;
+    char figures[256];
+    double tol;
+    int sha_ok; /* record-sha256 matches the lines above it */
+    size_t nparams, nresults, nfiles;
+    tl_record_item params[TL_MAX_PARAMS];
+    tl_record_item results[TL_RECORD_MAX_RESULTS];
+    tl_record_item files[TL_EXPORT_MAX];
+} tl_record;
+
+/* Reads the record at path into r. An unreadable file, an unknown format,
+ * a malformed or missing item: TL_EINVAL with a message naming the file
+ * and the line. */
+tl_status tl_record_read(const char *path, tl_record *r, tl_error *err);
+
+/* The text of a summary item as a record writes it: "%.17g" in the shown
+ * unit, yes/no, the text, or "not-computed". Returns buf. */
+const char *tl_record_value_text(const tl_summary_item *it, char *buf, size_t len);
+
+#endif
