@@ -221,6 +221,7 @@ static int table(replay *rp)
     if (tl_app_table_load(rp->p, r->table, &rp->table, &err) != TL_OK)
         return cli_fail_error(-1, &err);
     rp->have_table = 1;
+    rp->o.with_table = 1; /* the files' names say so */
     return 0;
 }
 

@@ -4,6 +4,9 @@
  * panes are stacked; otherwise Tab switches between them. */
 #include "ui/ui-impl.h"
 
+#include "app/app-record.h"
+#include "io/atomic.h"
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -323,6 +326,28 @@ static void set_stride(results_priv *r, int d)
     r->row_top = first / strides[r->stride];
 }
 
+/* "save record": <export dir>/<base>.record, beside the files an export
+ * writes there, checked by trajlab replay. */
+static void save_record(ui *u)
+{
+    tl_app_origin o = ui_result_origin(u);
+    char base[128], path[4352], said[TL_MSG_MAX];
+    tl_error err;
+    const char *dir = u->st.export_dir[0] ? u->st.export_dir : ".";
+    tl_app_basename(u->res_p, &o, base, sizeof base);
+    size_t n = strlen(dir);
+    snprintf(path, sizeof path, "%s%s%s.record", dir, n && dir[n - 1] == '/' ? "" : "/", base);
+    tl_record_in in = {u->res_p, &o, u->res_val, u->res_tab.data && u->st.table[0] ? u->st.table
+                                                                                   : NULL,
+                       &u->res, NULL, NULL, NULL};
+    if (tl_mkdir_p(dir) != 0)
+        ui_msg(u, _("%s: cannot create the directory"), dir);
+    else if (tl_record_write(path, &in, &err) != TL_OK)
+        ui_msg(u, "%s", tl_app_say_error(&err, said, sizeof said));
+    else
+        ui_msg(u, _("Record saved: %s (check it with: trajlab replay %s)"), path, path);
+}
+
 static int results_key(ui *u, ui_action a, const ui_key *k)
 {
     results_priv *r = priv(u);
@@ -356,6 +381,7 @@ static int results_key(ui *u, ui_action a, const ui_key *k)
         break;
     case ACT_PREVIEW: preview(u, r); break;
     case ACT_EXPORT: ui_push(u, &ui_screen_export); break;
+    case ACT_RECORD: save_record(u); break;
     default: return 0;
     }
     return UI_HANDLED;
@@ -367,7 +393,8 @@ const ui_screen ui_screen_results = {
     .help = N_("The results of the run: the summary values with their units, the table of "
                "the computed series (scroll it; + and - show every n-th row; Left and Right "
                "move across the columns) and the figures. Enter or p previews the highlighted "
-               "figure in the terminal; e writes the CSV and the figures for your report."),
+               "figure in the terminal; e writes the CSV and the figures for your report; R "
+               "saves a record of the run into the export directory (trajlab replay checks it)."),
     .enter = results_enter,
     .leave = results_leave,
     .draw = results_draw,
