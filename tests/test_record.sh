@@ -173,6 +173,11 @@ expect_st 2 "--lang without a value exits 2" "$tl" run entry --lang
 run "$tl" replay "$tmp/rec" --lang ru
 [ "$st" -eq 0 ] && grep -q "совпадает" "$tmp/out" && t_ok "replay --lang ru speaks Russian" || t_not_ok "replay --lang ru speaks Russian" "$(head -n 3 "$tmp/out")"
 
+"$tl" run entry --variant 2 --lang ru --out "$tmp/oru" --record "$tmp/recru2" >/dev/null 2>&1
+grep -q "^export${tab}png${tab}portable${tab}lang=ru" "$tmp/recru2" && t_ok "the record says the figures are in Russian" ||
+    t_not_ok "the record says the figures are in Russian" "$(grep ^export "$tmp/recru2")"
+expect_st 0 "a record of Russian figures replays in English" "$tl" replay "$tmp/recru2"
+
 # ---- help and man page ----
 run "$tl" help replay
 [ "$st" -eq 0 ] && grep -q -- "--tolerance" "$tmp/out" && t_ok "help replay" || t_not_ok "help replay"

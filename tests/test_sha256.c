@@ -37,6 +37,7 @@ START_TEST(million_a_in_pieces)
     size_t left = 1000000, piece = 1;
     while (left) {
         size_t n = piece < left ? piece : left;
+        n = n < sizeof a ? n : sizeof a;
         tl_sha256_update(&c, a, n);
         left -= n;
         piece = piece % 997 + 63;

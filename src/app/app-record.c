@@ -141,12 +141,20 @@ static tl_status write_table(rec_buf *b, const char *path, tl_error *err)
     return TL_OK;
 }
 
+/* The language of the words in the figures, as the export picks it. */
+static const char *figure_lang(void)
+{
+    const char *language = getenv("LANGUAGE");
+    return (language && strncmp(language, "ru", 2) == 0) || tl_app_lang_ru() ? "ru" : "en";
+}
+
 static void write_export(rec_buf *b, const tl_record_in *in)
 {
     static const tl_export_opts none;
     const tl_export_opts *eo = in->eo ? in->eo : &none;
-    rb_printf(b, "export\t%s\t%s\t", in->format, eo->csv_ru ? "ru" : "portable");
-    const char *sp = "";
+    rb_printf(b, "export\t%s\t%s\tlang=%s", in->format, eo->csv_ru ? "ru" : "portable",
+              figure_lang());
+    const char *sp = " ";
     if (eo->figures && eo->figures[0]) {
         rb_printf(b, "figures=");
         field(b, eo->figures);
@@ -281,6 +289,10 @@ static tl_status read_export(tl_record *r, const rec_line *l, tl_error *err)
         char *end;
         if (strncmp(o, "figures=", 8) == 0 && !copy(r->figures, sizeof r->figures, o + 8))
             continue;
+        if ((strcmp(o, "lang=en") == 0 || strcmp(o, "lang=ru") == 0)) {
+            snprintf(r->lang, sizeof r->lang, "%s", o + 5);
+            continue;
+        }
         if (strcmp(o, "caption") == 0 || strcmp(o, "mono") == 0) {
             *(o[0] == 'c' ? &r->caption : &r->mono) = 1;
             continue;

@@ -12,6 +12,7 @@
  *   param<TAB>NAME<TAB>VALUE<TAB>UNIT   every parameter, shown unit, "%.17g"
  *   table<TAB>PATH<TAB>SHA256       the table input (absolute path) and its digest
  *   export<TAB>FMT<TAB>CSV<TAB>OPTS the export: png|svg|pdf, portable|ru, options
+ *                                   (lang=en|ru, the figures' words, first)
  *   tolerance<TAB>1e-12             the relative tolerance of the results
  *   result<TAB>NAME<TAB>VALUE<TAB>UNIT  every summary result, shown unit, "%.17g"
  *   file<TAB>NAME<TAB>SHA256        each CSV and figure written (base name)
@@ -59,6 +60,7 @@ typedef struct tl_record {
     int csv_ru, mono, caption, width_px, height_px;
     double dpi;
     char figures[256];
+    char lang[4]; /* the figures' language: "en", "ru" ("" when not said) */
     double tol;
     int sha_ok; /* record-sha256 matches the lines above it */
     size_t nparams, nresults, nfiles;

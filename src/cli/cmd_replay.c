@@ -320,10 +320,26 @@ static int files(replay *rp, const tl_result *res)
                          .height_px = r->height_px, .csv_ru = r->csv_ru};
     tl_export_list *out = calloc(1, sizeof *out);
     tl_error err;
+    /* the figures in the record's language, whatever this replay speaks */
+    const char *was = getenv("LANGUAGE");
+    char saved[64] = "";
+    if (was)
+        snprintf(saved, sizeof saved, "%s", was);
+    if (r->lang[0]) {
+        tl_app_set_lang(r->lang);
+        tl_app_lang_init();
+    }
     tl_status st = out ? tl_app_export_with(rp->p, res, &rp->o, rp->shown,
                                             rp->have_table ? &rp->table : NULL, dir, r->format,
                                             &eo, out, &err)
                        : tl_error_set(&err, TL_ENOMEM, "replay: out of memory");
+    if (r->lang[0]) {
+        if (was)
+            tl_app_set_lang(saved);
+        else
+            unsetenv("LANGUAGE");
+        tl_app_lang_init();
+    }
     if (st == TL_OK)
         compare_files(rp, out);
     else

@@ -96,7 +96,7 @@ static int cmd_help(int argc, char **argv)
             char *args[] = {argv[1], help_opt, NULL};
             return commands[i].fn(2, args);
         }
-    char names[128] = "";
+    char names[512] = "";
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         snprintf(names + strlen(names), sizeof names - strlen(names), "%s%s", i ? ", " : "",
                  commands[i].name);
