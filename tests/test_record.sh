@@ -62,6 +62,10 @@ expect_st 0 "a record without --out" "$tl" run entry --variant 2 --set roll=40 -
 ! grep -q "^file$tab" "$tmp/rec2" && grep -q "^edited${tab}yes$" "$tmp/rec2" &&
     t_ok "it has no files and says the values are edited" || t_not_ok "it has no files and says the values are edited"
 expect_st 0 "its replay passes" "$tl" replay "$tmp/rec2"
+run "$tl" run entry --variant 2 --record "$tmp/rec3" --json
+grep -q "\"record\": \"$tmp/rec3\"}\$" "$tmp/out" && t_ok "--json names the record" || t_not_ok "--json names the record" "$(tail -c 120 "$tmp/out")"
+run "$tl" run entry --variant 2 --json
+grep -q '"record": null}$' "$tmp/out" && t_ok "--json without --record: record null" || t_not_ok "--json without --record: record null"
 
 # ---- edited records: exit 1, the item named ----
 edit result n_max 6.1

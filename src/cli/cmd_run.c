@@ -146,6 +146,7 @@ typedef struct run_ctx {
     const double *shown;
     int series;
     const char *note; /* the variant's provenance, "" if none */
+    const char *record; /* the record written (--record), or NULL */
 } run_ctx;
 
 static void print_text(const run_ctx *rc, const tl_result *res, const tl_export_list *files)
@@ -300,7 +301,9 @@ static void print_json(const run_ctx *rc, const tl_result *res, const tl_export_
         printf("%s", i ? ", " : "");
         json_str(stdout, files->paths[i]);
     }
-    printf("]}\n");
+    printf("], \"record\": ");
+    rc->record ? json_str(stdout, rc->record) : (void)fputs("null", stdout);
+    printf("}\n");
 }
 
 /* Values from the task or the variant (or defaults), then the edits in
@@ -418,7 +421,7 @@ int cmd_run(int argc, char **argv)
     if (r)
         return r > 0 ? EXIT_OK : EXIT_USAGE;
     double shown[TL_MAX_PARAMS];
-    run_ctx rc = {cli_problem(a.id), {0}, shown, a.series, ""};
+    run_ctx rc = {cli_problem(a.id), {0}, shown, a.series, "", NULL};
     tl_table table = {0};
     if (!rc.p || prepare(&a, &rc, shown, &table) != 0)
         return EXIT_USAGE;
@@ -446,12 +449,14 @@ int cmd_run(int argc, char **argv)
                            &a.eo, &files};
         if ((st = tl_record_write(a.record, &in, &err)) != TL_OK)
             tl_result_fail_error(&res, &err);
+        else
+            rc.record = a.record;
     }
     if (a.json)
         print_json(&rc, &res, &files);
     else
         print_text(&rc, &res, &files);
-    if (st == TL_OK && a.record && !a.json)
+    if (rc.record && !a.json)
         printf(_("wrote the record %s\n"), a.record);
     if (st != TL_OK) {
         char said[TL_MSG_MAX];
