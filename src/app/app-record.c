@@ -444,14 +444,19 @@ static tl_status read_lines(FILE *f, const char *path, tl_record *r, tl_error *e
     return check_complete(r, path, l.no, err);
 }
 
-tl_status tl_record_read(const char *path, tl_record *r, tl_error *err)
+tl_status tl_record_parse(FILE *f, const char *name, tl_record *r, tl_error *err)
 {
     memset(r, 0, sizeof *r);
     r->tol = TL_RECORD_TOL;
+    return read_lines(f, name, r, err);
+}
+
+tl_status tl_record_read(const char *path, tl_record *r, tl_error *err)
+{
     FILE *f = fopen(path, "rb");
     if (!f)
         return tl_error_set(err, TL_EINVAL, "%s: %s", path, strerror(errno));
-    tl_status st = read_lines(f, path, r, err);
+    tl_status st = tl_record_parse(f, path, r, err);
     fclose(f);
     return st;
 }

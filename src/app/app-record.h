@@ -21,6 +21,8 @@
 #ifndef TL_APP_RECORD_H
 #define TL_APP_RECORD_H
 
+#include <stdio.h>
+
 #include "app/app.h"
 
 #define TL_RECORD_VERSION 1
@@ -73,6 +75,8 @@ typedef struct tl_record {
  * a malformed or missing item: TL_EINVAL with a message naming the file
  * and the line. */
 tl_status tl_record_read(const char *path, tl_record *r, tl_error *err);
+/* The same from an open stream, the messages naming it name. */
+tl_status tl_record_parse(FILE *f, const char *name, tl_record *r, tl_error *err);
 
 /* The text of a summary item as a record writes it: "%.17g" in the shown
  * unit, yes/no, the text, or "not-computed". Returns buf. */
