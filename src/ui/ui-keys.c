@@ -100,7 +100,7 @@ static const ui_binding bindings[] = {
     {UI_S_RESULTS | UI_S_PREVIEW, 0, 'e', ACT_EXPORT, "e", N_("Export"),
      N_("write the CSV and the figures to a directory"), NULL},
     {UI_S_RESULTS, 0, 'R', ACT_RECORD, "R", N_("Record"),
-     N_("save a record of the run (values, method, results) for trajlab replay"), NULL},
+     N_("save a record of the run for trajlab replay"), NULL},
     {UI_S_RESULTS, 0, '+', ACT_MORE, "+", NULL, N_("table: show every n-th row, n larger"), NULL},
     {UI_S_RESULTS, 0, '-', ACT_LESS, "-", NULL, N_("table: show every n-th row, n smaller"), NULL},
     {UI_S_RESULTS, 0, '>', ACT_SERIES, ">", NULL, N_("table: the next series"), NULL},

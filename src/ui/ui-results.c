@@ -345,7 +345,7 @@ static void save_record(ui *u)
     else if (tl_record_write(path, &in, &err) != TL_OK)
         ui_msg(u, "%s", tl_app_say_error(&err, said, sizeof said));
     else
-        ui_msg(u, _("Record saved: %s (check it with: trajlab replay %s)"), path, path);
+        ui_msg(u, _("Record saved: %s (trajlab replay checks it)"), path);
 }
 
 static int results_key(ui *u, ui_action a, const ui_key *k)
