@@ -128,6 +128,24 @@ printf 't [s],roll [deg]\n0,0\n150,80\n' >"$tmp/roll.csv"
 expect_st 1 "after the table changes, replay exits 1" "$tl" replay "$tmp/rect"
 grep -q "DIFFERS *table" "$tmp/out" && t_ok "naming the table" || t_not_ok "naming the table" "$(grep DIFFERS "$tmp/out")"
 
+# ---- every problem: its record replays (every parameter kind read back,
+# every export byte for byte; an optimisation's wall-clock column aside) ----
+bad=""
+for p in $("$tl" list | awk 'NR > 1 { print $1 }'); do
+    "$tl" run "$p" --out "$tmp/all/$p" --record "$tmp/all/$p.rec" >/dev/null 2>&1 &&
+        "$tl" replay "$tmp/all/$p.rec" >"$tmp/all/$p.out" 2>&1 || bad="$bad $p"
+done
+[ -z "$bad" ] && t_ok "the record of every problem replays" || t_not_ok "the record of every problem replays" "failed:$bad"
+grep -q "^file${tab}lunar-custom-history.csv${tab}[0-9a-f]*${tab}untimed=[0-9a-f]*$" "$tmp/all/lunar.rec" &&
+    grep -q "match *file lunar-custom-history.csv: the same but for the run's timings" "$tmp/all/lunar.out" &&
+    t_ok "a history with the wall clock matches but for its timings" || t_not_ok "a history with the wall clock matches but for its timings" "$(grep history "$tmp/all/lunar.rec" "$tmp/all/lunar.out")"
+u=$(grep "^file${tab}lunar-custom-history.csv$tab" "$tmp/all/lunar.rec" | sed 's/.*untimed=//')
+case "$u" in 0*) u2="1${u#?}" ;; *) u2="0${u#?}" ;; esac
+sed "/^file${tab}lunar-custom-history.csv$tab/s/untimed=$u/untimed=$u2/" "$tmp/all/lunar.rec" >"$tmp/edited"
+cmp -s "$tmp/edited" "$tmp/all/lunar.rec" && t_not_ok "the untimed digest was edited" ||
+    { run "$tl" replay "$tmp/edited"; grep -q "DIFFERS *file lunar-custom-history.csv" "$tmp/out" &&
+      t_ok "an edited untimed digest differs" || t_not_ok "an edited untimed digest differs" "$(grep history "$tmp/out")"; }
+
 # ---- --csv ru ----
 expect_st 0 "--csv ru" "$tl" run entry --variant 2 --out "$tmp/ru" --csv ru --record "$tmp/recru"
 # read a CSV (quoted fields, separator s, decimal d) as lines of fields

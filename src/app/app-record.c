@@ -171,6 +171,58 @@ static void write_export(rec_buf *b, const tl_record_in *in)
     rb_printf(b, "\n");
 }
 
+/* Splits line at sep in place (trajlab's series CSV quotes no number). */
+static size_t split_at(char *line, char sep, char **f, size_t max)
+{
+    size_t n = 0;
+    for (char *s = line;; s++) {
+        if (n < max)
+            f[n++] = s;
+        s = strchr(s, sep);
+        if (!s)
+            return n;
+        *s = '\0';
+    }
+}
+
+int tl_record_untimed_sha(const char *path, char hex[65])
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return -1;
+    enum { MAXC = 64 };
+    char line[16384], *fld[MAXC];
+    int timed[MAXC] = {0}, any = 0, first = 1;
+    char sep = ',';
+    tl_sha256 c;
+    tl_sha256_init(&c);
+    while (fgets(line, sizeof line, f)) {
+        size_t len = strlen(line);
+        if (len && line[len - 1] == '\n')
+            line[--len] = '\0';
+        if (first && strchr(line, ';'))
+            sep = ';';
+        size_t n = split_at(line, sep, fld, MAXC);
+        for (size_t i = 0; i < n; i++) {
+            if (first && strncmp(fld[i], "elapsed", 7) == 0)
+                timed[i] = any = 1;
+            if (i)
+                tl_sha256_update(&c, &sep, 1);
+            if (!timed[i])
+                tl_sha256_update(&c, fld[i], strlen(fld[i]));
+        }
+        tl_sha256_update(&c, "\n", 1);
+        first = 0;
+    }
+    int bad = ferror(f);
+    fclose(f);
+    if (bad)
+        return -1;
+    if (any)
+        tl_sha256_final_hex(&c, hex);
+    return any;
+}
+
 static tl_status write_files(rec_buf *b, const tl_export_list *files, tl_error *err)
 {
     for (size_t i = 0; files && i < files->count; i++) {
@@ -181,7 +233,12 @@ static tl_status write_files(rec_buf *b, const tl_export_list *files, tl_error *
         const char *slash = strrchr(files->paths[i], '/');
         rb_printf(b, "file\t");
         field(b, slash ? slash + 1 : files->paths[i]);
-        rb_printf(b, "\t%s\n", hex);
+        rb_printf(b, "\t%s", hex);
+        size_t n = strlen(files->paths[i]);
+        if (n > 4 && strcmp(files->paths[i] + n - 4, ".csv") == 0 &&
+            tl_record_untimed_sha(files->paths[i], hex) == 1)
+            rb_printf(b, "\tuntimed=%s", hex);
+        rb_printf(b, "\n");
     }
     return TL_OK;
 }
@@ -260,15 +317,20 @@ static int is_hex64(const char *s)
 static tl_status add_item(tl_record_item *items, size_t *n, size_t max, const rec_line *l,
                           int want_unit, tl_error *err)
 {
-    if (l->n != (want_unit ? 4 : 3))
+    int untimed = !want_unit && l->n == 4 && strncmp(l->f[3], "untimed=", 8) == 0 &&
+                  is_hex64(l->f[3] + 8);
+    if (l->n != (want_unit ? 4 : 3) && !untimed)
         return bad(l, err, want_unit ? "expected NAME, VALUE and UNIT after the key"
-                                     : "expected NAME and SHA256 after the key");
+                                     : "expected NAME and SHA256 (and untimed=SHA256) after "
+                                       "the key");
     if (*n == max)
         return bad(l, err, "too many items of this kind");
     tl_record_item *it = &items[(*n)++];
     it->line = l->no;
+    it->unit[0] = '\0';
     if (copy(it->name, sizeof it->name, l->f[1]) || copy(it->value, sizeof it->value, l->f[2]) ||
-        (want_unit && copy(it->unit, sizeof it->unit, l->f[3])))
+        (want_unit && copy(it->unit, sizeof it->unit, l->f[3])) ||
+        (untimed && copy(it->unit, sizeof it->unit, l->f[3] + 8)))
         return bad(l, err, "a field is too long");
     if (!want_unit && !is_hex64(it->value))
         return bad(l, err, "the SHA-256 is not 64 hexadecimal digits");

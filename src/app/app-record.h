@@ -15,7 +15,11 @@
  *                                   (lang=en|ru, the figures' words, first)
  *   tolerance<TAB>1e-12             the relative tolerance of the results
  *   result<TAB>NAME<TAB>VALUE<TAB>UNIT  every summary result, shown unit, "%.17g"
- *   file<TAB>NAME<TAB>SHA256        each CSV and figure written (base name)
+ *   file<TAB>NAME<TAB>SHA256[<TAB>untimed=SHA256]  each CSV and figure written
+ *                                   (base name); a CSV with the run's timings
+ *                                   (an "elapsed" column, the wall clock of an
+ *                                   optimisation's iterations) also has the
+ *                                   digest of its text with that column empty
  *   record-sha256<TAB>SHA256        of all the lines above (last line)
  * Lines starting with '#' are comments. */
 #ifndef TL_APP_RECORD_H
@@ -47,7 +51,7 @@ tl_status tl_record_write(const char *path, const tl_record_in *in, tl_error *er
 typedef struct tl_record_item {
     char name[128];
     char value[512];
-    char unit[64];
+    char unit[80]; /* a file's: the digest without its timings, or "" */
     int line;
 } tl_record_item;
 
@@ -77,6 +81,11 @@ typedef struct tl_record {
 tl_status tl_record_read(const char *path, tl_record *r, tl_error *err);
 /* The same from an open stream, the messages naming it name. */
 tl_status tl_record_parse(FILE *f, const char *name, tl_record *r, tl_error *err);
+
+/* The SHA-256 of the CSV at path with its "elapsed" columns (the run's
+ * timings) emptied, into hex: 1 when it has such a column, 0 when it has
+ * none (hex untouched), -1 when it cannot be read. */
+int tl_record_untimed_sha(const char *path, char hex[65]);
 
 /* The text of a summary item as a record writes it: "%.17g" in the shown
  * unit, yes/no, the text, or "not-computed". Returns buf. */

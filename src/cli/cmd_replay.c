@@ -288,14 +288,22 @@ static void compare_files(replay *rp, const tl_export_list *out)
     const tl_record *r = rp->r;
     for (size_t i = 0; i < r->nfiles; i++) {
         const tl_record_item *it = &r->files[i];
-        char hex[65] = "", detail[300] = "";
-        for (size_t j = 0; j < out->count && !hex[0]; j++) {
+        char hex[65] = "", untimed[65] = "", detail[300] = "";
+        const char *now = NULL;
+        for (size_t j = 0; j < out->count && !now; j++) {
             const char *slash = strrchr(out->paths[j], '/');
-            if (strcmp(slash ? slash + 1 : out->paths[j], it->name) == 0 &&
-                tl_sha256_file(out->paths[j], hex) != 0)
-                snprintf(hex, sizeof hex, "?");
+            if (strcmp(slash ? slash + 1 : out->paths[j], it->name) == 0)
+                now = out->paths[j];
         }
+        if (now && tl_sha256_file(now, hex) != 0)
+            snprintf(hex, sizeof hex, "?");
         int ok = strcmp(hex, it->value) == 0;
+        /* the wall clock of the iterations cannot repeat: the rest must */
+        if (!ok && now && it->unit[0] && tl_record_untimed_sha(now, untimed) == 1 &&
+            strcmp(untimed, it->unit) == 0) {
+            ok = 1;
+            snprintf(detail, sizeof detail, "%s", _("the same but for the run's timings (elapsed)"));
+        }
         if (!hex[0])
             snprintf(detail, sizeof detail, "%s", _("the export no longer writes it"));
         else if (!ok)
