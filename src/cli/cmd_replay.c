@@ -214,8 +214,11 @@ static int table(replay *rp)
     if (tl_sha256_file(r->table, hex) != 0)
         return cli_fail(-1, "%s: the table input %s: %s", rp->path, r->table, strerror(errno));
     int ok = strcmp(hex, r->table_sha) == 0;
-    snprintf(detail, sizeof detail, ok ? "SHA-256 %.12s..." : _("SHA-256 recorded %.12s..., now %.12s..."),
-             r->table_sha, hex);
+    if (ok)
+        snprintf(detail, sizeof detail, "SHA-256 %.12s...", hex);
+    else
+        snprintf(detail, sizeof detail, _("SHA-256 recorded %.12s..., now %.12s..."),
+                 r->table_sha, hex);
     verdict(rp, ok, _("table"), r->table, detail);
     tl_error err;
     if (tl_app_table_load(rp->p, r->table, &rp->table, &err) != TL_OK)
@@ -302,7 +305,8 @@ static void compare_files(replay *rp, const tl_export_list *out)
         if (!ok && now && it->unit[0] && tl_record_untimed_sha(now, untimed) == 1 &&
             strcmp(untimed, it->unit) == 0) {
             ok = 1;
-            snprintf(detail, sizeof detail, "%s", _("the same but for the run's timings (elapsed)"));
+            snprintf(detail, sizeof detail, "%s",
+                     _("the same but for the run's timings (elapsed)"));
         }
         if (!hex[0])
             snprintf(detail, sizeof detail, "%s", _("the export no longer writes it"));
