@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "app/app.h"
+#include "app/app-record.h"
 #include "cli/cli.h"
 #include "cli/json.h"
 #include "io/table.h"
@@ -28,6 +29,7 @@ typedef struct run_args {
     int preview;    /* --preview: the figures as text after the summary */
     tl_export_opts eo; /* what --out writes besides the defaults */
     char note[256]; /* the variant's provenance: its reconstructed cells */
+    const char *record; /* --record FILE */
 } run_args;
 
 static int run_help(void)
@@ -49,6 +51,10 @@ static int run_help(void)
            "                         roll [deg])\n"
            "  -j, --json             print one JSON object instead of the summary\n"
            "  -S, --series           with --json: every series and the iteration history\n"
+           "  -r, --record FILE      write a record of the run (version, values, method,\n"
+           "                         results, the SHA-256 of the files): trajlab replay\n"
+           "  -c, --csv STYLE        the CSV written: portable (default: ',' and a decimal\n"
+           "                         point) or ru (';' and decimal commas)\n"
            "  -i, --iterations       print each iterate of an optimisation on stderr as it\n"
            "                         comes (Ctrl-C stops the iterations and keeps the best)\n"
            "  -h, --help             display this help and exit\n"), stdout);
@@ -73,6 +79,7 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         {"series", no_argument, NULL, 'S'},        {"iterations", no_argument, NULL, 'i'},
         {"help", no_argument, NULL, 'h'},          {"preview", no_argument, NULL, 'P'},
         {"mono", no_argument, NULL, 'M'},
+        {"record", required_argument, NULL, 'r'}, {"csv", required_argument, NULL, 'c'},
         {NULL, 0, NULL, 0},
     };
     memset(a, 0, sizeof *a);
@@ -80,7 +87,7 @@ static int parse_run_args(int argc, char **argv, run_args *a)
     a->format = "png";
     int c;
     optind = 1;
-    while ((c = getopt_long(argc, argv, "v:s:m:o:f:t:k:jSih", opts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "v:s:m:o:f:t:k:r:c:jSih", opts, NULL)) != -1) {
         switch (c) {
         case 'v':
             if ((a->variant = cli_variant_number(optarg)) < 0)
@@ -101,6 +108,11 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         case 'i': a->iterations = 1; break;
         case 'P': a->preview = 1; break;
         case 'M': a->eo.mono = 1; break;
+        case 'r': a->record = optarg; break;
+        case 'c':
+            if (cli_csv_style(optarg, &a->eo.csv_ru) != 0)
+                return -1;
+            break;
         case 'h': return run_help();
         default: cli_usage_error("run"); return -1;
         }
@@ -110,6 +122,8 @@ static int parse_run_args(int argc, char **argv, run_args *a)
     if (a->out && !a->out[0])
         return cli_fail(-1, "--out \"\": the directory name is empty (use --out . for the "
                             "current directory)");
+    if (a->record && !a->record[0])
+        return cli_fail(-1, "--record \"\": the file name is empty");
     if (a->table && !a->table[0])
         return cli_fail(-1, "--table \"\": the file name is empty");
     if (a->task && a->variant >= 0)
@@ -149,6 +163,7 @@ typedef struct run_ctx {
     const double *shown;
     int series;
     const char *note; /* the variant's provenance, "" if none */
+    const char *record; /* the record written (--record), or NULL */
 } run_ctx;
 
 static void print_text(const run_ctx *rc, const tl_result *res, const tl_export_list *files)
@@ -307,7 +322,9 @@ static void print_json(const run_ctx *rc, const tl_result *res, const tl_export_
         printf("%s", i ? ", " : "");
         json_str(stdout, files->paths[i]);
     }
-    printf("]}\n");
+    printf("], \"record\": ");
+    rc->record ? json_str(stdout, rc->record) : (void)fputs("null", stdout);
+    printf("}\n");
 }
 
 /* Values from the task or the variant (or defaults), then the edits in
@@ -425,7 +442,7 @@ int cmd_run(int argc, char **argv)
     if (r)
         return r > 0 ? EXIT_OK : EXIT_USAGE;
     double shown[TL_MAX_PARAMS];
-    run_ctx rc = {cli_problem(a.id), {0}, shown, a.series, ""};
+    run_ctx rc = {cli_problem(a.id), {0}, shown, a.series, "", NULL};
     tl_table table = {0};
     if (!rc.p || prepare(&a, &rc, shown, &table) != 0)
         return EXIT_USAGE;
@@ -447,10 +464,21 @@ int cmd_run(int argc, char **argv)
         if (st != TL_OK)
             tl_result_fail_error(&res, &err);
     }
+    if (st == TL_OK && a.record) {
+        tl_error err;
+        tl_record_in in = {p, &rc.origin, shown, a.table, &res, a.out ? a.format : NULL,
+                           &a.eo, &files};
+        if ((st = tl_record_write(a.record, &in, &err)) != TL_OK)
+            tl_result_fail_error(&res, &err);
+        else
+            rc.record = a.record;
+    }
     if (a.json)
         print_json(&rc, &res, &files);
     else
         print_text(&rc, &res, &files);
+    if (rc.record && !a.json)
+        printf(_("wrote the record %s\n"), a.record);
     int preview_bad = a.preview && st == TL_OK && res.status == TL_OK &&
                       cli_run_preview(p, &res, a.eo.figures) != 0;
     if (st != TL_OK) {
