@@ -309,6 +309,13 @@ static void figure_path(const char *dir, const char *base, const tl_figure_def *
     snprintf(path, len, "%s/%s-%s.%s", dir, base, f->id, ext);
 }
 
+/* An overlay figure: <base>-<figure>-vs-<other run>.<ext>. */
+static void overlay_figure_path(const char *dir, const char *base, const tl_figure_def *f,
+                                const char *tag, const char *ext, char *path, size_t len)
+{
+    snprintf(path, len, "%s/%s-%s%s.%s", dir, base, f->id, tag, ext);
+}
+
 static tl_status export_figures(const tl_problem *p, const tl_result *res,
                                 const tl_app_origin *o, const double *shown,
                                 const tl_table *table, const char *dir, const char *base,
@@ -329,6 +336,15 @@ static tl_status export_figures(const tl_problem *p, const tl_result *res,
     ro.mono = eo->mono;
     if (eo->dpi > 0)
         ro.dpi = eo->dpi;
+    tl_app_png_size(eo, ro.dpi, &ro.width_mm, &ro.height_mm);
+    char label[128], overlay_label[128], tag[64];
+    tl_app_overlay_tag(eo, tag, sizeof tag);
+    if (eo->overlay) {
+        tl_app_overlay_labels(p, o, eo, label, overlay_label, sizeof label);
+        ro.overlay = eo->overlay;
+        ro.label = label;
+        ro.overlay_label = overlay_label;
+    }
     meta_buf meta;
     build_meta(p, o, shown, table, &meta);
     ro.meta = meta.items;
@@ -337,6 +353,8 @@ static tl_status export_figures(const tl_problem *p, const tl_result *res,
     int have_coast = 0;
     tl_status st = TL_OK;
     for (size_t f = 0; f < p->nfigures && st == TL_OK; f++) {
+        if (!tl_app_figure_wanted(eo->figures, p->figures[f].id))
+            continue;
         if (p->figures[f].kind == TL_FIG_MAP && !have_coast) {
             char cpath[4096];
             snprintf(cpath, sizeof cpath, "%s/maps/ne_110m_land_outlines.txt", tl_datadir());
@@ -350,8 +368,8 @@ static tl_status export_figures(const tl_problem *p, const tl_result *res,
             break;
         }
         char *path = out->paths[out->count];
-        figure_path(dir, base, &p->figures[f], tl_format_ext(ro.format), path,
-                    sizeof out->paths[0]);
+        overlay_figure_path(dir, base, &p->figures[f], tag, tl_format_ext(ro.format), path,
+                            sizeof out->paths[0]);
         if ((st = tl_render_file(&p->figures[f], res, &ro, path, err)) == TL_OK)
             out->count++;
     }
@@ -389,6 +407,9 @@ tl_status tl_app_export_with(const tl_problem *p, const tl_result *res, const tl
     static const tl_export_opts defaults;
     if (!eo)
         eo = &defaults;
+    tl_status cst = tl_app_export_opts_check(p, eo, err);
+    if (cst != TL_OK)
+        return cst;
     export_plan pl;
     out->count = 0;
     if (tl_mkdir_p(dir) != 0)

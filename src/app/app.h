@@ -114,6 +114,34 @@ tl_status tl_app_export_with(const tl_problem *p, const tl_result *res, const tl
                              const char *format, const tl_export_opts *eo,
                              tl_export_list *out, tl_error *err);
 
+/* Figures of an export (src/app/app-figures.c). PNG resolution and size
+ * allowed by the export options: */
+#define TL_DPI_MIN 50
+#define TL_DPI_MAX 600
+#define TL_PX_MIN 200
+#define TL_PX_MAX 6000
+/* Whether figure id is in the comma-separated list (NULL: every figure). */
+int tl_app_figure_wanted(const char *list, const char *id);
+/* TL_EINVAL naming the field, the value and what is allowed: a figure id
+ * p does not have (the message lists its figures), an empty list, a dpi
+ * or a size in pixels out of range. */
+tl_status tl_app_export_opts_check(const tl_problem *p, const tl_export_opts *eo,
+                                   tl_error *err);
+/* "1200x800" -> *w, *h (pixels, each TL_PX_MIN..TL_PX_MAX). */
+tl_status tl_app_parse_size(const char *text, int *w, int *h, tl_error *err);
+/* The legend's names of the two runs of an overlay, in the user's
+ * language: the methods ("accurate", "book") when eo->overlay_method is
+ * set, else the variants or tasks ("variant 7", "variant 9"). */
+void tl_app_overlay_labels(const tl_problem *p, const tl_app_origin *o,
+                           const tl_export_opts *eo, char *label, char *overlay_label,
+                           size_t len);
+/* The file-name part of an overlay figure: "-vs-book", "-vs-v9" ("" without
+ * an overlay), so that it replaces no figure of either run alone. */
+void tl_app_overlay_tag(const tl_export_opts *eo, char *buf, size_t len);
+/* A PNG size in pixels (eo->width_px x height_px, when set) as the
+ * renderer's size in mm at dpi; untouched when no size is set. */
+void tl_app_png_size(const tl_export_opts *eo, double dpi, double *width_mm, double *height_mm);
+
 /* The files of an export into dir that exist already and were made from
  * other values (another variant, edits, method or table): the interface
  * asks before it replaces them. Fills out (count 0: none). */

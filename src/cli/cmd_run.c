@@ -8,6 +8,7 @@
 #include "app/app.h"
 #include "cli/cli.h"
 #include "cli/json.h"
+#include "cli/run_figures.h"
 #include "io/table.h"
 
 #define MAX_SETS 64
@@ -26,6 +27,7 @@ typedef struct run_args {
     int series;
     int iterations; /* --iterations: each iterate on stderr as it comes */
     tl_export_opts eo; /* what --out writes besides the defaults */
+    runf_overlay ov;   /* --compare-method, --overlay-variant: a second run */
     char note[256]; /* the variant's provenance: its reconstructed cells */
 } run_args;
 
@@ -43,6 +45,15 @@ static int run_help(void)
            "  -o, --out DIR          write DIR/ID-vN.csv (every series), the summary,\n"
            "                         the values and the figures there\n"
            "  -f, --format FMT       figure format: png (default), svg, pdf\n"
+           "      --figures LIST     write only these figures (ids separated by commas,\n"
+           "                         as 'trajlab show ID' lists them)\n"
+           "      --dpi N            PNG resolution, 50 to 600 dots per inch (default 150)\n"
+           "      --size WxH         PNG size in pixels, 200 to 6000 each (default: 170 x\n"
+           "                         110 mm at the resolution)\n"
+           "      --compare-method   run the problem's other method too and draw both on\n"
+           "                         the same axes (ID-vN-FIG-vs-METHOD.png)\n"
+           "      --overlay-variant M  run variant M too (with the same edits) and draw it\n"
+           "                         beside variant N on the same axes (ID-vN-FIG-vs-vM.png)\n"
            "  -t, --table FILE       a table input (CSV with a header), for the problems\n"
            "                         that take one (entry2d, entry: a roll program t [s],\n"
            "                         roll [deg])\n"
@@ -62,7 +73,8 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         {"format", required_argument, NULL, 'f'},  {"json", no_argument, NULL, 'j'},
         {"table", required_argument, NULL, 't'},   {"task", required_argument, NULL, 'k'},
         {"series", no_argument, NULL, 'S'},        {"iterations", no_argument, NULL, 'i'},
-        {"help", no_argument, NULL, 'h'},          {NULL, 0, NULL, 0},
+        {"help", no_argument, NULL, 'h'},          RUNF_LONGOPTS,
+        {NULL, 0, NULL, 0},
     };
     memset(a, 0, sizeof *a);
     a->variant = -1;
@@ -89,6 +101,10 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         case 'S': a->series = 1; break;
         case 'i': a->iterations = 1; break;
         case 'h': return run_help();
+        case RUNF_FIGURES: case RUNF_DPI: case RUNF_SIZE: case RUNF_COMPARE: case RUNF_OVERLAY:
+            if (runf_option(c, optarg, &a->eo, &a->ov) != 0)
+                return -1;
+            break;
         default: cli_usage_error("run"); return -1;
         }
     }
@@ -103,6 +119,8 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         return cli_fail(-1, "run: --task and --variant cannot be used together");
     if (a->series && !a->json)
         return cli_fail(-1, "run: --series goes with --json");
+    if (runf_check_args(&a->eo, &a->ov, a->out, a->format) != 0)
+        return -1;
     if (argc - optind != 1) {
         cli_fail(-1, "run: expected one problem ID");
         cli_usage_error("run");
@@ -353,7 +371,7 @@ static int prepare(run_args *a, run_ctx *rc, double *shown, tl_table *table)
         if (tl_app_table_load(p, a->table, table, &err) != TL_OK)
             return cli_fail_error(-1, &err);
     }
-    return 0;
+    return runf_prepare(p, &a->eo, &a->ov, &rc->origin, shown, a->sets, a->nsets);
 }
 
 /* The first Ctrl-C of a run stops its iterations (an optimisation keeps
@@ -419,6 +437,13 @@ int cmd_run(int argc, char **argv)
     tl_status st = tl_problem_run(p, shown, &opts, &res);
     signal(SIGINT, old_int == SIG_ERR ? SIG_DFL : old_int);
     tl_export_list files = {0};
+    if (st == TL_OK && a.out && runf_run(p, &a.ov, &opts, &a.eo) != TL_OK) {
+        tl_error err;
+        char said[TL_MSG_MAX];
+        tl_error_set(&err, a.ov.res.status, "the second run of the figures failed: %s",
+                     tl_app_say_result(&a.ov.res, said, sizeof said));
+        st = tl_result_fail_error(&res, &err);
+    }
     if (st == TL_OK && a.out) {
         tl_error err;
         st = tl_app_export_with(p, &res, &rc.origin, shown, a.table ? &table : NULL, a.out,
@@ -435,6 +460,7 @@ int cmd_run(int argc, char **argv)
         cli_fail(0, "%s", tl_app_say_result(&res, said, sizeof said));
     }
     tl_result_free(&res);
+    runf_free(&a.ov);
     tl_table_free(&table);
     return exit_status(st);
 }

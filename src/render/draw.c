@@ -340,6 +340,14 @@ static void line_style(cairo_t *cr, const rd_layout *L, tl_curve_style st, int c
     }
 }
 
+/* An overlay run's curves: dashed in their own colour, so that where
+ * they lie on the figure's own curves both still show. */
+static void overlay_dash(cairo_t *cr, const rd_layout *L)
+{
+    double d[2] = {6 * L->u, 3 * L->u};
+    cairo_set_dash(cr, d, 2, 0);
+}
+
 typedef struct curve_ctx {
     cairo_t *cr;
     const rd_layout *L;
@@ -366,6 +374,8 @@ static void curve_piece(void *ctx, const double *x, const double *y, size_t n,
     if (color != k->color) {
         curve_flush(k);
         line_style(cr, k->L, k->c->style, color);
+        if (k->c->overlay)
+            overlay_dash(cr, k->L);
         k->color = color;
     }
     for (size_t i = 0; i < n; i++) {
@@ -797,6 +807,8 @@ static void draw_legend(cairo_t *cr, const rd_fig *f, const rd_layout *L)
             cairo_fill(cr);
         } else {
             line_style(cr, L, e->style, e->color);
+            if (e->overlay)
+                overlay_dash(cr, L);
             cairo_move_to(cr, x, y);
             cairo_line_to(cr, x + 16 * u, y);
             cairo_stroke(cr);

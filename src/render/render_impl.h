@@ -16,6 +16,8 @@
 
 #define RD_NPAL 9
 #define RD_MAX_LEG 16
+/* a figure's curves, and as many again for an overlay run (render.h) */
+#define RD_MAX_CURVES (2 * TL_FIG_MAX_CURVES)
 #define RD_MAX_MARKS (TL_FIG_MAX_MARKS + TL_FIG_MAX_CURVES)
 #define RD_MAX_TICKS 64
 #define RD_TEXT 160
@@ -49,12 +51,14 @@ typedef struct rd_curve {
     int right, heat, conic;
     tl_curve_style style; /* resolved: never TL_CURVE_AUTO */
     double cell_w, cell_h; /* heat-map cell size */
+    int overlay;           /* from the overlay run: drawn dashed */
 } rd_curve;
 
 typedef struct rd_legend_entry {
     char text[RD_TEXT];
     int color;
     tl_curve_style style;
+    int overlay; /* names the overlay run: a dashed sample */
 } rd_legend_entry;
 
 typedef struct rd_fig {
@@ -64,10 +68,11 @@ typedef struct rd_fig {
     const char *(*translate)(const char *text);
     const tl_polylines *coast;
     size_t ncurves;
-    rd_curve c[TL_FIG_MAX_CURVES];
+    rd_curve c[RD_MAX_CURVES];
     size_t nmarks;
     rd_mark m[RD_MAX_MARKS];
     int has_right, has_heat, has_thr, has_body;
+    int has_overlay;  /* o->overlay: its curves follow the figure's own */
     double thr, body_r;
     char thr_label[RD_TEXT], body_label[RD_TEXT];
     char title[RD_TEXT];

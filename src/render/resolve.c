@@ -168,11 +168,11 @@ static double cell_size(const double *v, size_t n)
     return isfinite(best) ? best : 1.0;
 }
 
-static tl_status series_curve(rd_fig *f, size_t k, const tl_result *res,
+/* Curve k of the def, from res, into c (f->c[k], or an overlay's copy). */
+static tl_status series_curve(rd_fig *f, size_t k, rd_curve *c, const tl_result *res,
                               rd_units *un, tl_error *err)
 {
     const tl_fig_curve *d = &f->def->curves[k];
-    rd_curve *c = &f->c[k];
     if (!d->series || !d->x || !d->y)
         return tl_error_set(err, TL_EINVAL,
                             "figure '%s': curve %zu names no series, x or y "
@@ -191,7 +191,8 @@ static tl_status series_curve(rd_fig *f, size_t k, const tl_result *res,
                             "figure '%s': series '%s' has no column '%s'",
                             f->def->id ? f->def->id : "", d->series, bad);
     int cg = -1;
-    if (f->def->group_by && !d->z) {
+    /* with an overlay a colour names a run, not a group */
+    if (f->def->group_by && !d->z && !f->has_overlay) {
         cg = tl_series_col(s, f->def->group_by);
         if (cg < 0)
             return tl_error_set(err, TL_EINVAL,
@@ -296,11 +297,10 @@ static tl_status series_curve(rd_fig *f, size_t k, const tl_result *res,
     return TL_OK;
 }
 
-static tl_status conic_curve(rd_fig *f, size_t k, const tl_result *res,
+static tl_status conic_curve(rd_fig *f, size_t k, rd_curve *c, const tl_result *res,
                              rd_units *un, tl_error *err)
 {
     const tl_fig_curve *d = &f->def->curves[k];
-    rd_curve *c = &f->c[k];
     char what[64];
     snprintf(what, sizeof what, "conic %zu", k + 1);
     const tl_summary_item *ip = need_summary(res, d->conic_p, what, err);
@@ -575,13 +575,18 @@ static tl_status resolve_marks(rd_fig *f, const tl_result *res,
             (m->kind != RD_MARK_ARROW || (isfinite(m->x2) && isfinite(m->y2))))
             f->nmarks++;
     }
-    /* maps always mark where the track starts; phase planes every start */
+    /* maps always mark where the track starts (an overlay's track too);
+     * phase planes every start */
+    int have_ov_start = 0;
     for (size_t k = 0; k < f->ncurves && f->nmarks < RD_MAX_MARKS; k++) {
         const rd_curve *c = &f->c[k];
         if (c->heat || c->style == TL_CURVE_DASHED)
             continue;
-        if (!((is_map(f) && !have_start) || f->kind == TL_FIG_PHASE))
+        int *had = c->overlay ? &have_ov_start : &have_start;
+        if (!((is_map(f) && !*had) || f->kind == TL_FIG_PHASE))
             continue;
+        if (c->overlay)
+            have_ov_start = 1;
         size_t r = 0;
         while (r < c->n && !(isfinite(c->x[r]) && isfinite(c->y[r])))
             r++;
@@ -743,8 +748,8 @@ static tl_status resolve_curves(rd_fig *f, const tl_result *res, rd_units *un,
             c->style = d->kind == TL_FIG_STEP ? TL_CURVE_STEP : TL_CURVE_LINE;
         c->base_color = color;
         f->ncurves = k + 1;
-        tl_status st = conic ? conic_curve(f, k, res, un, err)
-                             : series_curve(f, k, res, un, err);
+        tl_status st = conic ? conic_curve(f, k, c, res, un, err)
+                             : series_curve(f, k, c, res, un, err);
         if (st != TL_OK)
             return st;
         if (c->color) {
@@ -772,6 +777,78 @@ static tl_status resolve_curves(rd_fig *f, const tl_result *res, rd_units *un,
     return TL_OK;
 }
 
+/* ---- an overlay run ----------------------------------------------------- */
+
+/* The first colour that no curve of res took. */
+static int next_color(const rd_fig *f)
+{
+    int next = 0;
+    for (size_t k = 0; k < f->ncurves; k++) {
+        const rd_curve *c = &f->c[k];
+        if (c->color) {
+            for (size_t i = 0; i < c->n; i++)
+                next = c->color[i] + 1 > next ? c->color[i] + 1 : next;
+        } else if (!c->heat && c->style != TL_CURVE_DASHED) {
+            next = c->base_color + 1 > next ? c->base_color + 1 : next;
+        }
+    }
+    return next;
+}
+
+/* The overlay's copy of every curve of the def, on the same axes and in
+ * the same units, in colours of its own and dashed, so that a curve that
+ * lies on the other still shows both. Heat maps and black guides (dashed
+ * curves) are the figure's own: drawn once. */
+static tl_status resolve_overlay(rd_fig *f, const tl_result *ov, rd_units *un,
+                                 tl_error *err)
+{
+    const tl_figure_def *d = f->def;
+    int color = next_color(f);
+    for (size_t k = 0; k < d->ncurves && f->ncurves < RD_MAX_CURVES; k++) {
+        const tl_fig_curve *dc = &d->curves[k];
+        const rd_curve *own = &f->c[k];
+        if (own->heat || own->style == TL_CURVE_DASHED)
+            continue;
+        rd_curve *c = &f->c[f->ncurves];
+        c->def = dc;
+        c->right = own->right;
+        c->style = own->style;
+        c->base_color = color++;
+        c->overlay = 1;
+        f->ncurves++;
+        tl_status st = dc->conic_p ? conic_curve(f, k, c, ov, un, err)
+                                   : series_curve(f, k, c, ov, un, err);
+        if (st != TL_OK)
+            return st;
+        for (size_t i = 0; c->conic && i < c->n; i++) {
+            c->x[i] /= un->xs; /* as scale_conics did the figure's own */
+            c->y[i] /= un->ys;
+        }
+    }
+    return TL_OK;
+}
+
+/* Legend entries name their run: the run's label alone when the figure
+ * has one curve, else "curve (run)". Entries from n0 on are the overlay's. */
+static void overlay_legend(rd_fig *f, size_t n0, const tl_render_opts *o)
+{
+    const char *lab[2] = {o->label && o->label[0] ? o->label : f->ru ? "основной" : "this run",
+                          o->overlay_label && o->overlay_label[0] ? o->overlay_label
+                          : f->ru ? "наложенный" : "overlay"};
+    size_t nover = f->nleg - n0;
+    for (size_t i = 0; i < f->nleg; i++) {
+        rd_legend_entry *e = &f->leg[i];
+        int ov = i >= n0;
+        char t[RD_TEXT];
+        if ((ov ? nover : n0) <= 1 || !e->text[0])
+            snprintf(t, sizeof t, "%s", lab[ov]);
+        else
+            snprintf(t, sizeof t, "%s (%s)", e->text, lab[ov]);
+        copy_text(e->text, t);
+        e->overlay = ov;
+    }
+}
+
 tl_status rd_resolve(const tl_figure_def *def, const tl_result *res,
                      const tl_render_opts *o, rd_fig *f, tl_error *err)
 {
@@ -783,6 +860,7 @@ tl_status rd_resolve(const tl_figure_def *def, const tl_result *res,
     f->ru = o && o->lang && strncmp(o->lang, "ru", 2) == 0;
     f->coast = o ? o->coast : NULL;
     f->translate = o ? o->translate : NULL;
+    f->has_overlay = o && o->overlay;
     if (def->kind < TL_FIG_LINE || def->kind > TL_FIG_BARS)
         return tl_error_set(err, TL_EINVAL,
                             "figure '%s': kind %d is not one the renderer "
@@ -797,6 +875,9 @@ tl_status rd_resolve(const tl_figure_def *def, const tl_result *res,
         return err ? err->code : TL_EINVAL;
     rd_units un = {1.0, 1.0, 1.0, NULL, NULL, NULL, NULL, NULL, NULL, 1.0, NULL};
     tl_status st = resolve_curves(f, res, &un, err);
+    size_t nleg_own = f->nleg;
+    if (st == TL_OK && f->has_overlay)
+        st = resolve_overlay(f, o->overlay, &un, err);
     if (st == TL_OK && def->kind == TL_FIG_BARS)
         st = bars_categories(f, err);
     if (st == TL_OK)
@@ -809,7 +890,9 @@ tl_status rd_resolve(const tl_figure_def *def, const tl_result *res,
     }
     /* one curve without a label of its own needs no legend: the axis
      * label names it */
-    if (f->nleg == 1 && !def->group_by && !f->has_heat) {
+    if (f->has_overlay)
+        overlay_legend(f, nleg_own, o);
+    else if (f->nleg == 1 && !def->group_by && !f->has_heat) {
         int labelled = 0;
         for (size_t k = 0; k < f->ncurves; k++)
             labelled |= !f->c[k].heat && f->c[k].def->label != NULL;
