@@ -23,8 +23,8 @@ int runf_option(int code, const char *arg, tl_export_opts *eo, runf_overlay *ov)
     switch (code) {
     case RUNF_FIGURES:
         if (!arg[0])
-            return cli_fail(-1, "--figures \"\": name one figure or more (trajlab show ID "
-                                "lists them)");
+            return cli_fail(-1, "--figures \"\": name one figure or more, separated by "
+                                "commas");
         eo->figures = arg;
         return 0;
     case RUNF_DPI: return parse_dpi(arg, &eo->dpi);

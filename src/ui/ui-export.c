@@ -1,5 +1,6 @@
 /* trajlab ui: export: every series as CSV, the summary, the iteration
- * history where there is one, and every figure (PNG, SVG or PDF) of the
+ * history where there is one, and the figures checked in its list (all of
+ * them unless unchecked: Tab to the list, Space) (PNG, SVG or PDF) of the
  * last result into a directory the user can edit (default ./trajlab-out/);
  * the files written are listed by full path. Files there of the same names
  * made from other values (tl_app_export_conflicts) are replaced only after
@@ -13,6 +14,8 @@
 #include <wctype.h>
 
 #define LABEL_W 12
+#define MAX_FIGS 32
+#define LIST_Y 7 /* the first row of the list of figures */
 
 static const char *const formats[] = {"png", "svg", "pdf"};
 #define NFORMATS (sizeof formats / sizeof formats[0])
@@ -21,6 +24,11 @@ typedef struct export_priv {
     char dir[UI_STATE_PATH_MAX];
     size_t format;
     tl_export_list list; /* the files written by the last export */
+    const tl_problem *figs_of;  /* the problem whose figures off[] are */
+    unsigned char off[MAX_FIGS]; /* figure i of the result's problem: not written */
+    int in_list;                 /* the keys go to the list, not the directory */
+    size_t cur;                  /* the highlighted figure */
+    char figures[1024];          /* the checked ones, for tl_export_opts */
     char shown[TL_EXPORT_MAX][PATH_MAX];
     ui_line_field lf;
 } export_priv;
@@ -40,17 +48,67 @@ tl_status ui_export_conflicts(ui *u, const char *dir, tl_export_list *out, tl_er
                                    u->res_tab.data ? &u->res_tab : NULL, dir, out, err);
 }
 
+/* The session keeps the figures left out: "ID fig,fig" (ui-state.h). */
+static void ui_export_figures_keep(ui *u, const unsigned char *off, size_t n)
+{
+    char *k = u->st.export_skip;
+    size_t len = sizeof u->st.export_skip;
+    size_t used = (size_t)snprintf(k, len, "%s ", u->res_p->id), first = used;
+    for (size_t i = 0; i < n && used < len; i++)
+        if (off[i]) {
+            int w = snprintf(k + used, len - used, "%s%s", used > first ? "," : "",
+                             u->res_p->figures[i].id);
+            used += w > 0 ? (size_t)w : 0;
+        }
+    if (used == first || used >= len)
+        k[0] = '\0'; /* all written: nothing to keep */
+}
+
+static void ui_export_figures_restore(ui *u, unsigned char *off, size_t max)
+{
+    const char *k = u->st.export_skip;
+    size_t n = u->has_res ? strlen(u->res_p->id) : 0;
+    memset(off, 0, max);
+    if (!n || strncmp(k, u->res_p->id, n) != 0 || k[n] != ' ')
+        return;
+    for (size_t i = 0; i < u->res_p->nfigures && i < max; i++)
+        off[i] = (unsigned char)tl_app_figure_wanted(k + n + 1, u->res_p->figures[i].id);
+}
+
+/* The figures checked (NULL: all of them) as tl_export_opts.figures. */
+static const char *checked_figures(ui *u)
+{
+    export_priv *e = priv(u);
+    if (!e || e->figs_of != u->res_p)
+        return NULL;
+    size_t used = 0, all = 1;
+    e->figures[0] = '\0';
+    for (size_t i = 0; i < u->res_p->nfigures && i < MAX_FIGS; i++) {
+        all &= !e->off[i];
+        if (!e->off[i] && used < sizeof e->figures) {
+            int w = snprintf(e->figures + used, sizeof e->figures - used, "%s%s",
+                             used ? "," : "", u->res_p->figures[i].id);
+            used += w > 0 ? (size_t)w : 0;
+        }
+    }
+    return all ? NULL : e->figures;
+}
+
 tl_status ui_export(ui *u, const char *dir, const char *format, tl_export_list *out,
                     tl_error *err)
 {
     out->count = 0;
     if (!u->has_res)
         return tl_error_set(err, TL_EINVAL, "%s", _("nothing to export: run the problem first"));
+    tl_export_opts eo = {.figures = checked_figures(u)};
+    if (eo.figures && !eo.figures[0])
+        return tl_error_set(err, TL_EINVAL, "%s",
+                            _("no figure is checked: Tab to the list, Space checks one"));
     u->rendered = 1;
     tl_app_origin o = ui_result_origin(u);
-    tl_status st = tl_app_export(u->res_p, &u->res, &o, u->res_val,
-                                 u->res_tab.data ? &u->res_tab : NULL, dir, format,
-                                 out, err);
+    tl_status st = tl_app_export_with(u->res_p, &u->res, &o, u->res_val,
+                                      u->res_tab.data ? &u->res_tab : NULL, dir, format,
+                                      &eo, out, err);
     if (st == TL_OK && ui_result_current(u))
         u->m.dirty = 0;
     return st;
@@ -66,6 +124,8 @@ static void export_enter(ui *u)
     for (size_t i = 0; i < NFORMATS; i++)
         if (strcmp(u->st.format, formats[i]) == 0)
             e->format = i;
+    e->figs_of = u->has_res ? u->res_p : NULL;
+    ui_export_figures_restore(u, e->off, MAX_FIGS);
 }
 
 static void export_unlayout(ui *u)
@@ -163,6 +223,27 @@ static void draw_written(ui *u, const export_priv *e, int y, int rows)
         ui_putf(u, stdscr, y + (int)fit, 3, COLS - 4, UI_R_DIM, _("... and %zu more"), n - fit);
 }
 
+/* The checklist of the figures from row y: "[x] id  title", the
+ * highlighted one marked while the keys go to the list. Returns the row
+ * after it. */
+static int draw_figures(ui *u, const export_priv *e, int y)
+{
+    const tl_problem *p = u->res_p;
+    if (!p || p->nfigures == 0)
+        return y;
+    ui_put(u, stdscr, y, 1, LABEL_W, _("Figures"), UI_R_NORMAL);
+    ui_put(u, stdscr, y, LABEL_W + 2, COLS - LABEL_W - 3,
+           _("(Tab: to the list; Space: write it or not)"), UI_R_DIM);
+    for (size_t i = 0; i < p->nfigures && i < MAX_FIGS && y + 2 < LINES - 2; i++) {
+        char line[512];
+        snprintf(line, sizeof line, "[%s] %-10s %s", e->off[i] ? " " : "x", p->figures[i].id,
+                 _(p->figures[i].title));
+        ui_role r = e->in_list && e->cur == i ? UI_R_SELECT : e->off[i] ? UI_R_DIM : UI_R_NORMAL;
+        ui_put(u, stdscr, ++y, LABEL_W + 2, COLS - LABEL_W - 3, line, r);
+    }
+    return y + 1;
+}
+
 static void export_draw(ui *u)
 {
     export_priv *e = priv(u);
@@ -187,9 +268,10 @@ static void export_draw(ui *u)
         x += ui_put(u, stdscr, 5, x, 6, t, i == e->format ? UI_R_SELECT : UI_R_DIM) + 1;
     }
     ui_put(u, stdscr, 5, x + 1, COLS - x - 2, _("(F2 switches)"), UI_R_DIM);
+    int y = draw_figures(u, e, LIST_Y) + 1;
     if (e->list.count) {
-        ui_putf(u, stdscr, 7, 1, COLS - 2, UI_R_OK, _("Written (%zu files):"), e->list.count);
-        draw_written(u, e, 8, LINES - 2 - 8);
+        ui_putf(u, stdscr, y, 1, COLS - 2, UI_R_OK, _("Written (%zu files):"), e->list.count);
+        draw_written(u, e, y + 1, LINES - 2 - (y + 1));
     } else if (!u->msg[0]) {
         ui_put(u, stdscr, LINES - 2, 0, COLS,
                _("Enter writes the files; it asks before it replaces files made from other "
@@ -203,6 +285,28 @@ static void export_refresh(ui *u)
     export_priv *e = priv(u);
     if (e)
         ui_line_field_show(u, &e->lf);
+    if (e && e->in_list)
+        u->cursor = 0; /* the keys go to the list */
+}
+
+/* The keys of the list of figures (Tab, Up, Down, Space). */
+static int list_key(ui *u, export_priv *e, ui_action a)
+{
+    size_t n = u->res_p ? u->res_p->nfigures : 0;
+    n = n < MAX_FIGS ? n : MAX_FIGS;
+    if (a == ACT_NEXT || n == 0 || (a == ACT_UP && e->cur == 0)) {
+        e->in_list = 0; /* back to the directory */
+        return UI_HANDLED;
+    }
+    if (a == ACT_UP)
+        e->cur--;
+    else if (a == ACT_DOWN && e->cur + 1 < n)
+        e->cur++;
+    else if (a == ACT_TOGGLE) {
+        e->off[e->cur] = !e->off[e->cur];
+        ui_export_figures_keep(u, e->off, n);
+    }
+    return UI_HANDLED;
 }
 
 
@@ -211,11 +315,24 @@ static int export_key(ui *u, ui_action a, const ui_key *k)
     export_priv *e = priv(u);
     if (!e || !e->lf.form)
         return 0;
+    if (e->in_list && a != ACT_OPEN && a != ACT_FORMAT && a != ACT_BACK && a != ACT_QUIT &&
+        a != ACT_HELP && a != ACT_CLEAR && a != ACT_NONE)
+        return list_key(u, e, a);
     switch (a) {
+    case ACT_NEXT:
+    case ACT_DOWN:
+        if (u->res_p && u->res_p->nfigures > 0) {
+            take_dir(u, e);
+            e->in_list = 1;
+        }
+        break;
+    case ACT_UP: break;
+    case ACT_TOGGLE: return ui_line_field_key(&e->lf, ACT_NONE, k); /* a space in the path */
     case ACT_OPEN: write_files(u, e); break;
     case ACT_FORMAT: e->format = (e->format + 1) % NFORMATS; take_dir(u, e); break;
     case ACT_BACK: case ACT_QUIT: case ACT_HELP: take_dir(u, e); return 0;
-    case ACT_CLEAR: case ACT_NONE: return ui_line_field_key(&e->lf, a, k);
+    case ACT_CLEAR: case ACT_NONE:
+        return e->in_list ? UI_HANDLED : ui_line_field_key(&e->lf, a, k);
     default: return 0;
     }
     return UI_HANDLED;
@@ -232,7 +349,9 @@ const ui_screen ui_screen_export = {
     .index = UI_I_EXPORT,
     .name = N_("Export"),
     .help = N_("Writes every table of the results as CSV (names and units in the header), "
-               "the summary, the iteration history where there is one, and every figure as "
+               "the summary, the iteration history where there is one, and the figures "
+               "checked in the list (all unless you uncheck some: Tab goes to the list, Space "
+               "checks or unchecks; the choice is remembered) as "
                "PNG, SVG or PDF into the directory you give (it is created if needed; a "
                "relative path starts in the directory you started trajlab from). The file "
                "names say what made them (variant, task, method, edits), and files made "

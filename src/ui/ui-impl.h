@@ -69,6 +69,7 @@ typedef enum ui_action {
     ACT_CANCEL,
     ACT_EXPORT, ACT_PREVIEW, ACT_FORMAT, ACT_TAB_SUMMARY, ACT_TAB_TABLE, ACT_TAB_FIGURES,
     ACT_MORE, ACT_LESS, ACT_SERIES, ACT_METHOD, ACT_TABLE,
+    ACT_TOGGLE, /* export: check or uncheck the highlighted figure */
     UI_NACTIONS
 } ui_action;
 

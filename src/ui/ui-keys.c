@@ -106,6 +106,15 @@ static const ui_binding bindings[] = {
     {UI_S_EXPORT, 0, '\r', ACT_OPEN, "Enter", N_("Write"), N_("write the files"), NULL},
     {UI_S_EXPORT, 1, KEY_F(2), ACT_FORMAT, "F2", N_("Format"), N_("switch PNG / SVG / PDF"),
      NULL},
+    {UI_S_EXPORT, 0, '\t', ACT_NEXT, "Tab", N_("Figures"),
+     N_("between the directory and the list of figures to write"), NULL},
+    {UI_S_EXPORT, 1, KEY_BTAB, ACT_NEXT, "S-Tab", NULL,
+     N_("between the directory and the list of figures to write"), NULL},
+    {UI_S_EXPORT, 0, ' ', ACT_TOGGLE, "Space", NULL,
+     N_("in the list of figures: write the highlighted figure or not"), NULL},
+    {UI_S_EXPORT, 1, KEY_UP, ACT_UP, "Up", NULL, N_("in the list of figures: move up"), NULL},
+    {UI_S_EXPORT, 1, KEY_DOWN, ACT_DOWN, "Down", NULL,
+     N_("in the list of figures: move down (from the directory: into the list)"), NULL},
 
     /* the table input */
     {UI_S_TABLE, 0, '\r', ACT_OPEN, "Enter", N_("Load"),

@@ -1,6 +1,7 @@
 /* trajlab ui: the session state file (see ui-state.h for the format). */
 #include "ui/ui-state.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -84,6 +85,20 @@ static int parse_set(const char *v, ui_state *s)
     return 0;
 }
 
+/* "ID fig,fig": a name, one space, then names and commas. */
+static int parse_export_skip(const char *v, ui_state *s)
+{
+    const char *sp = strchr(v, ' ');
+    if (!sp || sp == v || !sp[1] || strlen(v) >= sizeof s->export_skip)
+        return -1;
+    for (const char *c = v; *c; c++)
+        if (!(isalnum((unsigned char)*c) || *c == '_' || *c == '-' || *c == '.' ||
+              (c > sp && *c == ',') || c == sp))
+            return -1;
+    snprintf(s->export_skip, sizeof s->export_skip, "%s", v);
+    return 0;
+}
+
 static int parse_format(const char *v, ui_state *s)
 {
     if (strcmp(v, "png") != 0 && strcmp(v, "svg") != 0 && strcmp(v, "pdf") != 0)
@@ -155,6 +170,8 @@ static int parse_line(const char *key, const char *v, ui_state *s)
     }
     if (strcmp(key, "format") == 0)
         return parse_format(v, s);
+    if (strcmp(key, "export-skip") == 0)
+        return parse_export_skip(v, s);
     return -1;
 }
 
@@ -236,6 +253,8 @@ size_t ui_state_format(const ui_state *s, char *buf, size_t len)
     if (s->export_dir[0] && !strchr(s->export_dir, '\n'))
         u = add(buf, len, u, "export-dir %s\n", s->export_dir);
     u = add(buf, len, u, "format %s\n", s->format[0] ? s->format : "png");
+    if (s->export_skip[0] && !strchr(s->export_skip, '\n'))
+        u = add(buf, len, u, "export-skip %s\n", s->export_skip);
     return u;
 }
 

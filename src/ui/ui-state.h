@@ -16,6 +16,7 @@
  *     table /home/student/roll.csv
  *     export-dir ./trajlab-out/
  *     format png
+ *     export-skip entry hv,ablation
  *
  * The parser is forgiving: unknown keys, malformed lines and bad values
  * are skipped (and counted), so a damaged file costs at most the entries
@@ -30,7 +31,10 @@
  * still reads (an option's value, 0/1). The table is the problem's
  * table input (tl_problem.table_cols) as an absolute path (the rest of the
  * line: spaces are kept); whether it still loads is checked by the
- * interface when it restores the session, not here.
+ * interface when it restores the session, not here. "export-skip ID
+ * LIST" names the figures of problem ID that the export screen was told
+ * not to write (unchecked in its list), ids separated by commas; the
+ * interface ignores it for any other problem.
  */
 #ifndef TL_UI_STATE_H
 #define TL_UI_STATE_H
@@ -60,6 +64,7 @@ typedef struct ui_state {
     char table[UI_STATE_PATH_MAX]; /* the problem's table input; "" when none */
     char export_dir[UI_STATE_PATH_MAX];
     char format[8]; /* "png", "svg" or "pdf" */
+    char export_skip[UI_STATE_PATH_MAX]; /* "ID fig,fig" or "" */
 } ui_state;
 
 /* No problem; export to ./trajlab-out/ as PNG. */
