@@ -149,6 +149,29 @@ START_TEST(state_table_goes_with_its_problem)
 }
 END_TEST
 
+/* The export screen's unchecked figures (issue 13): "export-skip ID LIST"
+ * is read back as written, and malformed values are skipped. */
+START_TEST(state_keeps_the_figures_left_out)
+{
+    const char *t = "trajlab-session 1\n"
+                    "export-skip entry\n"            /* no list: skipped */
+                    "export-skip entry hv;rm\n"      /* not a list of names: skipped */
+                    "export-skip  hv\n"              /* no problem: skipped */
+                    "export-skip entry hv,ablation\n";
+    ui_state s;
+    ui_state_init(&s);
+    ck_assert_int_eq(ui_state_parse(t, strlen(t), &s), 3);
+    ck_assert_str_eq(s.export_skip, "entry hv,ablation");
+    char buf[1024];
+    ui_state_format(&s, buf, sizeof buf);
+    ck_assert_msg(strstr(buf, "\nexport-skip entry hv,ablation\n") != NULL, "%s", buf);
+    ui_state_init(&s);
+    ck_assert_str_eq(s.export_skip, "");
+    ui_state_format(&s, buf, sizeof buf);
+    ck_assert(strstr(buf, "export-skip") == NULL);
+}
+END_TEST
+
 START_TEST(state_parser_survives_every_byte_mutation)
 {
     char good[512], buf[512];
@@ -798,6 +821,7 @@ static Suite *suite(void)
     tcase_add_test(st, state_format_measures_like_snprintf);
     tcase_add_test(st, state_parser_skips_damage);
     tcase_add_test(st, state_table_goes_with_its_problem);
+    tcase_add_test(st, state_keeps_the_figures_left_out);
     tcase_add_test(st, state_parser_survives_every_byte_mutation);
     tcase_add_test(st, state_path_follows_xdg);
     tcase_add_test(st, state_saves_atomically_and_loads);
