@@ -17,13 +17,14 @@ ui_keys F5
 ui_expect "the run shows its summary" "maximum load factor n_max" 30
 ui_type e
 ui_expect "e opens the export" "Directory  *\./trajlab-out/"
-ui_expect "the export lists the figures, all checked" "^ *\[x\] load  *Load factor"
-ui_expect "the list has the heat figure checked" "^ *\[x\] heat "
+ui_expect "the export lists the figures, all checked" "Figures  *\[x\] load  *\[x\] heat  *\[x\] hv  *\[x\] ground"
+ui_expect "the fifth figure on the next line, checked" "^  *\[x\] ablation"
+ui_expect "the list says how to use it" "(Tab: to the list; Space: write it or not)"
 ui_keys Tab
 ui_keys Down
-ui_expect "Tab and Down highlight the second figure" "\[x\] heat "
+ui_expect "Tab and Down highlight the second figure, its title shown" "heat: Heat flux f_k(t)"
 ui_keys Space
-ui_expect "Space unchecks it" "^ *\[ \] heat "
+ui_expect "Space unchecks it" "\[ \] heat "
 ui_keys Enter
 ui_expect "Enter writes the files" "Written (" 30
 pngs=$(cd "$out" 2>/dev/null && ls -- *.png | LC_ALL=C sort | tr '\n' ' ')
@@ -35,7 +36,7 @@ want="entry-v5-ablation.png entry-v5-ground.png entry-v5-hv.png entry-v5-load.pn
 ui_keys Tab
 ui_type "my out"
 ui_expect "back in the directory, Space is a space in the path" "Directory  *my out"
-ui_expect "and the list is unchanged" "^ *\[ \] heat "
+ui_expect "and the list is unchanged" "\[ \] heat "
 ui_keys F10
 ui_wait "Quit trajlab?" 2 >/dev/null && ui_keys y
 ui_wait_exit 10 >/dev/null
@@ -50,8 +51,8 @@ ui_wait "Sym  *Parameter" 10 >/dev/null
 ui_keys F5
 ui_wait "maximum load factor n_max" 30 >/dev/null
 ui_type e
-ui_expect "after a restart the export still leaves heat out" "^ *\[ \] heat " 10
-ui_expect "and keeps load checked" "^ *\[x\] load "
+ui_expect "after a restart the export still leaves heat out" "\[ \] heat " 10
+ui_expect "and keeps load checked" "\[x\] load "
 ui_keys F10
 ui_wait "Quit trajlab?" 2 >/dev/null && ui_keys y
 ui_wait_exit 10 >/dev/null

@@ -223,24 +223,41 @@ static void draw_written(ui *u, const export_priv *e, int y, int rows)
         ui_putf(u, stdscr, y + (int)fit, 3, COLS - 4, UI_R_DIM, _("... and %zu more"), n - fit);
 }
 
-/* The checklist of the figures from row y: "[x] id  title", the
- * highlighted one marked while the keys go to the list. Returns the row
- * after it. */
+/* The checklist of the figures from row y, compact so that the files
+ * written still have room: "[x] id" cells side by side, and while the keys
+ * go to the list, the highlighted figure's title under them. Returns the
+ * row after it. */
 static int draw_figures(ui *u, const export_priv *e, int y)
 {
     const tl_problem *p = u->res_p;
     if (!p || p->nfigures == 0)
         return y;
-    ui_put(u, stdscr, y, 1, LABEL_W, _("Figures"), UI_R_NORMAL);
-    ui_put(u, stdscr, y, LABEL_W + 2, COLS - LABEL_W - 3,
-           _("(Tab: to the list; Space: write it or not)"), UI_R_DIM);
-    for (size_t i = 0; i < p->nfigures && i < MAX_FIGS && y + 2 < LINES - 2; i++) {
-        char line[512];
-        snprintf(line, sizeof line, "[%s] %-10s %s", e->off[i] ? " " : "x", p->figures[i].id,
-                 _(p->figures[i].title));
-        ui_role r = e->in_list && e->cur == i ? UI_R_SELECT : e->off[i] ? UI_R_DIM : UI_R_NORMAL;
-        ui_put(u, stdscr, ++y, LABEL_W + 2, COLS - LABEL_W - 3, line, r);
+    size_t n = p->nfigures < MAX_FIGS ? p->nfigures : MAX_FIGS;
+    int cell = 0;
+    for (size_t i = 0; i < n; i++) {
+        int w = (int)strlen(p->figures[i].id) + 6;
+        cell = w > cell ? w : cell;
     }
+    int x0 = LABEL_W + 2, x = x0;
+    ui_put(u, stdscr, y, 1, LABEL_W, _("Figures"), UI_R_NORMAL);
+    for (size_t i = 0; i < n; i++) {
+        if (x + cell > COLS - 1 && x > x0) {
+            x = x0;
+            y++;
+        }
+        char t[64];
+        snprintf(t, sizeof t, "[%s] %s", e->off[i] ? " " : "x", p->figures[i].id);
+        ui_role r = e->in_list && e->cur == i ? UI_R_SELECT : e->off[i] ? UI_R_DIM : UI_R_NORMAL;
+        ui_put(u, stdscr, y, x, cell - 1, t, r);
+        x += cell;
+    }
+    y++;
+    if (e->in_list && e->cur < n)
+        ui_putf(u, stdscr, y, x0, COLS - x0 - 1, UI_R_DIM, "%s: %s", p->figures[e->cur].id,
+                _(p->figures[e->cur].title));
+    else
+        ui_put(u, stdscr, y, x0, COLS - x0 - 1,
+               _("(Tab: to the list; Space: write it or not)"), UI_R_DIM);
     return y + 1;
 }
 
