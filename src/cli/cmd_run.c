@@ -9,6 +9,7 @@
 #include "app/app-record.h"
 #include "cli/cli.h"
 #include "cli/json.h"
+#include "cli/run_figures.h"
 #include "io/table.h"
 
 #define MAX_SETS 64
@@ -28,6 +29,7 @@ typedef struct run_args {
     int iterations; /* --iterations: each iterate on stderr as it comes */
     int preview;    /* --preview: the figures as text after the summary */
     tl_export_opts eo; /* what --out writes besides the defaults */
+    runf_overlay ov;   /* --compare-method, --overlay-variant: a second run */
     char note[256]; /* the variant's provenance: its reconstructed cells */
     const char *record; /* --record FILE */
 } run_args;
@@ -46,6 +48,15 @@ static int run_help(void)
            "  -o, --out DIR          write DIR/ID-vN.csv (every series), the summary,\n"
            "                         the values and the figures there\n"
            "  -f, --format FMT       figure format: png (default), svg, pdf\n"
+           "      --figures LIST     write only these figures: ids separated by commas\n"
+           "                         (map,load; a wrong id gets the list)\n"
+           "      --dpi N            PNG resolution, 50 to 600 dots per inch (default 150)\n"
+           "      --size WxH         PNG size in pixels, 200 to 6000 each (default: 170 x\n"
+           "                         110 mm at the resolution)\n"
+           "      --compare-method   run the problem's other method too and draw both on\n"
+           "                         the same axes (ID-vN-FIG-vs-METHOD.png)\n"
+           "      --overlay-variant M  run variant M too (with the same edits) and draw it\n"
+           "                         beside variant N on the same axes (ID-vN-FIG-vs-vM.png)\n"
            "  -t, --table FILE       a table input (CSV with a header), for the problems\n"
            "                         that take one (entry2d, entry: a roll program t [s],\n"
            "                         roll [deg])\n"
@@ -80,6 +91,7 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         {"help", no_argument, NULL, 'h'},          {"preview", no_argument, NULL, 'P'},
         {"mono", no_argument, NULL, 'M'},
         {"record", required_argument, NULL, 'r'}, {"csv", required_argument, NULL, 'c'},
+        RUNF_LONGOPTS,
         {NULL, 0, NULL, 0},
     };
     memset(a, 0, sizeof *a);
@@ -114,6 +126,10 @@ static int parse_run_args(int argc, char **argv, run_args *a)
                 return -1;
             break;
         case 'h': return run_help();
+        case RUNF_FIGURES: case RUNF_DPI: case RUNF_SIZE: case RUNF_COMPARE: case RUNF_OVERLAY:
+            if (runf_option(c, optarg, &a->eo, &a->ov) != 0)
+                return -1;
+            break;
         default: cli_usage_error("run"); return -1;
         }
     }
@@ -134,6 +150,8 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         return cli_fail(-1, "run: --preview does not go with --json (it draws text)");
     if (a->eo.mono && !a->out)
         return cli_fail(-1, "run: --mono goes with --out (it changes the figure files)");
+    if (runf_check_args(&a->eo, &a->ov, a->out, a->format) != 0)
+        return -1;
     if (argc - optind != 1) {
         cli_fail(-1, "run: expected one problem ID");
         cli_usage_error("run");
@@ -391,7 +409,7 @@ static int prepare(run_args *a, run_ctx *rc, double *shown, tl_table *table)
         if (tl_app_table_load(p, a->table, table, &err) != TL_OK)
             return cli_fail_error(-1, &err);
     }
-    return 0;
+    return runf_prepare(p, &a->eo, &a->ov, &rc->origin, shown, a->sets, a->nsets);
 }
 
 /* The first Ctrl-C of a run stops its iterations (an optimisation keeps
@@ -457,6 +475,13 @@ int cmd_run(int argc, char **argv)
     tl_status st = tl_problem_run(p, shown, &opts, &res);
     signal(SIGINT, old_int == SIG_ERR ? SIG_DFL : old_int);
     tl_export_list files = {0};
+    if (st == TL_OK && a.out && runf_run(p, &a.ov, &opts, &a.eo) != TL_OK) {
+        tl_error err;
+        char said[TL_MSG_MAX];
+        tl_error_set(&err, a.ov.res.status, "the second run of the figures failed: %s",
+                     tl_app_say_result(&a.ov.res, said, sizeof said));
+        st = tl_result_fail_error(&res, &err);
+    }
     if (st == TL_OK && a.out) {
         tl_error err;
         st = tl_app_export_with(p, &res, &rc.origin, shown, a.table ? &table : NULL, a.out,
@@ -486,6 +511,7 @@ int cmd_run(int argc, char **argv)
         cli_fail(0, "%s", tl_app_say_result(&res, said, sizeof said));
     }
     tl_result_free(&res);
+    runf_free(&a.ov);
     tl_table_free(&table);
     return preview_bad ? EXIT_COMPUTE : exit_status(st);
 }
