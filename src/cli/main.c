@@ -25,6 +25,14 @@ static const cli_cmd commands[] = {
     {"run", "ID [--variant N | --task T] [--set NAME=VALUE]... [--method ID] [--out DIR] "
             "[--format png|svg|pdf] [--table FILE] [--json [--series]]",
      N_("run a problem; print the summary; write CSV and figures with --out"), cmd_run},
+    {"assign", "--students FILE --problem ID [--seed N] [--out FILE]",
+     N_("give each student of a class list a variant, spread evenly (CSV)"), cmd_assign},
+    {"key", "ID [--out DIR] [--method ID] [--format png|svg|pdf]",
+     N_("write the answer key: every variant's report quantities, tables and figures"),
+     cmd_key},
+    {"check", "ID [--variant N | --task T] --answer NAME=VALUE... [--method ID] [--reveal]",
+     N_("check a student's answers against trajlab's results (exit 1 if some are wrong)"),
+     cmd_check},
     {"help", "[COMMAND]", N_("show this help, or a command's"), cmd_help},
 };
 
