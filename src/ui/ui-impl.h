@@ -40,7 +40,8 @@ const char *ui_tr(const char *s);
 
 enum ui_index {
     UI_I_MENU, UI_I_PROBLEM, UI_I_FORM, UI_I_RUN, UI_I_RESULTS,
-    UI_I_PREVIEW, UI_I_EXPORT, UI_I_TABLE, UI_I_HELP, UI_I_SMALL, UI_NSCREENS
+    UI_I_PREVIEW, UI_I_EXPORT, UI_I_TABLE, UI_I_HELP, UI_I_SMALL,
+    UI_I_CHECK, UI_NSCREENS
 };
 
 enum {
@@ -54,6 +55,7 @@ enum {
     UI_S_TABLE = 1u << UI_I_TABLE,
     UI_S_HELP = 1u << UI_I_HELP,
     UI_S_SMALL = 1u << UI_I_SMALL,
+    UI_S_CHECK = 1u << UI_I_CHECK,
     UI_S_ALL = (1u << UI_NSCREENS) - 1
 };
 
@@ -69,6 +71,7 @@ typedef enum ui_action {
     ACT_CANCEL,
     ACT_EXPORT, ACT_PREVIEW, ACT_FORMAT, ACT_TAB_SUMMARY, ACT_TAB_TABLE, ACT_TAB_FIGURES,
     ACT_MORE, ACT_LESS, ACT_SERIES, ACT_METHOD, ACT_TABLE,
+    ACT_CHECK,
     UI_NACTIONS
 } ui_action;
 
@@ -277,6 +280,6 @@ tl_status ui_export_conflicts(ui *u, const char *dir, tl_export_list *out, tl_er
 
 extern const ui_screen ui_screen_menu, ui_screen_problem, ui_screen_form, ui_screen_run,
     ui_screen_results, ui_screen_preview, ui_screen_export, ui_screen_table, ui_screen_help,
-    ui_screen_small;
+    ui_screen_small, ui_screen_check;
 
 #endif

@@ -19,9 +19,9 @@
 #define ESC 27
 
 /* Screens where letters, Home/End and Left/Right edit text. */
-#define TEXT (UI_S_FORM | UI_S_EXPORT | UI_S_TABLE)
+#define TEXT (UI_S_FORM | UI_S_EXPORT | UI_S_TABLE | UI_S_CHECK)
 /* Screens with one path field: every printable key is text there. */
-#define PATHS (UI_S_EXPORT | UI_S_TABLE)
+#define PATHS (UI_S_EXPORT | UI_S_TABLE | UI_S_CHECK)
 #define LISTS (UI_S_MENU | UI_S_PROBLEM | UI_S_RESULTS | UI_S_HELP | UI_S_PREVIEW)
 #define NOT(m) (UI_S_ALL & ~(unsigned)(m))
 
@@ -99,6 +99,8 @@ static const ui_binding bindings[] = {
     {UI_S_RESULTS, 0, '\r', ACT_OPEN, "Enter", NULL, N_("preview the highlighted figure"), NULL},
     {UI_S_RESULTS | UI_S_PREVIEW, 0, 'e', ACT_EXPORT, "e", N_("Export"),
      N_("write the CSV and the figures to a directory"), NULL},
+    {UI_S_RESULTS, 0, 'c', ACT_CHECK, "c", N_("Check"),
+     N_("check my answers: type your values, see which are right"), NULL},
     {UI_S_RESULTS, 0, '+', ACT_MORE, "+", NULL, N_("table: show every n-th row, n larger"), NULL},
     {UI_S_RESULTS, 0, '-', ACT_LESS, "-", NULL, N_("table: show every n-th row, n smaller"), NULL},
     {UI_S_RESULTS, 0, '>', ACT_SERIES, ">", NULL, N_("table: the next series"), NULL},
@@ -106,6 +108,11 @@ static const ui_binding bindings[] = {
     {UI_S_EXPORT, 0, '\r', ACT_OPEN, "Enter", N_("Write"), N_("write the files"), NULL},
     {UI_S_EXPORT, 1, KEY_F(2), ACT_FORMAT, "F2", N_("Format"), N_("switch PNG / SVG / PDF"),
      NULL},
+
+    /* check my answers */
+    {UI_S_CHECK, 0, '\r', ACT_OPEN, "Enter", N_("Check"), N_("check the answers typed"), NULL},
+    {UI_S_CHECK, 0, '\t', ACT_NEXT, "Tab", N_("Next"), N_("the next quantity"), NULL},
+    {UI_S_CHECK, 1, KEY_BTAB, ACT_PREV, "S-Tab", NULL, N_("the previous quantity"), NULL},
 
     /* the table input */
     {UI_S_TABLE, 0, '\r', ACT_OPEN, "Enter", N_("Load"),

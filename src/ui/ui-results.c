@@ -356,6 +356,7 @@ static int results_key(ui *u, ui_action a, const ui_key *k)
         break;
     case ACT_PREVIEW: preview(u, r); break;
     case ACT_EXPORT: ui_push(u, &ui_screen_export); break;
+    case ACT_CHECK: ui_push(u, &ui_screen_check); break;
     default: return 0;
     }
     return UI_HANDLED;
