@@ -437,7 +437,9 @@ void tl_class_judge(const tl_problem *p, const tl_result *res, tl_class_answer *
     const tl_summary_item *it = a->out < res->nsummary ? &res->summary[a->out] : NULL;
     a->tol = tl_class_tolerance(p, a->out);
     a->judged = 1;
-    a->ref_set = it && it->set;
+    /* a value set to NaN (transfer's A2 when the orbits do not cross) is
+       not computed, as run --json says (null) */
+    a->ref_set = it && it->set && (it->kind != TL_VAL_NUMBER || isfinite(it->value));
     a->ref = a->ref_set ? it->value / (it->scale != 0.0 ? it->scale : 1.0) : NAN;
     if (!a->ref_set || a->none) {
         a->right = !a->ref_set && a->none;
@@ -454,7 +456,7 @@ void tl_class_judge(const tl_problem *p, const tl_result *res, tl_class_answer *
 const char *tl_class_value_text(const tl_result *res, size_t out, char *buf, size_t len)
 {
     const tl_summary_item *it = out < res->nsummary ? &res->summary[out] : NULL;
-    if (!it || !it->set)
+    if (!it || !it->set || (it->kind == TL_VAL_NUMBER && !isfinite(it->value)))
         snprintf(buf, len, "-");
     else if (it->kind == TL_VAL_NUMBER)
         snprintf(buf, len, "%.6g", it->value / (it->scale != 0.0 ? it->scale : 1.0));
@@ -483,7 +485,8 @@ size_t tl_class_key_items(const tl_problem *p, const tl_result *const *res, size
     for (size_t i = 0; i < p->noutputs && n < max; i++)
         for (size_t j = 0; j < nrows; j++)
             if (res[j] && res[j]->status == TL_OK && i < res[j]->nsummary &&
-                res[j]->summary[i].set) {
+                res[j]->summary[i].set &&
+                (res[j]->summary[i].kind != TL_VAL_NUMBER || isfinite(res[j]->summary[i].value))) {
                 idx[n++] = i;
                 break;
             }
@@ -539,8 +542,8 @@ static void key_cell(const tl_result *res, size_t out, int md, char *buf, size_t
     const tl_summary_item *it = res && res->status == TL_OK && out < res->nsummary
                                     ? &res->summary[out]
                                     : NULL;
-    if (!it || !it->set)
-        snprintf(buf, len, "%s", md ? "—" : "");
+    if (!it || !it->set || (it->kind == TL_VAL_NUMBER && !isfinite(it->value)))
+        snprintf(buf, len, "%s", md ? "—" : ""); /* as run --json: null */
     else if (it->kind == TL_VAL_NUMBER)
         snprintf(buf, len, md ? "%.6g" : "%.10g",
                  it->value / (it->scale != 0.0 ? it->scale : 1.0));
