@@ -21,12 +21,14 @@ t_check "--version names the package and version" grep -q "^trajlab 0" "$tmp/out
 run "$tl" --help
 t_check "--help lists the run command" grep -q "run " "$tmp/out"
 # the man page keeps step with --help: every long option of both is in the other
-run "$tl" run --help
+for c in run assign key check; do
+run "$tl" $c --help
 missing=""
 for o in $(grep -o -- '--[a-z]*' "$tmp/out" | sort -u); do
     grep -q -- "$(echo "$o" | sed 's/-/\\\\-/g')" "$top_srcdir/man/trajlab.1" || missing="$missing $o"
 done
-[ -z "$missing" ] && t_ok "the man page has every option of run --help" || t_not_ok "the man page has every option of run --help" "missing:$missing"
+[ -z "$missing" ] && t_ok "the man page has every option of $c --help" || t_not_ok "the man page has every option of $c --help" "missing:$missing"
+done
 run "$tl" list
 t_check "list shows groundtrack with its section" grep -q "^groundtrack *2.4" "$tmp/out"
 run "$tl" list --json
@@ -65,7 +67,7 @@ expect 2 "hours / step = 1.44e+303 steps: at most" "coverage refuses a step of 1
     "$tl" run coverage --set step=1e-300
 expect 2 "periods / step = 3e+300 points: at most" "groundtrack says a huge point count in %g" \
     "$tl" run groundtrack --set step=1e-300
-expect 2 "help: unknown command 'foo'; the commands are: list, variants, tasks, show, run, help" \
+expect 2 "help: unknown command 'foo'; the commands are: list, variants, tasks, show, run, assign, key, check, help" \
     "help of an unknown command is a usage error" "$tl" help foo
 run "$tl" help run
 [ "$st" -eq 0 ] && grep -q "^Usage: trajlab run ID" "$tmp/out" && t_ok "help run shows run's help" ||
@@ -344,7 +346,7 @@ run "$tl" --lang ru show entry --variant 3
     t_not_ok "--lang ru: show labels every parameter in Russian" "$(cat "$tmp/out")"
 # the help in Russian lists the same options as in English
 opts() { grep -o -- '-[a-zA-Z], --[a-z]*\|--lang' "$1" | sort -u; }
-for c in "" run; do
+for c in "" run assign key check; do
     run "$tl" $c --help
     opts "$tmp/out" >"$tmp/o.en"
     run "$tl" --lang ru $c --help

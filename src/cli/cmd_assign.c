@@ -73,8 +73,10 @@ static int parse_assign(int argc, char **argv, assign_args *a)
     if (optind < argc)
         return cli_fail(-1, "assign: unexpected argument '%s'", argv[optind]);
     if (!a->students || !a->problem) {
-        cli_fail(-1, "%s", a->students ? "assign: --problem ID is required"
-                                       : "assign: --students FILE is required");
+        if (a->students)
+            cli_fail(-1, "assign: --problem ID is required");
+        else
+            cli_fail(-1, "assign: --students FILE is required");
         cli_usage_error("assign");
         return -1;
     }

@@ -15,8 +15,8 @@ static int check_help(void)
 {
     fputs(_("Usage: trajlab check ID --variant N --answer NAME=VALUE... [OPTION]...\n"
             "Check a student's answers for variant N (or task T) of problem ID: each value\n"
-            "is compared with trajlab's result at the quantity's tolerance (1 % for n_max,\n"
-            "5 km for an altitude, ...; trajlab key lists them), and said right or wrong.\n\n"
+            "is compared with trajlab's result at the quantity's tolerance (n_max to 1 %,\n"
+            "an altitude to 5 km, ...; trajlab key lists them), and said right or wrong.\n\n"
             "  -v, --variant N        the variant (default 1, if the problem has variants)\n"
             "  -k, --task T           the book's task T instead of a variant\n"
             "  -a, --answer NAME=VALUE  one answer, in the units of the key (a decimal comma\n"
