@@ -361,7 +361,7 @@ const char *tl_class_tolerance_text(const tl_tolerance *t, const char *unit, cha
     else if (t->abs > 0)
         snprintf(buf, len, "±%g%s%s", t->abs, sp, u);
     else
-        snprintf(buf, len, "%s", tl_app_tr(N_("exact")));
+        snprintf(buf, len, "%s", tl_app_tr(N_("exact match")));
     return buf;
 }
 
@@ -641,7 +641,9 @@ static void key_md(const tl_problem *p, const char *row_head, const char *const 
         tb_md(b, d->name);
         tb_add(b, ": ");
         tb_md(b, tl_app_tr(d->label));
-        if (checkable(d)) {
+        if (d->kind == TL_VAL_BOOL) {
+            tb_md(b, tl_app_tr(N_(" (checked: yes or no)")));
+        } else if (checkable(d)) {
             tl_class_tolerance_text(&t, d->unit, tol, sizeof tol);
             snprintf(cell, sizeof cell, tl_app_tr(N_(" (checked to %s)")), tol);
             tb_md(b, cell);
