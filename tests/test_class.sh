@@ -209,8 +209,8 @@ h=$(jval "$tmp/a3" h_k2)
 run "$tl" check ascent --variant 3 --answer "h_k2=$(plus "$h" 4.9)"
 [ "$st" -eq 0 ] && t_ok "check: the altitude 4.9 km off is right (±5 km)" || t_not_ok "check: the altitude 4.9 km off is right (±5 km)" "h $h: $(cat "$tmp/out" "$tmp/err")"
 run "$tl" check ascent --variant 3 --answer "h_k2=$(plus "$h" -5.1)"
-[ "$st" -eq 1 ] && grep -q "at least 5 km" "$tmp/out" && t_ok "check: the altitude 5.1 km off is wrong, the tolerance says at least 5 km" ||
-    t_not_ok "check: the altitude 5.1 km off is wrong, the tolerance says at least 5 km" "$(cat "$tmp/out")"
+[ "$st" -eq 1 ] && grep -q "±max(0.1 %, 5 km)" "$tmp/out" && t_ok "check: the altitude 5.1 km off is wrong, the tolerance says ±max(0.1 %, 5 km)" ||
+    t_not_ok "check: the altitude 5.1 km off is wrong, the tolerance says ±max(0.1 %, 5 km)" "$(cat "$tmp/out")"
 expect 2 "no such quantity; known: .*n_max" "check refuses an unknown quantity, naming the known ones" \
     "$tl" check entry --variant 5 --answer nmax=8
 expect 2 "given twice" "check refuses a quantity answered twice" \

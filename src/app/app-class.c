@@ -354,8 +354,7 @@ const char *tl_class_tolerance_text(const tl_tolerance *t, const char *unit, cha
     const char *u = unit && unit[0] ? tl_app_tr(unit) : "";
     const char *sp = u[0] ? " " : "";
     if (t->rel > 0 && t->abs > 0)
-        snprintf(buf, len, tl_app_tr(N_("±%g %% (at least %g%s%s)")), t->rel * 100, t->abs, sp,
-                 u);
+        snprintf(buf, len, "±max(%g %%, %g%s%s)", t->rel * 100, t->abs, sp, u);
     else if (t->rel > 0)
         snprintf(buf, len, "±%g %%", t->rel * 100);
     else if (t->abs > 0)

@@ -72,7 +72,8 @@ typedef struct tl_tolerance {
  * the default). */
 tl_tolerance tl_class_tolerance(const tl_problem *p, size_t out);
 
-/* "±1 %", "±5 km", "±0.1 % (at least 5 km)", or "exact", with the unit
+/* "±1 %", "±5 km", "±max(0.1 %, 5 km)" (the larger of the two), or
+ * "exact match", with the unit
  * translated. Returns buf. */
 const char *tl_class_tolerance_text(const tl_tolerance *t, const char *unit, char *buf,
                                     size_t len);

@@ -12,8 +12,8 @@
 #include "app/app-class.h"
 
 #define TOP 4       /* the first row of the list */
-#define FIELD_W 12
-#define UNIT_W 7
+#define FIELD_W 11
+#define UNIT_W 6
 #define TEXT_MAX 64
 
 typedef struct check_priv {
@@ -47,7 +47,7 @@ static int rows(void)
 
 static int label_w(void)
 {
-    int w = COLS - FIELD_W - UNIT_W - 27; /* room for right/wrong and the tolerance */
+    int w = COLS - FIELD_W - UNIT_W - 33; /* room for right/wrong and the tolerance */
     return w > 40 ? 40 : w < 16 ? 16 : w;
 }
 
