@@ -307,6 +307,8 @@ static const tol_rule tol_rules[] = {
     {"navigation", "H", NULL, {0.0, 1.0}},
     {"navigation", "h_R", NULL, {0.0, 1.0}},
     {"navigation", "H_book", NULL, {0.0, 1.0}},
+    /* a count: the same count (half a unit either way) */
+    {NULL, "n_ablation", NULL, {0.0, 0.5}},
     /* the count of Newton's iterations depends on the stopping test */
     {NULL, "iterations", NULL, {0.0, 1.0}},
     {NULL, "iterations_book", NULL, {0.0, 1.0}},
