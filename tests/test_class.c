@@ -100,11 +100,19 @@ static void fake(const tl_problem *p, tl_result *r, const char *name, double sho
             tl_result_set(r, i, shown * (p->outputs[i].scale ? p->outputs[i].scale : 1.0));
 }
 
+/* Judges "NAME=VALUE" for any declared output NAME (a report item or
+ * not: the descriptors' report items may name fewer). */
 static int judge(const tl_problem *p, const tl_result *r, const char *answer)
 {
     tl_class_answer a;
     tl_error err;
-    ck_assert_msg(tl_class_parse_answer(p, answer, &a, &err) == TL_OK, "%s", err.msg);
+    const char *eq = strchr(answer, '=');
+    size_t k = 0;
+    while (k < p->noutputs && (strncmp(p->outputs[k].name, answer, (size_t)(eq - answer)) ||
+                               p->outputs[k].name[eq - answer]))
+        k++;
+    ck_assert_msg(k < p->noutputs, "%s: no output %s", p->id, answer);
+    ck_assert_msg(tl_class_parse_value(p, k, eq + 1, &a, &err) == TL_OK, "%s", err.msg);
     tl_class_judge(p, r, &a);
     return a.right;
 }
@@ -133,8 +141,9 @@ START_TEST(tolerance_edges)
     ck_assert_int_eq(tl_class_parse_answer(entry, "nmax=8", &a, &err), TL_EINVAL);
     ck_assert_ptr_nonnull(strstr(err.msg, "known: n_max, "));
     ck_assert_int_eq(tl_class_parse_answer(entry, "n_max=8x", &a, &err), TL_EINVAL);
-    ck_assert_int_eq(tl_class_parse_answer(entry, "ablation=да", &a, &err), TL_OK);
-    ck_assert(a.value == 1);
+    ck_assert_int_eq(tl_class_parse_value(entry, 0, "да", &a, &err), TL_EINVAL); /* a number */
+    ck_assert_int_eq(tl_class_parse_value(entry, 0, "8,5", &a, &err), TL_OK);
+    ck_assert(a.value == 8.5);
 }
 END_TEST
 
