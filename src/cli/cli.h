@@ -30,6 +30,9 @@ int cli_run_preview(const tl_problem *p, const tl_result *res, const char *figur
  * problem (cmd_help.c). */
 int cli_help_page(const char *id);
 int cmd_replay(int argc, char **argv);
+int cmd_assign(int argc, char **argv);
+int cmd_key(int argc, char **argv);
+int cmd_check(int argc, char **argv);
 
 /* The catalogue's translation (the language of --lang or the locale). */
 #define _(s) tl_app_tr(s)
