@@ -3,12 +3,13 @@
  *
  * The catalogue is looked up in $TRAJLAB_LOCALEDIR (tests, an uninstalled
  * build), else in the installed localedir, else in the build tree's po/
- * (a build that is not installed). The language is chosen the gettext
+ * (only for a build that is not installed: tl_app_uninstalled). The language is chosen the gettext
  * way: LANGUAGE=ru under a UTF-8 locale, or a Russian LC_MESSAGES locale.
  */
 #include <config.h>
 
 #include "app/app.h"
+#include "app/app-path.h"
 
 #include <libintl.h>
 #include <stdio.h>
@@ -33,7 +34,7 @@ static const char *catalogue_dir(void)
     const char *dir = getenv("TRAJLAB_LOCALEDIR");
     if (dir && dir[0])
         return dir;
-    if (access(TL_LOCALEDIR "/ru/LC_MESSAGES/" DOMAIN ".mo", R_OK) != 0 &&
+    if (tl_app_uninstalled() && access(TL_LOCALEDIR "/ru/LC_MESSAGES/" DOMAIN ".mo", R_OK) != 0 &&
         access(TL_BUILDLOCALEDIR "/ru/LC_MESSAGES/" DOMAIN ".mo", R_OK) == 0)
         return TL_BUILDLOCALEDIR;
     return TL_LOCALEDIR;

@@ -1,6 +1,7 @@
 #include <config.h>
 
 #include "app/app.h"
+#include "app/app-path.h"
 #include "io/table.h"
 
 #include <stdio.h>
@@ -31,8 +32,9 @@ const char *tl_datadir(void)
     if (d && *d)
         return d;
     /* an uninstalled build (README's first command runs build/trajlab)
-     * takes the data of its source tree */
-    if (!has_variants(TL_DATADIR) && has_variants(TL_SRCDATADIR))
+     * takes the data of its source tree; an installed one only its own,
+     * even when that is missing and the tree it was built from is there */
+    if (tl_app_uninstalled() && !has_variants(TL_DATADIR) && has_variants(TL_SRCDATADIR))
         return TL_SRCDATADIR;
     return TL_DATADIR;
 }

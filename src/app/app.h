@@ -10,8 +10,10 @@
 #include "io/variants.h"
 
 /* The data directory: $TRAJLAB_DATA if set and not empty, else the
- * installed pkgdatadir, or, for a build that is not installed, the source
- * tree's share/. */
+ * installed pkgdatadir, or, for a build that is not installed (the program
+ * in its build tree: tl_app_uninstalled), the source tree's share/ when
+ * the pkgdatadir has no data. An installed program never reads the tree
+ * it was built from. */
 const char *tl_datadir(void);
 
 /* Seconds on the monotonic clock: the clock of a run's iteration log

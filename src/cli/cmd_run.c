@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "app/app.h"
+#include "app/app-path.h"
 #include "cli/cli.h"
 #include "cli/json.h"
 #include "io/table.h"
@@ -27,6 +28,7 @@ typedef struct run_args {
     int iterations; /* --iterations: each iterate on stderr as it comes */
     tl_export_opts eo; /* what --out writes besides the defaults */
     char note[256]; /* the variant's provenance: its reconstructed cells */
+    char out_buf[4096], table_buf[4096]; /* --out, --table with "~" expanded */
 } run_args;
 
 static int run_help(void)
@@ -99,6 +101,13 @@ static int parse_run_args(int argc, char **argv, run_args *a)
                             "current directory)");
     if (a->table && !a->table[0])
         return cli_fail(-1, "--table \"\": the file name is empty");
+    tl_error err;
+    if (a->out && tl_app_expand_home(a->out, a->out_buf, sizeof a->out_buf, &err) != TL_OK)
+        return cli_fail_error(-1, &err);
+    if (a->table && tl_app_expand_home(a->table, a->table_buf, sizeof a->table_buf, &err) != TL_OK)
+        return cli_fail_error(-1, &err);
+    a->out = a->out ? a->out_buf : NULL;
+    a->table = a->table ? a->table_buf : NULL;
     if (a->task && a->variant >= 0)
         return cli_fail(-1, "run: --task and --variant cannot be used together");
     if (a->series && !a->json)

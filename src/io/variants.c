@@ -1,6 +1,7 @@
 #include "io/variants.h"
 
 #include "io/csv.h"
+#include "io/file.h"
 #include "io/values.h"
 
 #include <errno.h>
@@ -10,6 +11,8 @@
 
 #define MAX_FIELDS TL_CSV_MAX_FIELDS
 #define MAX_VARIANTS 1000
+/* the data pack's largest is a few kB: a thousand variants of 64 cells */
+#define TL_VARIANTS_MAX_BYTES ((size_t)4 << 20)
 
 /* One CSV line split in place at commas. */
 typedef struct csv_line {
@@ -269,42 +272,6 @@ fail:
     return st;
 }
 
-char *tl_read_file(const char *path, size_t *len, tl_error *err)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        tl_error_set(err, TL_EINVAL, "%s: %s", path, strerror(errno));
-        return NULL;
-    }
-    size_t cap = 4096, n = 0;
-    char *buf = malloc(cap);
-    while (buf) {
-        n += fread(buf + n, 1, cap - n - 1, f);
-        if (ferror(f) || feof(f))
-            break;
-        char *g = realloc(buf, cap * 2);
-        if (!g) {
-            free(buf);
-            buf = NULL;
-            break;
-        }
-        buf = g;
-        cap *= 2;
-    }
-    int nomem = !buf;
-    int bad = nomem || ferror(f);
-    int e = errno;
-    fclose(f);
-    if (bad) {
-        free(buf);
-        tl_error_set(err, TL_EINVAL, "%s: %s", path, nomem ? "out of memory" : strerror(e));
-        return NULL;
-    }
-    buf[n] = '\0';
-    *len = n;
-    return buf;
-}
-
 tl_status tl_variants_load(const char *datadir, const tl_problem *p,
                            tl_variants *out, tl_error *err)
 {
@@ -315,7 +282,7 @@ tl_status tl_variants_load(const char *datadir, const tl_problem *p,
     char path[4096];
     snprintf(path, sizeof path, "%s/variants/%s", datadir, p->variant_file);
     size_t len = 0;
-    char *text = tl_read_file(path, &len, err);
+    char *text = tl_file_read(path, TL_VARIANTS_MAX_BYTES, &len, err);
     if (!text)
         return TL_EINVAL;
     tl_status st = tl_variants_parse(text, len, path, p, out, err);

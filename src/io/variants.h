@@ -16,6 +16,7 @@
 #include <stddef.h>
 
 #include "engine/problem.h"
+#include "io/file.h" /* tl_read_file, once declared here */
 
 typedef struct tl_variants {
     size_t count;   /* variants 1..count */
@@ -43,7 +44,5 @@ const double *tl_variant_row(const tl_variants *v, size_t n);
  * or the file no provenance column, NULL if n is out of range. */
 const char *tl_variant_note(const tl_variants *v, size_t n);
 
-/* Reads a whole file into a NUL-terminated buffer (caller frees). */
-char *tl_read_file(const char *path, size_t *len, tl_error *err);
 
 #endif

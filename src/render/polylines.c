@@ -13,6 +13,8 @@
 
 #include "render/render.h"
 
+#include "io/file.h"
+
 void tl_polylines_free(tl_polylines *pl)
 {
     if (!pl)
@@ -167,37 +169,19 @@ tl_status tl_polylines_parse(const char *text, size_t len, tl_polylines *out,
     return TL_OK;
 }
 
+/* Natural Earth's 1:10m outlines are some 10 MB; the 1:110m we ship 156 kB. */
+#define OUTLINES_MAX_BYTES ((size_t)32 << 20)
+
 tl_status tl_polylines_load(const char *path, tl_polylines *out, tl_error *err)
 {
     memset(out, 0, sizeof *out);
-    FILE *fp = fopen(path, "rb");
-    if (!fp)
-        return tl_error_set(err, TL_EINVAL, "outlines: cannot open %s: %s", path,
-                            strerror(errno));
-    char *buf = NULL;
-    size_t n = 0, cap = 0;
-    for (;;) {
-        if (n == cap) {
-            cap = cap ? 2 * cap : 1 << 16;
-            char *nb = realloc(buf, cap);
-            if (!nb) {
-                free(buf);
-                fclose(fp);
-                return tl_error_set(err, TL_ENOMEM, "outlines: out of memory");
-            }
-            buf = nb;
-        }
-        size_t got = fread(buf + n, 1, cap - n, fp);
-        n += got;
-        if (got == 0)
-            break;
-    }
-    int bad = ferror(fp);
-    fclose(fp);
-    tl_status st;
-    if (bad)
-        st = tl_error_set(err, TL_EINVAL, "outlines: cannot read %s", path);
-    else if ((st = tl_polylines_parse(buf, n, out, err)) != TL_OK && err) {
+    size_t n = 0;
+    tl_error why;
+    char *buf = tl_file_read(path, OUTLINES_MAX_BYTES, &n, &why);
+    if (!buf)
+        return tl_error_set(err, why.code, "outlines: cannot read %s", why.msg);
+    tl_status st = tl_polylines_parse(buf, n, out, err);
+    if (st != TL_OK && err) {
         char msg[TL_MSG_MAX];
         snprintf(msg, sizeof msg, "%s", err->msg);
         tl_error_set(err, st, "%s: %s", path, msg);

@@ -6,6 +6,8 @@
  * a yes. */
 #include "ui/ui-impl.h"
 
+#include "app/app-path.h"
+
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -128,8 +130,13 @@ static void write_files(ui *u, export_priv *e)
 {
     char dir[UI_STATE_PATH_MAX];
     tl_error err;
+    char why[TL_MSG_MAX];
     take_dir(u, e);
-    snprintf(dir, sizeof dir, "%s", e->dir);
+    /* "~/out" as a shell reads it, not a directory named "~" */
+    if (tl_app_expand_home(e->dir, dir, sizeof dir, &err) != TL_OK) {
+        ui_error(u, "%s", tl_app_say_error(&err, why, sizeof why));
+        return;
+    }
     size_t n = strlen(dir);
     while (n > 1 && dir[n - 1] == '/') /* "./trajlab-out/" -> "./trajlab-out" */
         dir[--n] = '\0';

@@ -151,6 +151,7 @@ typedef struct ui {
     int cursor;
     int shown_cursor; /* what curs_set was last told (-1: unknown) */
     int dead_reads;   /* reads that failed at once in a row */
+    int state_unwritable; /* said at the start: not again at the exit */
     char msg[TL_MSG_MAX];
     int msg_error;
     int rendered; /* cairo has been used: clean up at exit */

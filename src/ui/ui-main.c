@@ -287,39 +287,74 @@ void ui_request_quit(ui *u)
     u->quit = 1;
 }
 
+/* Appends one sentence to what the start has to say (the status line of
+ * the first screen): the session's damage, its table, its directory. */
+static void say_more(char *buf, size_t len, const char *fmt, const char *arg)
+{
+    size_t used = strlen(buf);
+    if (used && used + 2 < len) {
+        snprintf(buf + used, len - used, " | ");
+        used += 3;
+    }
+    if (used < len)
+        snprintf(buf + used, len - used, fmt, arg);
+}
+
 /* The table of the last session: a file that no longer loads (moved,
  * edited into something else) is dropped with the reason; the session
  * goes on with the parameters alone. */
-static void restore_table(ui *u)
+static void restore_table(ui *u, char *said, size_t len)
 {
     tl_error err;
     char why[TL_MSG_MAX];
     if (ui_model_restore_table(&u->m, &u->st, &err) == TL_OK)
         return;
     tl_app_say_error(&err, why, sizeof why);
-    ui_error(u, _("Table dropped: %s"), why); /* short: the path is long */
+    say_more(said, len, _("Table dropped: %s"), why); /* short: the path is long */
+}
+
+/* The session file's lines that were skipped and the edits that no
+ * longer fit the problem: said, so that nothing vanishes unnoticed. */
+static void say_dropped(ui *u, char *said, size_t len)
+{
+    char what[UI_STATE_DROPPED_MAX + TL_MSG_MAX + 2];
+    snprintf(what, sizeof what, "%s%s%s", u->st.dropped,
+             u->st.dropped[0] && u->m.dropped[0] ? ", " : "", u->m.dropped);
+    if (what[0])
+        say_more(said, len, _("Not restored from the last session: %s"), what);
 }
 
 static void load_state(ui *u)
 {
     tl_error err;
+    char said[TL_MSG_MAX] = "", why[TL_MSG_MAX];
     ui_state_init(&u->st);
     if (ui_state_path(u->state_path, sizeof u->state_path) != 0) {
         u->state_path[0] = '\0';
         return;
     }
     if (ui_state_load(u->state_path, &u->st, &err) != TL_OK) {
-        ui_error(u, _("The last session could not be read: %s"), err.msg);
-        return;
+        say_more(said, sizeof said, _("The last session could not be read: %s"),
+                 tl_app_say_error(&err, why, sizeof why));
+    } else {
+        const tl_problem *p = u->st.problem[0] ? tl_problem_find(u->st.problem) : NULL;
+        if (p)
+            ui_model_open(&u->m, p, tl_datadir());
+        if (p && u->m.p)
+            ui_model_restore(&u->m, &u->st);
+        say_dropped(u, said, sizeof said);
+        if (p)
+            restore_table(u, said, sizeof said);
+        u->resume = u->m.p != NULL;
     }
-    const tl_problem *p = u->st.problem[0] ? tl_problem_find(u->st.problem) : NULL;
-    if (!p)
-        return;
-    ui_model_open(&u->m, p, tl_datadir());
-    if (u->m.p)
-        ui_model_restore(&u->m, &u->st);
-    restore_table(u);
-    u->resume = u->m.p != NULL;
+    /* said now, not only on stderr after the session it would not keep */
+    if (ui_state_dir_check(u->state_path, &err) != TL_OK) {
+        u->state_unwritable = 1;
+        say_more(said, sizeof said, _("This session will not be kept: %s"),
+                 tl_app_say_error(&err, why, sizeof why));
+    }
+    if (said[0])
+        ui_error(u, "%s", said);
 }
 
 static void save_state(ui *u)
@@ -328,7 +363,7 @@ static void save_state(ui *u)
     if (!u->state_path[0])
         return;
     ui_model_save(&u->m, &u->st);
-    if (ui_state_save(u->state_path, &u->st, &err) != TL_OK)
+    if (ui_state_save(u->state_path, &u->st, &err) != TL_OK && !u->state_unwritable)
         tl_app_say_error(&err, u->msg, sizeof u->msg); /* shown on stderr at exit */
     else
         u->msg[0] = '\0';

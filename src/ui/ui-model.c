@@ -275,18 +275,6 @@ const char *ui_model_block(const ui_model *m)
  * is another table, though its path is the same). */
 static unsigned last_serial;
 
-/* tl_table_load reads whatever it is given: a FIFO would block the
- * interface and a device might never end, so only regular files. */
-static tl_status regular_file(const char *path, tl_error *err)
-{
-    struct stat st;
-    if (stat(path, &st) != 0)
-        return tl_error_set(err, TL_EINVAL, "%s: %s", path, strerror(errno));
-    if (!S_ISREG(st.st_mode))
-        return tl_error_set(err, TL_EINVAL, "%s: not a regular file", path);
-    return TL_OK;
-}
-
 /* The absolute form of path: the session is restored from whatever
  * directory trajlab is started in next time. */
 static tl_status absolute_path(const char *path, char *out, size_t len, tl_error *err)
@@ -306,7 +294,8 @@ tl_status ui_model_load_table(ui_model *m, const char *path, tl_error *err)
     tl_table t;
     if (!m->p || !m->p->table_cols)
         return tl_error_set(err, TL_EINVAL, "%s takes no table input", m->p ? m->p->id : "-");
-    if (regular_file(path, err) != TL_OK || absolute_path(path, full, sizeof full, err) != TL_OK)
+    /* tl_table_load refuses what is not a regular file, without blocking */
+    if (absolute_path(path, full, sizeof full, err) != TL_OK)
         return TL_EINVAL;
     tl_status st = tl_app_table_load(m->p, path, &t, err);
     if (st != TL_OK)
@@ -384,21 +373,36 @@ static tl_status restore_origin(ui_model *m, const ui_state *s, tl_error *err)
     return TL_OK;
 }
 
+/* Adds "name=value" to m->dropped: the interface lists them. */
+static void note_dropped(ui_model *m, const char *name, const char *value)
+{
+    size_t used = strlen(m->dropped);
+    snprintf(m->dropped + used, sizeof m->dropped - used, "%s%s=%s", used ? ", " : "", name,
+             value);
+}
+
 size_t ui_model_restore(ui_model *m, const ui_state *s)
 {
     tl_error err;
     size_t applied = 0;
+    m->dropped[0] = '\0';
     if (!m->p || strcmp(s->problem, m->p->id) != 0)
         return 0;
-    if (restore_origin(m, s, &err) != TL_OK)
+    if (restore_origin(m, s, &err) != TL_OK) {
+        char v[32];
+        snprintf(v, sizeof v, "%zu", s->variant);
+        note_dropped(m, s->task[0] ? "task" : "variant", s->task[0] ? s->task : v);
         return 0;
+    }
     for (size_t k = 0; k < s->nset; k++) {
         int i = tl_param_find(m->p->params, m->p->nparams, s->set[k].name);
         double v[TL_MAX_PARAMS];
         memcpy(v, m->val, sizeof v);
         if (i < 0 || !ui_model_is_field(m, (size_t)i) ||
-            tl_app_parse_param(m->p, (size_t)i, s->set[k].value, v, &err) != TL_OK)
+            tl_app_parse_param(m->p, (size_t)i, s->set[k].value, v, &err) != TL_OK) {
+            note_dropped(m, s->set[k].name, s->set[k].value);
             continue;
+        }
         set_field(m, (size_t)i, v);
         applied++;
     }

@@ -39,6 +39,8 @@ typedef struct ui_model {
     tl_table table;                      /* the table input; data NULL: none */
     char table_path[UI_STATE_PATH_MAX];  /* where it was read (absolute) */
     unsigned table_serial;               /* unique per load; 0: none */
+    char dropped[TL_MSG_MAX];            /* what the last ui_model_restore
+                                            skipped: "name=value, ..." */
 } ui_model;
 
 /* Opens p: reads its variants from datadir (a damaged or missing table is
@@ -115,8 +117,9 @@ void ui_model_save(const ui_model *m, ui_state *s);
 /* Applies the state's variant (or task), method and values to an open
  * model of the same problem; entries that do not fit the schema (an
  * unknown name, a text its kind does not read, a value out of range) are
- * skipped. Returns the
- * number of values applied. */
+ * skipped and listed in m->dropped ("e=5, g2=1"; a variant or task that
+ * the problem no longer has as "variant=99"). Returns the number of values
+ * applied. */
 size_t ui_model_restore(ui_model *m, const ui_state *s);
 /* Loads the state's table into an open model of the same problem: TL_OK
  * when it has none; on error nothing is in use and err says why. */

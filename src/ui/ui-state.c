@@ -7,12 +7,17 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include "io/atomic.h"
-#include "io/variants.h"
+#include "io/file.h"
 
 #define STATE_MAGIC "trajlab-session"
 #define STATE_VERSION 1
 #define LINE_MAX_LEN 2048
+/* what the format can hold: a problem with every parameter and a table */
+#define UI_STATE_MAX_BYTES ((size_t)64 << 10)
 
 void ui_state_init(ui_state *s)
 {
@@ -175,24 +180,48 @@ static int split_line(char *line, char **key, char **value)
     return **key ? 0 : -2;
 }
 
+/* Adds what line [p, p + n) held to s->dropped, its bytes that are not
+ * printable ASCII as '?' (the message goes to the terminal), cut at 40. */
+static void note_dropped(ui_state *s, const char *p, size_t n, int cut)
+{
+    char shown[48];
+    size_t k = 0;
+    if (n && p[n - 1] == '\r')
+        n--;
+    for (; k < n && k < 40; k++)
+        shown[k] = p[k] >= ' ' && p[k] <= '~' ? p[k] : '?';
+    snprintf(shown + k, sizeof shown - k, "%s", k < n && n > 40 ? "..." : "");
+    size_t used = strlen(s->dropped);
+    snprintf(s->dropped + used, sizeof s->dropped - used, "%s\"%s\"%s", used ? ", " : "",
+             shown, cut ? " (cut off)" : "");
+}
+
 int ui_state_parse(const char *text, size_t len, ui_state *s)
 {
     int skipped = 0;
     size_t i = 0;
+    s->dropped[0] = '\0';
     while (i < len) {
         size_t j = i;
         while (j < len && text[j] != '\n')
             j++;
         char line[LINE_MAX_LEN], *key, *value;
         size_t n = j - i;
-        if (n >= sizeof line || memchr(text + i, '\0', n)) {
+        /* trajlab ends every line it writes: a last line without its end
+         * was cut off ("set e 0." of "set e 0.5"), and its value would be
+         * another one */
+        int cut = j == len && n > 0;
+        if (n >= sizeof line || memchr(text + i, '\0', n) || cut) {
             skipped++;
+            note_dropped(s, text + i, n, cut);
         } else {
             memcpy(line, text + i, n);
             line[n] = '\0';
             int r = split_line(line, &key, &value);
-            if (r == -2 || (r == 0 && parse_line(key, value, s) != 0))
+            if (r == -2 || (r == 0 && parse_line(key, value, s) != 0)) {
                 skipped++;
+                note_dropped(s, text + i, n, 0);
+            }
         }
         i = j + 1;
     }
@@ -253,24 +282,6 @@ int ui_state_path(char *buf, size_t len)
     return n > 0 && (size_t)n < len ? 0 : -1;
 }
 
-tl_status ui_state_load(const char *path, ui_state *s, tl_error *err)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        if (errno == ENOENT)
-            return TL_OK;
-        return tl_error_set(err, TL_EINFEASIBLE, "%s: %s", path, strerror(errno));
-    }
-    fclose(f);
-    size_t len;
-    char *text = tl_read_file(path, &len, err);
-    if (!text)
-        return TL_EINFEASIBLE;
-    ui_state_parse(text, len, s);
-    free(text);
-    return TL_OK;
-}
-
 static int make_parent(const char *path)
 {
     char dir[UI_STATE_PATH_MAX];
@@ -285,6 +296,34 @@ static int make_parent(const char *path)
     memcpy(dir, path, n);
     dir[n] = '\0';
     return tl_mkdir_p(dir);
+}
+
+tl_status ui_state_load(const char *path, ui_state *s, tl_error *err)
+{
+    struct stat st;
+    if (stat(path, &st) != 0 && errno == ENOENT)
+        return TL_OK;
+    size_t len;
+    /* a regular file only, opened without blocking: a FIFO or a link to
+     * /dev/zero must not keep the interface from starting */
+    char *text = tl_file_read(path, UI_STATE_MAX_BYTES, &len, err);
+    if (!text)
+        return TL_EINFEASIBLE;
+    ui_state_parse(text, len, s);
+    free(text);
+    return TL_OK;
+}
+
+tl_status ui_state_dir_check(const char *path, tl_error *err)
+{
+    char dir[UI_STATE_PATH_MAX];
+    const char *slash = strrchr(path, '/');
+    if (!slash || slash == path)
+        return TL_OK;
+    snprintf(dir, sizeof dir, "%.*s", (int)(slash - path), path);
+    if (make_parent(path) != 0 || access(dir, W_OK | X_OK) != 0)
+        return tl_error_set(err, TL_EINFEASIBLE, "%s: %s", dir, strerror(errno));
+    return TL_OK;
 }
 
 tl_status ui_state_save(const char *path, const ui_state *s, tl_error *err)

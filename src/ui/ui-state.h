@@ -18,8 +18,11 @@
  *     format png
  *
  * The parser is forgiving: unknown keys, malformed lines and bad values
- * are skipped (and counted), so a damaged file costs at most the entries
- * on its damaged lines. "variant", "task", "method", "set" and "table" go
+ * are skipped (counted, and listed in `dropped` for the interface to say),
+ * so a damaged file costs at most the entries on its damaged lines. A last
+ * line without its newline was cut off and is skipped too (its value
+ * would be another one: "set e 0." of "set e 0.5"). Only a regular file
+ * of at most 64 kB is read, without blocking (io/file.h). "variant", "task", "method", "set" and "table" go
  * with the "problem" line before them (a new "problem" line clears them);
  * a "table" line with no problem before it is skipped. "task 1.2" names
  * the task preset the values start from (instead of a variant), "method"
@@ -44,6 +47,7 @@
 #define UI_STATE_PATH_MAX 1024
 
 #define UI_STATE_VALUE_MAX 64
+#define UI_STATE_DROPPED_MAX 256
 
 typedef struct ui_state_set {
     char name[TL_NAME_MAX];
@@ -60,6 +64,8 @@ typedef struct ui_state {
     char table[UI_STATE_PATH_MAX]; /* the problem's table input; "" when none */
     char export_dir[UI_STATE_PATH_MAX];
     char format[8]; /* "png", "svg" or "pdf" */
+    char dropped[UI_STATE_DROPPED_MAX]; /* the lines the last parse skipped,
+                                           quoted, ", "-separated; "" none */
 } ui_state;
 
 /* No problem; export to ./trajlab-out/ as PNG. */
@@ -80,6 +86,12 @@ int ui_state_path(char *buf, size_t len);
 /* Reads path into s (after ui_state_init). A missing file is not an
  * error (returns TL_OK with s unchanged). */
 tl_status ui_state_load(const char *path, ui_state *s, tl_error *err);
+
+/* Whether the directory of the state file at path exists (it is created)
+ * and is writable: TL_EINFEASIBLE with the directory and the reason if
+ * not, so the interface can say at its start that the session will not be
+ * kept. */
+tl_status ui_state_dir_check(const char *path, tl_error *err);
 
 /* Creates the directory and writes the file atomically. */
 tl_status ui_state_save(const char *path, const ui_state *s, tl_error *err);

@@ -8,6 +8,8 @@
  */
 #include "ui/ui-impl.h"
 
+#include "app/app-path.h"
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -102,7 +104,9 @@ static void load(ui *u, table_priv *t)
         ui_msg(u, "%s", _("No table: the runs use the parameters alone."));
         return;
     }
-    if (ui_model_load_table(&u->m, t->path, &err) != TL_OK) {
+    char path[UI_STATE_PATH_MAX];
+    if (tl_app_expand_home(t->path, path, sizeof path, &err) != TL_OK ||
+        ui_model_load_table(&u->m, path, &err) != TL_OK) {
         tl_app_say_error(&err, t->err, sizeof t->err);
         t->lf.fresh = 1; /* typing replaces the refused path */
         return;
