@@ -477,6 +477,7 @@ START_TEST(model_old_session_with_numbers_loads)
     ck_assert_int_eq(ui_state_parse(old, strlen(old), &s), 0);
     ui_model_open(&m, &fx, getenv("TRAJLAB_DATA"));
     ck_assert_uint_eq(ui_model_restore(&m, &s), 3); /* g2: no such parameter */
+    ck_assert_str_eq(m.dropped, "g2=1"); /* and said so */
     ck_assert(m.val[FX_G] == 2 && m.val[FX_SW] == 1 && m.val[FX_A] == 0.5);
     ck_assert_uint_eq(m.method, TL_METHOD_ACCURATE);
     ui_model_close(&m);
@@ -790,6 +791,92 @@ START_TEST(text_utf8_decoding)
 }
 END_TEST
 
+/* ---- issue 14: the session file as a reader ----------------------------- */
+
+START_TEST(state_cut_off_line_is_not_restored)
+{
+    /* the file of "set e 0.5" cut after "0.": e = 0 would be another value */
+    const char *t = "trajlab-session 1\nproblem groundtrack\nvariant 7\nset e 0.";
+    ui_state s;
+    ui_state_init(&s);
+    ck_assert_int_eq(ui_state_parse(t, strlen(t), &s), 1);
+    ck_assert_uint_eq(s.variant, 7);
+    ck_assert_uint_eq(s.nset, 0);
+    ck_assert_str_eq(s.dropped, "\"set e 0.\" (cut off)");
+    /* a skipped line is listed, its control bytes as '?' */
+    const char *u = "trajlab-session 1\nformat gif\ncolour \x1b[31m\n";
+    ui_state_init(&s);
+    ck_assert_int_eq(ui_state_parse(u, strlen(u), &s), 2);
+    ck_assert_str_eq(s.dropped, "\"format gif\", \"colour ?[31m\"");
+    /* the whole file: nothing dropped */
+    const char *w = "trajlab-session 1\nproblem groundtrack\nset e 0.5\n";
+    ui_state_init(&s);
+    ck_assert_int_eq(ui_state_parse(w, strlen(w), &s), 0);
+    ck_assert_str_eq(s.dropped, "");
+    ck_assert_str_eq(s.set[0].value, "0.5");
+}
+END_TEST
+
+/* A FIFO, a link to /dev/zero, a directory: refused at once (the test's
+ * timeout fails a load that blocks or reads without end). */
+START_TEST(state_load_reads_regular_files_only)
+{
+    char dir[] = "/tmp/test_ui_stateXXXXXX", fifo[512], zero[512];
+    ck_assert_ptr_nonnull(mkdtemp(dir));
+    snprintf(fifo, sizeof fifo, "%s/fifo", dir);
+    snprintf(zero, sizeof zero, "%s/zero", dir);
+    ck_assert_int_eq(mkfifo(fifo, 0600), 0);
+    ck_assert_int_eq(symlink("/dev/zero", zero), 0);
+    const char *paths[] = {fifo, zero, dir};
+    const char *kinds[] = {"a FIFO", "a character device", "a directory"};
+    for (int i = 0; i < 3; i++) {
+        ui_state s;
+        tl_error err;
+        char want[600];
+        ui_state_init(&s);
+        ck_assert_int_eq(ui_state_load(paths[i], &s, &err), TL_EINFEASIBLE);
+        snprintf(want, sizeof want, "%s: not a regular file (%s)", paths[i], kinds[i]);
+        ck_assert_str_eq(err.msg, want);
+    }
+}
+END_TEST
+
+/* The state directory is checked at the start: a path under a regular
+ * file cannot be a directory, even for root. */
+START_TEST(state_dir_check_names_the_directory)
+{
+    char dir[] = "/tmp/test_ui_stateXXXXXX", file[512], path[600], want[700];
+    ck_assert_ptr_nonnull(mkdtemp(dir));
+    snprintf(file, sizeof file, "%s/plain", dir);
+    FILE *f = fopen(file, "w");
+    ck_assert_ptr_nonnull(f);
+    fclose(f);
+    snprintf(path, sizeof path, "%s/trajlab/session", file);
+    tl_error err;
+    ck_assert_int_eq(ui_state_dir_check(path, &err), TL_EINFEASIBLE);
+    snprintf(want, sizeof want, "%s/trajlab: Not a directory", file);
+    ck_assert_str_eq(err.msg, want);
+    snprintf(path, sizeof path, "%s/new/trajlab/session", dir);
+    ck_assert_int_eq(ui_state_dir_check(path, &err), TL_OK); /* made */
+}
+END_TEST
+
+START_TEST(model_restore_lists_invalid_edits)
+{
+    const char *t = "trajlab-session 1\nproblem groundtrack\nvariant 7\n"
+                    "set e 5\nset p 9000\nset nosuch 1\n";
+    ui_state s;
+    ui_model m;
+    ui_state_init(&s);
+    ck_assert_int_eq(ui_state_parse(t, strlen(t), &s), 0);
+    ui_model_open(&m, gt(), getenv("TRAJLAB_DATA"));
+    size_t applied = ui_model_restore(&m, &s);
+    ck_assert_str_eq(m.dropped, "e=5, nosuch=1"); /* e < 1: out of range */
+    ck_assert_uint_eq(applied, 1);
+    ui_model_close(&m);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("ui_state");
@@ -801,6 +888,10 @@ static Suite *suite(void)
     tcase_add_test(st, state_parser_survives_every_byte_mutation);
     tcase_add_test(st, state_path_follows_xdg);
     tcase_add_test(st, state_saves_atomically_and_loads);
+    tcase_add_test(st, state_cut_off_line_is_not_restored);
+    tcase_add_test(st, state_load_reads_regular_files_only);
+    tcase_add_test(st, state_dir_check_names_the_directory);
+    tcase_add_test(st, model_restore_lists_invalid_edits);
     suite_add_tcase(s, st);
     TCase *mo = tcase_create("model");
     tcase_add_test(mo, model_opens_variant_one_and_switches);
