@@ -13,6 +13,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "app/app.h"
 #include "engine/constants.h"
 #include "io/file.h"
 #include "io/table.h"
@@ -285,6 +286,34 @@ START_TEST(size_limit_is_stated)
 }
 END_TEST
 
+/* The export's check for files made from other values reads the params
+ * file it finds: a FIFO of that name must not block it (it is listed as a
+ * file to replace, not read). */
+START_TEST(export_check_does_not_block_on_a_fifo)
+{
+    const tl_problem *p = tl_problem_find("groundtrack");
+    double shown[TL_MAX_PARAMS];
+    tl_error err;
+    tl_result r;
+    make_tmp();
+    ck_assert(tl_app_values(p, NULL, 0, shown, &err) == TL_OK);
+    tl_result_init(&r);
+    ck_assert_msg(tl_problem_run(p, shown, NULL, &r) == TL_OK, "%s", r.message);
+    char fifo[600];
+    snprintf(fifo, sizeof fifo, "%s/groundtrack-custom-params.csv", tmpdir);
+    ck_assert_int_eq(mkfifo(fifo, 0600), 0);
+    tl_app_origin o = {0};
+    tl_export_list *list = malloc(sizeof *list);
+    ck_assert_ptr_nonnull(list);
+    ck_assert_msg(tl_app_export_conflicts(p, &r, &o, shown, NULL, tmpdir, list, &err) == TL_OK,
+                  "%s", err.msg);
+    ck_assert_uint_eq(list->count, 1);
+    ck_assert_str_eq(list->paths[0], fifo);
+    free(list);
+    tl_result_free(&r);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("readers");
@@ -300,6 +329,7 @@ static Suite *suite(void)
     tcase_add_test(tc, whole_file_reader_states_its_limit);
     tcase_add_test(tc, row_limit_stops_before_the_rest_is_read);
     tcase_add_test(tc, size_limit_is_stated);
+    tcase_add_test(tc, export_check_does_not_block_on_a_fifo);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "io/atomic.h"
+#include "io/file.h"
 #include "render/render.h"
 
 /* The parts of an export besides the figures, in the order written. */
@@ -412,7 +413,10 @@ tl_status tl_app_export_with(const tl_problem *p, const tl_result *res, const tl
 /* Whether the file at path holds exactly the text of b. */
 static int same_content(const char *path, const text_buf *b)
 {
-    FILE *f = fopen(path, "rb");
+    /* a FIFO or a device of that name must not block the export; a file
+     * longer than b is not b */
+    tl_error ignored;
+    FILE *f = tl_file_open(path, b->len, &ignored);
     if (!f)
         return 0;
     int same = !b->failed;
