@@ -82,11 +82,11 @@ END_TEST
 START_TEST(unknown_and_foreign_units_are_refused_by_name)
 {
     expect_error("t [fortnight],roll\n0,1\n",
-                 "r.csv:1: t: unknown unit \"fortnight\" (the column takes s, min, h)");
+                 "r.csv:1: \"t [fortnight]\": unknown unit (the column takes s, min, h)");
     expect_error("t,roll [grad]\n0,1\n",
-                 "r.csv:1: roll: unknown unit \"grad\" (the column takes deg, rad)");
+                 "r.csv:1: \"roll [grad]\": unknown unit (the column takes deg, rad)");
     expect_error("t [km],roll\n0,1\n",
-                 "r.csv:1: t: \"km\" is a unit of length (the column takes s, min, h)");
+                 "r.csv:1: \"t [km]\": a unit of length (the column takes s, min, h)");
 }
 END_TEST
 

@@ -37,7 +37,7 @@ printf 't [s],roll [rad]\n0,30\n300,60\n600,0\n' >"$tmp/lie.csv"
         "status $sa $sb: $(cat "$tmp/a.err" "$tmp/b.err")"
 printf 't [sec],roll\n0,1\n10,1\n' >"$tmp/sec.csv"
 run "$tl" run entry2d --table "$tmp/sec.csv"
-[ "$st" -eq 2 ] && grep -q 'unknown unit "sec" (the column takes s, min, h)' "$tmp/err" \
+[ "$st" -eq 2 ] && grep -q '"t \[sec\]": unknown unit (the column takes s, min, h)' "$tmp/err" \
     && t_ok "--table: an unknown unit is refused by name" \
     || t_not_ok "--table: an unknown unit is refused by name" "status $st: $(cat "$tmp/err")"
 

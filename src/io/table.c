@@ -72,8 +72,8 @@ static void cell_split(const char *cell, char *name, char *unit, size_t len)
 
 /* The SI value of one unit of a column given in unit (the column's own
  * unit when the cell names none); the units table decides the others. */
-static tl_status column_scale(const char *fname, const tl_column *col, const char *unit,
-                              double *scale, tl_error *err)
+static tl_status column_scale(const char *fname, const tl_column *col, const char *cell,
+                              const char *unit, double *scale, tl_error *err)
 {
     if (!unit[0] || strcmp(unit, col->unit) == 0) {
         *scale = col->scale;
@@ -85,13 +85,14 @@ static tl_status column_scale(const char *fname, const tl_column *col, const cha
         tl_unit_names(own->kind, names, sizeof names);
     else
         snprintf(names, sizeof names, "%s", col->unit[0] ? col->unit : TL_N_("no unit"));
+    /* the cell as the file has it ("t [km]"): a name or a unit alone
+     * would be said in the catalogue's words, not the file's */
     if (!u)
-        return tl_error_set(err, TL_EINVAL, "%s:1: %s: unknown unit \"%s\" (the column takes %s)",
-                            fname, col->name, unit, names);
+        return tl_error_set(err, TL_EINVAL, "%s:1: \"%s\": unknown unit (the column takes %s)",
+                            fname, cell, names);
     if (!own || strcmp(u->kind, own->kind) != 0)
-        return tl_error_set(err, TL_EINVAL,
-                            "%s:1: %s: \"%s\" is a unit of %s (the column takes %s)", fname,
-                            col->name, unit, u->kind, names);
+        return tl_error_set(err, TL_EINVAL, "%s:1: \"%s\": a unit of %s (the column takes %s)",
+                            fname, cell, u->kind, names);
     *scale = u->si;
     return TL_OK;
 }
@@ -124,7 +125,7 @@ static tl_status map_header(reader *r, char *line, tl_error *err)
                 return tl_error_set(err, TL_EINVAL, "%s:1: %s: column appears twice", r->fname,
                                     r->cols[c].name);
             r->where[c] = i;
-            tl_status st = column_scale(r->fname, &r->cols[c], unit, &r->scale[c], err);
+            tl_status st = column_scale(r->fname, &r->cols[c], f[i], unit, &r->scale[c], err);
             if (st != TL_OK)
                 return st;
         }
