@@ -70,16 +70,21 @@ ui_wait_exit 10 || t_not_ok "F10 quits after the export" "$(ui_dump)"
 
 # ---- (d) a state directory that cannot be made ------------------------------
 : >"$ui_tmp/plain"
+# trajlab's stderr into a file: what it says after the exit
+printf '#!/bin/sh\nexec "$@" 2>"%s"\n' "$ui_tmp/stderr" >"$ui_tmp/wrap"
+chmod +x "$ui_tmp/wrap"
+saved_wrap=$ui_wrap
+ui_wrap="$ui_tmp/wrap $ui_wrap"
 ui_start "XDG_STATE_HOME='$ui_tmp/plain'"
+ui_wrap=$saved_wrap
 ui_expect "unwritable state: the main menu is up" "Chapter 1\. Launch vehicle" 10
 tm resize-window -t ui -x 200 2>/dev/null
 ui_expect "unwritable state: said at the start, with the directory" \
     "This session will not be kept: $ui_tmp/plain/trajlab: Not a directory"
 ui_keys F10
 if ui_wait_exit 10; then
-    ui_grab
-    if grep -q "trajlab: " "$ui_tmp/screen"; then
-        t_not_ok "unwritable state: not said again after the exit" "$(ui_dump)"
-    else t_ok "unwritable state: not said again after the exit"; fi
+    if [ -s "$ui_tmp/stderr" ]; then
+        t_not_ok "unwritable state: not said again on stderr after the exit" "$(cat "$ui_tmp/stderr")"
+    else t_ok "unwritable state: not said again on stderr after the exit"; fi
 else t_not_ok "unwritable state: F10 quits" "$(ui_dump)"; fi
 t_done
