@@ -802,7 +802,8 @@ START_TEST(state_cut_off_line_is_not_restored)
     ck_assert_int_eq(ui_state_parse(t, strlen(t), &s), 1);
     ck_assert_uint_eq(s.variant, 7);
     ck_assert_uint_eq(s.nset, 0);
-    ck_assert_str_eq(s.dropped, "\"set e 0.\" (cut off)");
+    ck_assert_str_eq(s.cut_line, "set e 0.");
+    ck_assert_str_eq(s.dropped, "");
     /* a skipped line is listed, its control bytes as '?' */
     const char *u = "trajlab-session 1\nformat gif\ncolour \x1b[31m\n";
     ui_state_init(&s);
@@ -813,6 +814,7 @@ START_TEST(state_cut_off_line_is_not_restored)
     ui_state_init(&s);
     ck_assert_int_eq(ui_state_parse(w, strlen(w), &s), 0);
     ck_assert_str_eq(s.dropped, "");
+    ck_assert_str_eq(s.cut_line, "");
     ck_assert_str_eq(s.set[0].value, "0.5");
 }
 END_TEST

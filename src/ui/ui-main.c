@@ -317,9 +317,12 @@ static void restore_table(ui *u, char *said, size_t len)
  * longer fit the problem: said, so that nothing vanishes unnoticed. */
 static void say_dropped(ui *u, char *said, size_t len)
 {
-    char what[UI_STATE_DROPPED_MAX + TL_MSG_MAX + 2];
-    snprintf(what, sizeof what, "%s%s%s", u->st.dropped,
-             u->st.dropped[0] && u->m.dropped[0] ? ", " : "", u->m.dropped);
+    char what[UI_STATE_DROPPED_MAX + 2 * TL_MSG_MAX + 4], cut[TL_MSG_MAX] = "";
+    if (u->st.cut_line[0])
+        snprintf(cut, sizeof cut, _("\"%s\" (cut off)"), u->st.cut_line);
+    snprintf(what, sizeof what, "%s%s%s%s%s", cut, cut[0] && u->st.dropped[0] ? ", " : "",
+             u->st.dropped, (cut[0] || u->st.dropped[0]) && u->m.dropped[0] ? ", " : "",
+             u->m.dropped);
     if (what[0])
         say_more(said, len, _("Not restored from the last session: %s"), what);
 }

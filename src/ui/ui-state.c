@@ -180,8 +180,9 @@ static int split_line(char *line, char **key, char **value)
     return **key ? 0 : -2;
 }
 
-/* Adds what line [p, p + n) held to s->dropped, its bytes that are not
- * printable ASCII as '?' (the message goes to the terminal), cut at 40. */
+/* Adds what line [p, p + n) held to s->dropped (or, cut off, into
+ * s->cut_line), its bytes that are not printable ASCII as '?' (the message
+ * goes to the terminal), cut at 40. */
 static void note_dropped(ui_state *s, const char *p, size_t n, int cut)
 {
     char shown[48];
@@ -191,9 +192,12 @@ static void note_dropped(ui_state *s, const char *p, size_t n, int cut)
     for (; k < n && k < 40; k++)
         shown[k] = p[k] >= ' ' && p[k] <= '~' ? p[k] : '?';
     snprintf(shown + k, sizeof shown - k, "%s", k < n && n > 40 ? "..." : "");
+    if (cut) {
+        snprintf(s->cut_line, sizeof s->cut_line, "%s", shown);
+        return;
+    }
     size_t used = strlen(s->dropped);
-    snprintf(s->dropped + used, sizeof s->dropped - used, "%s\"%s\"%s", used ? ", " : "",
-             shown, cut ? " (cut off)" : "");
+    snprintf(s->dropped + used, sizeof s->dropped - used, "%s\"%s\"", used ? ", " : "", shown);
 }
 
 int ui_state_parse(const char *text, size_t len, ui_state *s)
@@ -201,6 +205,7 @@ int ui_state_parse(const char *text, size_t len, ui_state *s)
     int skipped = 0;
     size_t i = 0;
     s->dropped[0] = '\0';
+    s->cut_line[0] = '\0';
     while (i < len) {
         size_t j = i;
         while (j < len && text[j] != '\n')

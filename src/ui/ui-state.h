@@ -66,6 +66,7 @@ typedef struct ui_state {
     char format[8]; /* "png", "svg" or "pdf" */
     char dropped[UI_STATE_DROPPED_MAX]; /* the lines the last parse skipped,
                                            quoted, ", "-separated; "" none */
+    char cut_line[48]; /* the last line, skipped as cut off; "" none */
 } ui_state;
 
 /* No problem; export to ./trajlab-out/ as PNG. */
