@@ -50,6 +50,13 @@ static void make_tmp(void)
     ck_assert_ptr_nonnull(mkdtemp(tmpdir));
 }
 
+static void drop_tmp(void)
+{
+    char cmd[300];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
+    ck_assert_int_eq(system(cmd), 0);
+}
+
 static void path_in(char *buf, size_t len, const char *name)
 {
     snprintf(buf, len, "%s/%s", tmpdir, name);
@@ -204,6 +211,7 @@ START_TEST(only_regular_files_are_read)
     ck_assert_int_eq(tl_variants_load(tmpdir, tl_problem_find("groundtrack"), &v, &err),
                      TL_EINVAL);
     ck_assert_msg(strstr(err.msg, "not a regular file (a FIFO)") != NULL, "%s", err.msg);
+    drop_tmp();
 }
 END_TEST
 
@@ -223,6 +231,7 @@ START_TEST(whole_file_reader_states_its_limit)
     ck_assert_ptr_nonnull(text);
     ck_assert_uint_eq(len, 11);
     free(text);
+    drop_tmp();
 }
 END_TEST
 
@@ -249,6 +258,7 @@ START_TEST(row_limit_stops_before_the_rest_is_read)
              TL_TABLE_MAX_ROWS);
     ck_assert_str_eq(err.msg, want);
     unlink(p);
+    drop_tmp();
 }
 END_TEST
 
@@ -283,6 +293,7 @@ START_TEST(size_limit_is_stated)
     snprintf(want, sizeof want, "r.csv:2: a line longer than %d bytes", TL_TABLE_LINE_MAX);
     ck_assert_str_eq(err.msg, want);
     free(big);
+    drop_tmp();
 }
 END_TEST
 
@@ -311,6 +322,7 @@ START_TEST(export_check_does_not_block_on_a_fifo)
     ck_assert_str_eq(list->paths[0], fifo);
     free(list);
     tl_result_free(&r);
+    drop_tmp();
 }
 END_TEST
 

@@ -840,6 +840,9 @@ START_TEST(state_load_reads_regular_files_only)
         snprintf(want, sizeof want, "%s: not a regular file (%s)", paths[i], kinds[i]);
         ck_assert_str_eq(err.msg, want);
     }
+    char rm[600];
+    snprintf(rm, sizeof rm, "rm -rf '%s'", dir);
+    ck_assert_int_eq(system(rm), 0);
 }
 END_TEST
 
@@ -860,6 +863,9 @@ START_TEST(state_dir_check_names_the_directory)
     ck_assert_str_eq(err.msg, want);
     snprintf(path, sizeof path, "%s/new/trajlab/session", dir);
     ck_assert_int_eq(ui_state_dir_check(path, &err), TL_OK); /* made */
+    char rm[600];
+    snprintf(rm, sizeof rm, "rm -rf '%s'", dir);
+    ck_assert_int_eq(system(rm), 0);
 }
 END_TEST
 
