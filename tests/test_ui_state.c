@@ -881,6 +881,12 @@ START_TEST(model_restore_lists_invalid_edits)
     size_t applied = ui_model_restore(&m, &s);
     ck_assert_str_eq(m.dropped, "e=5, nosuch=1"); /* e < 1: out of range */
     ck_assert_uint_eq(applied, 1);
+    /* a variant the table no longer has: it and its edits */
+    const char *gone = "trajlab-session 1\nproblem groundtrack\nvariant 99\nset e 0.5\n";
+    ui_state_init(&s);
+    ck_assert_int_eq(ui_state_parse(gone, strlen(gone), &s), 0);
+    ck_assert_uint_eq(ui_model_restore(&m, &s), 0);
+    ck_assert_str_eq(m.dropped, "variant=99, e=0.5");
     ui_model_close(&m);
 }
 END_TEST

@@ -392,6 +392,8 @@ size_t ui_model_restore(ui_model *m, const ui_state *s)
         char v[32];
         snprintf(v, sizeof v, "%zu", s->variant);
         note_dropped(m, s->task[0] ? "task" : "variant", s->task[0] ? s->task : v);
+        for (size_t k = 0; k < s->nset; k++) /* edits of a base that is gone */
+            note_dropped(m, s->set[k].name, s->set[k].value);
         return 0;
     }
     for (size_t k = 0; k < s->nset; k++) {
