@@ -10,7 +10,8 @@
 #   (c) the export directory "~/out" (from that session) is $HOME/out, and
 #       no directory named "~" appears;
 #   (d) a state directory that cannot be made is said at the start, and
-#       not again on stderr at the exit.
+#       not again on stderr at the exit;
+#   (e) "~/roll.csv" typed in the table screen (F4) is $HOME/roll.csv.
 . "$top_srcdir/tests/tap.sh"
 . "$top_srcdir/tests/test_ui_lib.sh"
 
@@ -87,4 +88,22 @@ if ui_wait_exit 10; then
         t_not_ok "unwritable state: not said again on stderr after the exit" "$(cat "$ui_tmp/stderr")"
     else t_ok "unwritable state: not said again on stderr after the exit"; fi
 else t_not_ok "unwritable state: F10 quits" "$(ui_dump)"; fi
+# ---- (e) "~/roll.csv" typed as the table of task 4.4 (F4) --------------------
+rm -rf "$sd"
+printf 't [min],roll [deg]\n0,45\n20,45\n' >"$ui_tmp/home/roll.csv"
+ui_start
+ui_wait "Chapter 1\." 10 >/dev/null
+if ui_select "Task  *Planar entry with a roll program"; then t_ok "the cursor reaches task 4.4"
+else t_not_ok "the cursor reaches task 4.4" "$(ui_dump)"; fi
+ui_keys Enter
+ui_wait "Task, section 4\.4" >/dev/null
+ui_keys Enter
+ui_wait "variant 1 of 20" >/dev/null
+ui_keys F4
+ui_wait "Table input of Task 4\.4" >/dev/null
+ui_type "~/roll.csv"
+ui_keys Enter
+ui_expect "F4: ~/roll.csv is \$HOME/roll.csv (t in minutes)" "Table loaded: ~/roll\.csv (2 rows)"
+ui_keys F10
+ui_wait_exit 10 || t_not_ok "F10 quits after the table" "$(ui_dump)"
 t_done
