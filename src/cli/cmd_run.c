@@ -7,6 +7,7 @@
 
 #include "app/app.h"
 #include "app/app-record.h"
+#include "app/app-path.h"
 #include "cli/cli.h"
 #include "cli/json.h"
 #include "cli/run_figures.h"
@@ -32,6 +33,7 @@ typedef struct run_args {
     runf_overlay ov;   /* --compare-method, --overlay-variant: a second run */
     char note[256]; /* the variant's provenance: its reconstructed cells */
     const char *record; /* --record FILE */
+    char out_buf[4096], table_buf[4096]; /* --out, --table with "~" expanded */
 } run_args;
 
 static int run_help(void)
@@ -142,6 +144,13 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         return cli_fail(-1, "--record \"\": the file name is empty");
     if (a->table && !a->table[0])
         return cli_fail(-1, "--table \"\": the file name is empty");
+    tl_error err;
+    if (a->out && tl_app_expand_home(a->out, a->out_buf, sizeof a->out_buf, &err) != TL_OK)
+        return cli_fail_error(-1, &err);
+    if (a->table && tl_app_expand_home(a->table, a->table_buf, sizeof a->table_buf, &err) != TL_OK)
+        return cli_fail_error(-1, &err);
+    a->out = a->out ? a->out_buf : NULL;
+    a->table = a->table ? a->table_buf : NULL;
     if (a->task && a->variant >= 0)
         return cli_fail(-1, "run: --task and --variant cannot be used together");
     if (a->series && !a->json)
