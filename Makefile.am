@@ -18,7 +18,7 @@ AM_LDFLAGS = $(TL_LDFLAGS)
 ENGINE_LIBS = libtlproblems.a libtloptim.a libtlmodels.a libtlode.a libtlcore.a libtlbase.a
 # Everything but the interface, in link order.
 ALL_LIBS = libtlapp.a libtlrender.a libtlio.a $(ENGINE_LIBS) \
-	$(CAIRO_LIBS) $(PNG_LIBS) $(FONTCONFIG_LIBS) $(LIBS)
+	$(PANGO_LIBS) $(CAIRO_LIBS) $(PNG_LIBS) $(FONTCONFIG_LIBS) $(LIBS)
 # Every program links these unless it says otherwise: a test is one line,
 # `TESTS_C += tests/test_x` (sources: tests/test_x.c).
 LDADD = $(ALL_LIBS) $(CHECK_LIBS)

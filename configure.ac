@@ -31,6 +31,7 @@ AC_SEARCH_LIBS([SUNContext_Create], [sundials_core sundials_generic], [], [])
 
 PKG_CHECK_MODULES([NCURSES], [ncursesw menuw formw], [], [TL_NEED([ncursesw, menuw and formw], [libncurses-dev])])
 PKG_CHECK_MODULES([CAIRO], [cairo], [], [TL_NEED([cairo], [libcairo2-dev])])
+PKG_CHECK_MODULES([PANGO], [pangocairo], [], [TL_NEED([pangocairo], [libpango1.0-dev])])
 PKG_CHECK_MODULES([PNG], [libpng], [], [TL_NEED([libpng], [libpng-dev])])
 PKG_CHECK_MODULES([FONTCONFIG], [fontconfig], [], [TL_NEED([fontconfig], [libfontconfig-dev])])
 dnl gettext: the catalogue is built by msgfmt, `make update-po` extracts

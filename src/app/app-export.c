@@ -16,6 +16,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "app/app-report.h"
 #include "io/atomic.h"
 #include "render/render.h"
 
@@ -327,6 +328,11 @@ static tl_status export_figures(const tl_problem *p, const tl_result *res,
     /* the words of the figure (titles, labels, units): the catalogue's */
     ro.translate = tl_app_tr;
     ro.mono = eo->mono;
+    char caption[1024];
+    if (eo->caption) {
+        tl_app_caption(p, o, shown, caption, sizeof caption);
+        ro.caption = caption;
+    }
     if (eo->dpi > 0)
         ro.dpi = eo->dpi;
     meta_buf meta;

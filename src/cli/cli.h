@@ -23,6 +23,7 @@ int cmd_variants(int argc, char **argv);
 int cmd_show(int argc, char **argv);
 int cmd_run(int argc, char **argv);
 int cmd_tasks(int argc, char **argv);
+int cmd_report(int argc, char **argv);
 
 /* The catalogue's translation (the language of --lang or the locale). */
 #define _(s) tl_app_tr(s)

@@ -763,7 +763,7 @@ static void draw_axes(cairo_t *cr, const rd_fig *f, const rd_layout *L)
     }
     cairo_stroke(cr);
     const double *t = L->pub.title;
-    text_at(cr, L->fs_title, t[0], t[1], 0, 0, f->title, 0);
+    text_at(cr, L->fs_title, t[0], t[1], 0, 0, L->title, 0);
     text_at(cr, L->fs_label, L->pub.xlabel[0], L->pub.xlabel[1], 0, 0, f->xlabel, 0);
     text_up(cr, L->fs_label, L->pub.ylabel, f->ylabel);
     text_up(cr, L->fs_label, L->pub.y2label, f->y2label);

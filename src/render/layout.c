@@ -241,6 +241,23 @@ static double max_label_w(cairo_t *cr, double fs, const rd_axis *a)
 }
 
 /* Horizontal tick labels (centred on their ticks) must not touch. */
+/* The title as drawn: the whole of it when it fits in width, else cut
+ * at a character and ended with "…" (a caption can be long; the PNG's
+ * Title metadata keeps the whole text). */
+static void fit_title(cairo_t *cr, rd_layout *L, const char *title, double width)
+{
+    snprintf(L->title, sizeof L->title, "%s", title);
+    size_t n = strlen(L->title);
+    while (n > 0 && rd_text_width(cr, L->fs_title, L->title) > width) {
+        do
+            n--;
+        while (n > 0 && ((unsigned char)L->title[n] & 0xC0) == 0x80);
+        while (n > 0 && L->title[n - 1] == ' ')
+            n--;
+        snprintf(L->title + n, sizeof L->title - n, "…");
+    }
+}
+
 static int x_overlaps(cairo_t *cr, const rd_layout *L, const rd_axis *a,
                       double len)
 {
@@ -478,8 +495,9 @@ static void place_plot(lay_ctx *c)
     memset(L->pub.ylabel, 0, sizeof L->pub.ylabel);
     memset(L->pub.y2label, 0, sizeof L->pub.y2label);
     memset(L->pub.colorbar, 0, sizeof L->pub.colorbar);
-    if (f->title[0]) {
-        double w = rd_text_width(cr, L->fs_title, f->title);
+    fit_title(cr, L, f->title, c->W - 2 * c->pad);
+    if (L->title[0]) {
+        double w = rd_text_width(cr, L->fs_title, L->title);
         set_box(L->pub.title, x0 + (pw - w) / 2, y0 - 5 * u - c->title_h, w, c->title_h);
     }
     double below = y0 + ph + c->tick + c->tgap + c->th;

@@ -70,7 +70,7 @@ typedef struct rd_fig {
     int has_right, has_heat, has_thr, has_body;
     double thr, body_r;
     char thr_label[RD_TEXT], body_label[RD_TEXT];
-    char title[RD_TEXT];
+    char title[3 * RD_TEXT]; /* with the caption (tl_render_opts.caption) */
     char xlabel[RD_TEXT], ylabel[RD_TEXT], y2label[RD_TEXT], zlabel[RD_TEXT];
     /* data ranges of the finite values (left, right, heat values) */
     double xmin, xmax, ymin, ymax, y2min, y2max, zmin, zmax;
@@ -110,6 +110,7 @@ typedef struct rd_layout {
     int legend_inside;
     double leg_x[RD_MAX_LEG], leg_y[RD_MAX_LEG]; /* baseline-left of sample */
     double leg_row;
+    char title[3 * RD_TEXT]; /* the title as drawn: shortened to fit */
 } rd_layout;
 
 /* Font, size and options set on cr for text: the same everywhere. */

@@ -658,6 +658,25 @@ static void axis_labels(rd_fig *f, const rd_units *un, const tl_result *res)
     copy_text(f->title, tr(f, d->title));
 }
 
+/* The caption says what the figure shows ("variant 7, e = 0.3"): it
+ * follows the title, or is the title when the figure has none. */
+static void add_caption(rd_fig *f, const tl_render_opts *o)
+{
+    if (!o || !o->caption || !o->caption[0])
+        return;
+    size_t n = strlen(f->title);
+    snprintf(f->title + n, sizeof f->title - n, "%s%s", n ? ", " : "", o->caption);
+    n = strlen(f->title);
+    while (n > 0 && ((unsigned char)f->title[n - 1] & 0xC0) == 0x80)
+        n--; /* a cut character is dropped whole */
+    if (n > 0 && (unsigned char)f->title[n - 1] >= 0xC0) {
+        unsigned char lead = (unsigned char)f->title[n - 1];
+        size_t want = lead >= 0xF0 ? 4 : lead >= 0xE0 ? 3 : 2;
+        if (strlen(f->title) - (n - 1) < want)
+            f->title[n - 1] = '\0';
+    }
+}
+
 /* ---- bar charts ------------------------------------------------------- */
 
 /* What a bar chart does not draw is refused, not ignored. */
@@ -817,6 +836,7 @@ tl_status rd_resolve(const tl_figure_def *def, const tl_result *res,
             f->nleg = 0;
     }
     axis_labels(f, &un, res);
+    add_caption(f, o);
     data_ranges(f);
     if (!isfinite(f->xmin) || !isfinite(f->ymin)) {
         rd_fig_free(f);
