@@ -649,6 +649,32 @@ static void expect_invalid(const tl_figure_def *fig, const char *words)
                   words);
 }
 
+/* The report's items must name declared outputs, once each; its print
+ * interval must be a finite time of 0 or more. */
+START_TEST(validate_checks_report_items)
+{
+    static const tl_figure_def good = {
+        .id = "good", .title = "fine", .kind = TL_FIG_LINE, .ncurves = 1,
+        .curves = {{"s", "t", "x", NULL, 0}}};
+    static const char *const ok[] = {"e", "p"};
+    static const char *const unknown[] = {"p", "q"};
+    static const char *const twice[] = {"e", "e"};
+    tl_problem p = fixture(&good, 1);
+    tl_error err;
+    p.report_items = ok, p.nreport_items = 2, p.report_print = 10;
+    ck_assert_msg(tl_problem_validate(&p, &err) == TL_OK, "%s", err.msg);
+    p.report_items = unknown;
+    ck_assert_int_eq(tl_problem_validate(&p, &err), TL_EINVAL);
+    ck_assert_msg(strstr(err.msg, "'q' is not a declared output"), "%s", err.msg);
+    p.report_items = twice;
+    ck_assert_int_eq(tl_problem_validate(&p, &err), TL_EINVAL);
+    ck_assert_msg(strstr(err.msg, "'e' is listed twice"), "%s", err.msg);
+    p.report_items = ok, p.report_print = -1;
+    ck_assert_int_eq(tl_problem_validate(&p, &err), TL_EINVAL);
+    ck_assert_msg(strstr(err.msg, "print interval"), "%s", err.msg);
+}
+END_TEST
+
 START_TEST(validate_catches_broken_figures)
 {
     static const tl_figure_def good = {
@@ -787,6 +813,7 @@ static Suite *suite(void)
     tcase_add_test(tc, every_registered_problem_validates);
     tcase_add_test(tc, every_task_preset_loads_and_runs);
     tcase_add_test(tc, validate_catches_broken_figures);
+    tcase_add_test(tc, validate_checks_report_items);
     tcase_add_test(tc, conic_only_curve_validates_and_renders);
     suite_add_tcase(s, tc);
     return s;

@@ -326,6 +326,32 @@ static tl_status validate_names(const tl_problem *p, tl_error *err)
     return TL_OK;
 }
 
+/* The report's items are declared outputs, each once; its print interval
+ * a finite, non-negative time. */
+static tl_status validate_report(const tl_problem *p, tl_error *err)
+{
+    if (!(p->report_print >= 0.0) || !isfinite(p->report_print))
+        return tl_error_set(err, TL_EINVAL, "%s: report print interval %g s; needs 0 or more",
+                            p->id, p->report_print);
+    if (p->nreport_items && !p->report_items)
+        return tl_error_set(err, TL_EINVAL, "%s: %zu report items but no list", p->id,
+                            p->nreport_items);
+    for (size_t i = 0; i < p->nreport_items; i++) {
+        const char *n = p->report_items[i];
+        size_t k = 0;
+        while (k < p->noutputs && !(n && strcmp(p->outputs[k].name, n) == 0))
+            k++;
+        if (k == p->noutputs)
+            return tl_error_set(err, TL_EINVAL, "%s: report item '%s' is not a declared output",
+                                p->id, n ? n : "(null)");
+        for (size_t j = 0; j < i; j++)
+            if (strcmp(p->report_items[j], n) == 0)
+                return tl_error_set(err, TL_EINVAL, "%s: report item '%s' is listed twice",
+                                    p->id, n);
+    }
+    return TL_OK;
+}
+
 tl_status tl_problem_validate(const tl_problem *p, tl_error *err)
 {
     if (!p->id || !p->title || !p->run || p->nparams > TL_MAX_PARAMS)
@@ -345,6 +371,7 @@ tl_status tl_problem_validate(const tl_problem *p, tl_error *err)
                                     m[i].id);
     for (size_t i = 0; i < p->npresets; i++)
         TRY(validate_preset(p, &p->presets[i], err));
+    TRY(validate_report(p, err));
     return TL_OK;
 }
 

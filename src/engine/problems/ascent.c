@@ -909,6 +909,13 @@ static const tl_figure_def figures[] = {
      .categories = {"stage 1", "stage 2", "both stages"}},
 };
 
+/* What the lab's report must contain: the end of each stage, the final Δϑ and ϑ̇2 of the targeting (PART 6, LAB 1). */
+static const char *const report_items[] = {
+    "P1", "mdot1", "t_k1", "V_k1", "theta_m_k1", "h_k1", "L_k1", "m02", "P2", "mdot2",
+    "t_k2", "V_k2", "theta_k2", "h_k2", "L_k2", "m_k2", "dtheta", "rate2", "dh",
+    "theta_m_k2", "iterations", "hit",
+};
+
 const tl_problem tl_problem_ascent = {
     .id = "ascent",
     .chapter = 1,
@@ -944,4 +951,7 @@ const tl_problem tl_problem_ascent = {
     .nseries = NSER,
     .figures = figures,
     .nfigures = sizeof figures / sizeof figures[0],
+    .report_items = report_items,
+    .nreport_items = sizeof report_items / sizeof report_items[0],
+    .report_print = 10.0, /* the book prints every 10 s */
 };

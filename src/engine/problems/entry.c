@@ -51,6 +51,12 @@ static const tl_figure_def figures[] = {
     TL_ENTRY_FIG_ABLATION,
 };
 
+/* What the lab's report must contain: n_max, L, L_бок, the flight time, the final speed, f_k, [t1, t2], δ and Q (PART 6, LAB 5); its series is already the print table (print = 10 s). */
+static const char *const report_items[] = {
+    "n_max", "t_n_max", "q_max", "fk_max", "t_fk_max", "Q", "Tw_max", "t1", "t2", "delta",
+    "t_f", "V_f", "L", "Lc",
+};
+
 const tl_problem tl_problem_entry = {
     .id = "entry",
     .chapter = 4,
@@ -88,4 +94,6 @@ const tl_problem tl_problem_entry = {
     .noutputs = TL_EO_COUNT,
     .series = tl_entry_series3,
     .nseries = TL_ES_COUNT,
+    .report_items = report_items,
+    .nreport_items = sizeof report_items / sizeof report_items[0],
 };

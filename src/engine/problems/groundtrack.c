@@ -220,6 +220,11 @@ static const tl_figure_def figures[] = {
      .marks = {{NULL, "start"}}},
 };
 
+/* What the lab's report must contain: the orbit's r_a, r_π, a, T and what shapes the track (PART 6, LAB 2). */
+static const char *const report_items[] = {
+    "rp", "ra", "a", "T_s", "T_h", "hp", "shift_west", "shift", "lat_min", "lat_max",
+};
+
 const tl_problem tl_problem_groundtrack = {
     .id = "groundtrack",
     .chapter = 2,
@@ -242,4 +247,6 @@ const tl_problem tl_problem_groundtrack = {
     .noutputs = NO,
     .series = series_defs,
     .nseries = NS,
+    .report_items = report_items,
+    .nreport_items = sizeof report_items / sizeof report_items[0],
 };

@@ -503,6 +503,12 @@ static const tl_figure_def figures[] = {
      .curves = {{"iterations", "k", "lgstep", "lg |h|", 0, TL_CURVE_LINE}}},
 };
 
+/* What the lab's report must contain: X, Y, Z; λ, φ, H; the iterations and the residuals (PART 6, LAB 4). */
+static const char *const report_items[] = {
+    "X", "Y", "Z", "lon", "lat", "H", "iterations", "rms_dD", "max_dD", "lat_book",
+    "H_book", "iterations_book",
+};
+
 const tl_problem tl_problem_navigation = {
     .id = "navigation",
     .chapter = 3,
@@ -527,4 +533,6 @@ const tl_problem tl_problem_navigation = {
     .noutputs = NO,
     .series = series_defs,
     .nseries = NS,
+    .report_items = report_items,
+    .nreport_items = sizeof report_items / sizeof report_items[0],
 };

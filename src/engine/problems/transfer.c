@@ -550,6 +550,12 @@ static const tl_figure_def figures[] = {
      .body_label = "Earth"},
 };
 
+/* What the lab's report must contain: position and velocity at A1 and A2 before and after the impulses, the impulses, ΔV_Σ and t_m (PART 6, LAB 3). */
+static const char *const report_items[] = {
+    "r1", "V1", "theta1", "eta1", "V1p", "theta1p", "dV1", "chi1", "r2", "V2", "theta2",
+    "eta2", "V2p", "theta2p", "dV2", "chi2", "dV_sum", "t_m",
+};
+
 const tl_problem tl_problem_transfer = {
     .id = "transfer",
     .chapter = 2,
@@ -582,4 +588,6 @@ const tl_problem tl_problem_transfer = {
     .noutputs = NO,
     .series = series_defs,
     .nseries = NS,
+    .report_items = report_items,
+    .nreport_items = sizeof report_items / sizeof report_items[0],
 };
