@@ -11,6 +11,8 @@
 #include "io/table.h"
 
 #define MAX_SETS 64
+/* long options without a short one */
+enum { RUN_OPT_CAPTION = 0x1301 };
 
 typedef struct run_args {
     const char *id;
@@ -43,6 +45,8 @@ static int run_help(void)
            "  -o, --out DIR          write DIR/ID-vN.csv (every series), the summary,\n"
            "                         the values and the figures there\n"
            "  -f, --format FMT       figure format: png (default), svg, pdf\n"
+           "      --caption          with --out: the figures' titles say the variant or\n"
+           "                         task and the values changed from it\n"
            "  -t, --table FILE       a table input (CSV with a header), for the problems\n"
            "                         that take one (entry2d, entry: a roll program t [s],\n"
            "                         roll [deg])\n"
@@ -62,6 +66,7 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         {"format", required_argument, NULL, 'f'},  {"json", no_argument, NULL, 'j'},
         {"table", required_argument, NULL, 't'},   {"task", required_argument, NULL, 'k'},
         {"series", no_argument, NULL, 'S'},        {"iterations", no_argument, NULL, 'i'},
+        {"caption", no_argument, NULL, RUN_OPT_CAPTION},
         {"help", no_argument, NULL, 'h'},          {NULL, 0, NULL, 0},
     };
     memset(a, 0, sizeof *a);
@@ -88,6 +93,7 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         case 'j': a->json = 1; break;
         case 'S': a->series = 1; break;
         case 'i': a->iterations = 1; break;
+        case RUN_OPT_CAPTION: a->eo.caption = 1; break;
         case 'h': return run_help();
         default: cli_usage_error("run"); return -1;
         }
