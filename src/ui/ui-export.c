@@ -4,6 +4,7 @@
  * the files written are listed by full path. Files there of the same names
  * made from other values (tl_app_export_conflicts) are replaced only after
  * a yes. */
+#include "app/app-report.h"
 #include "ui/ui-impl.h"
 
 #include <limits.h>
@@ -54,6 +55,43 @@ tl_status ui_export(ui *u, const char *dir, const char *format, tl_export_list *
     if (st == TL_OK && ui_result_current(u))
         u->m.dirty = 0;
     return st;
+}
+
+void ui_report(ui *u)
+{
+    if (!u->has_res) {
+        ui_error(u, "%s", _("nothing to export: run the problem first"));
+        return;
+    }
+    char dir[UI_STATE_PATH_MAX];
+    snprintf(dir, sizeof dir, "%s", u->st.export_dir);
+    size_t n = strlen(dir);
+    while (n > 1 && dir[n - 1] == '/')
+        dir[--n] = '\0';
+    tl_export_list *list = malloc(sizeof *list);
+    if (!list) {
+        ui_error(u, "%s", _("Export failed"));
+        return;
+    }
+    u->rendered = 1;
+    tl_app_origin o = ui_result_origin(u);
+    tl_report_opts ro = {0};
+    tl_error err;
+    tl_status st = tl_app_report(u->res_p, &u->res, &o, u->res_val,
+                                 u->res_tab.data ? &u->res_tab : NULL, &ro, dir, list, &err);
+    if (st != TL_OK) {
+        char said[TL_MSG_MAX];
+        ui_error(u, "%s: %s", _("Export failed"), tl_app_say_error(&err, said, sizeof said));
+    } else {
+        /* the report's two files come last; the figures and CSV before them */
+        const char *md = list->count >= 2 ? list->paths[list->count - 2] : "";
+        const char *slash = strrchr(md, '/');
+        ui_msg(u, _("Report written: %s/%s and .pdf, with %zu figure and CSV files."), dir,
+               slash ? slash + 1 : md, list->count >= 2 ? list->count - 2 : 0);
+        if (ui_result_current(u))
+            u->m.dirty = 0;
+    }
+    free(list);
 }
 
 static void export_enter(ui *u)

@@ -69,6 +69,7 @@ typedef enum ui_action {
     ACT_CANCEL,
     ACT_EXPORT, ACT_PREVIEW, ACT_FORMAT, ACT_TAB_SUMMARY, ACT_TAB_TABLE, ACT_TAB_FIGURES,
     ACT_MORE, ACT_LESS, ACT_SERIES, ACT_METHOD, ACT_TABLE,
+    ACT_REPORT,
     UI_NACTIONS
 } ui_action;
 
@@ -191,6 +192,9 @@ void ui_drop_result(ui *u);
 int ui_result_current(const ui *u);
 /* Where the shown result came from (file names of its export). */
 tl_app_origin ui_result_origin(const ui *u);
+/* Writes the lab report of the shown result into the export directory
+ * (tl_app_report) and says which files it wrote (ui-export.c). */
+void ui_report(ui *u);
 
 /* ui-keys.c: the one key table. */
 const ui_binding *ui_key_find(unsigned screen, const ui_key *k);

@@ -284,7 +284,7 @@ static void results_draw(ui *u)
     if (!u->msg[0] && r->pane == PANE_TABLE)
         table_status(u, r);
     else if (!u->msg[0] && r->pane == PANE_FIGURES)
-        ui_put(u, stdscr, LINES - 2, 0, COLS, _("Enter or p: preview; e: export the files."),
+        ui_put(u, stdscr, LINES - 2, 0, COLS, _("Enter or p: preview; e: export the files; r: the report."),
                UI_R_DIM);
 }
 
@@ -356,6 +356,7 @@ static int results_key(ui *u, ui_action a, const ui_key *k)
         break;
     case ACT_PREVIEW: preview(u, r); break;
     case ACT_EXPORT: ui_push(u, &ui_screen_export); break;
+    case ACT_REPORT: ui_report(u); break;
     default: return 0;
     }
     return UI_HANDLED;
@@ -367,7 +368,8 @@ const ui_screen ui_screen_results = {
     .help = N_("The results of the run: the summary values with their units, the table of "
                "the computed series (scroll it; + and - show every n-th row; Left and Right "
                "move across the columns) and the figures. Enter or p previews the highlighted "
-               "figure in the terminal; e writes the CSV and the figures for your report."),
+               "figure in the terminal; e writes the CSV and the figures for your report; r "
+               "writes the report itself (Markdown and PDF) into the export directory."),
     .enter = results_enter,
     .leave = results_leave,
     .draw = results_draw,
