@@ -65,7 +65,7 @@ expect 2 "hours / step = 1.44e+303 steps: at most" "coverage refuses a step of 1
     "$tl" run coverage --set step=1e-300
 expect 2 "periods / step = 3e+300 points: at most" "groundtrack says a huge point count in %g" \
     "$tl" run groundtrack --set step=1e-300
-expect 2 "help: unknown command 'foo'; the commands are: list, variants, tasks, show, run, help" \
+expect 2 "help: unknown command 'foo'; the commands are: list, variants, tasks, show, run, report, help" \
     "help of an unknown command is a usage error" "$tl" help foo
 run "$tl" help run
 [ "$st" -eq 0 ] && grep -q "^Usage: trajlab run ID" "$tmp/out" && t_ok "help run shows run's help" ||
