@@ -498,7 +498,9 @@ static void place_plot(lay_ctx *c)
     fit_title(cr, L, f->title, c->W - 2 * c->pad);
     if (L->title[0]) {
         double w = rd_text_width(cr, L->fs_title, L->title);
-        set_box(L->pub.title, x0 + (pw - w) / 2, y0 - 5 * u - c->title_h, w, c->title_h);
+        /* centred over the plot, but inside the figure's margins */
+        double tx = fmin(fmax(x0 + (pw - w) / 2, c->pad), c->W - c->pad - w);
+        set_box(L->pub.title, tx, y0 - 5 * u - c->title_h, w, c->title_h);
     }
     double below = y0 + ph + c->tick + c->tgap + c->th;
     if (f->xlabel[0]) {
