@@ -926,6 +926,54 @@ START_TEST(long_labels)
 }
 END_TEST
 
+/* A caption follows the title ("Sine, variant 7, ..."): the whole of it
+ * in the PNG's Title metadata; on the figure a long one is cut with "…" so
+ * that the title box stays inside the figure, and a short one is drawn
+ * whole, centred as a plain title is. */
+START_TEST(caption_in_title)
+{
+    tl_result r;
+    fx_sine(&r, 100);
+    tl_render_opts o;
+    tl_render_opts_default(&o);
+    tl_error err = {0};
+    tl_render_layout plain, capt, longer;
+    ck_assert(tl_render_layout_get(&fx_sine_fig, &r, &o, &plain, &err) == TL_OK);
+    o.caption = "variant 7";
+    ck_assert(tl_render_layout_get(&fx_sine_fig, &r, &o, &capt, &err) == TL_OK);
+    ck_assert_msg(capt.title[2] > plain.title[2] + 10, "title %g px wide, without caption %g",
+                  capt.title[2], plain.title[2]);
+    rd_fig f;
+    ck_assert(rd_resolve(&fx_sine_fig, &r, &o, &f, &err) == TL_OK);
+    ck_assert_str_eq(f.title, "Sine, variant 7");
+    rd_fig_free(&f);
+    char cap[700] = "variant 7";
+    for (int i = 0; i < 40; i++)
+        strcat(cap, ", ω = 45 град");
+    o.caption = cap;
+    ck_assert(tl_render_layout_get(&fx_sine_fig, &r, &o, &longer, &err) == TL_OK);
+    ck_assert_msg(longer.title[0] >= 0 && longer.title[0] + longer.title[2] <= longer.width_px,
+                  "title box %g + %g outside 0..%d", longer.title[0], longer.title[2],
+                  longer.width_px);
+    ck_assert_msg(longer.title[2] > 0.8 * longer.width_px, "cut too short: %g of %d px",
+                  longer.title[2], longer.width_px);
+    char path[512];
+    tpath(path, sizeof path, "caption.png");
+    ck_assert_msg(tl_render_file(&fx_sine_fig, &r, &o, path, &err) == TL_OK, "%s", err.msg);
+    /* the metadata keeps the caption (as much as the title holds) */
+    FILE *fp = fopen(path, "rb");
+    ck_assert_ptr_nonnull(fp);
+    static char buf[1 << 20];
+    size_t n = fread(buf, 1, sizeof buf, fp);
+    fclose(fp);
+    int found = 0;
+    for (size_t i = 0; i + 30 < n && !found; i++)
+        found = memcmp(buf + i, "Sine, variant 7, ω = 45 град, ω", 30) == 0;
+    ck_assert_msg(found, "the PNG's Title does not hold the caption");
+    tl_result_free(&r);
+}
+END_TEST
+
 /* ---- the braille preview -------------------------------------------------- */
 
 /* The dots a sine sets, from the mapping in render.h, and the cells. */
@@ -1188,6 +1236,7 @@ static Suite *render_suite(void)
     tcase_add_test(t, long_labels);
     tcase_add_test(t, preview_sine_braille);
     tcase_add_test(t, preview_sine_ascii);
+    tcase_add_test(t, caption_in_title);
     tcase_add_test(t, polylines_parse);
     suite_add_tcase(s, t);
     return s;

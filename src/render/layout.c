@@ -249,9 +249,11 @@ static void fit_title(cairo_t *cr, rd_layout *L, const char *title, double width
     snprintf(L->title, sizeof L->title, "%s", title);
     size_t n = strlen(L->title);
     while (n > 0 && rd_text_width(cr, L->fs_title, L->title) > width) {
+        /* cut a character, and room for the 3 bytes of the ellipsis */
         do
             n--;
-        while (n > 0 && ((unsigned char)L->title[n] & 0xC0) == 0x80);
+        while (n > 0 && (((unsigned char)L->title[n] & 0xC0) == 0x80 ||
+                         n + 4 > sizeof L->title));
         while (n > 0 && L->title[n - 1] == ' ')
             n--;
         snprintf(L->title + n, sizeof L->title - n, "…");
