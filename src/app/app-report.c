@@ -626,8 +626,23 @@ static void table_widths(pdf_ctx *x, const blk *b, const char *font, double *w)
         more += want[c];
     }
     if (sum > TEXT_W) {
+        /* the narrow columns keep their width; the wide ones share the
+           rest equally (and wrap) */
+        int fixed[64] = {0};
+        double avail = TEXT_W;
+        size_t left = b->ncols;
+        for (int changed = 1; changed && left > 0;) {
+            changed = 0;
+            for (size_t c = 0; c < b->ncols; c++)
+                if (!fixed[c] && w[c] <= avail / (double)left) {
+                    fixed[c] = changed = 1;
+                    avail -= w[c];
+                    left--;
+                }
+        }
         for (size_t c = 0; c < b->ncols; c++)
-            w[c] *= TEXT_W / sum;
+            if (!fixed[c])
+                w[c] = avail / (double)left;
         return;
     }
     double k = more > TEXT_W - sum ? (TEXT_W - sum) / more : 1.0;
