@@ -96,6 +96,8 @@ void tl_app_caption(const tl_problem *p, const tl_app_origin *o, const double *s
             add_text(buf, len, ", %s = %s%s%s", d->symbol && d->symbol[0] ? d->symbol : d->name,
                      tl_app_value_text(p, shown, k, v, sizeof v), unit[0] ? " " : "", unit);
         }
+    if (o->with_table)
+        add_text(buf, len, ", %s", _("table input"));
     if (o->edited)
         add_text(buf, len, " %s", _("(edited)"));
 }
