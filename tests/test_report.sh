@@ -145,6 +145,16 @@ run "$tl" report groundtrack --task 2.4 --out "$tmp/gt" 2>/dev/null
 run "$tl" report orbit --task 2.1 --set e=0.5 --out "$tmp/orb"
 t_check "a task's report with an edit says so" grep -q "values edited" "$tmp/orb/orbit-t2.1-edited-report.md"
 
+# a table input: named in the report and in the captions
+printf 't [s],roll [deg]\n0,45\n1000,45\n' >"$tmp/roll45.csv"
+run "$tl" report entry --variant 5 --table "$tmp/roll45.csv" --out "$tmp/tab"
+t_check "report --table: the report names the table (2 rows)" \
+    grep -q "Table input: 2 rows" "$tmp/tab/entry-v5-table-report.md"
+t_check "report --table: the captions name the table input" \
+    grep -q "variant 5, table input" "$tmp/tab/entry-v5-table-report.md"
+expect 2 "nosuch.csv" "report --table: a missing file is refused by name" \
+    "$tl" report entry --table "$tmp/nosuch.csv" --out "$tmp/x"
+
 # ---- bad input: exit 2, the field named
 expect 2 "unknown problem 'nosuch'" "report: an unknown problem is refused" \
     "$tl" report nosuch --out "$tmp/x"

@@ -7,6 +7,7 @@
 #include "app/app-report.h"
 #include "app/app.h"
 #include "cli/cli.h"
+#include "io/table.h"
 
 #define MAX_SETS 64
 
@@ -17,6 +18,7 @@ typedef struct report_args {
     const char *student;
     const char *method;
     const char *out;
+    const char *table;
     const char *sets[MAX_SETS];
     size_t nsets;
 } report_args;
@@ -33,6 +35,7 @@ static int report_help(void)
             "  -n, --student NAME     the student's name for the title block\n"
             "  -s, --set NAME=VALUE   change one parameter (as for 'trajlab run')\n"
             "  -m, --method ID        one of the problem's methods (default: its first)\n"
+            "  -t, --table FILE       a table input, as for 'trajlab run'\n"
             "  -o, --out DIR          the directory of the report (required)\n"
             "  -h, --help             display this help and exit\n"), stdout);
     return 1;
@@ -44,13 +47,14 @@ static int parse_report_args(int argc, char **argv, report_args *a)
         {"variant", required_argument, NULL, 'v'}, {"task", required_argument, NULL, 'k'},
         {"student", required_argument, NULL, 'n'}, {"set", required_argument, NULL, 's'},
         {"method", required_argument, NULL, 'm'},  {"out", required_argument, NULL, 'o'},
+        {"table", required_argument, NULL, 't'},
         {"help", no_argument, NULL, 'h'},          {NULL, 0, NULL, 0},
     };
     memset(a, 0, sizeof *a);
     a->variant = -1;
     int c;
     optind = 1;
-    while ((c = getopt_long(argc, argv, "v:k:n:s:m:o:h", opts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "v:k:n:s:m:o:t:h", opts, NULL)) != -1) {
         switch (c) {
         case 'v':
             if ((a->variant = cli_variant_number(optarg)) < 0)
@@ -65,6 +69,7 @@ static int parse_report_args(int argc, char **argv, report_args *a)
             break;
         case 'm': a->method = optarg; break;
         case 'o': a->out = optarg; break;
+        case 't': a->table = optarg; break;
         case 'h': return report_help();
         default: cli_usage_error("report"); return -1;
         }
@@ -82,6 +87,8 @@ static int parse_report_args(int argc, char **argv, report_args *a)
                             "current directory)");
     if (a->task && a->variant >= 0)
         return cli_fail(-1, "report: --task and --variant cannot be used together");
+    if (a->table && !a->table[0])
+        return cli_fail(-1, "--table \"\": the file name is empty");
     return 0;
 }
 
@@ -133,7 +140,15 @@ int cmd_report(int argc, char **argv)
     tl_app_origin o = {0};
     if (!p || report_prepare(p, &a, &o, shown) != 0)
         return EXIT_USAGE;
-    tl_run_opts opts = {.method = o.method, .clock = tl_app_clock};
+    tl_table table = {0};
+    o.with_table = a.table != NULL;
+    if (a.table) {
+        tl_error err;
+        if (tl_app_table_load(p, a.table, &table, &err) != TL_OK)
+            return cli_fail_error(EXIT_USAGE, &err);
+    }
+    tl_run_opts opts = {.method = o.method, .clock = tl_app_clock,
+                        .table = a.table ? &table : NULL};
     tl_result res;
     tl_result_init(&res);
     tl_status st = tl_problem_run(p, shown, &opts, &res);
@@ -141,7 +156,7 @@ int cmd_report(int argc, char **argv)
     if (st == TL_OK) {
         tl_error err;
         tl_report_opts ro = {.student = a.student};
-        st = tl_app_report(p, &res, &o, shown, NULL, &ro, a.out, &files, &err);
+        st = tl_app_report(p, &res, &o, shown, a.table ? &table : NULL, &ro, a.out, &files, &err);
         if (st != TL_OK)
             tl_result_fail_error(&res, &err);
     }
@@ -152,6 +167,7 @@ int cmd_report(int argc, char **argv)
         cli_fail(0, "%s", tl_app_say_result(&res, said, sizeof said));
     }
     tl_result_free(&res);
+    tl_table_free(&table);
     if (st == TL_OK)
         return EXIT_OK;
     return st == TL_EINVAL ? EXIT_USAGE : EXIT_COMPUTE;

@@ -26,7 +26,7 @@ static const cli_cmd commands[] = {
             "[--format png|svg|pdf] [--table FILE] [--json [--series]]",
      N_("run a problem; print the summary; write CSV and figures with --out"), cmd_run},
     {"report", "ID [--variant N | --task T] [--student NAME] [--set NAME=VALUE]... "
-               "[--method ID] --out DIR",
+               "[--method ID] [--table FILE] --out DIR",
      N_("write a lab report (Markdown and PDF, with captioned figures) into DIR"), cmd_report},
     {"help", "[COMMAND]", N_("show this help, or a command's"), cmd_help},
 };
