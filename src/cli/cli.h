@@ -33,6 +33,7 @@ int cmd_replay(int argc, char **argv);
 int cmd_assign(int argc, char **argv);
 int cmd_key(int argc, char **argv);
 int cmd_check(int argc, char **argv);
+int cmd_report(int argc, char **argv);
 
 /* The catalogue's translation (the language of --lang or the locale). */
 #define _(s) tl_app_tr(s)

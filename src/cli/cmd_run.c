@@ -14,6 +14,8 @@
 #include "io/table.h"
 
 #define MAX_SETS 64
+/* long options without a short one */
+enum { RUN_OPT_CAPTION = 0x1301 };
 
 typedef struct run_args {
     const char *id;
@@ -59,6 +61,8 @@ static int run_help(void)
            "                         the same axes (ID-vN-FIG-vs-METHOD.png)\n"
            "      --overlay-variant M  run variant M too (with the same edits) and draw it\n"
            "                         beside variant N on the same axes (ID-vN-FIG-vs-vM.png)\n"
+           "      --caption          with --out: the figures' titles say the variant or\n"
+           "                         task and the values changed from it\n"
            "  -t, --table FILE       a table input (CSV with a header), for the problems\n"
            "                         that take one (entry2d, entry: a roll program t [s],\n"
            "                         roll [deg])\n"
@@ -94,6 +98,7 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         {"mono", no_argument, NULL, 'M'},
         {"record", required_argument, NULL, 'r'}, {"csv", required_argument, NULL, 'c'},
         RUNF_LONGOPTS,
+        {"caption", no_argument, NULL, RUN_OPT_CAPTION},
         {NULL, 0, NULL, 0},
     };
     memset(a, 0, sizeof *a);
@@ -127,6 +132,7 @@ static int parse_run_args(int argc, char **argv, run_args *a)
             if (cli_csv_style(optarg, &a->eo.csv_ru) != 0)
                 return -1;
             break;
+        case RUN_OPT_CAPTION: a->eo.caption = 1; break;
         case 'h': return run_help();
         case RUNF_FIGURES: case RUNF_DPI: case RUNF_SIZE: case RUNF_COMPARE: case RUNF_OVERLAY:
             if (runf_option(c, optarg, &a->eo, &a->ov) != 0)

@@ -26,6 +26,9 @@ static const cli_cmd commands[] = {
             "[--format png|svg|pdf] [--table FILE] [--json [--series]] [--record FILE] "
             "[--csv portable|ru]",
      N_("run a problem; print the summary; write CSV and figures with --out"), cmd_run},
+    {"report", "ID [--variant N | --task T] [--student NAME] [--set NAME=VALUE]... "
+               "[--method ID] [--table FILE] --out DIR",
+     N_("write a lab report (Markdown and PDF, with captioned figures) into DIR"), cmd_report},
     {"replay", "FILE [--tolerance REL]",
      N_("recompute a run's record and report whether every result and file matches"),
      cmd_replay},

@@ -74,6 +74,7 @@ typedef enum ui_action {
     ACT_RECORD,
     ACT_TOGGLE, /* export: check or uncheck the highlighted figure */
     ACT_CHECK,
+    ACT_REPORT,
     UI_NACTIONS
 } ui_action;
 
@@ -197,6 +198,9 @@ void ui_drop_result(ui *u);
 int ui_result_current(const ui *u);
 /* Where the shown result came from (file names of its export). */
 tl_app_origin ui_result_origin(const ui *u);
+/* Writes the lab report of the shown result into the export directory
+ * (tl_app_report) and says which files it wrote (ui-export.c). */
+void ui_report(ui *u);
 
 /* ui-keys.c: the one key table. */
 const ui_binding *ui_key_find(unsigned screen, const ui_key *k);

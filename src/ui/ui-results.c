@@ -287,7 +287,7 @@ static void results_draw(ui *u)
     if (!u->msg[0] && r->pane == PANE_TABLE)
         table_status(u, r);
     else if (!u->msg[0] && r->pane == PANE_FIGURES)
-        ui_put(u, stdscr, LINES - 2, 0, COLS, _("Enter or p: preview; e: export the files."),
+        ui_put(u, stdscr, LINES - 2, 0, COLS, _("Enter or p: preview; e: export the files; r: the report."),
                UI_R_DIM);
 }
 
@@ -383,6 +383,7 @@ static int results_key(ui *u, ui_action a, const ui_key *k)
     case ACT_EXPORT: ui_push(u, &ui_screen_export); break;
     case ACT_RECORD: save_record(u); break;
     case ACT_CHECK: ui_push(u, &ui_screen_check); break;
+    case ACT_REPORT: ui_report(u); break;
     default: return 0;
     }
     return UI_HANDLED;
@@ -394,8 +395,9 @@ const ui_screen ui_screen_results = {
     .help = N_("The results of the run: the summary values with their units, the table of "
                "the computed series (scroll it; + and - show every n-th row; Left and Right "
                "move across the columns) and the figures. Enter or p previews the highlighted "
-               "figure in the terminal; e writes the CSV and the figures for your report; R "
-               "saves a record of the run into the export directory (trajlab replay checks it)."),
+               "figure in the terminal; e writes the CSV and the figures for your report; r "
+               "writes the report itself (Markdown and PDF) into the export directory; R "
+               "saves a record of the run there (trajlab replay checks it)."),
     .enter = results_enter,
     .leave = results_leave,
     .draw = results_draw,
