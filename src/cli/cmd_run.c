@@ -15,7 +15,7 @@
 
 #define MAX_SETS 64
 /* long options without a short one */
-enum { RUN_OPT_CAPTION = 0x1301 };
+enum { RUN_OPT_CAPTION = 0x1401 }; /* clear of run_figures.h's 0x13xx */
 
 typedef struct run_args {
     const char *id;
