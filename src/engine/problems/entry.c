@@ -51,10 +51,12 @@ static const tl_figure_def figures[] = {
     TL_ENTRY_FIG_ABLATION,
 };
 
-/* What the lab's report must contain: n_max, L, L_бок, the flight time, the final speed, f_k, [t1, t2], δ and Q (PART 6, LAB 5); its series is already the print table (print = 10 s). */
+/* What the lab's report must contain: n_max, L, L_бок, the flight time,
+ * the final speed, f_k, whether and when [t1, t2] the wall ablates, δ and
+ * Q (PART 6, LAB 5); its series is already the print table (print = 10 s). */
 static const char *const report_items[] = {
-    "n_max", "t_n_max", "q_max", "fk_max", "t_fk_max", "Q", "Tw_max", "t1", "t2", "delta",
-    "t_f", "V_f", "L", "Lc",
+    "n_max", "t_n_max", "q_max", "fk_max", "t_fk_max", "Q",  "Tw_max", "ablation",
+    "t1",    "t2",      "delta", "t_f",    "V_f",      "L",  "Lc",
 };
 
 const tl_problem tl_problem_entry = {
