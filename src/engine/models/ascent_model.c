@@ -26,6 +26,15 @@ void tl_asc_vehicle_init(tl_asc_vehicle *v, const tl_asc_design *in)
     v->V_star = sqrt(TL_MU_EARTH / (TL_R_EARTH + d->h_star)); /* (1.59) */
 }
 
+/* The ideal velocity (1.70) of both stages, stage 2 burnt down to
+ * TL_ASC_M2_MIN_FRACTION, plus the escape speed sqrt(2 mu/R), the most
+ * that gravity can add in a fall: no solution of (1.63), (1.58) is faster. */
+double tl_asc_speed_bound(const tl_asc_vehicle *v)
+{
+    return v->in.isp1 * log(1.0 / v->in.muk1) +
+           v->in.isp2 * log(1.0 / TL_ASC_M2_MIN_FRACTION) + sqrt(2.0 * TL_MU_EARTH / TL_R_EARTH);
+}
+
 /* (1.62) */
 double tl_asc_pitch1(const tl_asc_vehicle *v, double t)
 {
@@ -178,6 +187,9 @@ typedef struct stage_run {
     const tl_asc_integ *in;
     long nrhs, every;
     double V0;      /* stage 2: speed at its start (the fraction is by speed) */
+    double vmax;    /* the fastest the vehicle can physically fly (speed_bound) */
+    int diverged;   /* the state left the physical bound: the speed ... */
+    double div_t, div_V; /* ... at this time */
     double done;    /* the largest fraction reported so far */
     int cancelled;
     tl_asc_sample_fn sample;
@@ -216,11 +228,29 @@ static int watch(stage_run *r, double t, const double *y)
     return r->cancelled;
 }
 
+/* The integration has diverged once the speed leaves [-vmax, vmax]: a
+ * fixed RK4 step too long for the drag of a light vehicle blows up to
+ * 1e22 m/s while every number stays finite. A positive return lets CVODE
+ * retry with a shorter step; RK4 fails at once. */
+static int physical(stage_run *r, double t, double V)
+{
+    if (fabs(V) <= r->vmax)
+        return 1;
+    if (!r->diverged) {
+        r->diverged = 1;
+        r->div_t = t;
+        r->div_V = V;
+    }
+    return 0;
+}
+
 static int rhs1(double t, const double *y, double *yd, void *user)
 {
     stage_run *r = user;
     if (watch(r, t, y))
         return -1;
+    if (!physical(r, t, y[TL_ASC_S1_V]))
+        return 1;
     tl_asc_deriv1(r->v, t, y, yd);
     return 0;
 }
@@ -230,6 +260,8 @@ static int rhs2(double t, const double *y, double *yd, void *user)
     stage_run *r = user;
     if (watch(r, t, y))
         return -1;
+    if (!physical(r, t, hypot(y[TL_ASC_S2_VX], y[TL_ASC_S2_VY])))
+        return 1;
     tl_asc_deriv2(r->v, r->pr, t, y, yd);
     return 0;
 }
@@ -288,6 +320,7 @@ static void stage_run_init(stage_run *r, const tl_asc_vehicle *v, const tl_asc_p
     r->every = in->method == TL_ODE_RK4 ? TL_ASC_RK4_REPORT : 1;
     r->sample = fn;
     r->ctx = ctx;
+    r->vmax = tl_asc_speed_bound(v);
     r->sample_st = TL_OK;
 }
 
@@ -297,6 +330,13 @@ static tl_status stage_status(const stage_run *r, tl_status st, tl_error *err)
 {
     if (r->cancelled)
         return tl_error_set(err, TL_ECANCEL, "cancelled");
+    if (st != TL_OK && r->diverged)
+        return tl_error_set(err, TL_ESOLVER,
+                            "the integration diverged at t = %.4g s: the speed V = %.3g m/s "
+                            "exceeds %.4g m/s, all that the two stages and gravity can give "
+                            "(their ideal velocity (1.70) and the escape speed); with the book "
+                            "method take a shorter RK4 step dt (now %g s)",
+                            r->div_t, r->div_V, r->vmax, r->in->rk4_step);
     if (r->sample_st != TL_OK)
         return tl_error_set(err, r->sample_st, "%s",
                             r->sample_st == TL_ENOMEM ? "out of memory"

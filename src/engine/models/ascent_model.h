@@ -57,6 +57,10 @@ typedef struct tl_asc_vehicle {
     double V_star;                /* (1.59) */
 } tl_asc_vehicle;
 
+/* The fastest the vehicle can fly, m/s: both stages' ideal velocity
+ * (1.70) and the escape speed; a state beyond it has diverged. */
+double tl_asc_speed_bound(const tl_asc_vehicle *v);
+
 /* The stage-2 pitch program (1.66): increment and rate. */
 typedef struct tl_asc_program {
     double dtheta, rate2;

@@ -60,6 +60,7 @@
 #include "nlsolve.h"
 #include "optim/targeting.h"
 #include "problem.h"
+#include "work.h"
 
 enum {
     P_N01, P_M01, P_ISP1, P_MUK1, P_LAMBDA, P_N02, P_ISP2, P_H, P_S,
@@ -649,6 +650,32 @@ static void summarise(tl_result *res, const tl_asc_vehicle *v, const double *y1,
     tl_result_set(res, O_MDOT2, v->mdot2);
 }
 
+/* The work of a run, bounded before it (issue 14): the flight lasts at
+ * most t_k1 + t2max (stage 2 burnt down to 1% of m02), sampled every step
+ * seconds and, by the book method, integrated in RK4 steps of dt. */
+static tl_status check_work(const double *si, const tl_asc_vehicle *v, tl_error *err)
+{
+    double T = v->tk1 + v->t2max;
+    double rows = tl_work_points(T, si[P_STEP]);
+    double steps = fmax(tl_work_points(v->tk1, si[P_DT]), tl_work_points(v->t2max, si[P_DT]));
+    if (rows > TL_WORK_MAX_ROWS)
+        return tl_error_set(err, TL_EINVAL,
+                            "step = %g s over a flight of up to %.4g s (stage 1 t_k1 = %.4g s, "
+                            "stage 2 up to %.4g s from n02 = %g, isp2 = %g m/s) gives %.3g rows "
+                            "of the time history, more than %g: take step at least %.3g s or a larger n02",
+                            si[P_STEP], T, v->tk1, v->t2max, si[P_N02], si[P_ISP2], rows,
+                            TL_WORK_MAX_ROWS, T / (TL_WORK_MAX_ROWS - 1.0));
+    if (steps > TL_WORK_MAX_STEPS)
+        return tl_error_set(err, TL_EINVAL,
+                            "dt = %g s over a stage of up to %.4g s (stage 1 t_k1 = %.4g s, "
+                            "stage 2 up to %.4g s from n02 = %g, isp2 = %g m/s) gives %.3g RK4 "
+                            "steps of the book method, more than %g: take dt at least %.3g s or a larger n02",
+                            si[P_DT], fmax(v->tk1, v->t2max), v->tk1, v->t2max, si[P_N02],
+                            si[P_ISP2], steps, TL_WORK_MAX_STEPS,
+                            fmax(v->tk1, v->t2max) / (TL_WORK_MAX_STEPS - 1.0));
+    return TL_OK;
+}
+
 static tl_status check(const double *si, tl_error *err)
 {
     tl_asc_vehicle v;
@@ -670,7 +697,7 @@ static tl_status check(const double *si, tl_error *err)
                             "t1 = %g s must be shorter than the stage 1 burn t_k1 = "
                             "I1 (1 - μ_k1)/(n01 g0) = %.6g s",
                             v.in.t1, v.tk1);
-    return TL_OK;
+    return check_work(si, &v, err);
 }
 
 static tl_status fail_err(tl_result *res, const tl_error *err)

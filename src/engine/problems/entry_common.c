@@ -7,10 +7,10 @@
 #include <math.h>
 
 #include "constants.h"
+#include "work.h"
 
 /* ---- the parameters ---------------------------------------------------- */
 
-#define MAX_STEPS 1e6
 
 /* The defaults are variant 1 of the lab with its fixed inputs: h_вх =
  * 120 km, h_k = 9 km (L3179), r_н = 3 m (L3185), dt = 1 s (L3212), a
@@ -61,10 +61,15 @@ tl_status tl_entry_check(const double *si, tl_error *err)
         return tl_error_set(err, TL_EINVAL,
                             "print = %.10g s must be a whole multiple of dt = %.10g s",
                             si[TL_EP_PRINT], si[TL_EP_DT]);
-    if (si[TL_EP_TMAX] / si[TL_EP_DT] > MAX_STEPS)
+    /* the full series has a row every dt up to tmax (issue 14: dt = print
+     * = 0.01 s over tmax = 9999 s wrote 1e6 rows, 103 MB, in 10 s) */
+    if (tl_work_points(si[TL_EP_TMAX], si[TL_EP_DT]) > TL_WORK_MAX_ROWS)
         return tl_error_set(err, TL_EINVAL,
-                            "tmax / dt = %.3g steps: at most %.0f (raise dt or lower tmax)",
-                            si[TL_EP_TMAX] / si[TL_EP_DT], MAX_STEPS);
+                            "tmax = %g s with dt = %g s gives up to %.3g steps and rows of the "
+                            "full series, more than %g: raise dt or lower tmax to at most %g s",
+                            si[TL_EP_TMAX], si[TL_EP_DT],
+                            tl_work_points(si[TL_EP_TMAX], si[TL_EP_DT]), TL_WORK_MAX_ROWS,
+                            (TL_WORK_MAX_ROWS - 1.0) * si[TL_EP_DT]);
     return TL_OK;
 }
 

@@ -17,11 +17,11 @@
 #include "constellation.h"
 #include "frames.h"
 #include "kepler.h"
+#include "work.h"
 #include "problem.h"
 
 enum { P_RAAN, P_INCL, P_ARGP, P_P, P_E, P_NU0, P_S0, P_PERIODS, P_STEP, NP };
 
-#define MAX_POINTS 1000000
 
 static const tl_param_def params[NP] = {
     [P_RAAN] = {"raan", "longitude of the ascending node", "Ω", "deg", TL_DEG2RAD,
@@ -113,10 +113,22 @@ static void orbit_from_params(const double *si, orbit *o)
 static tl_status check(const double *si, tl_error *err)
 {
     double pts = floor(si[P_PERIODS] / si[P_STEP] + 1e-9) + 1;
-    if (pts > MAX_POINTS)
+    double rp = si[P_P] / (1.0 + si[P_E]);
+    if (pts - 1.0 > TL_WORK_MAX_ROWS)
         return tl_error_set(err, TL_EINVAL,
-                            "periods / step = %.3g points: at most %d (raise step or lower periods)",
-                            pts - 1, MAX_POINTS - 1);
+                            "periods = %g with step = %g T gives %.3g points of the track, more "
+                            "than %g: raise step or lower periods",
+                            si[P_PERIODS], si[P_STEP], pts, TL_WORK_MAX_ROWS);
+    /* A perigee inside the Earth is shown (hits_earth); one at its centre
+     * has no period worth the name: T of 1e-300 km underflows to 0 and
+     * Kepler's equation (2.45) cannot be solved for n t = 0 inf. */
+    if (rp < 0.01 * TL_R_EARTH)
+        return tl_error_set(err, TL_EINVAL,
+                            "p = %g km with e = %g: the perigee radius p/(1 + e) (2.20) = %g km "
+                            "is within 1%% of the Earth's radius from its centre (%g km): take "
+                            "p at least %g km",
+                            si[P_P] / 1e3, si[P_E], rp / 1e3, 0.01 * TL_R_EARTH / 1e3,
+                            0.01 * TL_R_EARTH * (1.0 + si[P_E]) / 1e3);
     return TL_OK;
 }
 
@@ -140,8 +152,17 @@ static tl_status eccentric_at(const orbit *o, double t, double E_prev, tl_method
     else
         st = tl_kepler_solve(o->E0 - o->e * sin(o->E0) + o->n * t, o->e, E_prev,
                              TL_KEPLER_NEWTON, E, &it);
+    /* the input is valid (check): a failure here is the method's */
+    if (st != TL_OK && m == TL_METHOD_BOOK)
+        return tl_error_set(err, TL_ESOLVER,
+                            "the book's fixed-point iteration (2.46) for Kepler's equation did "
+                            "not converge at t = %.6g s with e = %.10g: it slows down without bound "
+                            "as e nears 1; take a smaller e or the accurate method (Newton)",
+                            t, o->e);
     if (st != TL_OK)
-        return tl_error_set(err, st, "Kepler's equation did not converge at t = %.6g s", t);
+        return tl_error_set(err, TL_ESOLVER,
+                            "Kepler's equation (2.45) did not converge at t = %.6g s with e = %.10g",
+                            t, o->e);
     return TL_OK;
 }
 
