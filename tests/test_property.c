@@ -152,7 +152,7 @@ static const char *absurd(const char *name, const char *u, double x, int in_seri
         return "a speed beyond 1e6 m/s";
     if (unit_is(u, "kg", "t") && x < 0.0 && name[0] == 'm')
         return "a negative mass";
-    if (in_series && unit_is(u, "km", "m") && name[0] == 'h' && x < -1e6)
+    if (in_series && unit_is(u, "km", "m") && strcmp(name, "h") == 0 && x < -1e6)
         return "a height below -1000 km";
     return NULL;
 }

@@ -19,6 +19,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "constants.h"
 #include "nlsolve.h"
 
 void tl_cr3bp_init(tl_cr3bp *m, double mu_moon, double mu_earth, double omega, double d)
@@ -30,6 +31,21 @@ void tl_cr3bp_init(tl_cr3bp *m, double mu_moon, double mu_earth, double omega, d
     m->d = d;
     m->x_moon = d * mu_earth / mu;
     m->x_earth = -d * mu_moon / mu;
+}
+
+tl_status tl_cr3bp_check(double mu_moon, double mu_earth, double period, double d,
+                         tl_error *err)
+{
+    double w = TL_TWO_PI / period, k = w * w * d * d * d / (mu_moon + mu_earth);
+    if (!(k <= 8.0))
+        return tl_error_set(err, TL_EINVAL,
+                            "period = %g d with d = %g km, mu_moon = %g and mu_earth = %g m³/s²: "
+                            "ω² d³/(γm2 + γm3) = %g exceeds 8, the frame turns so fast that no "
+                            "point is at rest at equal distances from both bodies (L4, L5 do "
+                            "not exist); a real pair has 1 (Kepler's third law): lengthen "
+                            "period or shorten d",
+                            period / 86400.0, d / 1e3, mu_moon, mu_earth, k);
+    return TL_OK;
 }
 
 void tl_cr3bp_distances(const tl_cr3bp *m, const double *r, double *rho_moon,

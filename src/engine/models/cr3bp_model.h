@@ -101,4 +101,11 @@ void tl_cr3bp_triangular(const tl_cr3bp *m, int k, tl_libration *out);
 tl_status tl_cr3bp_triangular_newton(const tl_cr3bp *m, int k, long max_iter,
                                      tl_libration *out, tl_error *err);
 
+/* The triangular points (2.85) exist where their distance from both
+ * bodies, rho = ((mu2 + mu3)/omega^2)^(1/3), reaches half their distance
+ * d: omega^2 d^3/(mu2 + mu3) <= 8 (1 for a Kepler orbit, (2.47)). TL_EINVAL
+ * naming the parameters (period in s, d in m) otherwise. */
+tl_status tl_cr3bp_check(double mu_moon, double mu_earth, double period, double d,
+                         tl_error *err);
+
 #endif

@@ -336,5 +336,13 @@ tl_status tl_shoot_solve(size_t n, tl_shoot_fn f, void *user, double *z,
         REASON(&s, "stopped by the user");
         return tl_error_set(err, TL_ECANCEL, "shooting stopped by the user");
     }
-    return rep->converged ? TL_OK : TL_ENOCONV;
+    if (rep->converged)
+        return TL_OK;
+    /* a failure always says why (issue 14: lunar failed with no message) */
+    if (err && err->code == TL_ENOCONV && err->msg[0] != '\0')
+        return TL_ENOCONV;
+    return tl_error_set(err, TL_ENOCONV,
+                        "shooting did not converge: the least ||Psi|| found is %.3g, the "
+                        "tolerance %.3g",
+                        s.best_v, o->tol);
 }

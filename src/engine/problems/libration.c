@@ -447,6 +447,11 @@ static const tl_preset presets[] = {
      "mu_moon=4.903e12 mu_earth=3.986e14 period=27.3217 d=384400 alpha=0.7", "book"},
 };
 
+static tl_status check(const double *si, tl_error *err)
+{
+    return tl_cr3bp_check(si[P_MU_MOON], si[P_MU_EARTH], si[P_PERIOD], si[P_D], err);
+}
+
 const tl_problem tl_problem_libration = {
     .id = "libration",
     .chapter = 2,
@@ -469,7 +474,7 @@ const tl_problem tl_problem_libration = {
     .params = params,
     .nparams = NP,
     .variant_file = NULL,
-    .check = NULL,
+    .check = check,
     .run = run,
     .figures = figures,
     .nfigures = sizeof figures / sizeof figures[0],

@@ -94,7 +94,7 @@ static const tl_param_def params[NP] = {
     [P_ADJ] = {"adjoint", "adjoint system", "λ'", "", 1.0, ADJ_EXACT, 0, 1, 0, NULL, NULL,
                TL_PK_CHOICE, adjoint_options, 2},
     [P_HU] = {"h_u", "penalty: control grid step", "h", "s", 1.0, 5, 0.5, 100, 0, NULL},
-    [P_ITER] = {"max_iter", "penalty: iteration limit", "", "", 1.0, 400, 1, 100000,
+    [P_ITER] = {"max_iter", "penalty: iteration limit", "", "", 1.0, 400, 1, 5000,
                 TL_P_INTEGER, NULL, NULL, TL_PK_WHOLE, NULL, 0},
     [P_STEP] = {"step", "output interval of the trajectory", "Δt", "s", 1.0, 5, 0, 1000,
                 TL_P_MIN_OPEN, NULL},

@@ -68,7 +68,7 @@ const tl_param_def tl_minheat_params[TL_MH_COUNT] = {
     [TL_MH_ITBOOK] = {"iter_book", "iterations of the book's method (the book: 18)", "", "",
                       1.0, 18, 1, 10000, TL_P_INTEGER, NULL},
     [TL_MH_MAXIT] = {"max_iter", "iteration limit of the gradient method", "",
-                     "", 1.0, 400, 1, 100000, TL_P_INTEGER, NULL},
+                     "", 1.0, 400, 1, 5000, TL_P_INTEGER, NULL},
     [TL_MH_EPSJ] = {"eps_J", "stopping rule (5.56): |ΔJ| <= ε", "ε", "kJ/m²", 1e3, 1, 0, 1e6,
                     0, NULL},
     [TL_MH_DELTAU] = {"delta_u", "stopping rule (5.56): max |Δu| <= δ (also the direct method's ε of (5.44))", "δ", "deg",
@@ -76,7 +76,7 @@ const tl_param_def tl_minheat_params[TL_MH_COUNT] = {
     [TL_MH_NDIRECT] = {"n_direct", "control nodes of the direct method", "", "", 1.0, 16, 2,
                        TL_CD_MAXN, TL_P_INTEGER, NULL},
     [TL_MH_SWEEPS] = {"sweeps", "sweeps of the direct method's coordinate descent", "", "", 1.0,
-                      40, 1, 100000, TL_P_INTEGER, NULL},
+                      40, 1, 2000, TL_P_INTEGER, NULL},
     [TL_MH_TMAX] = {"tmax", "longest flight computed", "t_max", "s", 1.0, 1500, 10, 1e5,
                     TL_P_MIN_OPEN, NULL},
 };
@@ -93,6 +93,16 @@ static tl_status check(const double *si, tl_error *err)
                             "tmax / h_u = %.3g control nodes: at most 200000 (raise h_u or "
                             "lower tmax)",
                             si[TL_MH_TMAX] / si[TL_MH_HU]);
+    /* the direct method's work (issue 14): each sweep tries every node
+     * both ways, a flight each; 4000 node-sweeps are a few seconds */
+    if (si[TL_MH_SWEEPS] * si[TL_MH_NDIRECT] > 4000.0)
+        return tl_error_set(err, TL_EINVAL,
+                            "sweeps = %g with n_direct = %g nodes is %g node-sweeps of the "
+                            "direct method, more work than a run may take (at most 4000): "
+                            "take sweeps at most %.0f",
+                            si[TL_MH_SWEEPS], si[TL_MH_NDIRECT],
+                            si[TL_MH_SWEEPS] * si[TL_MH_NDIRECT],
+                            floor(4000.0 / si[TL_MH_NDIRECT]));
     return TL_OK;
 }
 

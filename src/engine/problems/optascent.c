@@ -88,7 +88,7 @@ static const tl_param_def params[NP] = {
     [P_EPS] = {"eps", "coordinate descent: tolerance ε on |x_m - x|", "ε", "", 1.0, 1e-6, 0, 1,
                TL_P_MIN_OPEN, NULL},
     [P_MAXIT] = {"maxiter", "coordinate descent: sweeps per start", "maxiter", "", 1.0, 100, 1,
-                 100000, TL_P_INTEGER, NULL},
+                 300, TL_P_INTEGER, NULL},
     [P_FOK] = {"f_ok", "restart (smaller d, other guesses) while the penalty is above", "Φ_ok",
                "", 1.0, 0.1, 0, 1e30, 0, NULL},
 };
@@ -208,7 +208,8 @@ static void traj_row(traj *tr, double t, const double *y, double beta)
 /* Book: fixed-step RK4 of Appendix A (fstraf): every stage picks its own
  * thrust from R (5.72); the run stops at the first step start with
  * m < m_k, and the end state, thrust and R are those of that step start.
- * Returns 0, 1 (undefined: no m_k by T_LIMIT), -1 out of memory. */
+ * Returns 0, 1 (undefined: no m_k by T_LIMIT, or a step that burns the
+ * mass below zero), -1 out of memory. */
 static int fly_book(const oa_case *c, const double *u, traj *tr, oa_end *e)
 {
     const double h = 1.0;
@@ -224,6 +225,10 @@ static int fly_book(const oa_case *c, const double *u, traj *tr, oa_end *e)
         if (t > tprev && (R < 0.0) != (Rprev < 0.0))
             add_switch(e, tprev + (t - tprev) * Rprev / (Rprev - R)); /* R linear in the step */
         Rprev = R, tprev = t;
+        /* a step that burns more than is left (bmax h > m - m_k near the
+         * end) ends below zero mass: no physical end state, undefined */
+        if (!(y[Y_M] > 0.0))
+            return 1;
         traj_row(tr, t, y, beta);
         if (y[Y_M] < c->mk) {
             e->t = t, e->beta = beta;

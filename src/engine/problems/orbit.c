@@ -293,6 +293,17 @@ static tl_status check_mode(const double *si, tl_error *err)
     return TL_OK;
 }
 
+/* The parameters that make the orbit in each mode, for messages. */
+static const char *from_params(int from)
+{
+    static const char *const names[NF] = {
+        [F_STATE] = "r, V, theta", [F_STATE_H] = "h, V, theta", [F_POINT_P] = "r, p, theta",
+        [F_APSIDES] = "r_a, r_pi", [F_SPEEDS] = "V_a, V_pi", [F_VECTOR] = "x, y, z, vx, vy, vz",
+        [F_ELEMENTS] = "p, e",
+    };
+    return from >= 0 && from < NF ? names[from] : "?";
+}
+
 static tl_status check(const double *si, tl_error *err)
 {
     tl_status st = check_mode(si, err);
@@ -307,8 +318,17 @@ static tl_status check(const double *si, tl_error *err)
         }
         return TL_EINVAL;
     }
-    double v_a, v_pi;
+    double v_a, v_pi, r_pi = o.el.p / (1.0 + o.el.e); /* (2.20) */
     tl_v_apsides_pe(o.el.p, o.el.e, TL_MU_EARTH, &v_a, &v_pi);
+    /* a pericentre inside the Earth is shown (the orbit hits it); one at
+     * its centre has speeds beyond 1e6 m/s and no meaning */
+    if (!(r_pi >= 0.01 * TL_R_EARTH))
+        return tl_error_set(err, TL_EINVAL,
+                            "%s give an orbit whose pericentre r_π = p/(1 + e) (2.20) = %g km "
+                            "is within 1%% of the Earth's radius from its centre (%g km), with "
+                            "V_π = %g m/s: the point-mass conic means nothing there",
+                            from_params((int)si[P_FROM]), r_pi / 1e3, 0.01 * TL_R_EARTH / 1e3,
+                            v_pi);
     if (!(v_pi + si[P_DVPI] > 0.0))
         return tl_error_set(err, TL_EINVAL,
                             "dv_pi = %.10g m/s stops the motion at the pericentre: V_pi + dv_pi "

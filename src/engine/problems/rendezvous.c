@@ -45,6 +45,7 @@
 #include "optim/coord_descent.h"
 #include "optim/iterlog.h"
 #include "problem.h"
+#include "work.h"
 
 enum {
     P_HP, P_E, P_ETA0, P_X0, P_Y0, P_VX0, P_VY0, P_M0, P_ISP, P_MDOT, P_TGUESS,
@@ -720,6 +721,39 @@ static tl_status check(const double *si, tl_error *err)
                             "y0 = %g km: the chaser would start within 100 km of the Earth's "
                             "surface (perigee altitude hp = %g km)",
                             si[P_Y0] / 1e3, si[P_HP] / 1e3);
+    double tmax = ((int)si[P_END] == ENDM_FIXED ? 1.0 : 3.0) * si[P_TGUESS];
+    if (tl_work_points(tmax, si[P_STEP]) > TL_WORK_MAX_ROWS)
+        return tl_error_set(err, TL_EINVAL,
+                            "step = %g s over a motion of up to %g s (from tguess = %g s) gives "
+                            "%.3g rows of the trajectory, more than %g: take step at least %.3g s",
+                            si[P_STEP], tmax, si[P_TGUESS], tl_work_points(tmax, si[P_STEP]),
+                            TL_WORK_MAX_ROWS, tmax / (TL_WORK_MAX_ROWS - 1.0));
+    return TL_OK;
+}
+
+/* The descent's work, bounded before it (issue 14): up to 4 starts x 8
+ * rounds x maxiter sweeps of about 16 integrations each, of tmax/dt RK4
+ * steps by the book method, of about RDV_CVODE_STEPS steps by CVODE. */
+#define RDV_CVODE_STEPS 2000.0
+#define RDV_MAX_SWEEP_STEPS 4e5 /* maxiter x steps of one integration */
+static tl_status check_descent_work(const double *si, double tmax, int book, tl_error *err)
+{
+    double steps = book ? tl_work_points(tmax, si[P_DT]) : RDV_CVODE_STEPS;
+    if (book && steps > TL_WORK_MAX_STEPS)
+        return tl_error_set(err, TL_EINVAL,
+                            "dt = %g s over a motion of up to %g s (from tguess = %g s) gives "
+                            "%.3g RK4 steps, more than %g: take dt at least %.3g s",
+                            si[P_DT], tmax, si[P_TGUESS], steps, TL_WORK_MAX_STEPS,
+                            tmax / (TL_WORK_MAX_STEPS - 1.0));
+    if (si[P_MAXIT] * steps > RDV_MAX_SWEEP_STEPS)
+        return tl_error_set(err, TL_EINVAL,
+                            "maxiter = %g sweeps of %.3g integration steps each (%s) is more "
+                            "work than a run may take (maxiter x steps at most %g): take "
+                            "maxiter at most %.0f%s",
+                            si[P_MAXIT], steps,
+                            book ? TL_N_("book method: tguess / dt") : TL_N_("accurate method"),
+                            RDV_MAX_SWEEP_STEPS, floor(RDV_MAX_SWEEP_STEPS / steps),
+                            book ? TL_N_(", or a longer dt") : "");
     return TL_OK;
 }
 
@@ -970,6 +1004,9 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     static const double atol[TL_RDV_N] = {1e-6, 1e-9, 1e-6, 1e-9, 1e-9, 1e-12,
                                           1e-10, 1e-12, 1e-10, 1e-10, 1e-12};
     int book = opts->method == 1;
+    tl_error werr;
+    if (check_descent_work(si, c.tmax, book, &werr) != TL_OK)
+        return tl_result_fail_error(res, &werr);
     c.oo.method = book ? TL_ODE_RK4 : TL_ODE_CVODE;
     c.oo.rtol = 1e-9;
     c.oo.atol_v = atol;

@@ -461,6 +461,9 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
 static tl_status check(const double *si, tl_error *err)
 {
     double min_step = si[P_DAYS] / MAX_RK4_STEPS;
+    tl_status st = tl_cr3bp_check(si[P_MU_MOON], si[P_MU_EARTH], si[P_PERIOD], si[P_D], err);
+    if (st != TL_OK)
+        return st;
     if (si[P_STEP] < min_step)
         return tl_error_set(err, TL_EINVAL,
                             "step = %g s: %g days need an RK4 step of at least %g s "

@@ -406,10 +406,10 @@ static void sketch(const tl_transfer_in *in, const tl_transfer *t, tl_result *re
         polar_xy(t->r2[0], u2, &x2, &y2);
         arrow_tip(x2, y2, u2, t->theta2 + t->chi2, arrow_len(t->dV2, dvmax, size), &tx, &ty);
     }
-    tl_result_set(res, O_A2X, x2);
-    tl_result_set(res, O_A2Y, y2);
-    tl_result_set(res, O_IMP2X, tx);
-    tl_result_set(res, O_IMP2Y, ty);
+    set_if(res, O_A2X, x2);
+    set_if(res, O_A2Y, y2);
+    set_if(res, O_IMP2X, tx);
+    set_if(res, O_IMP2Y, ty);
 }
 
 /* ---- the report of the sketch point -------------------------------------- */

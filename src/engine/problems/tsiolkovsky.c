@@ -191,6 +191,29 @@ static tl_status check(const double *si, tl_error *err)
                             "or the stage cannot accelerate at the start (cannot leave the pad "
                             "in vertical flight)",
                             si[P_N0], need);
+    /* the estimates (1.70)-(1.76) are for a burn of minutes; over days at
+     * a tiny n0 the gravity term alone is beyond any speed (1e6 m/s) */
+    double muk = fmin(si[P_MUK], si[P_SPAN]);
+    double t_burn = si[P_ISP] * (1.0 - muk) / (si[P_N0] * TL_G0); /* L830 */
+    if (si[P_G] * t_burn > 1e5)
+        return tl_error_set(err, TL_EINVAL,
+                            "n0 = %g with isp = %g m/s: the burn down to μ_k = %g lasts t_k = "
+                            "I (1 - μ_k)/(n0 g0) = %g s, in which gravity g = %g m/s² alone "
+                            "changes the speed by %g m/s, more than 1e5 m/s: raise n0",
+                            si[P_N0], si[P_ISP], muk, t_burn, si[P_G], si[P_G] * t_burn);
+    double f_aero = si[P_CXQ] / (si[P_N0] * si[P_PM]); /* (1.74) */
+    if (f_aero >= 1.0)
+        return tl_error_set(err, TL_EINVAL,
+                            "cxq = %g kPa with n0 = %g and pm = %g kPa: the mean drag is "
+                            "(C_x q)_avg/(n0 p_м) = %g of the thrust (1.74), all of it or more: "
+                            "the stage cannot accelerate; lower cxq or raise n0 or pm",
+                            si[P_CXQ] / 1e3, si[P_N0], si[P_PM] / 1e3, f_aero);
+    if (si[P_ISP] * log(1.0 / muk) > 1e6)
+        return tl_error_set(err, TL_EINVAL,
+                            "isp = %g m/s with μ_k = %g: the ideal velocity I ln(1/μ_k) (1.70) = "
+                            "%g m/s exceeds 1e6 m/s, beyond any rocket and the book's "
+                            "mechanics; lower isp or raise muk",
+                            si[P_ISP], muk, si[P_ISP] * log(1.0 / muk));
     return TL_OK;
 }
 
