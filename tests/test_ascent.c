@@ -781,8 +781,9 @@ static tl_status run_counted(const double *v, const char *method, counter *c, tl
 
 START_TEST(cancel_stops_at_once)
 {
-    /* the issue's slow run: the book's RK4 with dt = 1e-5 s (tens of
-     * millions of steps, minutes of targeting); a callback that answers 1
+    /* a slow run: the book's RK4 with dt = 1e-3 s (the shortest the
+     * work bound of issue 14 lets through for this vehicle: some 1e5
+     * steps a stage, seconds of targeting; dt = 1e-5 s is refused now); a callback that answers 1
      * from call N on ends it with TL_ECANCEL after no further call, at any
      * N: in stage 1, in the first stage-2 runs of the targeting, later.
      * Counted in calls, not time: with a report every 100 RK4 steps a
@@ -792,7 +793,7 @@ START_TEST(cancel_stops_at_once)
     double v[TL_MAX_PARAMS];
     variant(v, 3);
     if (_i < 4)
-        set(v, "dt", 1e-5);
+        set(v, "dt", 1e-3);
     counter c = {.stop_at = at[_i % 4]};
     tl_result r;
     if (_i >= 4 && _i % 4 >= 2) {

@@ -63,7 +63,7 @@ expect 2 "hours / step = 8.64e+304 steps: at most" "glonass refuses a step of 1e
     "$tl" run glonass --set step=1e-300
 expect 2 "hours / step = 1.44e+303 steps: at most" "coverage refuses a step of 1e-300 min by the count" \
     "$tl" run coverage --set step=1e-300
-expect 2 "periods / step = 3e+300 points: at most" "groundtrack says a huge point count in %g" \
+expect 2 "step = 1e-300 T gives 3e+300 points of the track, more than" "groundtrack says a huge point count in %g" \
     "$tl" run groundtrack --set step=1e-300
 expect 2 "help: unknown command 'foo'; the commands are: list, variants, tasks, show, run, help" \
     "help of an unknown command is a usage error" "$tl" help foo
@@ -93,7 +93,7 @@ expect 2 "unknown command 'frobnicate'" "an unknown command is refused" "$tl" fr
 expect 2 '--method "fast" for groundtrack: allowed accurate, book' "an unknown method is refused with the problem's methods" \
     "$tl" run groundtrack --method fast
 expect 2 "allowed png, svg, pdf" "an unknown format is refused" "$tl" run groundtrack --format gif
-expect 2 "periods / step" "too many points are refused" "$tl" run groundtrack --set step=1e-7
+expect 2 "points of the track, more than" "too many points are refused" "$tl" run groundtrack --set step=1e-7
 
 # entry inputs that make no physical sense are refused with the reason
 expect 2 "theta0 = 1 is out of range: allowed -89 <= theta0 <= 0 deg (a positive angle means climbing out" \
