@@ -145,6 +145,12 @@ void tl_result_note(tl_result *r, const char *fmt, ...)
 
 tl_status tl_result_fail_error(tl_result *r, const tl_error *err)
 {
+    /* a failure always says something (issue 14: a solver that returned
+     * a code without a message left "trajlab: " alone) */
+    if (err->code != TL_OK && err->msg[0] == '\0')
+        return tl_result_fail(r, err->code,
+                              "the computation failed (%s) without saying why",
+                              tl_status_name(err->code));
     r->status = err->code;
     memcpy(r->message, err->msg, sizeof r->message);
     r->message_parts = err->parts;
