@@ -41,6 +41,9 @@ expect 2 "maxiter = 10000 sweeps" \
 expect 2 "sweeps = 2000 with n_direct = 16" \
     "minheat sweeps=2000 is refused by the direct method's work" \
     "$tl" run minheat --method direct --set sweeps=2000
+expect 2 "step = 1e-06 s over a landing" \
+    "lunar step=1e-6 is refused by its rows (it took 4.5 GB in 30 s)" \
+    "$tl" run lunar --set step=1e-6
 # what a student may want still runs
 run "$tl" run ascent --method book --set dt=0.01
 [ "$st" -eq 0 ] && t_ok "ascent --method book dt=0.01 still runs" ||

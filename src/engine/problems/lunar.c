@@ -59,6 +59,7 @@
 #include "optim/iterlog.h"
 #include "optim/targeting.h"
 #include "problem.h"
+#include "work.h"
 #include "problems/lunar.h"
 
 enum {
@@ -604,7 +605,8 @@ static tl_status exact_final(const lunar *L, shoot *s, const double *z, double s
     tl_result_set(res, O_HAM, hamiltonian(L, yk, lam, L->mdot_max, ex, ey));
     if (isfinite(tr.S_coast_max)) /* no coast when the burn starts at t0 */
         tl_result_set(res, O_SCOAST, tr.S_coast_max);
-    tl_result_set(res, O_SBURN, tr.S_burn_min);
+    if (isfinite(tr.S_burn_min)) /* no burn sampled: nothing to say (was inf) */
+        tl_result_set(res, O_SBURN, tr.S_burn_min);
     tl_result_set(res, O_DVID, L->I * log(L->m0 / mk));
     return TL_OK;
 }
@@ -1046,6 +1048,17 @@ static tl_status check(const double *si, tl_error *err)
                             "the weight on the surface m0 μ/R² = %.4g N; the range is above "
                             "%.4g kg/s",
                             si[P_MDOT], si[P_ISP] * si[P_MDOT], w0, w0 / si[P_ISP]);
+    /* the work (issue 14): the landing lasts at most one period of the
+     * initial orbit (2.47) of coast and m0/mdot_max of burn; a row of the
+     * trajectory every step (1e-6 s took 4.5 GB) */
+    double a = -mu / (2.0 * E), T = TL_TWO_PI * sqrt(a * a * a / mu) + si[P_M0] / si[P_MDOT];
+    if (tl_work_points(T, si[P_STEP]) > TL_WORK_MAX_ROWS)
+        return tl_error_set(err, TL_EINVAL,
+                            "step = %g s over a landing of up to %.4g s (a period of the "
+                            "initial orbit and m0/mdot_max of burn) gives %.3g rows of the "
+                            "trajectory, more than %g: take step at least %.3g s",
+                            si[P_STEP], T, tl_work_points(T, si[P_STEP]), TL_WORK_MAX_ROWS,
+                            T / (TL_WORK_MAX_ROWS - 1.0));
     return TL_OK;
 }
 

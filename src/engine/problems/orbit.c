@@ -329,6 +329,12 @@ static tl_status check(const double *si, tl_error *err)
                             "V_π = %g m/s: the point-mass conic means nothing there",
                             from_params((int)si[P_FROM]), r_pi / 1e3, 0.01 * TL_R_EARTH / 1e3,
                             v_pi);
+    if (!(v_pi <= 1e6))
+        return tl_error_set(err, TL_EINVAL,
+                            "%s give an orbit with the pericentre speed V_π = %g m/s, beyond "
+                            "1e6 m/s: no body flies so fast near the Earth, nor does the "
+                            "book's mechanics hold",
+                            from_params((int)si[P_FROM]), v_pi);
     if (!(v_pi + si[P_DVPI] > 0.0))
         return tl_error_set(err, TL_EINVAL,
                             "dv_pi = %.10g m/s stops the motion at the pericentre: V_pi + dv_pi "
