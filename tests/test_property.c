@@ -10,8 +10,9 @@
  * before the run (issue 14).
  *
  * TRAJLAB_PROPERTY_SECONDS: the total time (default 5 s; tools/test runs
- * it longer); TRAJLAB_PROPERTY_SEED: the seed (default 14). A failure
- * prints the command that repeats it.
+ * it longer); TRAJLAB_PROPERTY_SEED: the seed (default 14);
+ * TRAJLAB_PROPERTY_RUN_SECONDS: the bound of one run (default 5 s, 20 s
+ * under AddressSanitizer). A failure prints the command that repeats it.
  */
 #include <math.h>
 #include <stdio.h>
@@ -24,7 +25,16 @@
 
 /* The longest a single run may take (s): the time bound of issue 14.
  * Under the sanitizers and valgrind a run is several times slower. */
+#if defined(__SANITIZE_ADDRESS__)
+#define RUN_SECONDS_DEFAULT 20.0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define RUN_SECONDS_DEFAULT 20.0
+#endif
+#endif
+#ifndef RUN_SECONDS_DEFAULT
 #define RUN_SECONDS_DEFAULT 5.0
+#endif
 
 static double now_s(void)
 {

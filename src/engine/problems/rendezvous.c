@@ -880,7 +880,7 @@ static tl_status guess(rdv_case *c, const double *si, double *dv, double *pmax,
     if (tau1 + tau2 >= 0.8 * T)
         return tl_error_set(err, TL_EINFEASIBLE,
                             "mdot = %g kg/s: the engine is too weak for tguess = %g s: the "
-                            "two-impulse Δv = %.3g m/s takes burns of %.0f s, more than 0.8 of "
+                            "two-impulse Δv = %.3g m/s takes burns of %.4g s, more than 0.8 of "
                             "the planned time",
                             md, T, *dv, tau1 + tau2);
     if (a1 == 0 || a2 == 0)
