@@ -213,13 +213,18 @@ static int check_result(const tl_result *res, char *why, size_t len)
     }
     for (size_t k = 0; k < TL_MAX_SERIES; k++) {
         const tl_series *s = res->series[k];
+        /* a time history has a column t (a conic's profile, a table of
+         * schemes may well pass below the ground: they are no flight) */
+        int timed = 0;
+        for (size_t j = 0; s && j < s->ncols; j++)
+            timed |= strcmp(s->cols[j].name, "t") == 0;
         for (size_t j = 0; s && j < s->ncols; j++)
             for (size_t row = 0; row < s->nrows; row++) {
                 double x = s->data[row * s->ncols + j];
                 const char *a;
                 if (isnan(x))
                     continue; /* a gap (a map's seam, an unset cell) */
-                if ((a = absurd(s->cols[j].name, s->cols[j].unit, x, 1))) {
+                if ((a = absurd(s->cols[j].name, s->cols[j].unit, x, timed))) {
                     snprintf(why, len, "series %s column %s row %zu = %g (SI): %s", s->name,
                              s->cols[j].name, row, x, a);
                     return 1;

@@ -66,7 +66,7 @@ const tl_param_def tl_minheat_params[TL_MH_COUNT] = {
     [TL_MH_HU] = {"h_u", "control grid spacing (the book: 1 s)", "h", "s", 1.0, 1, 0.1, 100,
                   TL_P_MIN_OPEN, NULL},
     [TL_MH_ITBOOK] = {"iter_book", "iterations of the book's method (the book: 18)", "", "",
-                      1.0, 18, 1, 10000, TL_P_INTEGER, NULL},
+                      1.0, 18, 1, 1000, TL_P_INTEGER, NULL},
     [TL_MH_MAXIT] = {"max_iter", "iteration limit of the gradient method", "",
                      "", 1.0, 400, 1, 5000, TL_P_INTEGER, NULL},
     [TL_MH_EPSJ] = {"eps_J", "stopping rule (5.56): |ΔJ| <= ε", "ε", "kJ/m²", 1e3, 1, 0, 1e6,
@@ -94,15 +94,15 @@ static tl_status check(const double *si, tl_error *err)
                             "lower tmax)",
                             si[TL_MH_TMAX] / si[TL_MH_HU]);
     /* the direct method's work (issue 14): each sweep tries every node
-     * both ways, a flight each; 4000 node-sweeps are a few seconds */
-    if (si[TL_MH_SWEEPS] * si[TL_MH_NDIRECT] > 4000.0)
+     * both ways, a flight each; 1500 node-sweeps are about 3 s */
+    if (si[TL_MH_SWEEPS] * si[TL_MH_NDIRECT] > 1500.0)
         return tl_error_set(err, TL_EINVAL,
                             "sweeps = %g with n_direct = %g nodes is %g node-sweeps of the "
-                            "direct method, more work than a run may take (at most 4000): "
+                            "direct method, more work than a run may take (at most 1500): "
                             "take sweeps at most %.0f",
                             si[TL_MH_SWEEPS], si[TL_MH_NDIRECT],
                             si[TL_MH_SWEEPS] * si[TL_MH_NDIRECT],
-                            floor(4000.0 / si[TL_MH_NDIRECT]));
+                            floor(1500.0 / si[TL_MH_NDIRECT]));
     return TL_OK;
 }
 
