@@ -284,6 +284,28 @@ START_TEST(no_end_is_infeasible)
 }
 END_TEST
 
+START_TEST(work_budget_stops_with_the_best)
+{
+    tl_grad_problem p = lq_problem();
+    tl_grad_opts o = lq_opts(81);
+    o.eps_J = 0;
+    o.delta_u = 0;
+    o.max_iter = 1000000;
+    o.max_work = 2000; /* integration steps of all passes */
+    double u[81] = {0};
+    tl_iterlog log;
+    tl_iterlog_init(&log, NULL, NULL, NULL, NULL, NULL);
+    tl_grad_out out;
+    tl_error err = {0};
+    ck_assert_int_eq(tl_grad_minimize(&p, &o, u, &log, &out, &err), TL_OK);
+    ck_assert(out.work_limited);
+    ck_assert(!out.converged);
+    ck_assert(out.iterations > 0 && out.iterations < 1000);
+    ck_assert(out.J < out.J_first);
+    TL_ASSERT_NEAR(fe_J(&p, &o, u), out.J, 1e-12);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("gradient");
@@ -294,6 +316,7 @@ static Suite *suite(void)
     tcase_add_test(tc, free_end_reaches_the_best_line);
     tcase_add_test(tc, user_stop_keeps_the_best);
     tcase_add_test(tc, no_end_is_infeasible);
+    tcase_add_test(tc, work_budget_stops_with_the_best);
     suite_add_tcase(s, tc);
     return s;
 }

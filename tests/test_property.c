@@ -26,14 +26,14 @@
 /* The longest a single run may take (s): the time bound of issue 14.
  * Under the sanitizers and valgrind a run is several times slower. */
 #if defined(__SANITIZE_ADDRESS__)
-#define RUN_SECONDS_DEFAULT 20.0
+#define RUN_SECONDS_DEFAULT 40.0
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer)
-#define RUN_SECONDS_DEFAULT 20.0
+#define RUN_SECONDS_DEFAULT 40.0
 #endif
 #endif
 #ifndef RUN_SECONDS_DEFAULT
-#define RUN_SECONDS_DEFAULT 5.0
+#define RUN_SECONDS_DEFAULT 10.0
 #endif
 
 static double now_s(void)

@@ -48,6 +48,7 @@ typedef struct grad_ctx {
     double viol;                /* the largest violation seen (NAN: no hook) */
     int model_failed;
     tl_iterlog *log;            /* may be NULL */
+    long steps;                 /* integration steps of all its passes */
 } grad_ctx;
 
 static void control(const grad_ctx *c, double t, double *ut)
@@ -135,6 +136,7 @@ static tl_status forward(grad_ctx *c, tl_error *err)
     c->viol = NAN;
     c->model_failed = 0;
     tl_status st = tl_ode_solve(&op, &oo, &rep, err);
+    c->steps += rep.nsteps;
     if (st == TL_ECANCEL)
         return st;
     if (st != TL_OK || c->model_failed)
@@ -227,7 +229,9 @@ static tl_status backward(grad_ctx *c, tl_error *err)
     oo.method = TL_ODE_CVODE;
     oo.out_step = 0;
     tl_ode_report rep;
-    return tl_ode_solve(&op, &oo, &rep, err);
+    tl_status st = tl_ode_solve(&op, &oo, &rep, err);
+    c->steps += rep.nsteps;
+    return st;
 }
 
 /* dH/du at t from both passes. */
@@ -421,7 +425,14 @@ tl_status tl_grad_minimize(const tl_grad_problem *p, const tl_grad_opts *o, doub
     out->J_first = cur.J;
     out_from(out, &cur, p->nx);
     tl_iterlog_record(log, cur.J, cur.viol, NAN, cur.J);
+    double budget = o->max_work > 0 ? o->max_work : TL_GRAD_MAX_WORK;
     while (!log->stop && out->iterations < o->max_iter) {
+        /* bounded work (issue 14): a run stops at its budget of steps with
+         * its best control, as at the iteration limit, and says so */
+        if ((double)(cur.steps + tr.steps) >= budget) {
+            out->work_limited = 1;
+            break;
+        }
         st = backward(&cur, err);
         out->nbackward++;
         if (st == TL_OK)

@@ -89,7 +89,13 @@ typedef struct tl_grad_opts {
     double rtol, atol;      /* CVODE (defaults 1e-8, 1e-8 scaled by the problem) */
     const double *atol_x;   /* per-state absolute tolerances (nx), or NULL */
     const double *atol_lam; /* per-adjoint absolute tolerances (nx), or NULL */
+    double max_work;        /* integration steps of all passes together before
+                               the method stops (0: TL_GRAD_MAX_WORK) */
 } tl_grad_opts;
+
+/* The default work of one minimisation: 2e6 integration steps, about
+ * 5 s (the book's problems take 1e4-1e5). */
+#define TL_GRAD_MAX_WORK 2e6
 
 /* The defaults above (nnodes, h, alpha, du_max, eps_J, delta_u and
  * max_iter are left for the caller). */
@@ -104,6 +110,7 @@ typedef struct tl_grad_out {
     long nforward, nbackward;  /* passes */
     int converged;             /* (5.56) met */
     int stalled;               /* no decrease after max_halvings: stopped */
+    int work_limited;          /* stopped at the work budget max_work */
     double J_first;            /* J of the starting control */
 } tl_grad_out;
 
