@@ -79,6 +79,14 @@ expect 2 "L4, L5" "libration with a frame too fast for d is refused (its L4 was 
     "$tl" run libration --set d=3785622
 expect 2 "pericentre r_π" "orbit with r = 3.9 km is refused (V_π was 4e7 m/s)" \
     "$tl" run orbit --set r=3.9
+# found by the property test (seeds 358, 359): a velocity of 9e7 m/s from
+# radar rates, and a rendezvous whose RK4 flight burned below zero mass
+expect 2 "|V| = .* km/s, more than 1000 km/s" "angles refuses rates that give a speed beyond any spacecraft" \
+    "$tl" run angles --set what=4 --set D=1000000 --set adot=-100 --set gdot=-84.75
+run "$tl" run rendezvous --method book --set tguess=15146.138910879454 --json
+mk=$(sed -n 's/.*"m_k": {"value": \([-0-9.e+]*\).*/\1/p' "$tmp/out")
+awk -v m="$mk" 'BEGIN { exit !(m != "" && m > 0) }' && t_ok "rendezvous never reports a negative final mass (m_k = $mk kg)" ||
+    t_not_ok "rendezvous never reports a negative final mass" "status $st, m_k '$mk'"
 
 # ---- numbers in %g style: no 300-digit %f ----
 run "$tl" run groundtrack --set p=1e-300

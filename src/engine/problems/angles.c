@@ -214,6 +214,33 @@ static tl_status check_two_stations(const double *si, tl_error *err)
     return TL_OK;
 }
 
+static void velocity_angles(double D, double Ddot, double a, double g, double adot,
+                            double gdot, double V[3]);
+static void velocity_cosines(double D, double Ddot, double l, double n, double ldot,
+                             double ndot, double pos[3], double V[3]);
+
+/* The speed the range and its rates give: faster than any spacecraft (the
+ * property test found 9e7 m/s reported) means the rates or D are mistyped. */
+#define V_MAX 1e6
+
+static tl_status check_speed(const double *si, tl_error *err)
+{
+    double V[3], pos[3];
+    if ((int)si[P_WHAT] == W_VANG)
+        velocity_angles(si[P_D], si[P_DDOT], si[P_A1], si[P_G1], si[P_ADOT], si[P_GDOT], V);
+    else
+        velocity_cosines(si[P_D], si[P_DDOT], si[P_L], si[P_N], si[P_LDOT], si[P_NDOT], pos,
+                         V);
+    double v = tl_vnorm(V);
+    if (!(v <= V_MAX))
+        return tl_error_set(err, TL_EINVAL,
+                            "D = %g km with D' and the angle rates gives |V| = %.3g km/s, "
+                            "more than %g km/s: no spacecraft is that fast; take a smaller D "
+                            "or smaller rates",
+                            si[P_D] / 1e3, v / 1e3, V_MAX / 1e3);
+    return TL_OK;
+}
+
 static tl_status check(const double *si, tl_error *err)
 {
     int what = (int)si[P_WHAT];
@@ -238,6 +265,8 @@ static tl_status check(const double *si, tl_error *err)
                                 "Y' = (D D' - X X' - Z Z') / Y is undetermined",
                                 si[P_L], si[P_N]);
     }
+    if (what == W_VANG || what == W_VCOS)
+        return check_speed(si, err);
     return TL_OK;
 }
 

@@ -420,6 +420,8 @@ static tl_status fly(const rdv_case *c, const double *z, tl_sample_fn sample, vo
             return st;
         t = rep.t_end;
         memcpy(y, rep.y_end, sizeof y);
+        if (!(y[TL_RDV_M] > 0))
+            return TL_EINFEASIBLE; /* the propellant ran out (m <= 0): no such flight */
         if (rep.stop_event != 0) {
             e->how = rep.stop_event == 2   ? END_X0
                      : rep.stop_event == 1 ? END_XMIN
