@@ -1,7 +1,7 @@
 #!/bin/sh
 # Esc cancels the slowest run the form allows within 0.2 s (issue 9): the
-# ascent lab with the book's method (RK4) and dt = 1e-5 s, which takes
-# minutes to its end. The run is let go for a second, then Esc is sent and
+# ascent lab with the book's method (RK4) and dt = 1e-3 s, the smallest
+# step its work limit allows (issue 14), which takes seconds to its end. The run is let go for a second, then Esc is sent and
 # the pane is captured every 10 ms until the form says the run was
 # cancelled; the time from the key to that screen must be under 0.2 s.
 # The progress callback polls the keyboard by the clock (every 20 ms at
@@ -16,9 +16,9 @@ ui_start
 if ui_open_lab ascent 1; then t_ok "the ascent lab's form opens"
 else t_not_ok "the ascent lab's form opens" "$(ui_dump)"; fi
 ui_field dt >/dev/null
-ui_type 1e-5
+ui_type 1e-3
 ui_keys Tab
-ui_expect "dt = 1e-5 is taken" "^\* .* 1e-05 *s "
+ui_expect "dt = 1e-3 is taken" "^\* .* 0\.001 *s "
 ui_keys F7
 ui_expect "the book's method is chosen" "|  the book's method ("
 # One cancel: start the run, let it go, press Esc and time the screen's
