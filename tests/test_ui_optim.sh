@@ -1,9 +1,9 @@
 #!/bin/sh
 # The iterations of chapter 5 are shown live and Esc keeps the best
 # iterate (issue 12): minheat's gradient method with the stopping rule
-# (5.56) switched off (eps_J = delta_u = 0) and 100000 iterations, which
-# would take minutes. While it runs the screen shows the iteration number,
-# the functional, the violation and the step, and the functional's curve
+# (5.56) switched off (eps_J = delta_u = 0) and its largest iteration
+# limit, 5000, which runs to the method's work budget: a few seconds.
+# While it runs the screen shows the iteration number, the functional, the violation and the step, and the functional's curve
 # grows (braille dots); the iteration number rises between two looks. Esc
 # then stops it: the time from the key to the results screen saying the
 # best iterate is kept is measured as in test_ui_cancel.sh (best of three
@@ -34,10 +34,10 @@ set_field() {
     ui_type "$2"
     ui_keys Tab
 }
-set_field max_iter 100000
+set_field max_iter 5000
 set_field eps_J 0
 set_field delta_u 0
-ui_expect "the stopping rule is off and the limit is 100000" "^\* .*100000 "
+ui_expect "the stopping rule is off and the limit is 5000" "^\* .*5000 "
 
 iteration_now() { grep -o "^ *iteration [0-9]*" "$ui_tmp/screen" | grep -o "[0-9]*$"; }
 
