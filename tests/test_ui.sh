@@ -88,14 +88,15 @@ ui_keys n
 ui_gone "Quit trajlab?" >/dev/null
 if ! ui_dead && ui_wait "variant 7 of 20"; then t_ok "n keeps trajlab running"; else t_not_ok "n keeps trajlab running" "$(ui_dump)"; fi
 
-# Esc cancels a long run and stays in trajlab
+# Esc cancels a long run and stays in trajlab (99 periods at 0.0005 T:
+# 198000 points, near the work limit of issue 14)
 ui_field periods >/dev/null
 ui_type 99
 ui_keys Tab
 ui_field step >/dev/null
-ui_type 0.0001
+ui_type 0.0005
 ui_keys Tab
-ui_wait "^\* .*0\.0001 " >/dev/null
+ui_wait "^\* .*0\.0005 " >/dev/null
 ui_keys F5 Escape
 ui_expect "Esc cancels a long run" "The run was cancelled" 20
 if ! ui_dead && ui_wait "variant 7 of 20"; then t_ok "after the cancel the form is back"; else t_not_ok "after the cancel the form is back" "$(ui_dump)"; fi
