@@ -951,7 +951,7 @@ START_TEST(caption_in_title)
     ck_assert(rd_resolve(&fx_sine_fig, &r, &o, &f, &err) == TL_OK);
     ck_assert_str_eq(f.title, "Sine, variant 7");
     rd_fig_free(&f);
-    char cap[700] = "variant 7";
+    char cap[1024] = "variant 7"; /* 9 + 40 x 18 bytes */
     for (int i = 0; i < 40; i++)
         strcat(cap, ", ω = 45 град");
     o.caption = cap;

@@ -311,7 +311,7 @@ START_TEST(model_runs_the_problems_own_check)
     ui_model_open(&m, gt(), getenv("TRAJLAB_DATA"));
     int step = tl_param_find(gt()->params, gt()->nparams, "step");
     ck_assert_int_eq(ui_model_set_text(&m, (size_t)step, "1e-7"), TL_OK);
-    ck_assert(strstr(m.cross, "periods / step") != NULL);
+    ck_assert(strstr(m.cross, "periods = ") != NULL && strstr(m.cross, "step = 1e-07") != NULL);
     ck_assert_ptr_nonnull(ui_model_block(&m));
     ui_model_reset(&m);
     ck_assert_str_eq(m.cross, "");
