@@ -17,6 +17,8 @@ dnl Each missing library names the Debian 12 package that provides it.
 AC_DEFUN([TL_NEED], [AC_MSG_ERROR([$1 not found: install the Debian package $2 (or run tools/bootstrap)])])
 
 AC_SEARCH_LIBS([cos], [m], [], [TL_NEED([libm], [libc6-dev])])
+dnl run --variant all and key: a pool of threads (in glibc itself since 2.34)
+AC_SEARCH_LIBS([pthread_create], [pthread], [], [TL_NEED([POSIX threads], [libc6-dev])])
 
 dnl SUNDIALS 6.4 has no pkg-config files in Debian 12: header and library checks.
 AC_CHECK_HEADERS([cvode/cvode.h nvector/nvector_serial.h sunmatrix/sunmatrix_dense.h sunlinsol/sunlinsol_dense.h kinsol/kinsol.h],

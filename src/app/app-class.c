@@ -15,6 +15,7 @@
 
 #include "engine/prng.h"
 #include "io/atomic.h"
+#include "io/csv.h"
 
 #define N_(s) s
 
@@ -522,9 +523,9 @@ static void tb_add(tbuf *b, const char *s)
     b->len += n;
 }
 
-static void tb_csv(tbuf *b, const char *s)
+static void tb_csv(tbuf *b, const char *s, int ru)
 {
-    if (!strpbrk(s, ",\"\n")) {
+    if (!tl_csv_needs_quotes(s, ru)) {
         tb_add(b, s);
         return;
     }
@@ -538,16 +539,17 @@ static void tb_csv(tbuf *b, const char *s)
 
 /* A cell of the key: "%.10g" (the digits of run --json), 1/0 or yes/no,
  * a text, "" when not computed. */
-static void key_cell(const tl_result *res, size_t out, int md, char *buf, size_t len)
+static void key_cell(const tl_result *res, size_t out, int md, int ru, char *buf, size_t len)
 {
     const tl_summary_item *it = res && res->status == TL_OK && out < res->nsummary
                                     ? &res->summary[out]
                                     : NULL;
     if (!it || !it->set || (it->kind == TL_VAL_NUMBER && !isfinite(it->value)))
         snprintf(buf, len, "%s", md ? "—" : ""); /* as run --json: null */
+    else if (it->kind == TL_VAL_NUMBER && !md)
+        tl_csv_number(it->value / (it->scale != 0.0 ? it->scale : 1.0), ru, buf, len);
     else if (it->kind == TL_VAL_NUMBER)
-        snprintf(buf, len, md ? "%.6g" : "%.10g",
-                 it->value / (it->scale != 0.0 ? it->scale : 1.0));
+        snprintf(buf, len, "%.6g", it->value / (it->scale != 0.0 ? it->scale : 1.0));
     else if (it->kind == TL_VAL_BOOL)
         snprintf(buf, len, "%s",
                  md ? tl_app_tr(it->value != 0 ? N_("yes") : N_("no")) : it->value != 0 ? "1" : "0");
@@ -555,28 +557,30 @@ static void key_cell(const tl_result *res, size_t out, int md, char *buf, size_t
         snprintf(buf, len, "%s", it->text ? (md ? tl_app_tr(it->text) : it->text) : "");
 }
 
+/* The key's CSV in the style ru (--csv ru: ';' and decimal commas). */
 static void key_csv(const tl_problem *p, const char *row_head, const char *const *labels,
                     const tl_result *const *res, size_t nrows, const size_t *idx, size_t n,
-                    tbuf *b)
+                    int ru, tbuf *b)
 {
     char cell[256];
+    const char sep[2] = {tl_csv_sep(ru), '\0'};
     tb_add(b, row_head);
     for (size_t i = 0; i < n; i++) {
         const tl_output_def *d = &p->outputs[idx[i]];
-        tb_add(b, ",");
+        tb_add(b, sep);
         if (d->kind == TL_VAL_NUMBER && d->unit && d->unit[0])
             snprintf(cell, sizeof cell, "%s [%s]", d->name, d->unit);
         else
             snprintf(cell, sizeof cell, "%s", d->name);
-        tb_csv(b, cell);
+        tb_csv(b, cell, ru);
     }
     tb_add(b, "\n");
     for (size_t r = 0; r < nrows; r++) {
-        tb_csv(b, labels[r]);
+        tb_csv(b, labels[r], ru);
         for (size_t i = 0; i < n; i++) {
-            key_cell(res[r], idx[i], 0, cell, sizeof cell);
-            tb_add(b, ",");
-            tb_csv(b, cell);
+            key_cell(res[r], idx[i], 0, ru, cell, sizeof cell);
+            tb_add(b, sep);
+            tb_csv(b, cell, ru);
         }
         tb_add(b, "\n");
     }
@@ -619,7 +623,7 @@ static void key_md(const tl_problem *p, const char *row_head, const char *const 
         tb_add(b, "| ");
         tb_md(b, labels[r]);
         for (size_t i = 0; i < n; i++) {
-            key_cell(res[r], idx[i], 1, cell, sizeof cell);
+            key_cell(res[r], idx[i], 1, 0, cell, sizeof cell);
             tb_add(b, " | ");
             tb_md(b, cell);
         }
@@ -678,11 +682,21 @@ tl_status tl_class_key_write(const tl_problem *p, const char *row_head,
                              size_t nrows, const char *title, const char *dir,
                              const char *base, tl_export_list *out, tl_error *err)
 {
+    return tl_class_key_write_as(p, row_head, row_labels, res, nrows, title, dir, base, 0, out,
+                                 err);
+}
+
+tl_status tl_class_key_write_as(const tl_problem *p, const char *row_head,
+                                const char *const *row_labels, const tl_result *const *res,
+                                size_t nrows, const char *title, const char *dir,
+                                const char *base, int csv_ru, tl_export_list *out,
+                                tl_error *err)
+{
     size_t idx[TL_CLASS_MAX];
     size_t n = tl_class_key_items(p, res, nrows, idx, TL_CLASS_MAX);
     char path[4096];
     tbuf csv = {0}, md = {0};
-    key_csv(p, row_head, row_labels, res, nrows, idx, n, &csv);
+    key_csv(p, row_head, row_labels, res, nrows, idx, n, csv_ru, &csv);
     key_md(p, row_head, row_labels, res, nrows, idx, n, title, &md);
     tl_status st = TL_OK;
     if (tl_mkdir_p(dir) != 0)

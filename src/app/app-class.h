@@ -128,5 +128,12 @@ tl_status tl_class_key_write(const tl_problem *p, const char *row_head,
                              const char *const *row_labels, const tl_result *const *res,
                              size_t nrows, const char *title, const char *dir,
                              const char *base, tl_export_list *out, tl_error *err);
+/* The same with the CSV in the style csv_ru (1: ';' and decimal commas,
+ * as --csv ru asks; 0: the portable CSV above). */
+tl_status tl_class_key_write_as(const tl_problem *p, const char *row_head,
+                                const char *const *row_labels, const tl_result *const *res,
+                                size_t nrows, const char *title, const char *dir,
+                                const char *base, int csv_ru, tl_export_list *out,
+                                tl_error *err);
 
 #endif

@@ -840,7 +840,7 @@ tl_status tl_app_report(const tl_problem *p, const tl_result *res, const tl_app_
                         const double *shown, const tl_table *table, const tl_report_opts *ro,
                         const char *dir, tl_export_list *out, tl_error *err)
 {
-    tl_export_opts eo = {.caption = 1};
+    tl_export_opts eo = {.caption = 1, .csv_ru = ro && ro->csv_ru};
     tl_status st = tl_app_export_with(p, res, o, shown, table, dir, "png", &eo, out, err);
     if (st != TL_OK)
         return st;

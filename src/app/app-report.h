@@ -13,6 +13,7 @@ typedef struct tl_report_opts {
     const char *student; /* the student's name, or NULL */
     const char *date;    /* "2026-12-23", or NULL: today ($SOURCE_DATE_EPOCH
                             when set, so that a build can be reproduced) */
+    int csv_ru;          /* the run's CSV ';'-separated, decimal commas (--csv ru) */
 } tl_report_opts;
 
 /* The lab's number in the course (LAB 1 ascent .. LAB 5 entry, the

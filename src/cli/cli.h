@@ -81,6 +81,36 @@ const tl_preset *cli_task(const tl_problem *p, const char *id);
  * else prints the allowed styles and returns -1. */
 int cli_csv_style(const char *text, int *csv_ru);
 
+/* Where a run's values come from, as run, report and check take it:
+ * --variant N (-v), --task T (-k), --method ID (-m), --set NAME=VALUE
+ * (-s, repeated). One parser and one builder serve the three commands. */
+#define CLI_MAX_SETS 64
+#define CLI_VARIANT_ALL (-2) /* run --variant all */
+typedef struct cli_pick {
+    long variant;     /* -1: not given (then the number used: 0 for a task) */
+    const char *task; /* --task, or NULL */
+    const char *method;
+    const char *sets[CLI_MAX_SETS];
+    size_t nsets;
+    int allow_all;    /* the command takes --variant all */
+    char note[256];   /* the variant's provenance: its reconstructed cells */
+} cli_pick;
+
+void cli_pick_init(cli_pick *k);
+/* Option c (getopt's v, k, m, s) with its argument: 1 when it was one of
+ * them, 0 when it was not, -1 after printing why arg is refused. */
+int cli_pick_option(cli_pick *k, int c, const char *arg);
+/* After the options: --task with --variant is refused, and exactly one
+ * operand, the problem ID, into *id; -1 after printing why. */
+int cli_pick_finish(const cli_pick *k, const char *cmd, int argc, char **argv,
+                    const char **id);
+/* The task, the method (--method, else the task's, else the first), the
+ * values of the task or the variant (default 1 when p has variants,
+ * else the defaults), then the edits in order: into o and shown, with
+ * o->edited only when the edits change a value. -1 after printing the
+ * error. */
+int cli_pick_values(const tl_problem *p, cli_pick *k, tl_app_origin *o, double *shown);
+
 /* Reports unknown options and missing arguments the getopt way. */
 int cli_usage_error(const char *cmd);
 

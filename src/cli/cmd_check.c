@@ -33,8 +33,8 @@ static int check_help(void)
 }
 
 typedef struct check_args {
-    const char *id, *task, *method;
-    long variant;
+    const char *id;
+    cli_pick pick; /* --variant, --task, --method */
     const char *answers[MAX_ANSWERS];
     size_t nanswers;
     int reveal;
@@ -49,35 +49,28 @@ static int parse_check(int argc, char **argv, check_args *a)
         {NULL, 0, NULL, 0},
     };
     memset(a, 0, sizeof *a);
-    a->variant = -1;
+    cli_pick_init(&a->pick);
     int c;
     optind = 1;
     while ((c = getopt_long(argc, argv, "v:k:a:m:rh", opts, NULL)) != -1) {
+        int picked = cli_pick_option(&a->pick, c, optarg);
+        if (picked < 0)
+            return -1;
+        if (picked)
+            continue;
         switch (c) {
-        case 'v':
-            if ((a->variant = cli_variant_number(optarg)) < 0)
-                return -1;
-            break;
-        case 'k': a->task = optarg; break;
         case 'a':
             if (a->nanswers == MAX_ANSWERS)
                 return cli_fail(-1, "--answer: at most %d answers", MAX_ANSWERS);
             a->answers[a->nanswers++] = optarg;
             break;
-        case 'm': a->method = optarg; break;
         case 'r': a->reveal = 1; break;
         case 'h': return check_help();
         default: cli_usage_error("check"); return -1;
         }
     }
-    if (a->task && a->variant >= 0)
-        return cli_fail(-1, "check: --task and --variant cannot be used together");
-    if (argc - optind != 1) {
-        cli_fail(-1, "check: expected one problem ID");
-        cli_usage_error("check");
+    if (cli_pick_finish(&a->pick, "check", argc, argv, &a->id) != 0)
         return -1;
-    }
-    a->id = argv[optind];
     if (a->nanswers == 0) {
         cli_fail(-1, "check: no --answer NAME=VALUE given");
         cli_usage_error("check");
@@ -98,32 +91,6 @@ static int read_answers(const tl_problem *p, const check_args *a, tl_class_answe
                 return cli_fail(-1, "--answer %s: given twice", p->outputs[ans[i].out].name);
     }
     return 0;
-}
-
-/* The values of the variant, the task or the defaults, and the method. */
-static int check_values(const tl_problem *p, check_args *a, tl_app_origin *o, double *shown)
-{
-    tl_variants v;
-    tl_error err;
-    tl_status st;
-    memset(o, 0, sizeof *o);
-    if (a->task && !(o->task = cli_task(p, a->task)))
-        return -1;
-    const char *method = a->method ? a->method : o->task ? o->task->method : NULL;
-    if (method && cli_method(p, method, &o->method) != 0)
-        return -1;
-    if (cli_variants(p, &v) != 0)
-        return -1;
-    if (o->task) {
-        st = tl_app_preset_values(p, o->task, shown, &err);
-    } else {
-        if (a->variant < 0)
-            a->variant = v.count ? 1 : 0;
-        o->variant = (size_t)a->variant;
-        st = tl_app_values(p, &v, o->variant, shown, &err);
-    }
-    tl_variants_free(&v);
-    return st == TL_OK ? 0 : cli_fail_error(-1, &err);
 }
 
 static void print_answer(const tl_problem *p, const tl_result *res, const tl_class_answer *an,
@@ -160,8 +127,8 @@ int cmd_check(int argc, char **argv)
     const tl_problem *p = cli_problem(a.id);
     static tl_class_answer ans[MAX_ANSWERS];
     double shown[TL_MAX_PARAMS];
-    tl_app_origin o;
-    if (!p || read_answers(p, &a, ans) != 0 || check_values(p, &a, &o, shown) != 0)
+    tl_app_origin o = {0};
+    if (!p || read_answers(p, &a, ans) != 0 || cli_pick_values(p, &a.pick, &o, shown) != 0)
         return EXIT_USAGE;
     tl_run_opts opts = {.method = o.method, .clock = tl_app_clock};
     tl_result res;

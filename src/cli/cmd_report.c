@@ -9,18 +9,13 @@
 #include "cli/cli.h"
 #include "io/table.h"
 
-#define MAX_SETS 64
-
 typedef struct report_args {
     const char *id;
-    long variant; /* -1: not given */
-    const char *task;
+    cli_pick pick; /* --variant, --task, --method, --set */
     const char *student;
-    const char *method;
     const char *out;
     const char *table;
-    const char *sets[MAX_SETS];
-    size_t nsets;
+    int csv_ru; /* --csv ru */
 } report_args;
 
 static int report_help(void)
@@ -38,6 +33,8 @@ static int report_help(void)
             "  -t, --table FILE       a table input, as for 'trajlab run'\n"
             "  -o, --out DIR          the directory of the report (required)\n"
             "  -h, --help             display this help and exit\n"), stdout);
+    fputs(_("  -c, --csv STYLE        the CSV written: portable (default: ',' and a decimal\n"
+            "                         point) or ru (';' and decimal commas)\n"), stdout);
     return 1;
 }
 
@@ -47,86 +44,41 @@ static int parse_report_args(int argc, char **argv, report_args *a)
         {"variant", required_argument, NULL, 'v'}, {"task", required_argument, NULL, 'k'},
         {"student", required_argument, NULL, 'n'}, {"set", required_argument, NULL, 's'},
         {"method", required_argument, NULL, 'm'},  {"out", required_argument, NULL, 'o'},
-        {"table", required_argument, NULL, 't'},
+        {"table", required_argument, NULL, 't'},   {"csv", required_argument, NULL, 'c'},
         {"help", no_argument, NULL, 'h'},          {NULL, 0, NULL, 0},
     };
     memset(a, 0, sizeof *a);
-    a->variant = -1;
+    cli_pick_init(&a->pick);
     int c;
     optind = 1;
-    while ((c = getopt_long(argc, argv, "v:k:n:s:m:o:t:h", opts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "v:k:n:s:m:o:t:c:h", opts, NULL)) != -1) {
+        int picked = cli_pick_option(&a->pick, c, optarg);
+        if (picked < 0)
+            return -1;
+        if (picked)
+            continue;
         switch (c) {
-        case 'v':
-            if ((a->variant = cli_variant_number(optarg)) < 0)
-                return -1;
-            break;
-        case 'k': a->task = optarg; break;
         case 'n': a->student = optarg; break;
-        case 's':
-            if (a->nsets == MAX_SETS)
-                return cli_fail(-1, "--set: at most %d edits", MAX_SETS);
-            a->sets[a->nsets++] = optarg;
-            break;
-        case 'm': a->method = optarg; break;
         case 'o': a->out = optarg; break;
         case 't': a->table = optarg; break;
+        case 'c':
+            if (cli_csv_style(optarg, &a->csv_ru) != 0)
+                return -1;
+            break;
         case 'h': return report_help();
         default: cli_usage_error("report"); return -1;
         }
     }
-    if (argc - optind != 1) {
-        cli_fail(-1, "report: expected one problem ID");
-        cli_usage_error("report");
+    if (cli_pick_finish(&a->pick, "report", argc, argv, &a->id) != 0)
         return -1;
-    }
-    a->id = argv[optind];
     if (!a->out)
         return cli_fail(-1, "report: --out DIR is required (the directory of the report)");
     if (!a->out[0])
         return cli_fail(-1, "--out \"\": the directory name is empty (use --out . for the "
                             "current directory)");
-    if (a->task && a->variant >= 0)
-        return cli_fail(-1, "report: --task and --variant cannot be used together");
     if (a->table && !a->table[0])
         return cli_fail(-1, "--table \"\": the file name is empty");
     return 0;
-}
-
-/* The values of the task or the variant (or the defaults), then the edits. */
-static int report_values(const tl_problem *p, report_args *a, tl_app_origin *o, double *shown)
-{
-    tl_variants v;
-    if (cli_variants(p, &v) != 0)
-        return -1;
-    tl_error err;
-    tl_status st;
-    if (o->task) {
-        a->variant = 0;
-        st = tl_app_preset_values(p, o->task, shown, &err);
-    } else {
-        if (a->variant < 0)
-            a->variant = v.count ? 1 : 0;
-        st = tl_app_values(p, &v, (size_t)a->variant, shown, &err);
-    }
-    o->variant = (size_t)a->variant;
-    for (size_t i = 0; st == TL_OK && i < a->nsets; i++)
-        st = tl_app_set(p, shown, a->sets[i], &err);
-    if (st == TL_OK)
-        o->edited = tl_app_is_edited(p, &v, o, shown);
-    tl_variants_free(&v);
-    return st == TL_OK ? 0 : cli_fail_error(-1, &err);
-}
-
-static int report_prepare(const tl_problem *p, report_args *a, tl_app_origin *o, double *shown)
-{
-    if (a->task && !(o->task = cli_task(p, a->task)))
-        return -1;
-    o->method = 0;
-    if (a->method && cli_method(p, a->method, &o->method) != 0)
-        return -1;
-    if (!a->method && o->task && o->task->method && cli_method(p, o->task->method, &o->method))
-        return -1;
-    return report_values(p, a, o, shown);
 }
 
 int cmd_report(int argc, char **argv)
@@ -138,7 +90,7 @@ int cmd_report(int argc, char **argv)
     const tl_problem *p = cli_problem(a.id);
     double shown[TL_MAX_PARAMS];
     tl_app_origin o = {0};
-    if (!p || report_prepare(p, &a, &o, shown) != 0)
+    if (!p || cli_pick_values(p, &a.pick, &o, shown) != 0)
         return EXIT_USAGE;
     tl_table table = {0};
     o.with_table = a.table != NULL;
@@ -155,7 +107,7 @@ int cmd_report(int argc, char **argv)
     tl_export_list files = {0};
     if (st == TL_OK) {
         tl_error err;
-        tl_report_opts ro = {.student = a.student};
+        tl_report_opts ro = {.student = a.student, .csv_ru = a.csv_ru};
         st = tl_app_report(p, &res, &o, shown, a.table ? &table : NULL, &ro, a.out, &files, &err);
         if (st != TL_OK)
             tl_result_fail_error(&res, &err);

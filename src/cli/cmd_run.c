@@ -3,9 +3,12 @@
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "app/app.h"
+#include "app/app-batch.h"
+#include "app/app-class.h"
 #include "app/app-record.h"
 #include "app/app-path.h"
 #include "cli/cli.h"
@@ -13,17 +16,12 @@
 #include "cli/run_figures.h"
 #include "io/table.h"
 
-#define MAX_SETS 64
 /* long options without a short one */
 enum { RUN_OPT_CAPTION = 0x1401 }; /* clear of run_figures.h's 0x13xx */
 
 typedef struct run_args {
     const char *id;
-    long variant; /* -1: not given */
-    const char *task;
-    const char *sets[MAX_SETS];
-    size_t nsets;
-    const char *method; /* --method ID, or NULL: the task's or the default */
+    cli_pick pick; /* --variant, --task, --method, --set */
     const char *out;
     const char *format;
     const char *table;
@@ -33,7 +31,6 @@ typedef struct run_args {
     int preview;    /* --preview: the figures as text after the summary */
     tl_export_opts eo; /* what --out writes besides the defaults */
     runf_overlay ov;   /* --compare-method, --overlay-variant: a second run */
-    char note[256]; /* the variant's provenance: its reconstructed cells */
     const char *record; /* --record FILE */
     char out_buf[4096], table_buf[4096]; /* --out, --table with "~" expanded */
 } run_args;
@@ -83,7 +80,27 @@ static int run_help(void)
             "      --mono             with --out: figures in black line styles (dashes,\n"
             "                         markers) that survive black-and-white printing\n"),
           stdout);
+    /* issue 15's batch: its own entry too */
+    fputs(_("  -v all, --variant all  run every variant in one process, on all cores:\n"
+            "                         with --out DIR, variant N's files go into DIR/vNN/\n"
+            "                         (as 'run --variant N --out DIR/vNN' writes them) and\n"
+            "                         a table of every variant's results into\n"
+            "                         DIR/ID-variants.csv and .md\n"), stdout);
     return 1;
+}
+
+/* --variant all: the options that make one run's files or text only */
+static int run_all_check(const run_args *a)
+{
+    if (a->pick.variant != CLI_VARIANT_ALL)
+        return 0;
+    const char *bad = a->json ? "--json" : a->record ? "--record" : a->preview ? "--preview"
+                      : a->ov.compare ? "--compare-method"
+                      : a->ov.variant ? "--overlay-variant" : a->iterations ? "--iterations"
+                                                                            : NULL;
+    if (bad)
+        return cli_fail(-1, "run: --variant all does not go with %s (it is one run's)", bad);
+    return 0;
 }
 
 static int parse_run_args(int argc, char **argv, run_args *a)
@@ -102,23 +119,18 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         {NULL, 0, NULL, 0},
     };
     memset(a, 0, sizeof *a);
-    a->variant = -1;
+    cli_pick_init(&a->pick);
+    a->pick.allow_all = 1;
     a->format = "png";
     int c;
     optind = 1;
     while ((c = getopt_long(argc, argv, "v:s:m:o:f:t:k:r:c:jSih", opts, NULL)) != -1) {
+        int picked = cli_pick_option(&a->pick, c, optarg);
+        if (picked < 0)
+            return -1;
+        if (picked)
+            continue;
         switch (c) {
-        case 'v':
-            if ((a->variant = cli_variant_number(optarg)) < 0)
-                return -1;
-            break;
-        case 's':
-            if (a->nsets == MAX_SETS)
-                return cli_fail(-1, "--set: at most %d edits", MAX_SETS);
-            a->sets[a->nsets++] = optarg;
-            break;
-        case 'm': a->method = optarg; break;
-        case 'k': a->task = optarg; break;
         case 'o': a->out = optarg; break;
         case 'f': a->format = optarg; break;
         case 't': a->table = optarg; break;
@@ -157,8 +169,6 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         return cli_fail_error(-1, &err);
     a->out = a->out ? a->out_buf : NULL;
     a->table = a->table ? a->table_buf : NULL;
-    if (a->task && a->variant >= 0)
-        return cli_fail(-1, "run: --task and --variant cannot be used together");
     if (a->series && !a->json)
         return cli_fail(-1, "run: --series goes with --json");
     if (a->preview && a->json)
@@ -167,13 +177,9 @@ static int parse_run_args(int argc, char **argv, run_args *a)
         return cli_fail(-1, "run: --mono goes with --out (it changes the figure files)");
     if (runf_check_args(&a->eo, &a->ov, a->out, a->format) != 0)
         return -1;
-    if (argc - optind != 1) {
-        cli_fail(-1, "run: expected one problem ID");
-        cli_usage_error("run");
+    if (cli_pick_finish(&a->pick, "run", argc, argv, &a->id) != 0)
         return -1;
-    }
-    a->id = argv[optind];
-    return 0;
+    return run_all_check(a);
 }
 
 static void print_value(FILE *f, const tl_summary_item *it, int json)
@@ -360,47 +366,6 @@ static void print_json(const run_ctx *rc, const tl_result *res, const tl_export_
     printf("}\n");
 }
 
-/* Values from the task or the variant (or defaults), then the edits in
- * order; fills the origin (edited only when the edits change a value). */
-static int build_values(const tl_problem *p, run_args *a, tl_app_origin *o, double *shown)
-{
-    tl_variants v;
-    if (cli_variants(p, &v) != 0)
-        return -1;
-    tl_error err;
-    tl_status st;
-    if (a->task) {
-        a->variant = 0;
-        st = tl_app_preset_values(p, o->task, shown, &err);
-    } else {
-        if (a->variant < 0)
-            a->variant = v.count ? 1 : 0;
-        st = tl_app_values(p, &v, (size_t)a->variant, shown, &err);
-    }
-    o->variant = (size_t)a->variant;
-    const char *note = a->variant > 0 ? tl_variant_note(&v, (size_t)a->variant) : NULL;
-    snprintf(a->note, sizeof a->note, "%s", note ? note : "");
-    for (size_t i = 0; st == TL_OK && i < a->nsets; i++)
-        st = tl_app_set(p, shown, a->sets[i], &err);
-    if (st == TL_OK)
-        o->edited = tl_app_is_edited(p, &v, o, shown);
-    tl_variants_free(&v);
-    if (st != TL_OK)
-        return cli_fail_error(-1, &err);
-    return 0;
-}
-
-/* The method: --method, else the task's, else the problem's first. */
-static int pick_method(const tl_problem *p, const run_args *a, tl_app_origin *o)
-{
-    o->method = 0;
-    if (a->method)
-        return cli_method(p, a->method, &o->method);
-    if (o->task && o->task->method)
-        return cli_method(p, o->task->method, &o->method);
-    return 0;
-}
-
 static int exit_status(tl_status st)
 {
     if (st == TL_OK)
@@ -413,18 +378,16 @@ static int exit_status(tl_status st)
 static int prepare(run_args *a, run_ctx *rc, double *shown, tl_table *table)
 {
     const tl_problem *p = rc->p;
-    if (a->task && !(rc->origin.task = cli_task(p, a->task)))
+    if (cli_pick_values(p, &a->pick, &rc->origin, shown) != 0)
         return -1;
-    if (pick_method(p, a, &rc->origin) != 0 || build_values(p, a, &rc->origin, shown) != 0)
-        return -1;
-    rc->note = a->note;
+    rc->note = a->pick.note;
     rc->origin.with_table = a->table != NULL;
     if (a->table) {
         tl_error err;
         if (tl_app_table_load(p, a->table, table, &err) != TL_OK)
             return cli_fail_error(-1, &err);
     }
-    return runf_prepare(p, &a->eo, &a->ov, &rc->origin, shown, a->sets, a->nsets);
+    return runf_prepare(p, &a->eo, &a->ov, &rc->origin, shown, a->pick.sets, a->pick.nsets);
 }
 
 /* The first Ctrl-C of a run stops its iterations (an optimisation keeps
@@ -468,12 +431,148 @@ static int run_iterate(void *ctx, const tl_iter_info *it)
     return interrupted != 0;
 }
 
+/* ---- run --variant all: every variant in one process ---------------------- */
+
+typedef struct run_all_ctx {
+    const tl_problem *p;
+    size_t n;
+    tl_batch_job *jobs;
+    char (*dirs)[4128]; /* --out (4096 at most) and "/vNNN" */
+    char (*notes)[256];
+    char (*labels)[24];
+} run_all_ctx;
+
+/* Every variant's job, with its values, method and directory DIR/vNN. */
+static int plan_all(run_args *a, run_all_ctx *c, const tl_table *table)
+{
+    for (size_t i = 0; i < c->n; i++) {
+        tl_batch_job *j = &c->jobs[i];
+        cli_pick k = a->pick;
+        k.variant = (long)i + 1;
+        if (cli_pick_values(c->p, &k, &j->origin, j->shown) != 0)
+            return -1;
+        snprintf(c->notes[i], sizeof c->notes[i], "%s", k.note);
+        snprintf(c->labels[i], sizeof c->labels[i], "%zu", i + 1);
+        j->origin.with_table = table != NULL;
+        j->p = c->p;
+        j->table = table;
+        j->format = a->format;
+        j->eo = &a->eo;
+        if (a->out) {
+            size_t len = strlen(a->out);
+            const char *sep = len && a->out[len - 1] == '/' ? "" : "/";
+            unsigned no = (unsigned)((i + 1) % 1000);
+            snprintf(c->dirs[i], sizeof c->dirs[i], c->n >= 100 ? "%.4096s%sv%03u"
+                                                                : "%.4096s%sv%02u",
+                     a->out, sep, no);
+            j->dir = c->dirs[i];
+        }
+    }
+    return 0;
+}
+
+/* Each variant's text as run --variant N prints it, in order; the worst
+ * exit status. */
+static int report_all(const run_all_ctx *c)
+{
+    int status = EXIT_OK;
+    for (size_t i = 0; i < c->n; i++) {
+        tl_batch_job *j = &c->jobs[i];
+        run_ctx rc = {c->p, j->origin, j->shown, 0, c->notes[i], NULL};
+        tl_status st = j->run_st;
+        if (st == TL_OK && j->export_st != TL_OK)
+            st = tl_result_fail_error(&j->res, &j->err);
+        print_text(&rc, &j->res, j->files);
+        if (st != TL_OK) {
+            char said[TL_MSG_MAX];
+            cli_fail(0, "%s", tl_app_say_result(&j->res, said, sizeof said));
+            int e = exit_status(st);
+            status = e > status ? e : status;
+        }
+    }
+    return status;
+}
+
+/* DIR/ID-variants.csv and .md: every variant's results in one table. */
+static int write_all_table(const run_args *a, const run_all_ctx *c)
+{
+    const char **labels = calloc(c->n, sizeof *labels);
+    const tl_result **res = calloc(c->n, sizeof *res);
+    tl_export_list *files = calloc(1, sizeof *files);
+    int st = EXIT_OK;
+    if (!labels || !res || !files)
+        st = cli_fail(EXIT_COMPUTE, "%s", "out of memory");
+    for (size_t i = 0; st == EXIT_OK && i < c->n; i++)
+        labels[i] = c->labels[i], res[i] = &c->jobs[i].res;
+    char base[128], title[512];
+    size_t nm;
+    const tl_method_def *m = tl_problem_methods(c->p, &nm);
+    snprintf(base, sizeof base, "%s-variants", c->p->id);
+    snprintf(title, sizeof title, _("Every variant of %s (%s), method %s"),
+             tl_app_problem_title(c->p), c->p->id, m[c->jobs[0].origin.method].id);
+    tl_error err;
+    if (st == EXIT_OK && tl_class_key_write_as(c->p, N_("variant"), labels, res, c->n, title,
+                                               a->out, base, a->eo.csv_ru, files,
+                                               &err) != TL_OK)
+        st = cli_fail_error(EXIT_COMPUTE, &err);
+    for (size_t i = 0; files && i < files->count; i++)
+        printf(_("wrote %s\n"), files->paths[i]);
+    free(labels);
+    free((void *)res);
+    free(files);
+    return st;
+}
+
+static int run_all(run_args *a)
+{
+    run_all_ctx c = {cli_problem(a->id), 0, NULL, NULL, NULL, NULL};
+    tl_variants v;
+    tl_table table = {0};
+    tl_error err;
+    if (!c.p || cli_variants(c.p, &v) != 0)
+        return EXIT_USAGE;
+    c.n = v.count;
+    tl_variants_free(&v);
+    if (c.n == 0)
+        return cli_fail(EXIT_USAGE, "--variant all: %s has no variant table (see 'trajlab "
+                                    "tasks' for its tasks)", c.p->id);
+    if (tl_app_export_opts_check(c.p, &a->eo, &err) != TL_OK)
+        return cli_fail_error(EXIT_USAGE, &err);
+    if (a->table && tl_app_table_load(c.p, a->table, &table, &err) != TL_OK)
+        return cli_fail_error(EXIT_USAGE, &err);
+    c.jobs = calloc(c.n, sizeof *c.jobs);
+    c.dirs = calloc(c.n, sizeof *c.dirs);
+    c.notes = calloc(c.n, sizeof *c.notes);
+    c.labels = calloc(c.n, sizeof *c.labels);
+    int status = EXIT_USAGE;
+    if (!c.jobs || !c.dirs || !c.notes || !c.labels)
+        status = cli_fail(EXIT_COMPUTE, "%s", "out of memory");
+    else if (plan_all(a, &c, a->table ? &table : NULL) == 0) {
+        if (tl_batch_run(c.jobs, c.n, tl_batch_threads(), &err) != TL_OK)
+            status = cli_fail_error(EXIT_COMPUTE, &err);
+        else {
+            status = report_all(&c);
+            int t = a->out ? write_all_table(a, &c) : EXIT_OK;
+            status = t > status ? t : status;
+        }
+    }
+    tl_batch_free(c.jobs, c.jobs ? c.n : 0);
+    free(c.jobs);
+    free(c.dirs);
+    free(c.notes);
+    free(c.labels);
+    tl_table_free(&table);
+    return status;
+}
+
 int cmd_run(int argc, char **argv)
 {
     run_args a;
     int r = parse_run_args(argc, argv, &a);
     if (r)
         return r > 0 ? EXIT_OK : EXIT_USAGE;
+    if (a.pick.variant == CLI_VARIANT_ALL)
+        return run_all(&a);
     double shown[TL_MAX_PARAMS];
     run_ctx rc = {cli_problem(a.id), {0}, shown, a.series, "", NULL};
     tl_table table = {0};

@@ -1,4 +1,5 @@
 #include <errno.h>
+#include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -132,4 +133,83 @@ int cli_csv_style(const char *text, int *csv_ru)
         return 0;
     }
     return cli_fail(-1, "--csv \"%s\": allowed portable, ru", text);
+}
+
+void cli_pick_init(cli_pick *k)
+{
+    memset(k, 0, sizeof *k);
+    k->variant = -1;
+}
+
+int cli_pick_option(cli_pick *k, int c, const char *arg)
+{
+    switch (c) {
+    case 'v':
+        if (k->allow_all && strcmp(arg, "all") == 0) {
+            k->variant = CLI_VARIANT_ALL;
+            return 1;
+        }
+        return (k->variant = cli_variant_number(arg)) < 0 ? -1 : 1;
+    case 'k': k->task = arg; return 1;
+    case 'm': k->method = arg; return 1;
+    case 's':
+        if (k->nsets == CLI_MAX_SETS)
+            return cli_fail(-1, "--set: at most %d edits", CLI_MAX_SETS);
+        k->sets[k->nsets++] = arg;
+        return 1;
+    default: return 0;
+    }
+}
+
+int cli_pick_finish(const cli_pick *k, const char *cmd, int argc, char **argv,
+                    const char **id)
+{
+    if (k->task && k->variant != -1)
+        return cli_fail(-1, "%s: --task and --variant cannot be used together", cmd);
+    if (argc - optind != 1) {
+        cli_fail(-1, "%s: expected one problem ID", cmd);
+        cli_usage_error(cmd);
+        return -1;
+    }
+    *id = argv[optind];
+    return 0;
+}
+
+/* The method: --method, else the task's, else the problem's first. */
+static int pick_method(const tl_problem *p, const cli_pick *k, tl_app_origin *o)
+{
+    o->method = 0;
+    if (k->method)
+        return cli_method(p, k->method, &o->method);
+    if (o->task && o->task->method)
+        return cli_method(p, o->task->method, &o->method);
+    return 0;
+}
+
+int cli_pick_values(const tl_problem *p, cli_pick *k, tl_app_origin *o, double *shown)
+{
+    if (k->task && !(o->task = cli_task(p, k->task)))
+        return -1;
+    tl_variants v;
+    if (pick_method(p, k, o) != 0 || cli_variants(p, &v) != 0)
+        return -1;
+    tl_error err;
+    tl_status st;
+    if (o->task) {
+        k->variant = 0;
+        st = tl_app_preset_values(p, o->task, shown, &err);
+    } else {
+        if (k->variant < 0)
+            k->variant = v.count ? 1 : 0;
+        st = tl_app_values(p, &v, (size_t)k->variant, shown, &err);
+    }
+    o->variant = (size_t)k->variant;
+    const char *note = k->variant > 0 ? tl_variant_note(&v, (size_t)k->variant) : NULL;
+    snprintf(k->note, sizeof k->note, "%s", note ? note : "");
+    for (size_t i = 0; st == TL_OK && i < k->nsets; i++)
+        st = tl_app_set(p, shown, k->sets[i], &err);
+    if (st == TL_OK)
+        o->edited = tl_app_is_edited(p, &v, o, shown);
+    tl_variants_free(&v);
+    return st == TL_OK ? 0 : cli_fail_error(-1, &err);
 }
