@@ -100,6 +100,17 @@ void cli_pick_init(cli_pick *k);
 /* Option c (getopt's v, k, m, s) with its argument: 1 when it was one of
  * them, 0 when it was not, -1 after printing why arg is refused. */
 int cli_pick_option(cli_pick *k, int c, const char *arg);
+/* getopt_long(argc, argv, shortopts, longopts) that takes the pick's
+ * options on the way: the next other option (as getopt_long returns it),
+ * -1 after the last, CLI_PICK_BAD after printing why a pick's value is
+ * refused. */
+#define CLI_PICK_BAD (-2)
+struct option;
+int cli_pick_getopt(int argc, char **argv, const char *shortopts,
+                    const struct option *longopts, cli_pick *k);
+/* The method of origin o (its task set): method (--method) when given,
+ * else the task's, else the problem's first; -1 after printing why. */
+int cli_pick_method(const tl_problem *p, const char *method, tl_app_origin *o);
 /* After the options: --task with --variant is refused, and exactly one
  * operand, the problem ID, into *id; -1 after printing why. */
 int cli_pick_finish(const cli_pick *k, const char *cmd, int argc, char **argv,

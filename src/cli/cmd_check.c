@@ -52,13 +52,9 @@ static int parse_check(int argc, char **argv, check_args *a)
     cli_pick_init(&a->pick);
     int c;
     optind = 1;
-    while ((c = getopt_long(argc, argv, "v:k:a:m:rh", opts, NULL)) != -1) {
-        int picked = cli_pick_option(&a->pick, c, optarg);
-        if (picked < 0)
-            return -1;
-        if (picked)
-            continue;
+    while ((c = cli_pick_getopt(argc, argv, "v:k:a:m:rh", opts, &a->pick)) != -1) {
         switch (c) {
+        case CLI_PICK_BAD: return -1;
         case 'a':
             if (a->nanswers == MAX_ANSWERS)
                 return cli_fail(-1, "--answer: at most %d answers", MAX_ANSWERS);

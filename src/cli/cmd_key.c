@@ -113,13 +113,7 @@ static int plan_rows(const tl_problem *p, const tl_variants *v, key_row **rows, 
 /* --method for every row, else a task's own method, else the first. */
 static int row_method(const tl_problem *p, const key_args *a, key_row *r)
 {
-    tl_app_origin *o = &r->job.origin;
-    o->method = 0;
-    if (a->method)
-        return cli_method(p, a->method, &o->method);
-    if (o->task && o->task->method)
-        return cli_method(p, o->task->method, &o->method);
-    return 0;
+    return cli_pick_method(p, a->method, &r->job.origin);
 }
 
 /* What the batch did for row r: its files, or why it has none. -1: the

@@ -51,13 +51,9 @@ static int parse_report_args(int argc, char **argv, report_args *a)
     cli_pick_init(&a->pick);
     int c;
     optind = 1;
-    while ((c = getopt_long(argc, argv, "v:k:n:s:m:o:t:c:h", opts, NULL)) != -1) {
-        int picked = cli_pick_option(&a->pick, c, optarg);
-        if (picked < 0)
-            return -1;
-        if (picked)
-            continue;
+    while ((c = cli_pick_getopt(argc, argv, "v:k:n:s:m:o:t:c:h", opts, &a->pick)) != -1) {
         switch (c) {
+        case CLI_PICK_BAD: return -1;
         case 'n': a->student = optarg; break;
         case 'o': a->out = optarg; break;
         case 't': a->table = optarg; break;

@@ -124,13 +124,9 @@ static int parse_run_args(int argc, char **argv, run_args *a)
     a->format = "png";
     int c;
     optind = 1;
-    while ((c = getopt_long(argc, argv, "v:s:m:o:f:t:k:r:c:jSih", opts, NULL)) != -1) {
-        int picked = cli_pick_option(&a->pick, c, optarg);
-        if (picked < 0)
-            return -1;
-        if (picked)
-            continue;
+    while ((c = cli_pick_getopt(argc, argv, "v:s:m:o:f:t:k:r:c:jSih", opts, &a->pick)) != -1) {
         switch (c) {
+        case CLI_PICK_BAD: return -1;
         case 'o': a->out = optarg; break;
         case 'f': a->format = optarg; break;
         case 't': a->table = optarg; break;

@@ -175,12 +175,25 @@ int cli_pick_finish(const cli_pick *k, const char *cmd, int argc, char **argv,
     return 0;
 }
 
-/* The method: --method, else the task's, else the problem's first. */
-static int pick_method(const tl_problem *p, const cli_pick *k, tl_app_origin *o)
+int cli_pick_getopt(int argc, char **argv, const char *shortopts,
+                    const struct option *longopts, cli_pick *k)
+{
+    int c;
+    while ((c = getopt_long(argc, argv, shortopts, longopts, NULL)) != -1) {
+        int picked = cli_pick_option(k, c, optarg);
+        if (picked < 0)
+            return CLI_PICK_BAD;
+        if (!picked)
+            return c;
+    }
+    return -1;
+}
+
+int cli_pick_method(const tl_problem *p, const char *method, tl_app_origin *o)
 {
     o->method = 0;
-    if (k->method)
-        return cli_method(p, k->method, &o->method);
+    if (method)
+        return cli_method(p, method, &o->method);
     if (o->task && o->task->method)
         return cli_method(p, o->task->method, &o->method);
     return 0;
@@ -191,7 +204,7 @@ int cli_pick_values(const tl_problem *p, cli_pick *k, tl_app_origin *o, double *
     if (k->task && !(o->task = cli_task(p, k->task)))
         return -1;
     tl_variants v;
-    if (pick_method(p, k, o) != 0 || cli_variants(p, &v) != 0)
+    if (cli_pick_method(p, k->method, o) != 0 || cli_variants(p, &v) != 0)
         return -1;
     tl_error err;
     tl_status st;
