@@ -178,6 +178,13 @@ LANGUAGE=ru "$tl" --lang ru run entry --variant 2 --out "$tmp/ru2" --csv ru >/de
 grep -q '"[^"]*;[^"]*"' "$tmp/ru2/entry-v2-summary.csv" 2>/dev/null || ! grep -q ';.*;.*;.*;' "$tmp/ru2/entry-v2-summary.csv" &&
     t_ok "a field holding ';' is quoted" || t_not_ok "a field holding ';' is quoted"
 expect_st 0 "a --csv ru record replays" "$tl" replay "$tmp/recru"
+# the figures chosen are an option of the export line like the others
+expect_st 0 "a record of a --figures export" "$tl" run entry --variant 2 --out "$tmp/fig" \
+    --figures load,hv --mono --record "$tmp/recfig"
+grep -q '^export	png	portable	lang=en figures=load,hv mono$' "$tmp/recfig" &&
+    t_ok "its export line has lang=, figures= and mono apart" ||
+    t_not_ok "its export line has lang=, figures= and mono apart" "$(grep '^export' "$tmp/recfig")"
+expect_st 0 "a record of a --figures export replays" "$tl" replay "$tmp/recfig"
 expect_st 2 "--csv with another style exits 2" "$tl" run entry --csv de
 grep -q 'allowed portable, ru' "$tmp/err" && t_ok "naming the styles" || t_not_ok "naming the styles" "$(cat "$tmp/err")"
 

@@ -153,10 +153,10 @@ static void write_export(rec_buf *b, const tl_record_in *in)
     static const tl_export_opts none;
     const tl_export_opts *eo = in->eo ? in->eo : &none;
     rb_printf(b, "export\t%s\t%s\tlang=%s", in->format, eo->csv_ru ? "ru" : "portable",
-              figure_lang());
+              in->lang ? in->lang : figure_lang());
     const char *sp = " ";
-    if (eo->figures && eo->figures[0]) {
-        rb_printf(b, "figures=");
+    if (eo->figures && eo->figures[0]) { /* after lang=, as every option: a space */
+        rb_printf(b, "%sfigures=", sp);
         field(b, eo->figures);
         sp = " ";
     }
@@ -243,15 +243,8 @@ static tl_status write_files(rec_buf *b, const tl_export_list *files, tl_error *
     return TL_OK;
 }
 
-static tl_status record_text(const tl_record_in *in, rec_buf *b, tl_error *err)
+static void write_results(rec_buf *b, const tl_record_in *in)
 {
-    write_origin(b, in);
-    write_params(b, in);
-    if (in->table_path && write_table(b, in->table_path, err) != TL_OK)
-        return TL_EINFEASIBLE;
-    if (in->format)
-        write_export(b, in);
-    rb_printf(b, "tolerance\t%g\n", TL_RECORD_TOL);
     for (size_t i = 0; i < in->res->nsummary; i++) {
         const tl_summary_item *it = &in->res->summary[i];
         char v[600];
@@ -261,6 +254,18 @@ static tl_status record_text(const tl_record_in *in, rec_buf *b, tl_error *err)
         field(b, it->kind == TL_VAL_NUMBER ? it->unit : "");
         rb_printf(b, "\n");
     }
+}
+
+static tl_status record_text(const tl_record_in *in, rec_buf *b, tl_error *err)
+{
+    write_origin(b, in);
+    write_params(b, in);
+    if (in->table_path && write_table(b, in->table_path, err) != TL_OK)
+        return TL_EINFEASIBLE;
+    if (in->format)
+        write_export(b, in);
+    rb_printf(b, "tolerance\t%g\n", TL_RECORD_TOL);
+    write_results(b, in);
     if (write_files(b, in->files, err) != TL_OK)
         return TL_EINFEASIBLE;
     if (b->failed)
@@ -287,6 +292,118 @@ tl_status tl_record_write(const char *path, const tl_record_in *in, tl_error *er
     }
     free(b.s);
     return st;
+}
+
+/* ---- the exports of a session -------------------------------------------- */
+
+/* What identifies a result: the lines of its record that say what was
+ * run and what came out (the origin, every parameter, every result). */
+static int result_key(const tl_record_in *in, char hex[65])
+{
+    rec_buf b = {0};
+    write_origin(&b, in);
+    write_params(&b, in);
+    write_results(&b, in);
+    int ok = !b.failed;
+    if (ok)
+        tl_sha256_hex(b.s, b.len, hex);
+    free(b.s);
+    return ok ? 0 : -1;
+}
+
+/* The options of two exports that change their files' bytes, but for the
+ * figures chosen. */
+static int same_options(const tl_export_opts *a, const tl_export_opts *b)
+{
+    return a->caption == b->caption && a->mono == b->mono && a->dpi == b->dpi &&
+           a->width_px == b->width_px && a->height_px == b->height_px &&
+           a->csv_ru == b->csv_ru && !a->overlay && !b->overlay;
+}
+
+/* x's figures and those of eo: NULL (every figure) when either is. */
+static void join_figures(tl_record_exports *x, const tl_export_opts *eo)
+{
+    if (!x->eo.figures || !eo->figures || !eo->figures[0]) {
+        x->eo.figures = NULL;
+        return;
+    }
+    char add[1024];
+    snprintf(add, sizeof add, "%s", eo->figures);
+    for (char *id = strtok(add, ","); id; id = strtok(NULL, ",")) {
+        size_t n = strlen(x->figures);
+        if (tl_app_figure_wanted(x->figures, id))
+            continue;
+        if (n + strlen(id) + 2 > sizeof x->figures) {
+            x->eo.figures = NULL; /* too many to list: write them all */
+            return;
+        }
+        snprintf(x->figures + n, sizeof x->figures - n, "%s%s", n ? "," : "", id);
+    }
+}
+
+static int is_report_file(const char *path)
+{
+    size_t n = strlen(path);
+    return (n > 10 && strcmp(path + n - 10, "-report.md") == 0) ||
+           (n > 11 && strcmp(path + n - 11, "-report.pdf") == 0);
+}
+
+static void add_file(tl_export_list *l, const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    const char *name = slash ? slash + 1 : path;
+    size_t i = 0;
+    for (; i < l->count; i++) { /* the same name written again: the last one */
+        const char *s = strrchr(l->paths[i], '/');
+        if (strcmp(s ? s + 1 : l->paths[i], name) == 0)
+            break;
+    }
+    if (i == l->count && l->count == TL_EXPORT_MAX)
+        return;
+    snprintf(l->paths[i], sizeof l->paths[i], "%s", path);
+    l->count += i == l->count;
+}
+
+void tl_record_exports_add(tl_record_exports *x, const tl_record_in *in)
+{
+    static const tl_export_opts none;
+    const tl_export_opts *eo = in->eo ? in->eo : &none;
+    const char *lang = in->lang ? in->lang : figure_lang();
+    char key[65];
+    if (!in->format || !in->files || result_key(in, key) != 0)
+        return;
+    if (strcmp(x->key, key) != 0 || strcmp(x->format, in->format) != 0 ||
+        strcmp(x->lang, lang) != 0 || !same_options(&x->eo, eo)) {
+        memset(x, 0, sizeof *x);
+        snprintf(x->key, sizeof x->key, "%s", key);
+        snprintf(x->format, sizeof x->format, "%s", in->format);
+        snprintf(x->lang, sizeof x->lang, "%s", lang);
+        x->eo = *eo;
+        x->eo.overlay = NULL;
+        x->eo.overlay_origin = NULL;
+        x->eo.overlay_method = NULL;
+        x->eo.figures = x->figures;
+        x->figures[0] = '\0';
+        if (!eo->figures || !eo->figures[0])
+            x->eo.figures = NULL;
+    }
+    if (x->eo.figures)
+        join_figures(x, eo);
+    for (size_t i = 0; i < in->files->count; i++)
+        if (!is_report_file(in->files->paths[i]))
+            add_file(&x->files, in->files->paths[i]);
+}
+
+int tl_record_exports_use(const tl_record_exports *x, tl_record_in *in)
+{
+    char key[65];
+    if (!x->files.count || result_key(in, key) != 0 || strcmp(key, x->key) != 0)
+        return 0;
+    in->format = x->format;
+    in->eo = &x->eo;
+    in->files = &x->files;
+    in->lang = x->lang;
+    return 1;
 }
 
 /* ---- reading ------------------------------------------------------------ */

@@ -43,7 +43,33 @@ typedef struct tl_record_in {
     const char *format;          /* of the figures, or NULL when nothing was exported */
     const tl_export_opts *eo;    /* the export's options, or NULL */
     const tl_export_list *files; /* the files written, or NULL */
+    const char *lang;            /* the figures' language ("en", "ru"), or NULL:
+                                    the language now */
 } tl_record_in;
+
+/* The files exported in a session for one result (the interface's
+ * exports and reports), so that its "save record" lists them as run
+ * --record does. The exports made with the same figure options add up
+ * (their figure lists joined: replay writes them all again in one
+ * export); an export with other options, or of another result, starts
+ * the list again. A report's Markdown and PDF are left out: they carry
+ * the date, and replay writes no report. */
+typedef struct tl_record_exports {
+    char key[65];          /* the SHA-256 of the result's record lines */
+    char format[8];
+    tl_export_opts eo;     /* eo.figures points into figures, or is NULL */
+    char figures[1024];
+    char lang[4];
+    tl_export_list files;
+} tl_record_exports;
+
+/* Adds the export in (its format, eo, files; lang NULL: now) of the result
+ * in->res, made from in->o and in->shown. */
+void tl_record_exports_add(tl_record_exports *x, const tl_record_in *in);
+/* Points in's format, eo, files and lang at x when x holds the exports of
+ * the result in describes; leaves them as they are otherwise. Returns 1
+ * when it did. */
+int tl_record_exports_use(const tl_record_exports *x, tl_record_in *in);
 
 /* Writes the record of in to path, atomically (io/atomic.h). */
 tl_status tl_record_write(const char *path, const tl_record_in *in, tl_error *err);

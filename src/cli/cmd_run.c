@@ -602,7 +602,7 @@ int cmd_run(int argc, char **argv)
     if (st == TL_OK && a.record) {
         tl_error err;
         tl_record_in in = {p, &rc.origin, shown, a.table, &res, a.out ? a.format : NULL,
-                           &a.eo, &files};
+                           &a.eo, &files, NULL};
         if ((st = tl_record_write(a.record, &in, &err)) != TL_OK)
             tl_result_fail_error(&res, &err);
         else

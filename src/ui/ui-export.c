@@ -97,6 +97,15 @@ static const char *checked_figures(ui *u)
     return all ? NULL : e->figures;
 }
 
+/* "save record" lists what was exported of this result (app-record.h). */
+static void ui_note_export(ui *u, const tl_app_origin *o, const char *format,
+                           const tl_export_opts *eo, const tl_export_list *files)
+{
+    tl_record_in in = {u->res_p, o, u->res_val, NULL, &u->res, format, eo, files, NULL};
+    if (files)
+        tl_record_exports_add(&u->res_exports, &in);
+}
+
 tl_status ui_export(ui *u, const char *dir, const char *format, tl_export_list *out,
                     tl_error *err)
 {
@@ -112,6 +121,7 @@ tl_status ui_export(ui *u, const char *dir, const char *format, tl_export_list *
     tl_status st = tl_app_export_with(u->res_p, &u->res, &o, u->res_val,
                                       u->res_tab.data ? &u->res_tab : NULL, dir, format,
                                       &eo, out, err);
+    ui_note_export(u, &o, format, &eo, st == TL_OK ? out : NULL);
     if (st == TL_OK && ui_result_current(u))
         u->m.dirty = 0;
     return st;
@@ -143,6 +153,8 @@ void ui_report(ui *u)
         char said[TL_MSG_MAX];
         ui_error(u, "%s: %s", _("Export failed"), tl_app_say_error(&err, said, sizeof said));
     } else {
+        tl_export_opts eo = {.caption = 1, .csv_ru = ro.csv_ru}; /* as tl_app_report's */
+        ui_note_export(u, &o, "png", &eo, list);
         /* the report's two files come last; the figures and CSV before them */
         const char *md = list->count >= 2 ? list->paths[list->count - 2] : "";
         const char *slash = strrchr(md, '/');

@@ -24,6 +24,7 @@
 #include <wchar.h>
 
 #include "app/app.h"
+#include "app/app-record.h"
 #include "engine/problem.h"
 #include "ui/ui-book.h"
 #include "ui/ui-model.h"
@@ -145,6 +146,7 @@ typedef struct ui {
     unsigned res_table_serial; /* the table input of the run (0: none) */
     char res_table[128];       /* "table: roll.csv, 3 rows", or "" */
     tl_table res_tab;          /* a copy of that table (data NULL: none), for the export */
+    tl_record_exports res_exports; /* what this session exported of it, for its record */
     size_t preview_fig; /* the figure the preview opens with */
 
     const ui_screen *stack[UI_DEPTH];

@@ -339,7 +339,9 @@ static void save_record(ui *u)
     snprintf(path, sizeof path, "%s%s%s.record", dir, n && dir[n - 1] == '/' ? "" : "/", base);
     tl_record_in in = {u->res_p, &o, u->res_val, u->res_tab.data && u->st.table[0] ? u->st.table
                                                                                    : NULL,
-                       &u->res, NULL, NULL, NULL};
+                       &u->res, NULL, NULL, NULL, NULL};
+    /* the files exported of these results, with their SHA-256, as run --record */
+    tl_record_exports_use(&u->res_exports, &in);
     if (tl_mkdir_p(dir) != 0)
         ui_msg(u, _("%s: cannot create the directory"), dir);
     else if (tl_record_write(path, &in, &err) != TL_OK)
