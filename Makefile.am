@@ -82,7 +82,7 @@ include $(srcdir)/tests/fuzz/fuzz.am
 include $(srcdir)/po/po.am
 include $(srcdir)/bench/bench.am
 
-EXTRA_DIST += tools/bootstrap tools/test tests/tap.sh tests/check_tap.h tests/problem_test.h \
+EXTRA_DIST += tools/bootstrap tools/test tests/tap.sh tests/cli_lib.sh tests/check_tap.h tests/problem_test.h \
 	tests/l10n_util.h tests/render_fixtures.h tests/render_test_util.h tests/lsan.supp \
 	tests/fuzz/run tests/fuzz/corpus README.md .ci/run doc $(TESTS_SH)
 dist_man_MANS = man/trajlab.1

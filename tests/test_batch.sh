@@ -11,17 +11,7 @@
 #   key and report --csv ru: ';' between fields and decimal commas, and,
 #     read back, the numbers of the portable CSV; an unknown style exit 2.
 . "$top_srcdir/tests/tap.sh"
-tl="$top_builddir/trajlab"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-
-run() { "$@" >"$tmp/out" 2>"$tmp/err"; st=$?; }
-expect() {
-    want=$1 pat=$2 d=$3; shift 3
-    run "$@"
-    if [ "$st" -eq "$want" ] && grep -q -- "$pat" "$tmp/err"; then t_ok "$d"
-    else t_not_ok "$d" "status $st (wanted $want), stderr: $(cat "$tmp/err")"; fi
-}
+. "$top_srcdir/tests/cli_lib.sh"
 
 # ---- run --variant all --------------------------------------------------------
 for id in entry transfer; do

@@ -15,17 +15,8 @@
 #     name is refused (exit 2) with the known ones; the reference is
 #     printed only with --reveal.
 . "$top_srcdir/tests/tap.sh"
-tl="$top_builddir/trajlab"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$top_srcdir/tests/cli_lib.sh"
 
-run() { "$@" >"$tmp/out" 2>"$tmp/err"; st=$?; }
-expect() {
-    want=$1 pat=$2 d=$3; shift 3
-    run "$@"
-    if [ "$st" -eq "$want" ] && grep -q -- "$pat" "$tmp/err"; then t_ok "$d"
-    else t_not_ok "$d" "status $st (wanted $want), stderr: $(cat "$tmp/err")"; fi
-}
 nvariants() { "$tl" variants "$1" --json | grep -o '"variant": [0-9]*' | wc -l; }
 
 # ---- assign ---------------------------------------------------------------

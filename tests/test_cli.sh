@@ -2,20 +2,9 @@
 # The batch CLI: commands, exit statuses, messages, files. Each check runs
 # the installed-layout binary against the source tree's share/.
 . "$top_srcdir/tests/tap.sh"
-tl="$top_builddir/trajlab"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$top_srcdir/tests/cli_lib.sh"
 
-# run CMD...: stdout in $tmp/out, stderr in $tmp/err, status in $st
-run() { "$@" >"$tmp/out" 2>"$tmp/err"; st=$?; }
-# expect STATUS PATTERN DESCRIPTION CMD...: exit status and a stderr text
-expect() {
-    want=$1 pat=$2 d=$3; shift 3
-    run "$@"
-    if [ "$st" -eq "$want" ] && grep -q -- "$pat" "$tmp/err"; then t_ok "$d"
-    else t_not_ok "$d" "status $st (wanted $want), stderr: $(cat "$tmp/err")"; fi
-}
-
+# run and expect: tests/cli_lib.sh
 run "$tl" --version
 t_check "--version names the package and version" grep -q "^trajlab 0" "$tmp/out"
 run "$tl" --help

@@ -5,9 +5,7 @@
 # (pdftotext, pdftoppm) and the values in it are those that `run --json`
 # prints for the same run; captions name the variant.
 . "$top_srcdir/tests/tap.sh"
-tl="$top_builddir/trajlab"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$top_srcdir/tests/cli_lib.sh"
 export SOURCE_DATE_EPOCH=1798000000 # 2026-12-23: the title block's date
 
 if ! command -v pdftotext >/dev/null 2>&1 || ! command -v pdftoppm >/dev/null 2>&1; then
@@ -15,13 +13,6 @@ if ! command -v pdftotext >/dev/null 2>&1 || ! command -v pdftoppm >/dev/null 2>
     exit 0
 fi
 
-run() { "$@" >"$tmp/out" 2>"$tmp/err"; st=$?; }
-expect() {
-    want=$1 pat=$2 d=$3; shift 3
-    run "$@"
-    if [ "$st" -eq "$want" ] && grep -q -- "$pat" "$tmp/err"; then t_ok "$d"
-    else t_not_ok "$d" "status $st (wanted $want), stderr: $(cat "$tmp/err")"; fi
-}
 
 # check_pack DIR WHAT: one .md and one .pdf; every figure the Markdown
 # names exists; the PDF has A4 pages that all render; it names the

@@ -4,18 +4,9 @@
 # chunk), --compare-method and --overlay-variant write one figure of two
 # runs, and every bad value or combination is refused by name (exit 2).
 . "$top_srcdir/tests/tap.sh"
-tl="$top_builddir/trajlab"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$top_srcdir/tests/cli_lib.sh"
 export LANGUAGE=en
 
-run() { "$@" >"$tmp/out" 2>"$tmp/err"; st=$?; }
-expect() {
-    want=$1 pat=$2 d=$3; shift 3
-    run "$@"
-    if [ "$st" -eq "$want" ] && grep -q -- "$pat" "$tmp/err"; then t_ok "$d"
-    else t_not_ok "$d" "status $st (wanted $want), stderr: $(cat "$tmp/err")"; fi
-}
 # pngs DIR: the figure files written there, sorted, on one line
 pngs() { (cd "$1" && ls -- *.png 2>/dev/null | LC_ALL=C sort | tr '\n' ' '); }
 # ihdr FILE: "WIDTH HEIGHT" from the PNG's IHDR (bytes 16-23, big-endian)
