@@ -12,6 +12,7 @@
 #     read back, the numbers of the portable CSV; an unknown style exit 2.
 . "$top_srcdir/tests/tap.sh"
 . "$top_srcdir/tests/cli_lib.sh"
+umask 022
 
 # ---- run --variant all --------------------------------------------------------
 for id in entry transfer; do
@@ -49,6 +50,12 @@ TRAJLAB_THREADS=1 "$tl" run entry --variant all --out "$tmp/t1" >/dev/null 2>&1
 diff -r "$tmp/t1" "$tmp/tn" >"$tmp/diff" 2>&1 && [ -s "$tmp/tn/v20/entry-v20-load.png" ] &&
     t_ok "one thread and all threads write the same bytes" ||
     t_not_ok "one thread and all threads write the same bytes" "$(head -n 5 "$tmp/diff")"
+
+# the umask is read once for all threads: no file gets the group's or
+# others' write bit under umask 022 (a umask(0) of one thread read by another)
+loose=$(find "$tmp/tn" "$tmp/all-entry" -type f -perm /022 | head -n 3)
+[ -z "$loose" ] && t_ok "under umask 022 every file of the batch is -rw-r--r--" ||
+    t_not_ok "under umask 022 every file of the batch is -rw-r--r--" "$loose"
 
 # the table: a row per variant, n_max as the variant's own run --json says
 csv="$tmp/tn/entry-variants.csv"

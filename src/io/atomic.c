@@ -1,10 +1,29 @@
 #include "io/atomic.h"
 
 #include <errno.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+/* The umask, read once: reading it means setting it, and the batches of
+ * app-batch.c write files from several threads, where a umask(0) of one
+ * between the two calls of another would leave the mask at 0. */
+static pthread_once_t umask_once = PTHREAD_ONCE_INIT;
+static mode_t umask_value;
+
+static void read_umask(void)
+{
+    umask_value = umask(0);
+    umask(umask_value);
+}
+
+static mode_t process_umask(void)
+{
+    pthread_once(&umask_once, read_umask);
+    return umask_value;
+}
 
 int tl_atomic_open(tl_atomic *a, const char *path)
 {
@@ -21,9 +40,7 @@ int tl_atomic_open(tl_atomic *a, const char *path)
     if (fd < 0)
         return -1;
     /* mkstemp makes 0600; a figure or table is an ordinary file */
-    mode_t um = umask(0);
-    umask(um);
-    if (fchmod(fd, 0666 & ~um) != 0 || !(a->fp = fdopen(fd, "wb"))) {
+    if (fchmod(fd, 0666 & ~process_umask()) != 0 || !(a->fp = fdopen(fd, "wb"))) {
         int e = errno;
         close(fd);
         unlink(a->tmp);
