@@ -74,6 +74,18 @@ st=$?
 [ "$st" -eq 1 ] && grep "entry-v2\.csv" "$ui_tmp/replay" | grep -q "SHA-256 recorded" &&
     t_ok "after an exported file is edited, replay names it (exit 1)" ||
     t_not_ok "after an exported file is edited, replay names it (exit 1)" "status $st" "$(cat "$ui_tmp/replay")"
+# a report writes the files again, captioned: the record is of that export
+ui_type r
+ui_expect "r writes the report" "Report written:" 30
+ui_keys R
+sleep 0.5
+ui_expect "the record is saved after the report" "Record saved" 10
+grep -q '^export	png	portable	lang=en caption$' "$rec" && ! grep -q '^file	.*-report\.' "$rec" &&
+    [ "$(grep -c '^file	' "$rec")" -ge 9 ] &&
+    t_ok "after a report the record lists its captioned files (not the Markdown and PDF)" ||
+    t_not_ok "after a report the record lists its captioned files" "$(grep '^export\|^file' "$rec")"
+"$tl" replay "$rec" >"$ui_tmp/replay" 2>&1 && t_ok "and its replay passes" ||
+    t_not_ok "and its replay passes" "$(cat "$ui_tmp/replay")"
 ui_keys F10
 ui_wait_exit 10 && [ "$ui_status" = 0 ] && t_ok "F10 quits" || t_not_ok "F10 quits" "$(ui_dump)"
 t_done
