@@ -84,16 +84,16 @@ tl_status tl_batch_run(tl_batch_job *jobs, size_t n, int nthreads, tl_error *err
     batch_queue q = {.jobs = jobs, .n = n};
     if ((size_t)nthreads > n)
         nthreads = (int)n;
-    if (nthreads <= 1) {
-        worker(&q);
-        return TL_OK;
-    }
+    if (nthreads < 1)
+        nthreads = 1;
     pthread_mutex_init(&q.lock, NULL);
-    pthread_t *t = calloc((size_t)nthreads, sizeof *t);
+    /* this thread is one of the nthreads workers */
+    pthread_t *t = calloc((size_t)nthreads - 1, sizeof *t);
     int started = 0;
-    while (t && started < nthreads && pthread_create(&t[started], NULL, worker, &q) == 0)
+    while (t && started < nthreads - 1 &&
+           pthread_create(&t[started], NULL, worker, &q) == 0)
         started++;
-    worker(&q); /* this thread too: and all of the work if no thread started */
+    worker(&q); /* and all of the work if no thread started */
     for (int i = 0; i < started; i++)
         pthread_join(t[i], NULL);
     free(t);
