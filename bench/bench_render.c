@@ -18,6 +18,8 @@
 #include <unistd.h>
 
 #include "../tests/render_fixtures.h"
+#include "app/app.h"
+#include "problem.h"
 
 #define RUNS 25
 
@@ -69,6 +71,61 @@ static int bench(const char *what, const tl_figure_def *fig, const tl_result *re
     return target_ms <= 0 || med < target_ms ? 0 : 1;
 }
 
+/* Every figure of variant 1 of lab id, as `trajlab run id --out` draws
+ * them: the median CPU time of one PNG over RUNS rounds of all of them
+ * (issue 15: under 5 ms). The first round, which pays for the font set-up
+ * and the first fill of the pixel buffer, is printed apart. */
+static int bench_lab(const char *id, const char *path, double target_ms)
+{
+    const tl_problem *p = tl_problem_find(id);
+    tl_variants v;
+    tl_error err = {0};
+    double shown[TL_MAX_PARAMS];
+    tl_result r;
+    tl_result_init(&r);
+    tl_run_opts ro = {.method = 0};
+    if (!p || tl_variants_load(tl_datadir(), p, &v, &err) != TL_OK) {
+        fprintf(stderr, "bench_render: %s: %s\n", id, err.msg);
+        return 1;
+    }
+    int bad = tl_app_values(p, &v, 1, shown, &err) != TL_OK ||
+              tl_problem_run(p, shown, &ro, &r) != TL_OK;
+    tl_variants_free(&v);
+    if (bad) {
+        fprintf(stderr, "bench_render: %s: %s %s\n", id, r.message, err.msg);
+        tl_result_free(&r);
+        return 1;
+    }
+    tl_render_opts o;
+    tl_render_opts_default(&o);
+    tl_polylines pl = {0};
+    char coast[4096];
+    snprintf(coast, sizeof coast, "%s/maps/ne_110m_land_outlines.txt", tl_datadir());
+    if (tl_polylines_load(coast, &pl, &err) == TL_OK)
+        o.coast = &pl;
+    double c[RUNS], first = 0;
+    for (int i = -1; i < RUNS && !bad; i++) {
+        double c0 = clock_ms(CLOCK_PROCESS_CPUTIME_ID);
+        for (size_t f = 0; f < p->nfigures && !bad; f++)
+            bad = tl_render_file(&p->figures[f], &r, &o, path, &err) != TL_OK;
+        double per = (clock_ms(CLOCK_PROCESS_CPUTIME_ID) - c0) / (double)p->nfigures;
+        if (i < 0)
+            first = per;
+        else
+            c[i] = per;
+    }
+    if (bad)
+        fprintf(stderr, "bench_render: %s: %s\n", id, err.msg);
+    qsort(c, RUNS, sizeof c[0], cmp);
+    printf("%s lab, its %zu figures, PNG: cpu per figure median %6.2f ms, first round %6.2f ms"
+           " (target < %g ms) %s\n",
+           id, p->nfigures, c[RUNS / 2], first, target_ms, c[RUNS / 2] < target_ms ? "ok" : "SLOW");
+    unlink(path);
+    tl_polylines_free(&pl);
+    tl_result_free(&r);
+    return bad || c[RUNS / 2] >= target_ms;
+}
+
 int main(void)
 {
     const char *dir = getenv("BENCH_DIR");
@@ -91,6 +148,9 @@ int main(void)
     tl_render_opts o;
     tl_render_opts_default(&o);
     int bad = 0;
+    const char *labs[] = {"entry", "ascent", "groundtrack", "transfer"};
+    for (size_t i = 0; i < sizeof labs / sizeof labs[0]; i++)
+        bad |= bench_lab(labs[i], path, 5);
     tl_result r;
     fx_ascent(&r, 2000);
     bad |= bench("line plot, 3 series x 2000 points, PNG", &fx_line_fig, &r, &o, path, 30);

@@ -17,8 +17,9 @@
 
 void rd_font(cairo_t *cr, double size)
 {
-    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
-                           CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_font_face_t *face = rd_font_face();
+    if (face)
+        cairo_set_font_face(cr, face);
     cairo_set_font_size(cr, size);
     cairo_font_options_t *fo = cairo_font_options_create();
     cairo_font_options_set_antialias(fo, CAIRO_ANTIALIAS_GRAY);

@@ -102,8 +102,9 @@ static tl_status check_meta(const tl_render_opts *o, tl_error *err)
 
 typedef struct png_job {
     FILE *fp;
-    const unsigned char *pix;
-    int stride, w, h;
+    const unsigned char *z; /* the zlib stream of the rows */
+    size_t nz;
+    int w, h;
     const tl_render_opts *o;
     const char *title;
     char why[128];
@@ -137,19 +138,14 @@ static void fill_text(png_text *t, const char *key, const char *value)
 }
 
 /* The body of the PNG write, separate so that nothing it changes lives
- * across setjmp in the caller. rows[] is filled here. */
-static void png_body(png_structp png, png_infop info, png_job *j,
-                     png_text *texts, png_bytep row)
+ * across setjmp in the caller. libpng writes the header and the metadata
+ * chunks as before; the rows are deflated by rd_png_deflate. */
+static void png_body(png_structp png, png_infop info, png_job *j, png_text *texts)
 {
     png_init_io(png, j->fp);
     png_set_IHDR(png, info, (png_uint_32)j->w, (png_uint_32)j->h, 8,
                  PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    /* figures are flat colour with antialiased edges: unfiltered rows at
-     * zlib level 3 came out both smaller and 2-3 times faster than the
-     * adaptive filters at level 6 (measured on the map and a line plot) */
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
-    png_set_compression_level(png, 3);
     int dpm = (int)(j->o->dpi / 0.0254 + 0.5);
     png_set_pHYs(png, info, (png_uint_32)dpm, (png_uint_32)dpm, PNG_RESOLUTION_METER);
     size_t nt = 0;
@@ -163,17 +159,9 @@ static void png_body(png_structp png, png_infop info, png_job *j,
     if (nt)
         png_set_text(png, info, texts, (int)nt);
     png_write_info(png, info);
-    for (int y = 0; y < j->h; y++) {
-        const uint32_t *src = (const uint32_t *)(const void *)(j->pix + (size_t)y * (size_t)j->stride);
-        for (int x = 0; x < j->w; x++) {
-            uint32_t p = src[x];
-            row[3 * x] = (png_byte)(p >> 16);
-            row[3 * x + 1] = (png_byte)(p >> 8);
-            row[3 * x + 2] = (png_byte)p;
-        }
-        png_write_row(png, row);
-    }
-    png_write_end(png, info);
+    /* the rows come deflated (rd_png_deflate): one IDAT, then the end */
+    png_write_chunk(png, (png_const_bytep) "IDAT", j->z, j->nz);
+    png_write_chunk(png, (png_const_bytep) "IEND", NULL, 0);
 }
 
 static int png_write(png_job *j)
@@ -185,22 +173,19 @@ static int png_write(png_job *j)
     }
     png_infop info = png_create_info_struct(png);
     png_text *texts = calloc(j->o->nmeta + 1, sizeof *texts);
-    png_bytep row = malloc((size_t)j->w * 3);
-    if (!info || !texts || !row) {
+    if (!info || !texts) {
         snprintf(j->why, sizeof j->why, "out of memory");
         png_destroy_write_struct(&png, info ? &info : NULL);
         free(texts);
-        free(row);
         return -1;
     }
     int rc = 0;
     if (setjmp(png_jmpbuf(png)))
         rc = -1;
     else
-        png_body(png, info, j, texts, row);
+        png_body(png, info, j, texts);
     png_destroy_write_struct(&png, &info);
     free(texts);
-    free(row);
     return rc;
 }
 
@@ -208,7 +193,13 @@ static tl_status draw_png(const rd_fig *f, const rd_layout *L,
                           const tl_render_opts *o, FILE *fp, tl_error *err)
 {
     int w = L->pub.width_px, h = L->pub.height_px;
-    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+    /* the thread's buffer of the last figure: rd_draw paints every pixel */
+    int stride = cairo_format_stride_for_width(CAIRO_FORMAT_RGB24, w);
+    unsigned char *pix = stride > 0 ? rd_pixels((size_t)stride * (size_t)h) : NULL;
+    if (!pix)
+        return tl_error_set(err, TL_ENOMEM, "figure: no memory for %d x %d pixels", w, h);
+    cairo_surface_t *s =
+        cairo_image_surface_create_for_data(pix, CAIRO_FORMAT_RGB24, w, h, stride);
     cairo_t *cr = cairo_create(s);
     rd_draw(cr, f, L);
     cairo_surface_flush(s);
@@ -220,10 +211,13 @@ static tl_status draw_png(const rd_fig *f, const rd_layout *L,
         st = tl_error_set(err, TL_ESOLVER, "figure: cairo: %s",
                           cairo_status_to_string(cs));
     } else {
-        png_job j = {fp, cairo_image_surface_get_data(s),
-                     cairo_image_surface_get_stride(s), w, h, o, f->title, ""};
-        if (png_write(&j) != 0)
+        png_job j = {fp, NULL, 0, w, h, o, f->title, ""};
+        unsigned char *z = NULL;
+        if (rd_png_deflate(pix, stride, w, h, &z, &j.nz) != 0)
+            st = tl_error_set(err, TL_ENOMEM, "figure: no memory to compress the PNG");
+        else if ((j.z = z, png_write(&j) != 0))
             st = tl_error_set(err, TL_ESOLVER, "figure: libpng: %s", j.why);
+        free(z);
     }
     cairo_destroy(cr);
     cairo_surface_destroy(s);
@@ -382,6 +376,7 @@ tl_status tl_render_file(const tl_figure_def *fig, const tl_result *res,
 
 void tl_render_shutdown(void)
 {
+    rd_font_release();
     cairo_debug_reset_static_data();
     FcFini();
 }

@@ -128,6 +128,20 @@ typedef struct rd_layout {
     char title[3 * RD_TEXT]; /* the title as drawn: shortened to fit */
 } rd_layout;
 
+/* The face of every text (font.c): made once, shared by all threads; NULL
+ * only when out of memory (cairo then keeps its own default). */
+cairo_font_face_t *rd_font_face(void);
+/* A pixel buffer of at least n bytes, the calling thread's own, kept for
+ * its next figure; NULL when out of memory. */
+unsigned char *rd_pixels(size_t n);
+/* The zlib stream (RFC 1950) of the unfiltered PNG rows of a w x h RGB24
+ * cairo image (deflate.c): *out is malloc'd, *nout bytes; -1 when out of
+ * memory. */
+int rd_png_deflate(const unsigned char *pix, int stride, int w, int h, unsigned char **out,
+                   size_t *nout);
+/* Drops the face and the calling thread's buffer (tl_render_shutdown). */
+void rd_font_release(void);
+
 /* Font, size and options set on cr for text: the same everywhere. */
 void rd_font(cairo_t *cr, double size);
 double rd_text_width(cairo_t *cr, double size, const char *s);
