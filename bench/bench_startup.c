@@ -11,8 +11,11 @@
  * in the same run. With BASELINE (another trajlab binary, e.g. the one of
  * main) it is timed in the same rounds and the ratio new / old printed: the
  * goal is a start-up cost (the time beyond /bin/true's) at most half the
- * baseline's. Without BASELINE the goal is judged against the cost measured
- * on main when the issue was filed: 12 ms for --version, /bin/true ~1 ms.
+ * baseline's. Without BASELINE the goal is judged against main's start-up
+ * cost before issue 15, in units of /bin/true's time of the same run
+ * (main, 2026-12-23, medians of 41 paired rounds on the 2-core machine:
+ * --version 5.7-6.3 x /bin/true, so 4.9 beyond it; run entry 6.4-7.2 x,
+ * so 5.8 beyond it).
  * Exit status 1 if a goal is missed. Environment: BENCH_ROUNDS (default 41).
  */
 #define _GNU_SOURCE
@@ -71,7 +74,10 @@ static double median(double *v, int n)
 
 int main(int argc, char **argv)
 {
-    char *tl = argc > 1 ? argv[1] : "./trajlab";
+    /* argv strings of the children (spawn takes char *const []) */
+    static char s_true[] = "/bin/true", s_tl[] = "./trajlab", s_ver[] = "--version",
+                s_run[] = "run", s_entry[] = "entry";
+    char *tl = argc > 1 ? argv[1] : s_tl;
     char *base = argc > 2 ? argv[2] : NULL;
     const char *e = getenv("BENCH_ROUNDS");
     int rounds = e ? atoi(e) : 41;
@@ -79,12 +85,12 @@ int main(int argc, char **argv)
         rounds = 41;
     static prog P[MAXP];
     int np = 0;
-    P[np++] = (prog){"/bin/true", {"/bin/true", NULL}, {0}};
-    P[np++] = (prog){"trajlab --version", {tl, "--version", NULL}, {0}};
-    P[np++] = (prog){"trajlab run entry (no figures)", {tl, "run", "entry", NULL}, {0}};
+    P[np++] = (prog){"/bin/true", {s_true, NULL}, {0}};
+    P[np++] = (prog){"trajlab --version", {tl, s_ver, NULL}, {0}};
+    P[np++] = (prog){"trajlab run entry (no figures)", {tl, s_run, s_entry, NULL}, {0}};
     if (base) {
-        P[np++] = (prog){"baseline --version", {base, "--version", NULL}, {0}};
-        P[np++] = (prog){"baseline run entry (no figures)", {base, "run", "entry", NULL}, {0}};
+        P[np++] = (prog){"baseline --version", {base, s_ver, NULL}, {0}};
+        P[np++] = (prog){"baseline run entry (no figures)", {base, s_run, s_entry, NULL}, {0}};
     }
     for (int i = 0; i < np; i++) /* warm the page cache */
         if (run_once(&P[i]) < 0) {
@@ -107,10 +113,11 @@ int main(int argc, char **argv)
     int bad = 0;
     for (int i = 1; i <= 2; i++) {
         double cost = med[i] - med[0];
-        double was = base ? med[i + 2] - med[0] : 12.0 - 1.0;
+        static const double main_cost[3] = {0, 4.9, 5.8}; /* x /bin/true */
+        double was = base ? med[i + 2] - med[0] : main_cost[i] * med[0];
         double ratio = cost / was;
         printf("  start-up cost of %-26s %6.3f ms, %s %6.3f ms: %.2f (goal <= 0.5) %s\n",
-               P[i].name + 8, cost, base ? "baseline" : "main at filing", was, ratio,
+               P[i].name + 8, cost, base ? "baseline" : "main before", was, ratio,
                ratio <= 0.5 ? "ok" : "MISSED");
         bad |= ratio > 0.5;
     }

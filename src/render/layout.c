@@ -809,12 +809,6 @@ void tl_render_project(const tl_render_layout *l, double x, double y, int right,
     *py = p[1] + p[3] - (y - lo) / (hi - lo) * p[3];
 }
 
-void rd_bar_span(size_t n, size_t i, double k, double *x0, double *x1)
-{
-    *x0 = k - RD_BAR_GROUP / 2 + RD_BAR_GROUP * (double)i / (double)n;
-    *x1 = k - RD_BAR_GROUP / 2 + RD_BAR_GROUP * (double)(i + 1) / (double)n;
-}
-
 int rd_bar_box(const tl_render_layout *l, size_t n, size_t i, double k,
                double v, double box[4])
 {
