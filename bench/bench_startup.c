@@ -16,6 +16,8 @@
  * (main, 2026-12-23, medians of 41 paired rounds on the 2-core machine:
  * --version 5.7-6.3 x /bin/true, so 4.9 beyond it; run entry 6.4-7.2 x,
  * so 5.8 beyond it).
+ * Also timed, not judged: `TRAJLAB run entry --out DIR`, the same run
+ * writing its 5 figures (PNG) and CSV files, and the difference per figure.
  * Exit status 1 if a goal is missed. Environment: BENCH_ROUNDS (default 41).
  */
 #define _GNU_SOURCE
@@ -30,7 +32,7 @@
 
 extern char **environ;
 
-#define MAXP 5
+#define MAXP 7
 #define MAXR 401
 
 typedef struct prog {
@@ -92,6 +94,16 @@ int main(int argc, char **argv)
         P[np++] = (prog){"baseline --version", {base, s_ver, NULL}, {0}};
         P[np++] = (prog){"baseline run entry (no figures)", {base, s_run, s_entry, NULL}, {0}};
     }
+    static char s_out[] = "--out", dir[] = "/tmp/bench_startup.XXXXXX";
+    if (!mkdtemp(dir)) {
+        perror("bench_startup: mkdtemp");
+        return 1;
+    }
+    int nfig = np;
+    P[np++] = (prog){"trajlab run entry --out (5 PNG)", {tl, s_run, s_entry, s_out, dir, NULL}, {0}};
+    if (base)
+        P[np++] = (prog){"baseline run entry --out (5 PNG)", {base, s_run, s_entry, s_out, dir, NULL},
+                         {0}};
     for (int i = 0; i < np; i++) /* warm the page cache */
         if (run_once(&P[i]) < 0) {
             fprintf(stderr, "bench_startup: %s did not run or failed\n", P[i].name);
@@ -110,6 +122,14 @@ int main(int argc, char **argv)
         printf("  %-34s %7.3f ms  (%5.2f x /bin/true)\n", P[i].name, med[i],
                med[i] / med[0]);
     }
+    printf("  per figure, in a process of its own: %.3f ms%s", (med[nfig] - med[2]) / 5,
+           base ? "" : "\n");
+    if (base)
+        printf(", baseline %.3f ms\n", (med[nfig + 1] - med[4]) / 5);
+    char cmd[128];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    if (system(cmd) != 0)
+        fprintf(stderr, "bench_startup: cannot remove %s\n", dir);
     int bad = 0;
     for (int i = 1; i <= 2; i++) {
         double cost = med[i] - med[0];

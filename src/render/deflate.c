@@ -24,6 +24,10 @@ typedef struct df_out {
     size_t n, cap;
     uint64_t acc; /* bits not yet written, the first in the low end */
     int nacc;
+    /* the fixed codes, bit-reversed as they go out (put_code) */
+    uint16_t lit[288];
+    unsigned char nlit[288];
+    uint16_t dist[30];
 } df_out;
 
 /* Appends the low nb bits of v (nb <= 32), first bit first. */
@@ -38,26 +42,34 @@ static void put_bits(df_out *o, uint32_t v, int nb)
     }
 }
 
-/* A Huffman code goes out from its most significant bit (RFC 1951 3.1.1). */
-static void put_code(df_out *o, uint32_t code, int nb)
+/* A Huffman code goes out from its most significant bit (RFC 1951 3.1.1):
+ * the nb bits of code in reverse order. */
+static uint16_t reversed(uint32_t code, int nb)
 {
     uint32_t r = 0;
     for (int i = 0; i < nb; i++)
         r |= ((code >> i) & 1u) << (nb - 1 - i);
-    put_bits(o, r, nb);
+    return (uint16_t)r;
 }
 
-/* A literal/length symbol in the fixed code (RFC 1951 3.2.6). */
+/* The fixed literal/length and distance codes (RFC 1951 3.2.6). */
+static void make_codes(df_out *o)
+{
+    for (int s = 0; s < 288; s++) {
+        uint32_t code = s < 144 ? 0x30u + (uint32_t)s
+                        : s < 256 ? 0x190u + (uint32_t)(s - 144)
+                        : s < 280 ? (uint32_t)(s - 256)
+                                  : 0xC0u + (uint32_t)(s - 280);
+        o->nlit[s] = (unsigned char)(s < 144 ? 8 : s < 256 ? 9 : s < 280 ? 7 : 8);
+        o->lit[s] = reversed(code, o->nlit[s]);
+    }
+    for (int d = 0; d < 30; d++)
+        o->dist[d] = reversed((uint32_t)d, 5);
+}
+
 static void put_sym(df_out *o, int s)
 {
-    if (s < 144)
-        put_code(o, 0x30u + (uint32_t)s, 8);
-    else if (s < 256)
-        put_code(o, 0x190u + (uint32_t)(s - 144), 9);
-    else if (s < 280)
-        put_code(o, (uint32_t)(s - 256), 7);
-    else
-        put_code(o, 0xC0u + (uint32_t)(s - 280), 8);
+    put_bits(o, o->lit[s], o->nlit[s]);
 }
 
 /* Length 3..258 and distance 1..32768 (RFC 1951 3.2.5). */
@@ -80,21 +92,33 @@ static void put_match(df_out *o, int len, int dist)
     int d = 29;
     while (dbase[d] > dist)
         d--;
-    put_code(o, (uint32_t)d, 5);
+    put_bits(o, o->dist[d], 5);
     int dext = d < 4 ? 0 : d / 2 - 1;
     if (dext)
         put_bits(o, (uint32_t)(dist - dbase[d]), dext);
 }
 
-/* The Adler-32 check of RFC 1950 8.2 over n more bytes; 5552 bytes is
- * the most that can be summed before the 32-bit sums must be reduced. */
+/* The Adler-32 check of RFC 1950 8.2 over n more bytes. Over a block of
+ * 32 bytes b_i, s1 grows by the sum of b_i and s2 by 32 s1 + the sum of
+ * (32 - i) b_i: the same sums as byte by byte, without the chain of
+ * dependent adds (a third of the encoder's time). 5552 bytes is the most
+ * that can be summed before the 32-bit sums must be reduced (zlib's NMAX). */
 static uint32_t adler(uint32_t a, const unsigned char *p, size_t n)
 {
     uint32_t s1 = a & 0xffffu, s2 = a >> 16;
     while (n > 0) {
         size_t k = n < 5552 ? n : 5552;
         n -= k;
-        while (k--) {
+        for (; k >= 32; k -= 32, p += 32) {
+            uint32_t sum = 0, wsum = 0;
+            for (int i = 0; i < 32; i++) {
+                sum += p[i];
+                wsum += (uint32_t)(32 - i) * p[i];
+            }
+            s2 += 32 * s1 + wsum;
+            s1 += sum;
+        }
+        for (; k > 0; k--) {
             s1 += *p++;
             s2 += s1;
         }
@@ -150,7 +174,8 @@ int rd_png_deflate(const unsigned char *pix, int stride, int w, int h, unsigned 
 {
     int len = 3 * w + 1;
     size_t raw = (size_t)len * (size_t)h;
-    df_out o = {NULL, 0, 0, 0, 0};
+    df_out o = {.p = NULL};
+    make_codes(&o);
     /* a literal costs at most 9 bits; the header, the end and the check 8 bytes */
     o.cap = raw / 8 * 9 + 64;
     unsigned char *rows = malloc(2 * (size_t)len);
