@@ -17,8 +17,9 @@
 
 void rd_font(cairo_t *cr, double size)
 {
-    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
-                           CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_font_face_t *face = rd_font_face();
+    if (face)
+        cairo_set_font_face(cr, face);
     cairo_set_font_size(cr, size);
     cairo_font_options_t *fo = cairo_font_options_create();
     cairo_font_options_set_antialias(fo, CAIRO_ANTIALIAS_GRAY);
@@ -806,12 +807,6 @@ void tl_render_project(const tl_render_layout *l, double x, double y, int right,
     double lo = right ? l->y2min : l->ymin, hi = right ? l->y2max : l->ymax;
     *px = p[0] + (x - l->xmin) / (l->xmax - l->xmin) * p[2];
     *py = p[1] + p[3] - (y - lo) / (hi - lo) * p[3];
-}
-
-void rd_bar_span(size_t n, size_t i, double k, double *x0, double *x1)
-{
-    *x0 = k - RD_BAR_GROUP / 2 + RD_BAR_GROUP * (double)i / (double)n;
-    *x1 = k - RD_BAR_GROUP / 2 + RD_BAR_GROUP * (double)(i + 1) / (double)n;
 }
 
 int rd_bar_box(const tl_render_layout *l, size_t n, size_t i, double k,
