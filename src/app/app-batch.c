@@ -7,14 +7,14 @@
  * code, and its bytes, as they are. Each job draws on cairo surfaces of
  * its own; cairo, pixman and libpng keep no state shared between
  * surfaces. What is shared and lazily set up is set up here first:
- * fontconfig's configuration (FcInit: cairo's font back-end would
- * otherwise load it from whichever thread asks first), the message
- * catalogue (bound on first use), the data directory. */
+ * the figures plugin (its one font face is made under a lock and never
+ * asks fontconfig to parse its configuration), the message catalogue
+ * (bound on first use), the data directory. */
 #include <config.h>
 
 #include "app/app-batch.h"
 
-#include <fontconfig/fontconfig.h>
+#include "render/render.h"
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
@@ -70,7 +70,7 @@ static void shared_setup(void)
 {
     (void)tl_datadir();
     (void)tl_app_tr("trajlab");
-    FcInit();
+    tl_render_prepare();
 }
 
 tl_status tl_batch_run(tl_batch_job *jobs, size_t n, int nthreads, tl_error *err)

@@ -102,6 +102,11 @@ static tl_status plug_get(tl_error *err)
     return tl_error_set(err, TL_ESOLVER, "figures: cannot load %s: %s", plug.path, plug.why);
 }
 
+void tl_render_prepare(void)
+{
+    pthread_once(&plug_once, plug_load);
+}
+
 tl_status tl_render_file(const tl_figure_def *fig, const tl_result *res,
                          const tl_render_opts *o, const char *path, tl_error *err)
 {

@@ -214,4 +214,8 @@ unsigned tl_render_preview_pattern(int k);
  * exit, after the last figure, so leak checkers see a clean process. */
 void tl_render_shutdown(void);
 
+/* Loads the figures plugin now, before threads race for it (a batch);
+ * a failure is reported again by the first figure. */
+void tl_render_prepare(void);
+
 #endif
