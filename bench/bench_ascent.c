@@ -11,6 +11,8 @@
 #include "app/app.h"
 #include "problem.h"
 
+#include "bench_goal.h"
+
 static double now(void)
 {
     struct timespec ts;
@@ -84,5 +86,7 @@ int main(void)
            "(target < 100 ms)\n",
            worst_tgt[0] * 1e3, worst_tgt[1] * 1e3);
     tl_variants_free(&v);
-    return bad || worst_run[0] > 5e-3 || worst_tgt[0] > 0.1;
+    int missed = bench_goal("ascent.slowest_run", worst_run[0] * 1e3, "ms", "<", 5);
+    missed |= bench_goal("ascent.slowest_targeting", worst_tgt[0] * 1e3, "ms", "<", 100);
+    return bad || missed;
 }

@@ -8,6 +8,8 @@
 #include "app/app.h"
 #include "problem.h"
 
+#include "bench_goal.h"
+
 static double now(void)
 {
     struct timespec ts;
@@ -60,5 +62,5 @@ int main(void)
            cells ? cells->value : 0, steps ? steps->value : 0, run);
     printf("coverage: its csv and 3 figures written in %.3f s\n", fig);
     tl_result_free(&r);
-    return bad || run > 2.0;
+    return bad | bench_goal("coverage.run", run, "s", "<", 2);
 }

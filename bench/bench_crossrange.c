@@ -7,6 +7,8 @@
 #include "bench_progress.h"
 #include "problem.h"
 
+#include "bench_goal.h"
+
 int main(void)
 {
     const tl_problem *p = tl_problem_find("crossrange");
@@ -43,5 +45,7 @@ int main(void)
     tl_result_free(&r);
     printf("crossrange: %ld progress reports, longest gap %.3f ms (target < 50 ms)\n", g.calls,
            g.worst * 1e3);
-    return bad || best > 2.0 || g.worst > 50e-3;
+    int missed = bench_goal("crossrange.default_run", best * 1e3, "ms", "<", 2000);
+    missed |= bench_goal("crossrange.cancel_gap", g.worst * 1e3, "ms", "<", 50);
+    return bad || missed;
 }

@@ -8,6 +8,8 @@
 #include "app/app.h"
 #include "problem.h"
 
+#include "bench_goal.h"
+
 static double now(void)
 {
     struct timespec ts;
@@ -120,5 +122,9 @@ int main(void)
     snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
     bad |= system(cmd) != 0;
     tl_variants_free(&v);
-    return bad || cv > 5e-3 || rk > 5e-3 || all > 1.0 || gap > 50e-3;
+    int missed = bench_goal("entry.one_variant_cvode", cv * 1e3, "ms", "<", 5);
+    missed |= bench_goal("entry.one_variant_rk4", rk * 1e3, "ms", "<", 5);
+    missed |= bench_goal("entry.20_variants_figures", all * 1e3, "ms", "<", 1000);
+    missed |= bench_goal("entry.cancel_gap", gap * 1e3, "ms", "<", 50);
+    return bad || missed;
 }

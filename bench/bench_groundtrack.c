@@ -7,6 +7,8 @@
 #include "app/app.h"
 #include "problem.h"
 
+#include "bench_goal.h"
+
 static double now(void)
 {
     struct timespec ts;
@@ -59,5 +61,7 @@ int main(void)
     snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
     bad |= system(cmd) != 0;
     tl_variants_free(&v);
-    return bad || one > 5e-3 || all > 1.0;
+    int missed = bench_goal("groundtrack.one_variant", one * 1e3, "ms", "<", 5);
+    missed |= bench_goal("groundtrack.20_variants_figures", all * 1e3, "ms", "<", 1000);
+    return bad || missed;
 }

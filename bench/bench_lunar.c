@@ -6,6 +6,8 @@
 #include "bench_progress.h"
 #include "problem.h"
 
+#include "bench_goal.h"
+
 /* One run of method m with the defaults: its time, the longest progress
  * gap and the summary the report prints. */
 static int run(const tl_problem *p, const char *m, double *secs, double *gap)
@@ -49,7 +51,11 @@ int main(void)
     for (int i = 0; i < 2; i++) {
         double s, gap;
         bad |= run(p, methods[i], &s, &gap);
-        bad |= s > 2.0 || gap > 50e-3;
+        char name[64];
+        snprintf(name, sizeof name, "lunar.%s_run", methods[i]);
+        bad |= bench_goal(name, s, "s", "<", 2);
+        snprintf(name, sizeof name, "lunar.%s_cancel_gap", methods[i]);
+        bad |= bench_goal(name, gap * 1e3, "ms", "<", 50);
     }
     return bad;
 }

@@ -7,6 +7,8 @@
 #include "bench_progress.h"
 #include "problem.h"
 
+#include "bench_goal.h"
+
 /* Mean time of reps runs of method id with the defaults, s. */
 static double time_method(const tl_problem *p, const char *id, int reps, gap_log *g, int *bad)
 {
@@ -53,5 +55,9 @@ int main(void)
     printf("minheat: direct method %.1f ms (target < 2000 ms); longest progress gap %.1f ms\n",
            td * 1e3, g.worst * 1e3);
     worst_gap = g.worst > worst_gap ? g.worst : worst_gap;
-    return bad || tg > 1.0 || tb > 2.0 || td > 2.0 || worst_gap > 50e-3;
+    int missed = bench_goal("minheat.gradient", tg * 1e3, "ms", "<", 1000);
+    missed |= bench_goal("minheat.book_18_iterations", tb * 1e3, "ms", "<", 2000);
+    missed |= bench_goal("minheat.direct", td * 1e3, "ms", "<", 2000);
+    missed |= bench_goal("minheat.cancel_gap", worst_gap * 1e3, "ms", "<", 50);
+    return bad || missed;
 }

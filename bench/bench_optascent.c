@@ -7,6 +7,8 @@
 #include "bench_progress.h"
 #include "problem.h"
 
+#include "bench_goal.h"
+
 int main(void)
 {
     const tl_problem *p = tl_problem_find("optascent");
@@ -36,7 +38,11 @@ int main(void)
             printf("optascent %s: %.3f s (target < 1 s), %.0f sweeps, %.0f flights, "
                    "penalty %.4g; longest gap between progress reports %.2f ms\n",
                    p->methods[m].id, dt, it->value, ev->value, f->value, g.worst * 1e3);
-        bad |= dt > 1.0 || g.worst > 50e-3;
+        char name[64];
+        snprintf(name, sizeof name, "optascent.%s", p->methods[m].id);
+        bad |= bench_goal(name, dt, "s", "<", 1);
+        snprintf(name, sizeof name, "optascent.%s_cancel_gap", p->methods[m].id);
+        bad |= bench_goal(name, g.worst * 1e3, "ms", "<", 50);
         tl_result_free(&r);
     }
     return bad;

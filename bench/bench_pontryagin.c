@@ -8,6 +8,8 @@
 #include "bench_progress.h"
 #include "problem.h"
 
+#include "bench_goal.h"
+
 #define GOAL 0.1
 
 static double time_run(const tl_problem *p, const double *shown, int m, int reps, int *bad)
@@ -71,5 +73,5 @@ int main(void)
     }
     printf("  worst %.3f ms (goal < %.0f ms)%s\n", 1e3 * worst, 1e3 * GOAL,
            worst < GOAL ? "" : "  SLOW");
-    return bad || worst >= GOAL;
+    return bad | bench_goal("pontryagin.worst_case", worst * 1e3, "ms", "<", GOAL * 1e3);
 }

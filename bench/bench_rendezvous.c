@@ -6,6 +6,8 @@
 #include "bench_progress.h"
 #include "problem.h"
 
+#include "bench_goal.h"
+
 int main(void)
 {
     const tl_problem *p = tl_problem_find("rendezvous");
@@ -34,8 +36,10 @@ int main(void)
                phi && phi->set ? phi->value : -1.0, g.worst * 1e3);
         if (dt > worst)
             worst = dt;
-        bad |= g.worst > 50e-3;
+        char name[64];
+        snprintf(name, sizeof name, "rendezvous.%s_cancel_gap", p->methods[m].id);
+        bad |= bench_goal(name, g.worst * 1e3, "ms", "<", 50);
         tl_result_free(&r);
     }
-    return bad || worst > 1.0;
+    return bad | bench_goal("rendezvous.slowest_method", worst, "s", "<", 1);
 }

@@ -6,6 +6,8 @@
 
 #include "problem.h"
 
+#include "bench_goal.h"
+
 static double now(void)
 {
     struct timespec ts;
@@ -62,5 +64,7 @@ int main(void)
            tc * 1e3, dc);
     printf("threebody: 30 days of the lunar flyby, RK4 30 s %.1f ms (Jacobi drift %.2g; target < 100 ms)\n",
            tr * 1e3, dr);
-    return tc > 0.05 || tr > 0.1;
+    int missed = bench_goal("threebody.cvode_30_days", tc * 1e3, "ms", "<", 50);
+    missed |= bench_goal("threebody.rk4_30_days", tr * 1e3, "ms", "<", 100);
+    return missed;
 }

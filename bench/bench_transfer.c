@@ -8,6 +8,8 @@
 #include "app/app.h"
 #include "problem.h"
 
+#include "bench_goal.h"
+
 static double now(void)
 {
     struct timespec ts;
@@ -63,5 +65,5 @@ int main(void)
     snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
     bad |= system(cmd) != 0;
     tl_variants_free(&v);
-    return bad || one > 5e-3;
+    return bad | bench_goal("transfer.one_sweep", one * 1e3, "ms", "<", 5);
 }
