@@ -54,4 +54,12 @@ rss=$(sed -n 's/^VmRSS:[[:space:]]*\([0-9]*\) kB/\1/p' "/proc/$pid/status")
 ui_keys F10
 ui_wait_exit 10 >/dev/null
 echo "a session (run, preview, export of groundtrack v7): peak resident $hwm kB, now $rss kB (limit 20480 kB)"
-[ "$best" -lt 100 ] && [ "${hwm:-99999}" -lt 20480 ]
+# the goal lines of bench/bench_goal.h
+bench_goal() { # NAME MEASURED UNIT GOAL (lower is better)
+    awk -v n="$1" -v m="$2" -v u="$3" -v g="$4" 'BEGIN {
+        r = m / g; printf "goal: %-34s %10.4g %-3s goal %-2s %-8.4g %-3s ratio %6.3f  %s\n",
+            n, m, u, "<", g, u, r, r < 1 ? "met" : "MISSED"; exit !(r < 1) }'
+}
+bench_goal ui.startup_to_menu "$best" ms 100; a=$?
+bench_goal ui.session_peak_rss "${hwm:-99999}" kB 20480; b=$?
+[ $a -eq 0 ] && [ $b -eq 0 ]
