@@ -27,11 +27,11 @@ for i in $(seq 1 $runs); do
     ms=$(( (t1 - t0) / 1000000 ))
     [ "$ms" -lt "$best" ] && best=$ms
 done
-grep -aq "Chapter 2" "$ui_tmp/typescript" || { echo "bench_ui: the main menu was not drawn"; exit 1; }
+grep -aq "Chapter 1" "$ui_tmp/typescript" || { echo "bench_ui: the main menu was not drawn"; exit 1; }
 echo "start-up to the main menu and quit: best of $runs sessions: $best ms (limit 100 ms)"
 
 ui_start
-ui_wait "Chapter 2" 10 || { echo "bench_ui: no main menu"; exit 1; }
+ui_wait "Chapter 1" 10 || { echo "bench_ui: no main menu"; exit 1; }
 pid=$(ui_pid)
 ui_select "Lab  *Ground track of an Earth satellite" >/dev/null
 ui_keys Enter
@@ -61,5 +61,5 @@ bench_goal() { # NAME MEASURED UNIT GOAL (lower is better)
             n, m, u, "<", g, u, r, r < 1 ? "met" : "MISSED"; exit !(r < 1) }'
 }
 bench_goal ui.startup_to_menu "$best" ms 100; a=$?
-bench_goal ui.session_peak_rss "${hwm:-99999}" kB 20480; b=$?
+bench_goal ui.session_peak_rss "$(awk -v k="${hwm:-99999}" 'BEGIN { print k / 1024 }')" MB 20; b=$?
 [ $a -eq 0 ] && [ $b -eq 0 ]
