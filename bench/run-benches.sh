@@ -23,25 +23,29 @@ trap 'rm -rf "$tmp"' EXIT
 : >"$tmp/goals"
 : >"$tmp/all"
 t0=$(date +%s)
+i=0
 for b in "$@"; do
+    i=$((i + 1))
+    out=$tmp/out.$i
+    : >"$out"
     name=$(basename "$b")
     echo "== $name" | tee -a "$tmp/all"
     case $b in
     *.sh)
         script=$b
         [ -f "$script" ] || script=${BENCH_SRCDIR:-.}/$b
-        sh "$script" "$(pwd)" >"$tmp/out" 2>&1 &
+        sh "$script" "$(pwd)" >"$out" 2>&1 &
         ;;
-    *) "./$b" >"$tmp/out" 2>&1 & ;;
+    *) "./$b" >"$out" 2>&1 & ;;
     esac
     pid=$!
     # follow the output while it runs
-    tail -n +1 -f --pid=$pid "$tmp/out" 2>/dev/null
+    tail -n +1 -s 0.1 -f --pid=$pid "$out" 2>/dev/null
     wait $pid
     rc=$?
-    cat "$tmp/out" >>"$tmp/all"
-    grep '^goal: ' "$tmp/out" >"$tmp/these"
-    sed -n 's/^skip: \(.*\)/goal: '"$name"' SKIPPED: \1/p' "$tmp/out" >>"$tmp/these"
+    cat "$out" >>"$tmp/all"
+    grep '^goal: ' "$out" >"$tmp/these"
+    sed -n 's/^skip: \(.*\)/goal: '"$name"' SKIPPED: \1/p' "$out" >>"$tmp/these"
     if grep -q ' SKIPPED: ' "$tmp/these"; then
         :
     elif [ "$rc" -ne 0 ] && ! grep -q ' MISSED$' "$tmp/these"; then
