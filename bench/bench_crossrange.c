@@ -46,6 +46,6 @@ int main(void)
     printf("crossrange: %ld progress reports, longest gap %.3f ms (target < 50 ms)\n", g.calls,
            g.worst * 1e3);
     int missed = bench_goal("crossrange.default_run", best * 1e3, "ms", "<", 2000);
-    missed |= bench_goal("crossrange.cancel_gap", g.worst * 1e3, "ms", "<", 50);
+    missed |= bench_goal("crossrange.cancel_gap", gap_ms(&g), "ms", "<", 50);
     return bad || missed;
 }

@@ -1,6 +1,7 @@
 /* Benchmark: the entry lab. Targets (issue 6): one variant with CVODE in
  * under 5 ms, with the book's RK4 (dt = 1 s) in under 5 ms; all 20
  * variants with all their figures in under 1 s. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
@@ -66,7 +67,8 @@ static int note_gap(void *ctx, double fraction, long it, double f)
 }
 
 /* The slowest run the lab can be asked for: the book's RK4 with the
- * smallest step (dt = 0.01 s) and the comparison with CVODE on. */
+ * smallest step (dt = 0.01 s) and the comparison with CVODE on, over the
+ * longest tmax the work limit allows with it (issue 14: 2e5 rows). */
 static double worst_gap(const tl_problem *p, const tl_variants *v, long *calls, int *bad)
 {
     double shown[TL_MAX_PARAMS];
@@ -77,11 +79,15 @@ static double worst_gap(const tl_problem *p, const tl_variants *v, long *calls, 
     *bad |= tl_app_values(p, v, 3, shown, &err) != TL_OK;
     *bad |= tl_app_set(p, shown, "dt=0.01", &err) != TL_OK;
     *bad |= tl_app_set(p, shown, "compare=1", &err) != TL_OK;
+    *bad |= tl_app_set(p, shown, "tmax=1999", &err) != TL_OK;
     tl_run_opts o = {.method = TL_METHOD_BOOK, .progress = note_gap, .progress_ctx = &g};
-    *bad |= tl_problem_run(p, shown, &o, &r) != TL_OK;
+    if (tl_problem_run(p, shown, &o, &r) != TL_OK) {
+        fprintf(stderr, "entry: the slowest run: %s\n", r.message);
+        *bad = 1;
+    }
     tl_result_free(&r);
     *calls = g.calls;
-    return g.worst;
+    return g.calls > 1 ? g.worst : NAN; /* not measured */
 }
 
 int main(void)

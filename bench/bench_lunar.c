@@ -24,7 +24,7 @@ static int run(const tl_problem *p, const char *m, double *secs, double *gap)
     double t0 = now();
     int bad = k < 0 || tl_problem_run(p, shown, &o, &r) != TL_OK;
     *secs = now() - t0;
-    *gap = g.worst;
+    *gap = gap_ms(&g) / 1e3;
     const tl_summary_item *mk = tl_result_find(&r, "m_k"), *vk = tl_result_find(&r, "V_k"),
                           *it = tl_result_find(&r, "iterations"),
                           *cv = tl_result_find(&r, "converged");

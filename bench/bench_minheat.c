@@ -35,6 +35,12 @@ static double time_method(const tl_problem *p, const char *id, int reps, gap_log
     return (now() - t0) / reps;
 }
 
+/* The larger of two gaps; NaN (not measured) wins. */
+static double worse(double a, double b)
+{
+    return isnan(a) || isnan(b) ? NAN : fmax(a, b);
+}
+
 int main(void)
 {
     const tl_problem *p = tl_problem_find("minheat");
@@ -47,14 +53,14 @@ int main(void)
     double tg = time_method(p, "gradient", 5, &g, &bad);
     printf("minheat: gradient method to (5.56) %.1f ms (target < 1000 ms); longest progress "
            "gap %.1f ms (target < 50 ms)\n", tg * 1e3, g.worst * 1e3);
-    double worst_gap = g.worst;
+    double worst_gap = gap_ms(&g) / 1e3;
     double tb = time_method(p, "book", 3, &g, &bad);
     printf("minheat: the book's 18 iterations (RK4) %.1f ms (target < 2000 ms)\n", tb * 1e3);
-    worst_gap = g.worst > worst_gap ? g.worst : worst_gap;
+    worst_gap = worse(gap_ms(&g) / 1e3, worst_gap);
     double td = time_method(p, "direct", 1, &g, &bad);
     printf("minheat: direct method %.1f ms (target < 2000 ms); longest progress gap %.1f ms\n",
            td * 1e3, g.worst * 1e3);
-    worst_gap = g.worst > worst_gap ? g.worst : worst_gap;
+    worst_gap = worse(gap_ms(&g) / 1e3, worst_gap);
     int missed = bench_goal("minheat.gradient", tg * 1e3, "ms", "<", 1000);
     missed |= bench_goal("minheat.book_18_iterations", tb * 1e3, "ms", "<", 2000);
     missed |= bench_goal("minheat.direct", td * 1e3, "ms", "<", 2000);

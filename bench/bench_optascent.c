@@ -42,7 +42,7 @@ int main(void)
         snprintf(name, sizeof name, "optascent.%s", p->methods[m].id);
         bad |= bench_goal(name, dt, "s", "<", 1);
         snprintf(name, sizeof name, "optascent.%s_cancel_gap", p->methods[m].id);
-        bad |= bench_goal(name, g.worst * 1e3, "ms", "<", 50);
+        bad |= bench_goal(name, gap_ms(&g), "ms", "<", 50);
         tl_result_free(&r);
     }
     return bad;

@@ -4,6 +4,7 @@
 #ifndef TL_BENCH_PROGRESS_H
 #define TL_BENCH_PROGRESS_H
 
+#include <math.h>
 #include <time.h>
 
 static inline double now(void)
@@ -28,6 +29,13 @@ static inline int note_gap(void *ctx, double fraction, long it, double f)
         g->worst = t - g->last;
     g->last = t;
     return 0;
+}
+
+/* The longest gap, ms; NaN (a goal not measured, so missed) when the run
+ * made fewer than two reports: a failed run must not pass as a fast one. */
+static inline double gap_ms(const gap_log *g)
+{
+    return g->calls > 1 ? g->worst * 1e3 : NAN;
 }
 
 #endif

@@ -38,7 +38,7 @@ int main(void)
             worst = dt;
         char name[64];
         snprintf(name, sizeof name, "rendezvous.%s_cancel_gap", p->methods[m].id);
-        bad |= bench_goal(name, g.worst * 1e3, "ms", "<", 50);
+        bad |= bench_goal(name, gap_ms(&g), "ms", "<", 50);
         tl_result_free(&r);
     }
     return bad | bench_goal("rendezvous.slowest_method", worst, "s", "<", 1);
