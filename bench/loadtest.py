@@ -28,6 +28,7 @@ and removes both whatever happens):
 import asyncio
 import os
 import re
+import resource
 import struct
 import sys
 import time
@@ -198,6 +199,7 @@ class Session:
         self.lat = []           # ms per keystroke
         self.during = []        # for each: sent while answer keys ran
         self.hwm = self.rss = None
+        self.restored = None
         self.error = None
 
     async def wait_for(self, pred, timeout=STEP_TIMEOUT):
@@ -238,7 +240,7 @@ class Session:
         return await self.wait_for(lambda s: rx.search(s), timeout)
 
     async def setup(self):
-        """The session on the main menu, its control client attached."""
+        """The session, trajlab started in it (its control client: attach)."""
         a = self.args
         os.makedirs(self.work)
         home = os.path.join(a.tmp, "home-" + self.name)
@@ -246,13 +248,14 @@ class Session:
         cmd = ("cd %s && exec env -i PATH=/usr/bin:/bin HOME=%s XDG_STATE_HOME=%s/state "
                "TERM=tmux-256color LANG=C.UTF-8 LC_ALL=C.UTF-8 TRAJLAB_DATA=%s %s"
                % (quote(self.work), quote(home), quote(home), quote(a.data), quote(a.trajlab)))
-        async with a.lock:  # one new session at a time
-            p = await asyncio.create_subprocess_exec(
-                "tmux", "-L", a.sock, "-f", a.conf, "new-session", "-d", "-x", "80", "-y", "24",
-                "-s", self.name, cmd)
-            if await p.wait() != 0:
-                raise RuntimeError("%s: tmux new-session failed" % self.name)
-        self.ctl = Control(a.sock, self.name)
+        p = await asyncio.create_subprocess_exec(
+            "tmux", "-L", a.sock, "-f", a.conf, "new-session", "-d", "-x", "80", "-y", "24",
+            "-s", self.name, cmd)
+        if await p.wait() != 0:
+            raise RuntimeError("%s: tmux new-session failed" % self.name)
+
+    async def attach(self):
+        self.ctl = Control(self.args.sock, self.name)
         await self.ctl.start()
         await self.settle(r"Chapter 1\.")
 
@@ -296,7 +299,20 @@ class Session:
             self.hwm = int(re.search(r"^VmHWM:\s*(\d+)", st, re.M).group(1))
             self.rss = int(re.search(r"^VmRSS:\s*(\d+)", st, re.M).group(1))
             await self.ctl.cmd("send-keys -t %s F10" % self.name)
-            await self.wait_for(lambda s: "F1 Help" not in s, 20)
+            end = time.monotonic() + 20
+            while True:  # the program exits with status 0
+                d = await self.ctl.cmd("display-message -p -t %s '#{pane_dead} #{pane_dead_status}'"
+                                       % self.name)
+                if d and d[0].split()[:2] == ["1", "0"]:
+                    break
+                if d and d[0].startswith("1 ") and d[0].split()[1:2] not in ([], ["0"]):
+                    raise RuntimeError("%s: exit status %s after F10" % (self.name, d[0]))
+                if time.monotonic() > end:
+                    raise RuntimeError("%s: still running 20 s after F10 (%s)" % (self.name, d))
+                await asyncio.sleep(0.05)
+            # (not judged: under load tmux may keep the last screen of a
+            # pane that remains on exit, its final output unread)
+            self.restored = "F1 Help" not in await self.ctl.screen()
         except Exception as e:  # noqa: BLE001 (reported, counted as a failure)
             self.error = str(e)
         await self.ctl.close()
@@ -306,8 +322,9 @@ async def key_run(args, k, lab):
     args.keys_running += 1
     out = os.path.join(args.tmp, "key-%02d" % k)
     t0 = time.monotonic()
+    nice = ["nice", "-n", str(args.key_nice)] if args.key_nice else []
     p = await asyncio.create_subprocess_exec(
-        args.trajlab, "key", lab, "--out", out, stdout=asyncio.subprocess.DEVNULL,
+        *nice, args.trajlab, "key", lab, "--out", out, stdout=asyncio.subprocess.DEVNULL,
         stderr=asyncio.subprocess.PIPE)
     _, err = await p.communicate()
     args.keys_running -= 1
@@ -340,13 +357,30 @@ def percentile(xs, q):
 
 
 async def main(args):
-    args.lock = asyncio.Lock()
     args.keys_running = 0
     await lone_refs(args)
+    # a lone walk first: the latency of an idle machine, for comparison
+    solo = Session(99, args, 7)
+    solo.name = "solo"
+    solo.work = os.path.join(args.tmp, "work-solo")
+    await solo.setup()
+    await solo.attach()
+    await solo.walk()
+    if solo.error:
+        print("loadtest: the lone walk failed: " + solo.error)
+    print("loadtest: a lone walk (no other session, no answer key): %d keystrokes, median %.0f ms, "
+          "95th percentile %.0f ms, worst %.0f ms"
+          % (len(solo.lat), percentile(solo.lat, 50), percentile(solo.lat, 95), max(solo.lat or [0])))
+    cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.monotonic()
     sessions = [Session(k, args, k % 9 + 1) for k in range(args.n)]
     # all on the main menu first: starting a process blocks the driver
-    await asyncio.gather(*[s.setup() for s in sessions])
+    # every session first, one at a time, then the control clients: tmux
+    # 3.3a's server crashes (a NULL dereference) when a session is made
+    # while control clients are attached
+    for s in sessions:
+        await s.setup()
+    await asyncio.gather(*[s.attach() for s in sessions])
     t_setup = time.monotonic() - t0
     t1 = time.monotonic()
     tasks = [asyncio.ensure_future(s.walk()) for s in sessions]
@@ -356,6 +390,8 @@ async def main(args):
     t_ui = time.monotonic() - t1
     results = await asyncio.gather(*keys)
     total = time.monotonic() - t0
+    cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu_keys = cpu1.ru_utime + cpu1.ru_stime - cpu0.ru_utime - cpu0.ru_stime
 
     problems, nfiles = [], 0
     for s in sessions:
@@ -377,9 +413,9 @@ async def main(args):
     rss = [s.rss for s in sessions if s.rss]
     for p in problems[:20]:
         print("loadtest: " + p)
-    print("loadtest: %d sessions (%d walks done) and %d answer keys (%s) at once on %d CPUs"
+    print("loadtest: %d sessions (%d walks done) and %d answer keys (%s%s) at once on %d CPUs"
           % (args.n, sum(1 for s in sessions if not s.error), args.keys, ", ".join(KEY_LABS),
-             os.cpu_count()))
+             "; under nice -n %d" % args.key_nice if args.key_nice else "", os.cpu_count()))
     print("loadtest: %d keystrokes: key to screen update median %.0f ms, 95th percentile %.0f ms, "
           "worst %.0f ms" % (len(lat), percentile(lat, 50), percentile(lat, 95), max(lat or [0])))
     print("loadtest:   while the answer keys ran: %d keystrokes, median %.0f ms, 95th percentile "
@@ -395,6 +431,9 @@ async def main(args):
     print("loadtest: %d sessions to the main menu in %.1f s; then the walks took %.1f s and the "
           "answer keys %.1f to %.1f s each; everything (but the lone runs before) %.1f s"
           % (args.n, t_setup, t_ui, min(tkey or [0]), max(tkey or [0]), total))
+    print("loadtest: the %d answer keys used %.1f s of CPU in all; %d of %d panes still showed the "
+          "program's last screen after it exited with status 0 (not judged)"
+          % (args.keys, cpu_keys, sum(1 for s in sessions if s.restored is False), args.n))
     print("loadtest: %d files checked (PNGs decoded, CSV rows against a lone run), %d problems"
           % (nfiles, len(problems)))
     missed = goal("loadtest.key_to_screen_p95", percentile(lat, 95), "ms", "<", LAT_GOAL_MS)
@@ -416,5 +455,7 @@ if __name__ == "__main__":
     a.n = int(sys.argv[4]) if len(sys.argv) > 4 else 30
     a.keys = int(sys.argv[5]) if len(sys.argv) > 5 else 30
     a.data = os.environ["TRAJLAB_DATA"]
+    # an experiment, not the judged test: the answer keys at a lower priority
+    a.key_nice = int(os.environ.get("LOADTEST_KEY_NICE", "0"))
     a.conf = os.path.join(a.tmp, "tmux.conf")
     sys.exit(asyncio.run(main(a)))

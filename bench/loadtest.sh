@@ -7,7 +7,9 @@
 # Bounded: a hard timeout of LOADTEST_TIMEOUT seconds (300) for the whole
 # test. It cleans up after itself whatever happens: its private tmux
 # server (tmux -L, its own socket) is killed and its temporary directory
-# removed. Needs tmux and python3 (any: no SciPy).
+# removed. Needs tmux and python3 (any: no SciPy). LOADTEST_KEY_NICE=N
+# runs the answer keys under nice -n N (an experiment: what a lower
+# priority of the batch runs gives the sessions).
 set -u
 log=/dev/null
 if [ "${1:-}" = --log ]; then
