@@ -29,6 +29,7 @@ import asyncio
 import os
 import re
 import resource
+import signal
 import struct
 import sys
 import time
@@ -198,6 +199,7 @@ class Session:
         self.work = os.path.join(args.tmp, "work-" + self.name)
         self.lat = []           # ms per keystroke
         self.during = []        # for each: sent while answer keys ran
+        self.kinds = []         # for each: the key
         self.hwm = self.rss = None
         self.restored = None
         self.error = None
@@ -217,7 +219,7 @@ class Session:
             except asyncio.TimeoutError:
                 pass
 
-    async def key(self, keys, expect=None, literal=False):
+    async def key(self, keys, expect=None, literal=False, label=None):
         """Sends keys and measures the time until the expected change: the
         pattern expect on the screen, or any change of the screen."""
         before = await self.ctl.screen()
@@ -233,6 +235,7 @@ class Session:
             scr = await self.wait_for(lambda s: s != before)
         self.lat.append(1e3 * (time.monotonic() - t0))
         self.during.append(running)
+        self.kinds.append(label or (keys if not literal or not keys.isdigit() else "digit"))
         return scr
 
     async def settle(self, expect, timeout=STEP_TIMEOUT):
@@ -273,9 +276,9 @@ class Session:
                                     (not cur or re.search(r"^> .*$", s, re.M).group(0) != cur.group(0)))
             else:
                 raise RuntimeError("%s: no ground-track lab in the menu" % self.name)
-            await self.key("Enter", r"No\.")
+            await self.key("Enter", r"No\.", label="Enter(lab)")
             await self.key(v, r"^>  *%s  " % v, literal=True)
-            await self.key("Enter", r"variant %s of 20" % v)
+            await self.key("Enter", r"variant %s of 20" % v, label="Enter(form)")
             for _ in range(60):  # Tab to the field e
                 scr = await self.ctl.screen()
                 status = scr.split("\n")[-2] if scr.count("\n") >= 1 else ""
@@ -286,13 +289,13 @@ class Session:
                 raise RuntimeError("%s: Tab does not reach e" % self.name)
             for ch in "0.3":
                 await self.key(ch, None, literal=True)
-            await self.key("Enter", r"^\* e .* 0\.3 ")
+            await self.key("Enter", r"^\* e .* 0\.3 ", label="Enter(e)")
             await self.key("F5", None)
             await self.settle(r"perigee radius r_p")
             await self.key("f", r"> map  *Ground track", literal=True)
-            await self.key("Enter", r"Ground track: latitude")
+            await self.key("Enter", r"Ground track: latitude", label="Enter(preview)")
             await self.key("e", r"Directory", literal=True)
-            await self.key("Enter", None)
+            await self.key("Enter", None, label="Enter(export)")
             await self.settle(r"\d+ files written")
             with open("/proc/%s/status" % pid) as f:
                 st = f.read()
@@ -307,6 +310,12 @@ class Session:
                     break
                 if d and d[0].startswith("1 ") and d[0].split()[1:2] not in ([], ["0"]):
                     raise RuntimeError("%s: exit status %s after F10" % (self.name, d[0]))
+                if d and d[0].strip() == "1":
+                    # dead without a status: tmux missed the SIGCHLD (its
+                    # libutempter handler, tmux issue 311; tests/test_ui_lib.sh)
+                    spid = await self.ctl.cmd("display-message -p '#{pid}'")
+                    if spid and spid[0].isdigit():
+                        os.kill(int(spid[0]), signal.SIGCHLD)
                 if time.monotonic() > end:
                     raise RuntimeError("%s: still running 20 s after F10 (%s)" % (self.name, d))
                 await asyncio.sleep(0.05)
@@ -422,6 +431,13 @@ async def main(args):
           "%.0f ms; after them: %d, median %.0f ms, 95th percentile %.0f ms"
           % (len(lat_k), percentile(lat_k, 50), percentile(lat_k, 95), len(lat_q),
              percentile(lat_q, 50), percentile(lat_q, 95)))
+    by = {}
+    for s in sessions:
+        for x, k in zip(s.lat, s.kinds):
+            by.setdefault(k, []).append(x)
+    print("loadtest:   95th percentile by key: " + ", ".join(
+        "%s %.0f ms (%d)" % (k, percentile(v, 95), len(v))
+        for k, v in sorted(by.items(), key=lambda kv: -percentile(kv[1], 95))))
     print("loadtest: the driver (this script, tmux control clients not included) used %.1f s of "
           "CPU; load average %s" % (time.process_time(), open("/proc/loadavg").read().split()[:3]))
     if hwm:
