@@ -13,6 +13,8 @@ top_srcdir=$(cd "$(dirname "$0")/.." && pwd)
 top_builddir=$(cd "${1:-$top_srcdir/build}" && pwd)
 TRAJLAB_DATA=${TRAJLAB_DATA:-$top_srcdir/share}
 export top_srcdir top_builddir TRAJLAB_DATA
+command -v tmux >/dev/null 2>&1 || { echo "skip: bench_ui: tmux is not installed"; exit 0; }
+command -v script >/dev/null 2>&1 || { echo "skip: bench_ui: script(1) is not installed"; exit 0; }
 . "$top_srcdir/tests/tap.sh"
 . "$top_srcdir/tests/test_ui_lib.sh"
 

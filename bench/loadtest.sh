@@ -62,5 +62,6 @@ cat "$tmp/out"
     echo
     echo "== summary: the goals of make loadtest ($n sessions, $keys answer keys)"
     grep '^goal: ' "$tmp/out" | sed 's/^goal: /  /'
+    grep '^loadtest: ' "$tmp/out" | grep -v '^loadtest: session ' | sed 's/^loadtest: /  /'
 } >"$log" 2>/dev/null
 exit $rc

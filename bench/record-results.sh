@@ -14,7 +14,7 @@ trap 'rm -f "$tmp" "$tmp.sec"' EXIT
     echo "<!-- begin $name -->"
     echo "## \`$cmd\`"
     echo
-    echo "$(date -u '+%Y-%m-%d %H:%M UTC'), commit $(git -C "$(dirname "$out")" rev-parse --short HEAD 2>/dev/null || echo '?'), $(nproc) CPUs ($(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)), shared with other jobs: load average before the end $(cut -d' ' -f1-3 /proc/loadavg)."
+    echo "$(date -u '+%Y-%m-%d %H:%M UTC'), commit $(git -C "$(dirname "$out")" rev-parse --short HEAD 2>/dev/null || echo '?'), $(nproc) CPUs ($(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)), shared with other jobs (load average when recorded: $(cut -d' ' -f1-3 /proc/loadavg))."
     echo
     echo '```'
     sed -n '/^== summary/,$p' "$log"

@@ -3,7 +3,8 @@
 # did, and prints a summary: one line per goal (name, measured, goal,
 # ratio, met/MISSED; the format of bench/bench_goal.h), one MISSED line
 # for a bench that failed without reporting a goal, and one SKIPPED line
-# for a bench that could not run here (its "skip: REASON" line). Exit
+# for a bench that could not run here (its "skip: REASON" line), then the
+# benches' "note: " lines (what a figure means). Exit
 # status: 0 when every goal is met (or skipped), 1 otherwise.
 #
 #   bench/run-benches.sh [--log FILE] BENCH...
@@ -21,6 +22,7 @@ fi
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/trajlab-bench-run-XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT
 : >"$tmp/goals"
+: >"$tmp/notes"
 : >"$tmp/all"
 t0=$(date +%s)
 i=0
@@ -57,6 +59,7 @@ for b in "$@"; do
             "$name" "exit 0" "" "=" "exit 0" "" "-" met >>"$tmp/these"
     fi
     cat "$tmp/these" >>"$tmp/goals"
+    grep '^note: ' "$out" >>"$tmp/notes"
 done
 t1=$(date +%s)
 n=$(wc -l <"$tmp/goals")
@@ -67,6 +70,7 @@ skipped=$(grep -c ' SKIPPED: ' "$tmp/goals")
     echo "== summary: $n goals, $((n - missed - skipped)) met, $missed missed, $skipped skipped ($((t1 - t0)) s wall;" \
         "$(nproc) CPUs, load average $(cut -d' ' -f1-3 /proc/loadavg))"
     sed 's/^goal: /  /' "$tmp/goals"
+    sed 's/^note: /  (/; s/$/)/' "$tmp/notes"
 } | tee -a "$tmp/all"
 cp "$tmp/all" "$log" 2>/dev/null
 [ "$missed" -eq 0 ]

@@ -179,7 +179,7 @@ def main(path):
                 d = rel(q[i], py_entry[n][i], 0.0)
                 if d >= worst:
                     worst, where = d, "%s of variant %d" % (name, n)
-        print("entry (%s): %d variants, trajlab %.3f ms, SciPy DOP853 %.3f ms per variant; "
+        print("note: entry (%s): %d variants, trajlab %.3f ms, SciPy DOP853 %.3f ms per variant; "
               "largest difference %.2g (%s)" % (label, len(rows[kind]), 1e3 * tc / len(rows[kind]),
                                                 1e3 * tp / len(rows[kind]), worst, where))
         tag = "tol" if kind == "entry-tol" else "lab"
@@ -195,7 +195,7 @@ def main(path):
             if d >= worst:
                 worst, where = d, "%s of variant %d" % (name, n)
     k = max(1, len(rows["groundtrack"]))
-    print("groundtrack: %d variants, trajlab %.3f ms, SciPy (newton, numpy) %.3f ms per variant; "
+    print("note: groundtrack: %d variants, trajlab %.3f ms, SciPy (newton, numpy) %.3f ms per variant; "
           "largest difference %.2g (%s)" % (k, 1e3 * tc / k, 1e3 * tp / k, worst, where))
     missed |= goal("scipy.groundtrack_speedup", tp / tc if tc else float("nan"), "x", ">=", SPEEDUP)
     missed |= goal("scipy.groundtrack_digits", worst, "", "<", DIGITS)
