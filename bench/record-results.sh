@@ -39,6 +39,10 @@ if grep -q "^<!-- begin $name -->" "$out"; then
         $0 == "<!-- begin " name " -->" { while ((getline l < sec) > 0) print l; skip = 1; next }
         $0 == "<!-- end " name " -->" { skip = 0; next }
         !skip' "$out" >"$tmp"
+elif grep -q '^<!-- notes -->' "$out"; then
+    # a new section goes before the notes written by hand
+    awk -v sec="$tmp.sec" '$0 == "<!-- notes -->" { while ((getline l < sec) > 0) print l; print "" }
+        { print }' "$out" >"$tmp"
 else
     { cat "$out"; echo; cat "$tmp.sec"; } >"$tmp"
 fi

@@ -52,6 +52,11 @@ if [ "$(grep -c '^<!-- begin bench -->' R.md)" = 1 ] && grep -q "^  l.x  1 s" R.
     grep -q '^## `make bench`' R.md && grep -q "^  a.slow .*MISSED$" R.md; then
     t_ok "RESULTS.md: a section replaced, the other kept, the command named"
 else t_not_ok "RESULTS.md: a section replaced, the other kept, the command named" "$(cat R.md)"; fi
+printf '# r\n\n<!-- notes -->\n## notes by hand\n' >N.md
+sh "$rec" N.md loadtest "make loadtest" lt.log
+if [ "$(sed -n '$p' N.md)" = "## notes by hand" ] && grep -q "^  l.x  1 s" N.md; then
+    t_ok "RESULTS.md: a new section goes before the notes written by hand"
+else t_not_ok "RESULTS.md: a new section goes before the notes written by hand" "$(cat N.md)"; fi
 if sh "$rec" R.md bench "make bench" missing.log 2>/dev/null; then t_not_ok "no log: refused"
 else t_ok "no log: refused"; fi
 t_done
