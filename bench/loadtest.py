@@ -427,10 +427,11 @@ async def main(args):
              "; under nice -n %d" % args.key_nice if args.key_nice else "", os.cpu_count()))
     print("loadtest: %d keystrokes: key to screen update median %.0f ms, 95th percentile %.0f ms, "
           "worst %.0f ms" % (len(lat), percentile(lat, 50), percentile(lat, 95), max(lat or [0])))
-    print("loadtest:   while the answer keys ran: %d keystrokes, median %.0f ms, 95th percentile "
-          "%.0f ms; after them: %d, median %.0f ms, 95th percentile %.0f ms"
-          % (len(lat_k), percentile(lat_k, 50), percentile(lat_k, 95), len(lat_q),
-             percentile(lat_q, 50), percentile(lat_q, 95)))
+    if lat_q:  # the walks outlasted the answer keys
+        print("loadtest:   while the answer keys ran: %d keystrokes, median %.0f ms, 95th "
+              "percentile %.0f ms; after them: %d, median %.0f ms, 95th percentile %.0f ms"
+              % (len(lat_k), percentile(lat_k, 50), percentile(lat_k, 95), len(lat_q),
+                 percentile(lat_q, 50), percentile(lat_q, 95)))
     by = {}
     for s in sessions:
         for x, k in zip(s.lat, s.kinds):
