@@ -4,7 +4,7 @@
  * one computation, as lines that bench/scipy_peer.py reads:
  *
  *   entry-lab N  cpu_s  n_max Q t_f L  | sigma_x K roll V0 theta0 T_abl H_abl eps rho_m h0 hk rn tmax
- *   entry-tol N  cpu_s  n_max Q t_f L
+ *   entry-tol N  cpu_s  n_max Q t_f L  model_evaluations
  *   groundtrack N  cpu_s  T lat_min lat_max lat_end lon_end  | raan i argp p e eta0 s0 periods step
  *
  * entry-lab is the lab's run as a user gets it (tl_problem_run, accurate
@@ -64,11 +64,13 @@ static double out_value(const tl_result *r, const char *name)
 typedef struct peer_ctx {
     const tl_entry_case *c;
     double n_max;
+    long nmodel; /* model evaluations: the rhs and the maximum event */
 } peer_ctx;
 
 static int peer_rhs(double t, const double *y, double *yd, void *u)
 {
-    const peer_ctx *x = u;
+    peer_ctx *x = u;
+    x->nmodel++;
     return tl_entry_rates(x->c, t, y, yd) != 0 ? 1 : 0;
 }
 
@@ -90,8 +92,9 @@ static double peer_skip(double t, const double *y, void *u)
  * -h'/h_н + 2 V'/V, zero at the maximum. */
 static double peer_qmax(double t, const double *y, void *u)
 {
-    const peer_ctx *x = u;
+    peer_ctx *x = u;
     double yd[TL_EY_N3];
+    x->nmodel++;
     if (tl_entry_rates(x->c, t, y, yd) != 0)
         return 1.0;
     return -yd[TL_EY_H] / x->c->model.hn + 2.0 * yd[TL_EY_V] / y[TL_EY_V];
@@ -118,9 +121,9 @@ static const tl_event peer_events[] = {
     {"load factor maximum", peer_qmax, -1, 0},
 };
 
-static int entry_tol(const tl_entry_case *c, double q[4])
+static int entry_tol(const tl_entry_case *c, double q[5])
 {
-    peer_ctx x = {c, 0.0};
+    peer_ctx x = {c, 0.0, 0};
     double y0[TL_EY_N3] = {c->V0, c->theta0, 0.0, c->h0, 0.0, 0.0, 0.0, 0.0};
     tl_ode_opts o;
     tl_ode_opts_default(&o);
@@ -143,6 +146,7 @@ static int entry_tol(const tl_entry_case *c, double q[4])
     q[1] = rep.y_end[TL_EY_Q];
     q[2] = rep.t_end;
     q[3] = rep.y_end[TL_EY_LAMBDA] * c->model.R;
+    q[4] = (double)x.nmodel;
     return 0;
 }
 
@@ -157,7 +161,7 @@ static int bench_entry(void)
     }
     int bad = 0;
     for (size_t n = 1; n <= v.count && !bad; n++) {
-        double shown[TL_MAX_PARAMS], si[TL_MAX_PARAMS], t[REPS], q[4] = {0};
+        double shown[TL_MAX_PARAMS], si[TL_MAX_PARAMS], t[REPS], q[5] = {0};
         tl_run_opts ro = {.method = TL_METHOD_ACCURATE};
         bad = tl_app_values(p, &v, n, shown, &err) != TL_OK ||
               tl_params_to_si(p->params, p->nparams, shown, si, &err) != TL_OK;
@@ -191,8 +195,8 @@ static int bench_entry(void)
             t[k] = cpu_now() - t0;
         }
         if (!bad)
-            printf("entry-tol %zu %.6e %.12e %.12e %.12e %.12e\n", n, median(t, REPS), q[0],
-                   q[1], q[2], q[3]);
+            printf("entry-tol %zu %.6e %.12e %.12e %.12e %.12e %.0f\n", n, median(t, REPS),
+                   q[0], q[1], q[2], q[3], q[4]);
     }
     tl_variants_free(&v);
     return bad;

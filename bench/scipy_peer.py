@@ -59,7 +59,7 @@ def goal(name, measured, unit, rel, target):
     return not met
 
 
-def entry_solve(p):
+def entry_solve(p, count=None):
     sx, K, roll, V0, th0, T_abl, H_abl, eps, rho_m, h0, hk, rn, tmax = p
     cg, sg = math.cos(roll), math.sin(roll)
     kn = math.sqrt(1.0 + K * K)
@@ -67,6 +67,8 @@ def entry_solve(p):
     exp, sqrt, cos, sin, tan = math.exp, math.sqrt, math.cos, math.sin, math.tan
 
     def rhs(t, y):
+        if count is not None:
+            count[0] += 1
         V, th, psi, h, lam, phi = y[0], y[1], y[2], y[3], y[4], y[5]
         r = R + h
         g = G0 * (R / r) ** 2                          # (1.54)
@@ -169,6 +171,19 @@ def main(path):
     py_entry, py_time = {}, {}
     for n, p in params.items():
         py_time[n], py_entry[n] = timed(entry_solve, p)
+    # where the time goes: the model evaluations per variant (rhs and the
+    # maximum event), counted in one more run, untimed
+    nev_py = nev_c = 0
+    for n, _, q, _ in rows["entry-tol"]:
+        cnt = [0]
+        entry_solve(params[n], cnt)
+        nev_py += cnt[0]
+        nev_c += q[4] if len(q) > 4 else 0
+    k = max(1, len(rows["entry-tol"]))
+    print("note: entry model evaluations per variant at rtol 1e-10: trajlab %.0f (%.2f us each), "
+          "SciPy %.0f (%.1f us each)"
+          % (nev_c / k, 1e6 * sum(c for _, c, _, _ in rows["entry-tol"]) / max(1, nev_c),
+             nev_py / k, 1e6 * sum(py_time.values()) / max(1, nev_py)))
     for kind, label in (("entry-tol", "equal tolerance rtol 1e-10"),
                         ("entry-lab", "the lab's run, its own tolerance")):
         tc = sum(c for _, c, _, _ in rows[kind])
