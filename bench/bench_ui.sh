@@ -13,6 +13,8 @@ top_srcdir=$(cd "$(dirname "$0")/.." && pwd)
 top_builddir=$(cd "${1:-$top_srcdir/build}" && pwd)
 TRAJLAB_DATA=${TRAJLAB_DATA:-$top_srcdir/share}
 export top_srcdir top_builddir TRAJLAB_DATA
+command -v tmux >/dev/null 2>&1 || { echo "skip: bench_ui: tmux is not installed"; exit 0; }
+command -v script >/dev/null 2>&1 || { echo "skip: bench_ui: script(1) is not installed"; exit 0; }
 . "$top_srcdir/tests/tap.sh"
 . "$top_srcdir/tests/test_ui_lib.sh"
 
@@ -27,11 +29,11 @@ for i in $(seq 1 $runs); do
     ms=$(( (t1 - t0) / 1000000 ))
     [ "$ms" -lt "$best" ] && best=$ms
 done
-grep -aq "Chapter 2" "$ui_tmp/typescript" || { echo "bench_ui: the main menu was not drawn"; exit 1; }
+grep -aq "Chapter 1" "$ui_tmp/typescript" || { echo "bench_ui: the main menu was not drawn"; exit 1; }
 echo "start-up to the main menu and quit: best of $runs sessions: $best ms (limit 100 ms)"
 
 ui_start
-ui_wait "Chapter 2" 10 || { echo "bench_ui: no main menu"; exit 1; }
+ui_wait "Chapter 1" 10 || { echo "bench_ui: no main menu"; exit 1; }
 pid=$(ui_pid)
 ui_select "Lab  *Ground track of an Earth satellite" >/dev/null
 ui_keys Enter
@@ -54,4 +56,12 @@ rss=$(sed -n 's/^VmRSS:[[:space:]]*\([0-9]*\) kB/\1/p' "/proc/$pid/status")
 ui_keys F10
 ui_wait_exit 10 >/dev/null
 echo "a session (run, preview, export of groundtrack v7): peak resident $hwm kB, now $rss kB (limit 20480 kB)"
-[ "$best" -lt 100 ] && [ "${hwm:-99999}" -lt 20480 ]
+# the goal lines of bench/bench_goal.h
+bench_goal() { # NAME MEASURED UNIT GOAL (lower is better)
+    awk -v n="$1" -v m="$2" -v u="$3" -v g="$4" 'BEGIN {
+        r = m / g; printf "goal: %-34s %10.4g %-3s goal %-2s %-8.4g %-3s ratio %6.3f  %s\n",
+            n, m, u, "<", g, u, r, r < 1 ? "met" : "MISSED"; exit !(r < 1) }'
+}
+bench_goal ui.startup_to_menu "$best" ms 100; a=$?
+bench_goal ui.session_peak_rss "$(awk -v k="${hwm:-99999}" 'BEGIN { print k / 1024 }')" MB 20; b=$?
+[ $a -eq 0 ] && [ $b -eq 0 ]
