@@ -15,6 +15,7 @@
 #include "app/app-batch.h"
 
 #include "render/render.h"
+#include <errno.h>
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
@@ -81,6 +82,14 @@ tl_status tl_batch_run(tl_batch_job *jobs, size_t n, int nthreads, tl_error *err
             return tl_error_set(err, TL_ENOMEM, "batch: out of memory");
     }
     shared_setup();
+    /* A batch (a class's answer key) shares the class server with
+     * interactive sessions: it yields them the CPU (make loadtest: the
+     * sessions' 95th-percentile key latency 800 ms at equal priority,
+     * 123 ms with the batch at nice 10). Set before the threads start:
+     * Linux keeps the nice value per thread, and threads inherit it. */
+    errno = 0;
+    if (nice(10) == -1 && errno)
+        errno = 0; /* not allowed to lower it: run at the priority given */
     batch_queue q = {.jobs = jobs, .n = n};
     if ((size_t)nthreads > n)
         nthreads = (int)n;
