@@ -1,3 +1,4 @@
+#define _XOPEN_SOURCE 700 /* nice */
 /* trajlab: batches of runs on a pool of threads (app-batch.h).
  *
  * Why whole runs are the jobs, not single figures: a run's figures are
