@@ -35,10 +35,19 @@ static size_t nseen;
 
 static int was_seen(const char *s)
 {
+    char key[512];
+    snprintf(key, sizeof key, "%s\004%s", TL_LEGEND_CONTEXT, s);
     for (size_t i = 0; i < nseen; i++)
-        if (strcmp(seen[i], s) == 0)
+        if (strcmp(seen[i], s) == 0 || strcmp(seen[i], key) == 0)
             return 1;
     return 0;
+}
+
+/* The text of a key the hook saw, without its message context. */
+static const char *text_of(const char *key)
+{
+    const char *eot = strchr(key, '\004');
+    return eot ? eot + 1 : key;
 }
 
 static const char *record(const char *s)
@@ -113,12 +122,13 @@ START_TEST(every_figure_word_is_translated)
             /* (b) the catalogue translates every word the hook saw */
             for (size_t k = 0; k < nseen; k++) {
                 char quoted[512];
-                snprintf(quoted, sizeof quoted, "\"%s\"", seen[k]);
-                if (needs_translation(seen[k]) && strcmp(tl_app_tr(seen[k]), seen[k]) == 0 &&
+                snprintf(quoted, sizeof quoted, "\"%s\"", text_of(seen[k]));
+                if (needs_translation(text_of(seen[k])) &&
+                    strcmp(tl_app_tr(seen[k]), seen[k]) == 0 &&
                     !strstr(missing, quoted)) {
                     size_t len = strlen(missing);
                     snprintf(missing + len, sizeof missing - len, "\n  %s/%s: \"%s\"",
-                             p->id, fig->id, seen[k]);
+                             p->id, fig->id, text_of(seen[k]));
                     nmissing++;
                 }
             }

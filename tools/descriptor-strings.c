@@ -79,6 +79,23 @@ static void emit(seen *s, const char *id, const char *what, const char *text)
     fputs("\");\n", stdout);
 }
 
+/* A figure's legend and mark text in the context TL_LEGEND_CONTEXT (the
+ * renderer asks for it so), so that a symbol there ("h", "m") is never
+ * the msgid of the unit or word spelled alike ("h" hours, "m" metres). */
+static void emit_legend(seen *s, const char *id, const char *what, const char *text)
+{
+    char key[1024];
+    if (!text || !text[0])
+        return;
+    snprintf(key, sizeof key, "%s\004%s", TL_LEGEND_CONTEXT, text);
+    if (already(s, key))
+        return;
+    printf("/* TL: %s: %s */\n/* xgettext:no-c-format */\nNC_(\"%s\", \"", id, what,
+           TL_LEGEND_CONTEXT);
+    put_escaped(text);
+    fputs("\");\n", stdout);
+}
+
 static void emit_columns(seen *s, const char *id, const char *what, const tl_column *cols,
                          size_t n)
 {
@@ -109,9 +126,9 @@ static void emit_figure(seen *s, const tl_problem *p, const tl_figure_def *f)
     emit(s, p->id, "figure axis", f->y2label);
     emit(s, p->id, "figure body", f->body_label);
     for (size_t i = 0; i < f->ncurves && i < TL_FIG_MAX_CURVES; i++)
-        emit(s, p->id, "figure curve", f->curves[i].label);
+        emit_legend(s, p->id, "figure curve", f->curves[i].label);
     for (size_t i = 0; i < f->nmarks && i < TL_FIG_MAX_MARKS; i++)
-        emit(s, p->id, "figure mark", f->marks[i].label);
+        emit_legend(s, p->id, "figure mark", f->marks[i].label);
     for (size_t i = 0; i < TL_FIG_MAX_CATEGORIES; i++)
         emit(s, p->id, "figure category", f->categories[i]);
 }

@@ -18,6 +18,13 @@ typedef enum tl_fig_kind {
     TL_FIG_BARS   /* grouped bar chart: one bar per curve and category */
 } tl_fig_kind;
 
+/* The message context of the legend and mark texts (tl_fig_curve.label,
+ * tl_fig_mark.label): the renderer translates them as
+ * TL_LEGEND_CONTEXT "\004" text (gettext's msgctxt), so that a symbol
+ * there ("h", "m") never takes the translation of the unit or word spelled
+ * alike ("h" hours, "m" metres); a symbol keeps no translation. */
+#define TL_LEGEND_CONTEXT "figure legend"
+
 #define TL_FIG_MAX_CURVES 8
 #define TL_FIG_MAX_MARKS 8
 #define TL_FIG_MAX_CATEGORIES 8

@@ -129,6 +129,24 @@ typedef struct tl_render_layout {
 tl_status tl_render_layout_get(const tl_figure_def *fig, const tl_result *res,
                                const tl_render_opts *o, tl_render_layout *out,
                                tl_error *err);
+/* The words of a figure as they would be drawn, after translation (o's
+ * translate hook): for tests that compare the languages, and for tools
+ * that describe a figure in text. */
+#define TL_RENDER_TEXT 160
+#define TL_RENDER_MAX_TEXTS 32
+typedef struct tl_render_texts {
+    char title[3 * TL_RENDER_TEXT];
+    char xlabel[TL_RENDER_TEXT], ylabel[TL_RENDER_TEXT], y2label[TL_RENDER_TEXT];
+    size_t nlegend;                                   /* legend entries */
+    char legend[TL_RENDER_MAX_TEXTS][TL_RENDER_TEXT];
+    size_t nmarks;                                    /* mark labels */
+    char marks[TL_RENDER_MAX_TEXTS][TL_RENDER_TEXT];
+} tl_render_texts;
+
+tl_status tl_render_texts_get(const tl_figure_def *fig, const tl_result *res,
+                              const tl_render_opts *o, tl_render_texts *out,
+                              tl_error *err);
+
 /* Pixel of the data point (x, y) in shown units (right: second y axis). */
 void tl_render_project(const tl_render_layout *l, double x, double y,
                        int right, double *px, double *py);

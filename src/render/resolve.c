@@ -76,6 +76,20 @@ static const char *tr(const rd_fig *f, const char *s)
     return t ? t : s;
 }
 
+/* A legend or mark text of the figure def, in its own message context
+ * (TL_LEGEND_CONTEXT, figure.h): untranslated, it stays as written. */
+static const char *tr_legend(const rd_fig *f, const char *s)
+{
+    char key[RD_TEXT + sizeof TL_LEGEND_CONTEXT + 1];
+    if (!s || !s[0] || !f->translate)
+        return s;
+    int n = snprintf(key, sizeof key, "%s\004%s", TL_LEGEND_CONTEXT, s);
+    if (n < 0 || (size_t)n >= sizeof key)
+        return s;
+    const char *t = f->translate(key);
+    return t && t != key && strcmp(t, key) != 0 ? t : s;
+}
+
 static void copy_text(char *dst, const char *src)
 {
     snprintf(dst, RD_TEXT, "%s", src ? src : "");
@@ -337,7 +351,7 @@ static tl_status series_curve(rd_fig *f, size_t k, rd_curve *c, const tl_result 
     if (!c->heat && cg < 0 && f->nleg < RD_MAX_LEG) {
         c->leg = (int)f->nleg;
         rd_legend_entry *e = &f->leg[f->nleg++];
-        copy_text(e->text, tr(f, d->label ? d->label : s->cols[cy].label));
+        copy_text(e->text, d->label ? tr_legend(f, d->label) : tr(f, s->cols[cy].label));
         e->color = c->base_color;
         e->style = c->style;
     }
@@ -416,7 +430,7 @@ static tl_status conic_curve(rd_fig *f, size_t k, rd_curve *c, const tl_result *
         c->leg = (int)f->nleg;
         rd_legend_entry *le = &f->leg[f->nleg++];
         if (d->label)
-            copy_text(le->text, tr(f, d->label));
+            copy_text(le->text, tr_legend(f, d->label));
         else
             snprintf(le->text, RD_TEXT, "%s %zu", f->ru ? "орбита" : "orbit", k + 1);
         le->color = c->base_color;
@@ -583,7 +597,7 @@ static tl_status resolve_marks(rd_fig *f, const tl_result *res,
             while (r < c->n && !(isfinite(c->x[r]) && isfinite(c->y[r])))
                 r++;
             start_mark(m, c, r);
-            copy_text(m->label, dm->label ? tr(f, dm->label) : f->ru ? "старт" : "start");
+            copy_text(m->label, dm->label ? tr_legend(f, dm->label) : f->ru ? "старт" : "start");
             have_start = 1;
             f->nmarks++;
             continue;
@@ -594,7 +608,7 @@ static tl_status resolve_marks(rd_fig *f, const tl_result *res,
         double sx = is_map(f) ? 180.0 / RD_PI : 1.0 / un->xs;
         double sy = is_map(f) ? 180.0 / RD_PI : 1.0 / un->ys;
         m->x = ix->value * sx;
-        copy_text(m->label, tr(f, dm->label ? dm->label : ix->label));
+        copy_text(m->label, dm->label ? tr_legend(f, dm->label) : tr(f, ix->label));
         if (!dm->y) {
             m->kind = RD_MARK_VLINE;
         } else {
