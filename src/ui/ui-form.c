@@ -27,7 +27,7 @@
 
 #define FIELD_W 14
 #define UNIT_W 6
-#define SYM_W 5
+#define SYM_W 5 /* at least: as wide as the widest symbol, up to UI_SYM_W_MAX */
 #define TOP 3
 
 typedef struct form_priv {
@@ -38,7 +38,7 @@ typedef struct form_priv {
     FORM *form;
     FIELD *fields[TL_MAX_PARAMS + 1];
     WINDOW *win;
-    int per_page, label_w, field_x, info_x, info_w;
+    int per_page, sym_w, label_w, field_x, info_x, info_w;
 } form_priv;
 
 static form_priv *priv(ui *u)
@@ -119,14 +119,18 @@ static void geometry(ui *u, form_priv *f)
 {
     int longest = 12;
     make_rows(u, f);
+    f->sym_w = SYM_W;
     for (size_t i = 0; i < u->m.p->nparams; i++) {
-        int w = ui_text_width(_(u->m.p->params[i].label), u->utf8);
+        const tl_param_def *d = &u->m.p->params[i];
+        int w = ui_text_width(_(d->label), u->utf8);
         longest = w > longest ? w : longest;
+        int ws = ui_text_width(d->symbol[0] ? d->symbol : d->name, u->utf8);
+        f->sym_w = ws > f->sym_w ? (ws < UI_SYM_W_MAX ? ws : UI_SYM_W_MAX) : f->sym_w;
     }
-    int fixed = 2 + SYM_W + 1 + 1 + FIELD_W + 1 + UNIT_W + 1;
+    int fixed = 2 + f->sym_w + 1 + 1 + FIELD_W + 1 + UNIT_W + 1;
     int room = COLS - fixed;
     f->label_w = longest < room - 24 ? longest : room - 24;
-    f->field_x = 2 + SYM_W + 1 + f->label_w + 1;
+    f->field_x = 2 + f->sym_w + 1 + f->label_w + 1;
     f->info_x = f->field_x + FIELD_W + 1 + UNIT_W + 1;
     f->info_w = COLS - f->info_x - 1;
     f->per_page = LINES - 2 - TOP;
@@ -268,8 +272,8 @@ static void draw_row(ui *u, form_priv *f, size_t r, int y)
     const tl_param_def *d = &u->m.p->params[i];
     int bad = u->m.err[i][0] != '\0', edited = ui_model_edited(&u->m, i);
     ui_put(u, stdscr, y, 0, 1, bad ? "!" : edited ? "*" : " ", bad ? UI_R_ERROR : UI_R_EDITED);
-    ui_put(u, stdscr, y, 2, SYM_W, d->symbol[0] ? d->symbol : d->name, UI_R_TITLE);
-    ui_put(u, stdscr, y, 2 + SYM_W + 1, f->label_w, _(d->label),
+    ui_put(u, stdscr, y, 2, f->sym_w, d->symbol[0] ? d->symbol : d->name, UI_R_TITLE);
+    ui_put(u, stdscr, y, 2 + f->sym_w + 1, f->label_w, _(d->label),
            edited ? UI_R_EDITED : UI_R_NORMAL);
     ui_put(u, stdscr, y, f->field_x + FIELD_W + 1, UNIT_W, _(d->unit), UI_R_NORMAL);
     if (bad)
@@ -358,8 +362,8 @@ static void form_draw(ui *u)
     draw_info(u);
     if (!f || !f->form)
         return;
-    ui_put(u, stdscr, 2, 2, SYM_W, _("Sym"), UI_R_DIM);
-    ui_put(u, stdscr, 2, 2 + SYM_W + 1, f->label_w, _("Parameter"), UI_R_DIM);
+    ui_put(u, stdscr, 2, 2, f->sym_w, _("Sym"), UI_R_DIM);
+    ui_put(u, stdscr, 2, 2 + f->sym_w + 1, f->label_w, _("Parameter"), UI_R_DIM);
     ui_put(u, stdscr, 2, f->field_x, FIELD_W, _("Value"), UI_R_DIM);
     ui_put(u, stdscr, 2, f->field_x + FIELD_W + 1, UNIT_W, _("Unit"), UI_R_DIM);
     ui_put(u, stdscr, 2, f->info_x, f->info_w, _("Allowed"), UI_R_DIM);

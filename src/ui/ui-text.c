@@ -83,17 +83,36 @@ typedef struct ascii_sub {
     const char *ascii;
 } ascii_sub;
 
+/* Sorted by code point (ui_ascii_of searches it in halves). Every
+ * character of a symbol of the book has a spelling without '?' or '~'
+ * (tests/test_ui_symbols.c): combining marks and the letters they
+ * make spell the mark after the letter, as the book reads them ("ϑ̇" is
+ * "thetadot", "r̄" "rbar", "ẍ" "xddot"). */
 static const ascii_sub subs[] = {
-    {0x00A0, " "},   {0x00AB, "\""},  {0x00B0, "deg"}, {0x00B1, "+-"},  {0x00B2, "^2"},
-    {0x00B3, "^3"},  {0x00B5, "u"},   {0x00B7, "*"},   {0x00BB, "\""},  {0x00D7, "x"},
-    {0x0401, "Yo"},  {0x0451, "yo"},  {0x03D1, "theta"}, {0x03D5, "phi"}, {0x03C2, "sigma"},
-    {0x2010, "-"},   {0x2013, "-"},   {0x2014, "-"},   {0x2018, "'"},   {0x2019, "'"},
-    {0x201C, "\""},  {0x201D, "\""},  {0x2022, "*"},   {0x2026, "..."}, {0x2032, "'"},
-    {0x2033, "\""},  {0x2070, "^0"},  {0x00B9, "^1"},  {0x2074, "^4"},  {0x207B, "^-"},
-    {0x2190, "<-"},  {0x2191, "^"},   {0x2192, "->"},  {0x2193, "v"},   {0x2212, "-"},
-    {0x221A, "sqrt"}, {0x221E, "inf"}, {0x2248, "~"},  {0x2260, "!="},  {0x2264, "<="},
-    {0x2265, ">="},  {0x2500, "-"},   {0x2502, "|"},   {0x25B6, ">"},   {0x25B8, ">"},
-    {0x2588, "#"},   {0x2591, "."},   {0x2713, "v"},   {0x2717, "x"},
+    {0x00A0, " "},      {0x00AB, "\""},     {0x00B0, "deg"},    {0x00B1, "+-"},
+    {0x00B2, "^2"},     {0x00B3, "^3"},     {0x00B5, "u"},      {0x00B7, "*"},
+    {0x00B9, "^1"},     {0x00BB, "\""},     {0x00D7, "x"},      {0x00FF, "yddot"},
+    {0x0112, "Ebar"},   {0x0113, "ebar"},   {0x0120, "Gdot"},   {0x0121, "gdot"},
+    {0x016A, "Ubar"},   {0x016B, "ubar"},   {0x017B, "Zdot"},   {0x017C, "zdot"},
+    {0x0302, "hat"},    {0x0303, "tilde"},  {0x0304, "bar"},    {0x0305, "bar"},
+    {0x0307, "dot"},    {0x0308, "ddot"},   {0x03C2, "sigma"},  {0x03D1, "theta"},
+    {0x03D5, "phi"},    {0x0401, "Yo"},     {0x0451, "yo"},     {0x1D40, "^T"},
+    {0x1E0A, "Ddot"},   {0x1E0B, "ddot"},   {0x1E40, "Mdot"},   {0x1E41, "mdot"},
+    {0x1E44, "Ndot"},   {0x1E45, "ndot"},   {0x1E58, "Rdot"},   {0x1E59, "rdot"},
+    {0x1E8A, "Xdot"},   {0x1E8B, "xdot"},   {0x1E8C, "Xddot"},  {0x1E8D, "xddot"},
+    {0x1E8E, "Ydot"},   {0x1E8F, "ydot"},   {0x1EBC, "Etilde"}, {0x1EBD, "etilde"},
+    {0x2010, "-"},      {0x2013, "-"},      {0x2014, "-"},      {0x2018, "'"},
+    {0x2019, "'"},      {0x201C, "\""},     {0x201D, "\""},     {0x2022, "*"},
+    {0x2026, "..."},    {0x2032, "'"},      {0x2033, "\""},     {0x2070, "^0"},
+    {0x2074, "^4"},     {0x2075, "^5"},     {0x2076, "^6"},     {0x2077, "^7"},
+    {0x2078, "^8"},     {0x2079, "^9"},     {0x207B, "^-"},     {0x207D, "^("},
+    {0x207E, ")"},      {0x2116, "No"},     {0x2190, "<-"},     {0x2191, "^"},
+    {0x2192, "->"},     {0x2193, "v"},      {0x2202, "d"},      {0x2211, "sum"},
+    {0x2212, "-"},      {0x2213, "-+"},     {0x221A, "sqrt"},   {0x221E, "inf"},
+    {0x222B, "int"},    {0x2248, "~="},     {0x2260, "!="},     {0x2264, "<="},
+    {0x2265, ">="},     {0x2500, "-"},      {0x2502, "|"},      {0x25B6, ">"},
+    {0x25B8, ">"},      {0x2588, "#"},      {0x2591, "."},      {0x2713, "v"},
+    {0x2717, "x"},
 };
 
 const char *ui_ascii_of(uint32_t cp)
@@ -109,10 +128,45 @@ const char *ui_ascii_of(uint32_t cp)
         return cyr[cp - 0x0430];
     if (cp >= 0x2080 && cp <= 0x2089) /* subscript digits */
         return digits[cp - 0x2080];
-    for (size_t i = 0; i < sizeof subs / sizeof subs[0]; i++)
-        if (subs[i].cp == cp)
-            return subs[i].ascii;
+    size_t lo = 0, hi = sizeof subs / sizeof subs[0];
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (subs[mid].cp == cp)
+            return subs[mid].ascii;
+        if (subs[mid].cp < cp)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
     return "?";
+}
+
+static int is_letter(uint32_t cp)
+{
+    return (cp >= 'a' && cp <= 'z') || (cp >= 'A' && cp <= 'Z') ||
+           (cp >= 0x0391 && cp <= 0x03C9) || cp == 0x03D1 || cp == 0x03D5;
+}
+
+/* The ASCII of the code point cp that starts at s (n bytes): Δ before a
+ * letter is the book's difference, spelled "d" ("Δt" is "dt", "Δϑ"
+ * "dtheta"); elsewhere as ui_ascii_of. */
+static const char *ascii_at(const char *s, size_t n, uint32_t cp)
+{
+    if (cp == 0x0394 && s[n]) {
+        uint32_t next;
+        ui_utf8_next(s + n, &next);
+        if (is_letter(next))
+            return "d";
+    }
+    return ui_ascii_of(cp);
+}
+
+/* Cells of the code point cp at s (n bytes) in the display form. */
+static int width_at(const char *s, size_t n, uint32_t cp, int utf8)
+{
+    if (cp < 0x80 || utf8)
+        return ui_cp_width(cp, utf8);
+    return (int)strlen(ascii_at(s, n, cp));
 }
 
 int ui_cp_width(uint32_t cp, int utf8)
@@ -130,8 +184,9 @@ int ui_text_width(const char *s, int utf8)
     int w = 0;
     while (*s) {
         uint32_t cp;
-        s += ui_utf8_next(s, &cp);
-        w += ui_cp_width(cp, utf8);
+        size_t n = ui_utf8_next(s, &cp);
+        w += width_at(s, n, cp, utf8);
+        s += n;
     }
     return w;
 }
@@ -146,7 +201,7 @@ static const char *display_of(const char *at, size_t n, uint32_t cp, int utf8, c
         return buf;
     }
     if (!utf8)
-        return ui_ascii_of(cp);
+        return ascii_at(at, n, cp);
     if (cp == 0xFFFD && n == 1 && (unsigned char)at[0] != 0xEF)
         return "\xEF\xBF\xBD"; /* malformed input: the replacement character */
     memcpy(buf, at, n);
@@ -187,7 +242,7 @@ int ui_text_fit(const char *src, int utf8, int width, int pad, char *dst, size_t
         uint32_t cp;
         char buf[8];
         size_t n = ui_utf8_next(src, &cp);
-        int w = ui_cp_width(cp, utf8);
+        int w = width_at(src, n, cp, utf8);
         const char *d = display_of(src, n, cp, utf8, buf);
         size_t dl = strlen(d);
         if (cells + w > room || used + dl + 1 > len)
@@ -221,7 +276,7 @@ size_t ui_text_wrap(const char *s, int width, int utf8, size_t *next)
     while (s[i] && s[i] != '\n') {
         uint32_t cp;
         size_t n = ui_utf8_next(s + i, &cp);
-        int w = ui_cp_width(cp, utf8);
+        int w = width_at(s + i, n, cp, utf8);
         if (cells + w > width)
             break;
         if (cp == ' ')

@@ -3,8 +3,10 @@
  * Every string of the program is UTF-8 (the schema's symbols "Ω", "η0",
  * the book's Russian titles). What reaches the terminal is its "display
  * form": the same UTF-8 under a UTF-8 locale, or plain ASCII otherwise
- * (Greek letters by name, "≤" as "<=", Cyrillic transliterated, anything
- * else as '?'), so a non-UTF-8 terminal never shows garbage.
+ * (Greek letters by name, "Δ" before a letter as "d", combining marks by
+ * name after their letter ("ϑ̇" as "thetadot", "r̄" as "rbar"), "≤" as
+ * "<=", Cyrillic transliterated, anything else as '?'), so a non-UTF-8
+ * terminal never shows garbage.
  *
  * Widths are in terminal cells. Under a UTF-8 locale they come from
  * wcwidth(3) (so the caller must have called setlocale); in ASCII they are
@@ -26,6 +28,11 @@ size_t ui_utf8_put(uint32_t cp, char *out);
 /* The ASCII stand-in of a non-ASCII code point ("Omega", "<=", "zh"),
  * or "?" when there is none. */
 const char *ui_ascii_of(uint32_t cp);
+
+/* The widest a parameter's symbol may be, in cells of either display
+ * form: the form's symbol column is as wide as the problem's widest
+ * symbol, up to this ("lambda4(t0)" in ASCII). */
+#define UI_SYM_W_MAX 11
 
 /* Cells taken by code point cp in the display form. */
 int ui_cp_width(uint32_t cp, int utf8);
