@@ -83,12 +83,17 @@ int cmd_list(int argc, char **argv)
         return r > 0 ? EXIT_OK : EXIT_USAGE;
     size_t n;
     const tl_problem *const *all = tl_registry(&n);
+    int iw = 12, sw = 8; /* the columns as wide as the longest id, section */
+    for (size_t i = 0; i < n; i++) {
+        iw = (int)strlen(all[i]->id) > iw ? (int)strlen(all[i]->id) : iw;
+        sw = (int)strlen(all[i]->section) > sw ? (int)strlen(all[i]->section) : sw;
+    }
     if (json)
         fputc('[', stdout);
     for (size_t i = 0; i < n; i++) {
         const tl_problem *p = all[i];
         if (!json) {
-            printf("%-12s %-8s %-4s %s\n", p->id, p->section, p->kind,
+            printf("%-*s %-*s %-4s %s\n", iw, p->id, sw, p->section, p->kind,
                    tl_app_problem_title(p));
             continue;
         }
@@ -207,6 +212,15 @@ static void show_kind_text(const tl_param_def *d)
     }
 }
 
+/* Terminal cells of s as cli_print_padded counts them: one a character. */
+static int text_cells(const char *s)
+{
+    int n = 0;
+    for (const unsigned char *c = (const unsigned char *)s; *c; c++)
+        n += (*c & 0xC0) != 0x80;
+    return n;
+}
+
 /* The header of show and run: where the values came from. */
 static void show_origin_text(long n, const tl_preset *task, const char *note)
 {
@@ -227,17 +241,27 @@ static void show_text(const tl_problem *p, long n, const tl_preset *task, const 
     printf(_("%s (section %s, %s): %s\n%s\n"), p->id, p->section, _(p->kind),
            tl_app_problem_title(p), _(p->about));
     show_origin_text(n, task, note);
-    int w = 8; /* the names' column, as wide as the longest name */
-    for (size_t k = 0; k < p->nparams; k++)
-        if ((int)strlen(p->params[k].name) > w)
-            w = (int)strlen(p->params[k].name);
+    /* each column as wide as its widest entry (names, values, units in
+     * the user's language: "kJ/kg", "кг/м³"), so that the labels line up */
+    int w = 8, vw = 12, uw = 4;
+    for (size_t k = 0; k < p->nparams; k++) {
+        char text[128];
+        int nw = text_cells(p->params[k].name);
+        int v = text_cells(tl_app_value_text(p, shown, k, text, sizeof text));
+        int u = text_cells(_(p->params[k].unit));
+        w = nw > w ? nw : w;
+        vw = v > vw ? v : vw;
+        uw = u > uw ? u : uw;
+    }
     for (size_t k = 0; k < p->nparams; k++) {
         const tl_param_def *d = &p->params[k];
         char text[128];
         if (d->kind == TL_PK_INTERVAL_END)
             continue; /* shown with its interval */
-        printf("  %-*s %-12s ", w, d->name, tl_app_value_text(p, shown, k, text, sizeof text));
-        cli_print_padded(_(d->unit), 4);
+        printf("  %-*s ", w, d->name);
+        cli_print_padded(tl_app_value_text(p, shown, k, text, sizeof text), vw);
+        fputc(' ', stdout);
+        cli_print_padded(_(d->unit), uw);
         show_kind_text(d);
     }
     if (p->table_about)

@@ -1,10 +1,12 @@
 /* trajlab: the list of problems, in the book's order. One line a problem:
  * TL_PROBLEM(id) for `const tl_problem tl_problem_<id>` defined in
- * src/engine/problems/<id>.c. The registry, the tests that run every
- * problem and the documentation's checklist read this list only. */
-TL_PROBLEM(ascent)
+ * src/engine/problems/<id>.c, ordered by the book's section (the first
+ * number of .section; tests/test_names.c checks it). The registry, the
+ * tests that run every problem and the documentation's checklist read
+ * this list only. */
 TL_PROBLEM(frames)
 TL_PROBLEM(sidereal)
+TL_PROBLEM(ascent)
 TL_PROBLEM(tsiolkovsky)
 TL_PROBLEM(orbit)
 TL_PROBLEM(groundtrack)
@@ -24,8 +26,8 @@ TL_PROBLEM(coverage)
 TL_PROBLEM(pseudorange)
 TL_PROBLEM(deorbit)
 TL_PROBLEM(entry)
-TL_PROBLEM(entry2d)
 TL_PROBLEM(entryranges)
+TL_PROBLEM(entry2d)
 TL_PROBLEM(pontryagin)
 TL_PROBLEM(optascent)
 TL_PROBLEM(rendezvous)
