@@ -67,7 +67,7 @@ expect 2 "hours / step = 1.44e+303 steps: at most" "coverage refuses a step of 1
     "$tl" run coverage --set step=1e-300
 expect 2 "step = 1e-300 T gives 3e+300 points of the track, more than" "groundtrack says a huge point count in %g" \
     "$tl" run groundtrack --set step=1e-300
-expect 2 "help: 'foo' is neither a command nor a problem; the commands are: list, variants, tasks, show, run, .*help; the problems are: ascent, " \
+expect 2 "help: 'foo' is neither a command nor a problem; the commands are: list, variants, tasks, show, run, .*help; the problems are: frames, sidereal, ascent, " \
     "help of an unknown command (or problem) is a usage error" "$tl" help foo
 run "$tl" help run
 [ "$st" -eq 0 ] && grep -q "^Usage: trajlab run ID" "$tmp/out" && t_ok "help run shows run's help" ||

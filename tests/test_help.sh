@@ -25,7 +25,7 @@ t_check "LANGUAGE=ru help entry prints the Russian page" cmp -s "$tmp/out" "$sha
 run "$tl" help run
 t_check "help run still shows the run command's help" grep -q "^Usage: trajlab run ID" "$tmp/out"
 run "$tl" help nosuch
-[ "$st" -eq 2 ] && grep -q "the commands are: list, .*run" "$tmp/err" && grep -q "the problems are: ascent, .*entry" "$tmp/err" \
+[ "$st" -eq 2 ] && grep -q "the commands are: list, .*run" "$tmp/err" && grep -q "the problems are: frames, .*entry" "$tmp/err" \
     && t_ok "help nosuch exits 2 naming the commands and the problems" \
     || t_not_ok "help nosuch exits 2 naming the commands and the problems" "status $st: $(cat "$tmp/err")"
 run "$tl" help entry extra
