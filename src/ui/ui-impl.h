@@ -36,6 +36,10 @@ void ui_lang_init(void);
 int ui_lang_ru(void); /* the Russian catalogue is in use */
 const char *ui_tr(const char *s);
 #define _(s) ui_tr(s)
+/* A message with a count: the catalogue's plural form for n (Russian has
+ * three: 1 значение, 2 значения, 5 значений); one and many are the English. */
+const char *ui_ntr(const char *one, const char *many, unsigned long n);
+#define P_(one, many, n) ui_ntr(one, many, (unsigned long)(n))
 #define N_(s) (s)
 
 enum ui_index {

@@ -40,3 +40,8 @@ const char *ui_tr(const char *s)
     /* dgettext("") would give the catalogue's header */
     return ready && s && s[0] ? dgettext(DOMAIN, s) : s;
 }
+
+const char *ui_ntr(const char *one, const char *many, unsigned long n)
+{
+    return ready ? dngettext(DOMAIN, one, many, n) : n == 1 ? one : many;
+}

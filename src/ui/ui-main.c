@@ -190,7 +190,10 @@ int ui_open_problem(ui *u, const tl_problem *p)
     if (u->m.p == p)
         return 1;
     if (u->m.p && u->m.dirty && ui_model_nedited(&u->m) > 0) {
-        snprintf(q, sizeof q, _("Drop the %zu edited values of \"%s\" and open \"%s\"?"),
+        snprintf(q, sizeof q,
+                 P_("Drop the %zu edited value of \"%s\" and open \"%s\"?",
+                    "Drop the %zu edited values of \"%s\" and open \"%s\"?",
+                    ui_model_nedited(&u->m)),
                  ui_model_nedited(&u->m), ui_problem_title(u->m.p), ui_problem_title(p));
         if (!ui_confirm(u, q))
             return 0;
@@ -209,7 +212,9 @@ int ui_take_task(ui *u, const tl_preset *t)
     size_t ne = ui_model_nedited(&u->m);
     if (u->m.task == t)
         return 1; /* the same task: its edits stay */
-    snprintf(q, sizeof q, _("Drop your %zu edited values and take task %s?"), ne, t->id);
+    snprintf(q, sizeof q,
+             P_("Drop your %zu edited value and take task %s?",
+                "Drop your %zu edited values and take task %s?", ne), ne, t->id);
     if (ne > 0 && !ui_confirm(u, q))
         return 0;
     if (ui_model_task(&u->m, t, &err) != TL_OK) {

@@ -92,10 +92,8 @@ static void resume_text(const ui *u, char *buf, size_t len)
     else
         snprintf(var, sizeof var, "%s", _("default values"));
     char edits[64] = "";
-    if (ne == 1)
-        snprintf(edits, sizeof edits, "%s", _(", 1 edited value"));
-    else if (ne > 1)
-        snprintf(edits, sizeof edits, _(", %zu edited values"), ne);
+    if (ne > 0)
+        snprintf(edits, sizeof edits, P_(", %zu edited value", ", %zu edited values", ne), ne);
     snprintf(buf, len, _("Continue: %s, %s%s"), ui_problem_title(u->m.p), var, edits);
 }
 

@@ -360,7 +360,9 @@ static void choose(ui *u, problem_priv *q)
     if (n != u->m.variant || u->m.task) {
         size_t ne = ui_model_nedited(&u->m);
         char ask[256];
-        snprintf(ask, sizeof ask, _("Drop your %zu edited values and take variant %zu?"), ne, n);
+        snprintf(ask, sizeof ask,
+                 P_("Drop your %zu edited value and take variant %zu?",
+                    "Drop your %zu edited values and take variant %zu?", ne), ne, n);
         if (ne > 0 && !ui_confirm(u, ask))
             return;
         if (ui_model_variant(&u->m, n, &err) != TL_OK) {

@@ -30,13 +30,10 @@ static table_priv *priv(ui *u)
     return u->priv[UI_I_TABLE];
 }
 
-/* "1 row" / "N rows": two messages, as the menu's edited values. */
+/* "1 row" / "N rows" (and Russian's three forms) from the catalogue. */
 static void rows_text(size_t n, char *buf, size_t len)
 {
-    if (n == 1)
-        snprintf(buf, len, "%s", _("1 row"));
-    else
-        snprintf(buf, len, _("%zu rows"), n);
+    snprintf(buf, len, P_("%zu row", "%zu rows", n), n);
 }
 
 void ui_table_text(const ui_model *m, char *buf, size_t len)
