@@ -102,7 +102,7 @@ expect 2 "theta0 = 1 is out of range: allowed -89 <= theta0 <= 0 deg (a positive
     "a positive entry angle is refused with the reason" "$tl" run entry --set theta0=1
 expect 2 "sigma_x = 0 is out of range" "sigma_x <= 0 is refused" "$tl" run entry --set sigma_x=0
 expect 2 "eps = 1.2 is out of range: allowed 0 < eps <= 1" "emissivity above 1 is refused" "$tl" run entry --set eps=1.2
-expect 2 "the end height must be below the entry height" "an end height above the entry height is refused" \
+expect 2 "the end altitude must be below the entry altitude" "an end height above the entry height is refused" \
     "$tl" run entry --set hk=130
 
 expect 2 '--lang "xx": allowed en, ru' "an unknown language is refused" "$tl" --lang xx list

@@ -553,10 +553,10 @@ START_TEST(invalid_inputs_are_refused_with_the_reason)
     expect_refused("eps", 1.2, "eps = 1.2 is out of range: allowed 0 < eps <= 1 (the emissivity of a real surface lies in (0, 1])");
     expect_refused("hk", 130,
                    "hk = 130 km is out of range: allowed 0 <= hk < h0 = 120 km "
-                   "(the end height must be below the entry height)");
+                   "(the end altitude must be below the entry altitude)");
     expect_refused("hk", 120,
                    "hk = 120 km is out of range: allowed 0 <= hk < h0 = 120 km "
-                   "(the end height must be below the entry height)");
+                   "(the end altitude must be below the entry altitude)");
     expect_refused("print", 2.5, "print = 2.5 s must be a whole multiple of dt = 1 s");
     expect_refused("compare", 0.5, "compare = 0.5 is out of range: allowed off (0) or on (1)");
 }

@@ -17,7 +17,7 @@ st=$?
 n=$(braille "$tmp/u8")
 [ "$n" -ge 50 ] && t_ok "UTF-8: braille lines ($n)" || t_not_ok "UTF-8: braille lines" "$n lines"
 # every figure the problem has, by its title (the summary comes first)
-for title in "Load factor n(t)" "Heat flux f_k(t)" "Height h(t) and speed V(t)"; do
+for title in "Load factor n(t)" "Heat flux f_k(t)" "Altitude h(t) and speed V(t)"; do
     t_check "the preview draws \"$title\"" grep -q "^$title" "$tmp/u8"
 done
 # two curves on twin axes: a legend line each, the solid and the dashed

@@ -317,7 +317,7 @@ static const tl_event events[NEV] = {
 #define COL_T {"t", "time t", "s", 1.0}
 #define COL_V {"V", "speed V", "m/s", 1.0}
 #define COL_TH {"theta", "flight-path angle θ", "deg", TL_DEG2RAD}
-#define COL_H {"h", "height h", "km", 1e3}
+#define COL_H {"h", "altitude h", "km", 1e3}
 #define COL_L {"L", "downrange L = λR", "km", 1e3}
 #define COL_REST                                                  \
     {"q", "dynamic pressure q", "kPa", 1e3},                      \

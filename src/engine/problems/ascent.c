@@ -156,7 +156,7 @@ static const tl_column loss_cols[] = {
     {"steering", "steering loss (1.71)", "m/s", 1.0},
     {"losses", "all losses", "m/s", 1.0},
     {"dv", "speed gained", "m/s", 1.0},
-    {"resid", "ideal - losses - gained", "m/s", 1.0},
+    {"resid", "ideal - losses - speed gained (1.69)", "m/s", 1.0},
 };
 enum { L_STAGE, L_IDEAL, L_GRAV, L_DRAG, L_PRESS, L_STEER, L_SUM, L_DV, L_RESID, LNC };
 
@@ -228,7 +228,7 @@ static const tl_output_def outputs[NO] = {
     [O_STEER2] = OUT_NUM("steer2", "stage 2 steering loss (1.71)", "m/s", 1.0),
     [O_IDEAL] = OUT_NUM("ideal", "ideal velocity, both stages", "m/s", 1.0),
     [O_LOSSES] = OUT_NUM("losses", "all losses, both stages", "m/s", 1.0),
-    [O_LOSS_RESID] = OUT_NUM("loss_resid", "ideal - losses - V reached (1.69)", "m/s", 1.0),
+    [O_LOSS_RESID] = OUT_NUM("loss_resid", "ideal - losses - speed gained, both stages (1.69)", "m/s", 1.0),
 };
 
 enum { SER_ASCENT, SER_LOSSES, SER_TARGETING, SER_HISTORY, NSER };

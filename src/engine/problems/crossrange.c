@@ -211,9 +211,9 @@ static const tl_param_def params[P_COUNT] = {
     [P_TH0] = {"theta0", "entry flight-path angle (< 0: descent)", "θ_вх", "deg", TL_DEG2RAD,
                -1, -89, 0, TL_P_KEY | TL_P_MAX_OPEN, NULL,
                "a non-negative angle means climbing out of the atmosphere"},
-    [P_H0] = {"h0", "entry height (atmosphere boundary)", "h_вх", "km", 1e3, 120, 0, 1000,
+    [P_H0] = {"h0", "entry altitude (atmosphere boundary)", "h_вх", "km", 1e3, 120, 0, 1000,
               TL_P_MIN_OPEN, NULL},
-    [P_HK] = {"hk", "end height h_k (5.106), below h0", "h_k", "km", 1e3, 9, 0, 1000, 0, NULL},
+    [P_HK] = {"hk", "end altitude h_k (5.106), below h0", "h_k", "km", 1e3, 9, 0, 1000, 0, NULL},
     [P_STEP] = {"step", "node spacing of the roll program", "h", "s", 1.0, 10, 1, 600, 0, NULL},
     [P_ALPHA] = {"alpha", "step factor α of (5.51), per unit of ∂H/∂γ", "α", "", 1.0, 0.02,
                  0, 1e6, TL_P_MIN_OPEN, NULL},
@@ -238,7 +238,7 @@ static tl_status check(const double *si, tl_error *err)
     if (!(si[P_HK] < si[P_H0]))
         return tl_error_set(err, TL_EINVAL,
                             "hk = %.10g km is out of range: allowed 0 <= hk < h0 = %.10g km "
-                            "(the end height must be below the entry height)",
+                            "(the end altitude must be below the entry altitude)",
                             si[P_HK] / 1e3, si[P_H0] / 1e3);
     if (fabs(si[P_ROLL0]) < 0.5 * TL_DEG2RAD)
         return tl_error_set(err, TL_EINVAL,
@@ -299,7 +299,7 @@ static const tl_output_def outputs[O_COUNT] = {
     [O_T_F] = TL_OUT("t_f", "flight time to h_k, optimum", "s", 1.0),
     [O_V_F] = TL_OUT_MS("V_f", "final speed, optimum"),
     [O_TH_F] = TL_OUT_DEG("theta_f", "final flight-path angle θ, optimum"),
-    [O_H_F] = TL_OUT_KM("h_f", "final height, optimum"),
+    [O_H_F] = TL_OUT_KM("h_f", "final altitude, optimum"),
     [O_L] = TL_OUT_KM("L", "downrange L = λR, optimum"),
     [O_PSI_F] = TL_OUT_DEG("psi_f", "final heading ψ, optimum"),
     [O_PHI_F] = TL_OUT_DEG("phi_f", "final latitude φ, optimum"),
@@ -543,10 +543,10 @@ static const tl_figure_def figures[] = {
                 {"flight", "L", "Lc", "optimal γ(t)", 0}},
      .nmarks = 0},
     {.id = "hv",
-     .title = "Height h(t): initial and optimal program",
+     .title = "Altitude h(t): initial and optimal program",
      .kind = TL_FIG_LINE,
      .xlabel = "time t",
-     .ylabel = "height h",
+     .ylabel = "altitude h",
      .ncurves = 2,
      .curves = {{"initial", "t", "h", "initial γ = γ⁽⁰⁾", 0},
                 {"flight", "t", "h", "optimal γ(t)", 0}},
@@ -565,7 +565,7 @@ static const tl_preset presets[] = {
     {.id = "5.8",
      .title = "Roll program for the largest crossrange",
      .statement = "Find the roll program γ(t) that gives a gliding capsule entering in the "
-                  "equatorial plane the largest crossrange at the end height h_k, by the "
+                  "equatorial plane the largest crossrange at the end altitude h_k, by the "
                   "gradient method, starting from the constant γ = 40°, and give its gain over "
                   "the constant program (the book: +8.6 % for its data, which are lost; here "
                   "the vehicle of variant 20 of the entry lab, σ_x = 4·10⁻⁴ m²/N and "

@@ -46,7 +46,7 @@ static const tl_param_def params[NP] = {
     [P_DV] = {"dv", "braking impulse", "ΔV", "m/s", 1.0, 100, 0, 20000, TL_P_KEY, NULL},
     [P_CHI] = {"chi", "impulse angle from -V0 (> 0: towards the Earth)", "χ", "deg",
                TL_DEG2RAD, 0, -180, 180, TL_P_KEY, NULL},
-    [P_HATM] = {"h_atm", "height of the atmosphere boundary", "h_атм", "km", 1e3, 120, 0, 1000,
+    [P_HATM] = {"h_atm", "altitude of the atmosphere boundary", "h_атм", "km", 1e3, 120, 0, 1000,
                 TL_P_MIN_OPEN, NULL},
     [P_THREQ] = {"theta_req", "required entry angle for the inverse task 4.2 (< 0)", "θ_вх",
                  "deg", TL_DEG2RAD, -2, -89, 0, TL_P_MAX_OPEN, NULL},
@@ -90,7 +90,7 @@ enum {
 
 static const tl_output_def outputs[NOUT] = {
     [O_R0] = {"r0", "radius of the burn point r0 (4.10)", "km", 1e3, TL_VAL_NUMBER},
-    [O_H_BURN] = {"h_burn", "height of the burn point", "km", 1e3, TL_VAL_NUMBER},
+    [O_H_BURN] = {"h_burn", "altitude of the burn point", "km", 1e3, TL_VAL_NUMBER},
     [O_V0] = {"V0", "speed before the burn V0 (4.10)", "m/s", 1.0, TL_VAL_NUMBER},
     [O_THETA0] = {"theta0", "flight-path angle before the burn θ0",
                   "deg", TL_DEG2RAD, TL_VAL_NUMBER},
@@ -101,7 +101,7 @@ static const tl_output_def outputs[NOUT] = {
                   "deg", TL_DEG2RAD, TL_VAL_NUMBER},
     [O_P1] = {"p1", "focal parameter after the burn", "km", 1e3, TL_VAL_NUMBER},
     [O_E1] = {"e1", "eccentricity after the burn", "", 1.0, TL_VAL_NUMBER},
-    [O_HP1] = {"hp1", "perigee height after the burn", "km", 1e3, TL_VAL_NUMBER},
+    [O_HP1] = {"hp1", "perigee altitude after the burn", "km", 1e3, TL_VAL_NUMBER},
     [O_R_ATM] = {"r_atm", "radius of the boundary r_атм", "km", 1e3, TL_VAL_NUMBER},
     [O_V_IN] = {"V_in", "entry speed V_вх (4.6)", "m/s", 1.0, TL_VAL_NUMBER},
     [O_THETA_IN] = {"theta_in", "entry angle θ_вх (4.8)-(4.9), < 0 descending",

@@ -35,9 +35,9 @@ const tl_param_def tl_entry_params[TL_EP_COUNT] = {
                    "emissivity", "the emissivity of a real surface lies in (0, 1]"},
     [TL_EP_RHOM] = {"rho_m", "heat-shield density", "ρ_м", "kg/m³", 1.0, 1100, 0, 30000,
                     TL_P_MIN_OPEN, "rho_material_kg_m3"},
-    [TL_EP_H0] = {"h0", "entry height (atmosphere boundary)", "h_вх", "km", 1e3, 120, 0, 1000,
+    [TL_EP_H0] = {"h0", "entry altitude (atmosphere boundary)", "h_вх", "km", 1e3, 120, 0, 1000,
                   TL_P_MIN_OPEN, NULL},
-    [TL_EP_HK] = {"hk", "end height (below h0)", "h_k", "km", 1e3, 9, 0, 1000, 0, NULL},
+    [TL_EP_HK] = {"hk", "end altitude (below h0)", "h_k", "km", 1e3, 9, 0, 1000, 0, NULL},
     [TL_EP_RN] = {"rn", "nose radius", "r_н", "m", 1.0, 3, 0, 100, TL_P_MIN_OPEN, NULL},
     [TL_EP_DT] = {"dt", "time step (RK4 step; step of the full series)", "Δt", "s", 1.0, 1,
                   0.01, 10, 0, NULL},
@@ -55,7 +55,7 @@ tl_status tl_entry_check(const double *si, tl_error *err)
     if (!(si[TL_EP_HK] < si[TL_EP_H0]))
         return tl_error_set(err, TL_EINVAL,
                             "hk = %.10g km is out of range: allowed 0 <= hk < h0 = %.10g km "
-                            "(the end height must be below the entry height)",
+                            "(the end altitude must be below the entry altitude)",
                             si[TL_EP_HK] / 1e3, si[TL_EP_H0] / 1e3);
     if (fabs(ratio - floor(ratio + 0.5)) > 1e-9 * ratio)
         return tl_error_set(err, TL_EINVAL,

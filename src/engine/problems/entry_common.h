@@ -55,7 +55,7 @@ void tl_entry_case_from_params(const double *si, const tl_run_opts *opts, int pl
     X(TL_EO_T_F, "t_f", "flight time to h_k", "s", 1.0, TL_VAL_NUMBER)                       \
     X(TL_EO_V_F, "V_f", "final speed", "m/s", 1.0, TL_VAL_NUMBER)                            \
     X(TL_EO_THETA_F, "theta_f", "final flight-path angle θ", "deg", TL_DEG2RAD, TL_VAL_NUMBER) \
-    X(TL_EO_H_F, "h_f", "final height", "km", 1e3, TL_VAL_NUMBER)                            \
+    X(TL_EO_H_F, "h_f", "final altitude", "km", 1e3, TL_VAL_NUMBER)                            \
     X(TL_EO_L, "L", "downrange L = λR", "km", 1e3, TL_VAL_NUMBER)                            \
     X3(TL_EO_LC, "Lc", "crossrange L_бок = φR (north +)", "km", 1e3, TL_VAL_NUMBER)          \
     X3(TL_EO_LAMBDA_F, "lambda_f", "final longitude λ", "deg", TL_DEG2RAD, TL_VAL_NUMBER)    \
@@ -128,10 +128,10 @@ tl_status tl_entry_run(const tl_entry_case *c, int compare, tl_result *res);
 
 #define TL_ENTRY_FIG_HV \
     {.id = "hv", \
-     .title = "Height h(t) and speed V(t)", \
+     .title = "Altitude h(t) and speed V(t)", \
      .kind = TL_FIG_LINE, \
      .xlabel = "time t", \
-     .ylabel = "height h", \
+     .ylabel = "altitude h", \
      .y2label = "speed V", \
      .ncurves = 2, \
      .curves = {{"full", "t", "h", "h", 0}, {"full", "t", "V", "V", 1}}, \

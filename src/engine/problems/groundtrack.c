@@ -72,7 +72,7 @@ static const tl_output_def outputs[NO] = {
     [O_A] = TL_OUT("a", "semi-major axis a", "km", 1e3),
     [O_T_S] = TL_OUT("T_s", "period T", "s", 1.0),
     [O_T_H] = TL_OUT("T_h", "period T", "h", TL_HOUR_S),
-    [O_HP] = TL_OUT("hp", "perigee height h_p = r_p - R", "km", 1e3),
+    [O_HP] = TL_OUT("hp", "perigee altitude h_p = r_p - R", "km", 1e3),
     [O_SHIFT_WEST] = TL_OUT("shift_west", "westward shift per revolution ω_e·T", "deg",
                          TL_DEG2RAD),
     [O_SHIFT] = TL_OUT("shift", "longitude change per revolution (east +)", "deg", TL_DEG2RAD),

@@ -84,7 +84,7 @@ enum { A_RBAR_A, A_DU_BE, A_DU_H, A_DU_INF, A_T_BE, ANC };
 
 static const tl_column capture_cols[] = {
     {"r", "orbit radius r", "km", 1e3},
-    {"h", "orbit height h", "km", 1e3},
+    {"h", "orbit altitude h", "km", 1e3},
     {"dv", "capture impulse ΔV", "m/s", 1.0},
 };
 enum { C_R, C_H, C_DV, CNC };
@@ -134,7 +134,7 @@ static const tl_output_def outputs[NO] = {
     [O_DU_CROSS] = TL_OUT("du_cross", "Δu_Σ at the crossing", "", 1.0),
     [O_CROSS_NOTE] = {"cross_note", "crossing of (2.59) and (2.60)", "", 1.0, TL_VAL_TEXT},
     [O_R_CAP] = TL_OUT("r_capture", "task 2.19: best capture radius r = 2μ/V∞²", "km", 1e3),
-    [O_H_CAP] = TL_OUT("h_capture", "task 2.19: its height", "km", 1e3),
+    [O_H_CAP] = TL_OUT("h_capture", "task 2.19: its altitude", "km", 1e3),
     [O_DV_CAP] = TL_OUT("dv_capture", "task 2.19: least capture impulse ΔV = V∞/√2", "m/s", 1.0),
     [O_DV_CAP_RN] = TL_OUT("dv_capture_rn", "capture impulse onto the orbit r_н", "m/s", 1.0),
     [O_CAP_ABOVE] = {"capture_above_surface", "task 2.19: the best orbit is above the surface",
@@ -334,7 +334,7 @@ static const tl_figure_def figures[] = {
 static const tl_preset presets[] = {
     {"2.19", "Single-impulse capture onto a circular orbit",
      "A spacecraft approaches the Earth with the hyperbolic excess speed V∞ and is put onto a "
-     "circular orbit by one braking impulse at the pericentre. Find the orbit height with the "
+     "circular orbit by one braking impulse at the pericentre. Find the orbit altitude with the "
      "least impulse. The book gives no V∞: 3 km/s is taken here. Answer: r = 2μ/V∞², "
      "ΔV = V∞/√2.",
      "v_inf=3", NULL},

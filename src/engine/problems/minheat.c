@@ -48,8 +48,8 @@ const tl_param_def tl_minheat_params[TL_MH_COUNT] = {
     [TL_MH_TH0] = {"theta0", "entry flight-path angle (< 0: descent)", "θ(t0)", "deg",
                    TL_DEG2RAD, -3, -89, 0, TL_P_KEY, NULL,
                    "a positive angle means climbing out of the atmosphere"},
-    [TL_MH_H0] = {"h0", "entry height", "h(t0)", "km", 1e3, 100, 0, 1000, TL_P_MIN_OPEN, NULL},
-    [TL_MH_HK] = {"hk", "end height (below h0) (5.106)", "h_k", "km", 1e3, 10, 0, 1000, 0,
+    [TL_MH_H0] = {"h0", "entry altitude", "h(t0)", "km", 1e3, 100, 0, 1000, TL_P_MIN_OPEN, NULL},
+    [TL_MH_HK] = {"hk", "end altitude (below h0) (5.106)", "h_k", "km", 1e3, 10, 0, 1000, 0,
                   NULL},
     [TL_MH_RN] = {"rn", "nose radius", "r_н", "m", 1.0, 3, 0, 100, TL_P_MIN_OPEN, NULL},
     [TL_MH_NM] = {"nmax", "load-factor limit n_m (5.110)", "n_m", "", 1.0, 4, 0, 100,
@@ -86,7 +86,7 @@ static tl_status check(const double *si, tl_error *err)
     if (!(si[TL_MH_HK] < si[TL_MH_H0]))
         return tl_error_set(err, TL_EINVAL,
                             "hk = %.10g km is out of range: allowed 0 <= hk < h0 = %.10g km "
-                            "(the end height must be below the entry height)",
+                            "(the end altitude must be below the entry altitude)",
                             si[TL_MH_HK] / 1e3, si[TL_MH_H0] / 1e3);
     if (si[TL_MH_TMAX] / si[TL_MH_HU] > 200000.0)
         return tl_error_set(err, TL_EINVAL,

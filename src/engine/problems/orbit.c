@@ -37,9 +37,9 @@
 enum { F_STATE, F_STATE_H, F_POINT_P, F_APSIDES, F_SPEEDS, F_VECTOR, F_ELEMENTS, NF };
 
 static const tl_choice from_options[NF] = {
-    {"state", "a point: radius r, speed V, path angle θ", F_STATE},
-    {"state_h", "a point: altitude h, speed V, path angle θ", F_STATE_H},
-    {"point_p", "a point: radius r, path angle θ, and the focal parameter p", F_POINT_P},
+    {"state", "a point: radius r, speed V, flight-path angle θ", F_STATE},
+    {"state_h", "a point: altitude h, speed V, flight-path angle θ", F_STATE_H},
+    {"point_p", "a point: radius r, flight-path angle θ, and the focal parameter p", F_POINT_P},
     {"apsides", "the apsides r_a, r_π", F_APSIDES},
     {"speeds", "the speeds at the apsides V_a, V_π", F_SPEEDS},
     {"vector", "a state vector x, y, z, V_x, V_y, V_z (absolute frame)", F_VECTOR},
@@ -63,7 +63,7 @@ static const tl_param_def params[NP] = {
     [P_R] = LEN("r", "from=state, point_p: radius of the point K", "r", 7972, 0, TL_P_MIN_OPEN),
     [P_H] = LEN("h", "from=state_h: altitude of the point K", "h", 59, 0, 0),
     [P_V] = SPEED("V", "from=state, state_h: speed at K", "V", 4763),
-    [P_THETA] = {"theta", "from=state, state_h, point_p: path angle at K (> 0 climbing)", "θ",
+    [P_THETA] = {"theta", "from=state, state_h, point_p: flight-path angle at K (> 0 climbing)", "θ",
                  "deg", TL_DEG2RAD, 0, -90, 90, TL_P_MIN_OPEN | TL_P_MAX_OPEN, NULL},
     [P_P] = LEN("p", "from=point_p, elements: focal parameter", "p", 8000, 0, TL_P_MIN_OPEN),
     [P_RA] = LEN("r_a", "from=apsides: apocentre radius", "r_a", 8000, 0, TL_P_MIN_OPEN),
@@ -129,7 +129,7 @@ static const tl_output_def outputs[NO] = {
     [O_R0] = TL_OUT_KM("r_K", "radius at K"),
     [O_H0] = TL_OUT_KM("h_K", "altitude at K"),
     [O_V0] = TL_OUT_MS("V_K", "speed at K"),
-    [O_TH0] = TL_OUT_DEG("theta_K", "path angle at K (2.48)"),
+    [O_TH0] = TL_OUT_DEG("theta_K", "flight-path angle at K (2.48)"),
     [O_VINF] = TL_OUT_MS("V_inf", "hyperbolic excess speed V_∞ (2.29)"),
     [O_D] = TL_OUT_KM("d", "impact parameter d = b (2.34), C = d V_∞"),
     [O_REFF] = TL_OUT_KM("r_eff", "effective radius of the Earth for this V_∞ (task 2.7)"),
@@ -145,7 +145,7 @@ static const tl_output_def outputs[NO] = {
     [O_VZ] = TL_OUT_MS("vz", "velocity at K: V_z"),
     [O_Q_REACHED] = TL_OUT_BOOL("query_reached", "the orbit reaches the altitude h_K (task 2.1)"),
     [O_VQ] = TL_OUT_MS("V_query", "speed at h_K (2.2)"),
-    [O_THQ] = TL_OUT_DEG("theta_query", "path angle at h_K, climbing (-θ descending) (2.4)"),
+    [O_THQ] = TL_OUT_DEG("theta_query", "flight-path angle at h_K, climbing (-θ descending) (2.4)"),
     [O_ETAQ] = TL_OUT_DEG("eta_query", "true anomaly at h_K, climbing (2.16)"),
     [O_TSYN] = TL_OUT("T_syn", "synodic period over the rotating Earth (task 2.12)", "h", 3600.0),
     [O_EAST] = TL_OUT_BOOL("moves_east", "the sub-satellite point moves eastward"),
@@ -615,9 +615,9 @@ static const tl_figure_def figures[] = {
  * meridian, T_e the sidereal day; 2.13's "r = 8000 km" is read as p (its
  * elements list needs p), at the perigee (eta = 0). */
 static const tl_preset presets[] = {
-    {"2.1", "Speed and path angle at a given altitude",
+    {"2.1", "Speed and flight-path angle at a given altitude",
      "The apocentre radius r_a = 7972 km and the speed there V_a = 4763 m/s are known. Find "
-     "the speed and the path angle at the point at the altitude h_K = 429 km (read: the "
+     "the speed and the flight-path angle at the point at the altitude h_K = 429 km (read: the "
      "apocentre is the point K with θ = 0).",
      "from=state r=7972 V=4763 theta=0 h_query=429", NULL},
     {"2.2", "The largest and smallest speeds on the trajectory",
@@ -634,7 +634,7 @@ static const tl_preset presets[] = {
      "from=speeds V_a=6000 V_pi=8000", NULL},
     {"2.5", "Range of the ballistic arc of a separated booster",
      "At separation a first-stage booster is at h = 59 km with V = 2300 m/s and the local "
-     "path angle θ = 20° (from the local horizon). Find the range of the elliptic arc to the "
+     "flight-path angle θ = 20° (from the local horizon). Find the range of the elliptic arc to the "
      "entry into the dense atmosphere at h_c = 59 km (read: the surface distance R·angle).",
      "from=state_h h=59 V=2300 theta=20 h_c=59", NULL},
     {"2.8", "Elements from a state vector",

@@ -266,7 +266,7 @@ static const tl_preset presets[] = {
     {"2.21", "Two impulses to the geostationary orbit, the plane change at the 2nd",
      "Find the impulses that move a satellite from a parking orbit of inclination 51.7° to the "
      "geostationary orbit (radius 42164 km) by two impulses, the whole plane change made by "
-     "the second one (Δi1 = 0). The book's \"radius 600 km\" is read as a height of 600 km, "
+     "the second one (Δi1 = 0). The book's \"radius 600 km\" is read as an altitude of 600 km, "
      "r_н = 6971 km (a radius of 600 km is inside the Earth).",
      ORBITS " di1=0", NULL},
     {"2.22", "Three impulses to the geostationary orbit via the apocentre",

@@ -245,7 +245,7 @@ static const tl_figure_def figures[] = {
 static const tl_preset presets[] = {
     {"1.5", "Stage velocity with gravity losses only",
      "For known design parameters of a stage find the velocity it gains, counting only the "
-     "gravity loss, with the path angle θ(t) of Fig. 1.10 (lost: θ is taken linear in time "
+     "gravity loss, with the flight-path angle θ(t) of Fig. 1.10 (lost: θ is taken linear in time "
      "from 90° to 15°) and g = const. The stage is that of task 1.6.",
      TASK_STAGE " theta0=90 thetak=15 " ONLY_GRAVITY, NULL},
     {"1.6", "Sensitivity of the stage velocity to μ_k",
