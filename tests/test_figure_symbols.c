@@ -11,7 +11,8 @@
  *     must read the same in Russian;
  * (b) every symbol of the title and the axis labels (a token with a
  *     letter and no word: "h", "h(t)", "V", "n_max") must appear in the
- *     Russian text as a token of its own.
+ *     Russian text as a token of its own, as written or with the book's
+ *     Cyrillic subscripts of doc/glossary.md (L_c is L_бок, r_i is r_н).
  * The failure names every figure and text that differs.
  */
 #include "check_tap.h"
@@ -64,6 +65,40 @@ static int has_token(const char *text, const char *tok, size_t len)
     return 0;
 }
 
+/* The glossary's Latin spellings of the book's Cyrillic subscripts
+ * (doc/glossary.md), as the Russian catalogue writes them. */
+static const char *const cyrillic[][2] = {
+    {"I_sp", "I_уд"},   {"L_c", "L_бок"},   {"_atm", "_атм"}, {"_e", "_вх"},   {"V_c", "V_кр"},
+    {"γ_min", "γ_кр"},  {"r_i", "r_н"},     {"r_f", "r_к"},   {"R_E", "R_З"},  {"T_abl", "T_р"},
+    {"p_m", "p_м"},     {"H_m", "H_м"},     {"ρ_m", "ρ_м"},   {"t_f", "t_к"},  {"_avg", "_ср"},
+    {"h_s", "h_н"},     {"μ_M", "μ_Л"},     {"R_M", "R_Л"},   {"ϑ_h", "ϑ_г"},  {"f_abl", "f_р"},
+    {"V_esc", "V_пар"}, {"P_vac", "P_п"},   {"r_n", "r_н"},
+};
+
+/* tok with every subscript of the table in its Cyrillic spelling (a
+ * subscript ends where no Latin letter follows). */
+static void to_cyrillic(const char *tok, char *out, size_t len)
+{
+    size_t o = 0;
+    while (*tok && o + 1 < len) {
+        size_t k, n = 0;
+        for (k = 0; k < sizeof cyrillic / sizeof cyrillic[0]; k++) {
+            n = strlen(cyrillic[k][0]);
+            if (strncmp(tok, cyrillic[k][0], n) == 0 && !latin(tok[n]))
+                break;
+        }
+        if (k < sizeof cyrillic / sizeof cyrillic[0]) {
+            o += (size_t)snprintf(out + o, len - o, "%s", cyrillic[k][1]);
+            tok += n;
+        } else {
+            out[o++] = *tok++;
+        }
+        if (o >= len)
+            o = len - 1;
+    }
+    out[o] = '\0';
+}
+
 /* (b): the symbol tokens of en are all tokens of ru. */
 static void same_symbols(const char *id, const char *fig, const char *what, const char *en,
                          const char *ru)
@@ -80,7 +115,9 @@ static void same_symbols(const char *id, const char *fig, const char *what, cons
             continue;
         char tok[TL_RENDER_TEXT];
         snprintf(tok, sizeof tok, "%s", t);
-        if (!has_token(ru, tok, strlen(tok))) {
+        char cyr[2 * TL_RENDER_TEXT];
+        to_cyrillic(tok, cyr, sizeof cyr);
+        if (!has_token(ru, tok, strlen(tok)) && !has_token(ru, cyr, strlen(cyr))) {
             char w[256];
             snprintf(w, sizeof w, "%s (symbol %s)", what, tok);
             fail_add(id, fig, w, en, ru);

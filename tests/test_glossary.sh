@@ -42,4 +42,15 @@ while IFS='|' read -r _ quantity _ en en_not ru ru_not but _; do
         fi
     done
 done <"$tmp/rows"
+
+# English mode has no Cyrillic (the book's subscripts are spelled in Latin:
+# I_уд is I_sp) but for the book's own words quoted in it
+quoted='МДж/км²|угол места'
+LC_ALL=C grep -n "$(printf '[\320\321][\200-\277]')" "$tmp/en" | grep -Ev "$quoted" >"$tmp/cyr" || true
+[ -s "$tmp/cyr" ] && t_not_ok "the English texts have no Cyrillic" "$(head -20 "$tmp/cyr")" ||
+    t_ok "the English texts have no Cyrillic"
+LC_ALL=C grep -n "$(printf '[\320\321][\200-\277]')" "$top_srcdir"/share/help/*.en.txt |
+    grep -Ev "$quoted" >"$tmp/cyr" || true
+[ -s "$tmp/cyr" ] && t_not_ok "the English theory pages have no Cyrillic" "$(head -20 "$tmp/cyr")" ||
+    t_ok "the English theory pages have no Cyrillic"
 t_done

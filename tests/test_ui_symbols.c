@@ -77,6 +77,11 @@ static void check(const char *id, const char *what, const char *text, int symbol
     }
 }
 
+static const char *same(const char *s)
+{
+    return s;
+}
+
 static void check_problem(const tl_problem *p, const char *(*tr)(const char *))
 {
     for (size_t i = 0; i < p->nparams; i++) {
@@ -84,7 +89,7 @@ static void check_problem(const tl_problem *p, const char *(*tr)(const char *))
         /* a parameter without a symbol shows its name (ASCII), cut to the
          * column when it is longer */
         if (d->symbol[0])
-            check(p->id, "symbol", d->symbol, 1);
+            check(p->id, "symbol", tr == same ? d->symbol : tl_app_symbol(d->symbol), 1);
         check(p->id, "parameter", tr(d->label), 0);
         check(p->id, "unit", tr(d->unit), 0);
     }
@@ -100,11 +105,6 @@ static void check_problem(const tl_problem *p, const char *(*tr)(const char *))
     for (size_t f = 0; f < p->nfigures; f++)
         for (size_t c = 0; c < p->figures[f].ncurves; c++)
             check(p->id, "curve", p->figures[f].curves[c].label, 0);
-}
-
-static const char *same(const char *s)
-{
-    return s;
 }
 
 START_TEST(every_symbol_spells_in_ascii)

@@ -79,21 +79,28 @@ static void emit(seen *s, const char *id, const char *what, const char *text)
     fputs("\");\n", stdout);
 }
 
-/* A figure's legend and mark text in the context TL_LEGEND_CONTEXT (the
- * renderer asks for it so), so that a symbol there ("h", "m") is never
- * the msgid of the unit or word spelled alike ("h" hours, "m" metres). */
-static void emit_legend(seen *s, const char *id, const char *what, const char *text)
+/* A text in a message context (gettext's msgctxt) as the edges ask for
+ * it: a figure's legend and mark texts (TL_LEGEND_CONTEXT) and the
+ * parameters' symbols (TL_SYMBOL_CONTEXT), so that a symbol ("h", "m") is
+ * never the msgid of the unit or word spelled alike ("h" hours, "m"
+ * metres). */
+static void emit_ctx(seen *s, const char *ctx, const char *id, const char *what,
+                     const char *text)
 {
     char key[1024];
     if (!text || !text[0])
         return;
-    snprintf(key, sizeof key, "%s\004%s", TL_LEGEND_CONTEXT, text);
+    snprintf(key, sizeof key, "%s\004%s", ctx, text);
     if (already(s, key))
         return;
-    printf("/* TL: %s: %s */\n/* xgettext:no-c-format */\nNC_(\"%s\", \"", id, what,
-           TL_LEGEND_CONTEXT);
+    printf("/* TL: %s: %s */\n/* xgettext:no-c-format */\nNC_(\"%s\", \"", id, what, ctx);
     put_escaped(text);
     fputs("\");\n", stdout);
+}
+
+static void emit_legend(seen *s, const char *id, const char *what, const char *text)
+{
+    emit_ctx(s, TL_LEGEND_CONTEXT, id, what, text);
 }
 
 static void emit_columns(seen *s, const char *id, const char *what, const tl_column *cols,
@@ -110,7 +117,7 @@ static void emit_params(seen *s, const tl_problem *p)
     for (size_t i = 0; i < p->nparams; i++) {
         const tl_param_def *d = &p->params[i];
         emit(s, p->id, "parameter label", d->label);
-        emit(s, p->id, "parameter symbol", d->symbol);
+        emit_ctx(s, TL_SYMBOL_CONTEXT, p->id, "parameter symbol", d->symbol);
         emit(s, p->id, "parameter unit", d->unit);
         emit(s, p->id, "parameter range note", d->why);
         for (size_t k = 0; d->options && k < d->noptions; k++)

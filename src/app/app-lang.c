@@ -55,6 +55,18 @@ const char *tl_app_tr(const char *s)
     return s && s[0] ? dgettext(DOMAIN, s) : s;
 }
 
+const char *tl_app_symbol(const char *sym)
+{
+    char key[256];
+    if (!sym || !sym[0])
+        return sym;
+    int n = snprintf(key, sizeof key, "%s\004%s", TL_SYMBOL_CONTEXT, sym);
+    if (n < 0 || (size_t)n >= sizeof key)
+        return sym;
+    const char *t = tl_app_tr(key);
+    return t == key || strcmp(t, key) == 0 ? sym : t;
+}
+
 const char *tl_app_say_error(const tl_error *err, char *buf, size_t len)
 {
     tl_msg_say(err->msg, &err->parts, tl_app_tr, buf, len);

@@ -168,6 +168,9 @@ void tl_app_lang_init(void);
  * empty); binds the catalogue first if tl_app_lang_init() was not called.
  * The figures' translate hook. */
 const char *tl_app_tr(const char *s);
+/* A parameter's symbol in the user's language (TL_SYMBOL_CONTEXT, param.h):
+ * the book's Cyrillic subscript in Russian, as written otherwise. */
+const char *tl_app_symbol(const char *sym);
 
 /* The message of err (or of a failed result) in the catalogue's language:
  * the engine's formats translated, the same arguments (tl_msg_say).

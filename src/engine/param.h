@@ -49,6 +49,13 @@ typedef struct tl_choice {
     double value;
 } tl_choice;
 
+/* The message context of the symbols (tl_param_def.symbol): the edges
+ * show a symbol through the catalogue as TL_SYMBOL_CONTEXT "\004" symbol
+ * (gettext's msgctxt), never as the word or unit spelled alike; the
+ * Russian catalogue gives the book's Cyrillic subscripts there (I_sp1 is
+ * I_уд1), every other symbol has no translation. */
+#define TL_SYMBOL_CONTEXT "parameter symbol"
+
 typedef struct tl_param_def {
     const char *name;   /* CLI and JSON name, e.g. "e" */
     const char *label;  /* English label, e.g. "eccentricity" */

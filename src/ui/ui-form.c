@@ -124,7 +124,7 @@ static void geometry(ui *u, form_priv *f)
         const tl_param_def *d = &u->m.p->params[i];
         int w = ui_text_width(_(d->label), u->utf8);
         longest = w > longest ? w : longest;
-        int ws = ui_text_width(d->symbol[0] ? d->symbol : d->name, u->utf8);
+        int ws = ui_text_width(d->symbol[0] ? tl_app_symbol(d->symbol) : d->name, u->utf8);
         f->sym_w = ws > f->sym_w ? (ws < UI_SYM_W_MAX ? ws : UI_SYM_W_MAX) : f->sym_w;
     }
     int fixed = 2 + f->sym_w + 1 + 1 + FIELD_W + 1 + UNIT_W + 1;
@@ -272,7 +272,8 @@ static void draw_row(ui *u, form_priv *f, size_t r, int y)
     const tl_param_def *d = &u->m.p->params[i];
     int bad = u->m.err[i][0] != '\0', edited = ui_model_edited(&u->m, i);
     ui_put(u, stdscr, y, 0, 1, bad ? "!" : edited ? "*" : " ", bad ? UI_R_ERROR : UI_R_EDITED);
-    ui_put(u, stdscr, y, 2, f->sym_w, d->symbol[0] ? d->symbol : d->name, UI_R_TITLE);
+    ui_put(u, stdscr, y, 2, f->sym_w, d->symbol[0] ? tl_app_symbol(d->symbol) : d->name,
+           UI_R_TITLE);
     ui_put(u, stdscr, y, 2 + f->sym_w + 1, f->label_w, _(d->label),
            edited ? UI_R_EDITED : UI_R_NORMAL);
     ui_put(u, stdscr, y, f->field_x + FIELD_W + 1, UNIT_W, _(d->unit), UI_R_NORMAL);

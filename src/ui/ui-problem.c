@@ -75,7 +75,7 @@ static void column_widths(const ui *u, problem_priv *q)
 {
     for (size_t c = 0; c < q->ncols; c++) {
         const tl_param_def *d = &u->m.p->params[q->col[c]];
-        int w = ui_text_width(d->symbol[0] ? d->symbol : d->name, u->utf8);
+        int w = ui_text_width(d->symbol[0] ? tl_app_symbol(d->symbol) : d->name, u->utf8);
         int wu = ui_text_width(_(d->unit), u->utf8);
         w = w > wu ? w : wu;
         for (size_t r = 0; r < u->m.vars.count; r++) {
@@ -246,7 +246,7 @@ static void draw_table_head(ui *u, const problem_priv *q, int y)
         return;
     for (size_t c = 0; c < q->ncols; c++) {
         const tl_param_def *d = &u->m.p->params[q->col[c]];
-        sym[c] = d->symbol[0] ? d->symbol : d->name;
+        sym[c] = d->symbol[0] ? tl_app_symbol(d->symbol) : d->name;
         unit[c] = _(d->unit);
     }
     table_line(u, q, _("No."), sym, line, sizeof line);

@@ -340,7 +340,7 @@ const tl_column tl_entry_cols3[] = {
     {"lambda", "longitude λ", "deg", TL_DEG2RAD},
     {"phi", "latitude φ", "deg", TL_DEG2RAD},
     COL_L,
-    {"Lc", "crossrange L_бок = φR", "km", 1e3},
+    {"Lc", "crossrange L_c = φR", "km", 1e3},
     COL_REST,
 };
 const tl_column tl_entry_cols2[] = {COL_T, COL_V, COL_TH, COL_H, COL_L, COL_REST};

@@ -36,7 +36,7 @@ enum { P_CONST, P_MASK, P_NMIN, P_DPHI, P_DLAM, P_S0, P_TNOW, P_HOURS, P_STEP, N
 
 static const tl_param_def params[NP] = {
     [P_CONST] = TL_NAV_CONSTELLATION_PARAM,
-    [P_MASK] = {"mask", "elevation mask", "γ_кр", "deg", TL_DEG2RAD, 5, 0, 90, TL_P_KEY, NULL,
+    [P_MASK] = {"mask", "elevation mask", "γ_min", "deg", TL_DEG2RAD, 5, 0, 90, TL_P_KEY, NULL,
                 "an elevation over the horizon (typically 5-10 deg, L2666)"},
     [P_NMIN] = {"n_min", "satellites needed", "n_min", "", 1.0, 4, 1, TL_NAV_MAX_SATS,
                 TL_P_INTEGER, NULL, "four for X, Y, Z and the clock (L2622)"},
@@ -413,7 +413,7 @@ const tl_problem tl_problem_coverage = {
     .title = "GLONASS global coverage: the service probability over the Earth (task 3.11 c)",
     .title_ru = "Текущая вероятность обслуживания ГЛОНАСС по всей Земле (задача 3.11 в)",
     .about = "The Earth cut into dφ × dλ cells (3.72) weighted by their areas; at every step "
-             "the satellites' Earth-fixed positions (2.52), and the number seen above γ_кр at "
+             "the satellites' Earth-fixed positions (2.52), and the number seen above γ_min at "
              "each cell centre (through the visibility-zone angle); the current service "
              "probability E (3.73) at a moment and over the interval, its average Ē (3.74), and "
              "maps of the share of the time served and of the fewest satellites seen.",

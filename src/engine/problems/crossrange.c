@@ -207,11 +207,11 @@ static const tl_param_def params[P_COUNT] = {
              TL_P_MIN_OPEN | TL_P_KEY, NULL, "without lift there is no crossrange to optimise"},
     [P_ROLL0] = {"roll0", "initial constant roll γ⁽⁰⁾ (> 0 banks right)", "γ⁽⁰⁾", "deg",
                  TL_DEG2RAD, 40, -179, 179, TL_P_KEY, NULL, NULL},
-    [P_V0] = {"v0", "entry speed", "V_вх", "m/s", 1.0, 7800, 100, 20000, TL_P_KEY, NULL},
-    [P_TH0] = {"theta0", "entry flight-path angle (< 0: descent)", "θ_вх", "deg", TL_DEG2RAD,
+    [P_V0] = {"v0", "entry speed", "V_e", "m/s", 1.0, 7800, 100, 20000, TL_P_KEY, NULL},
+    [P_TH0] = {"theta0", "entry flight-path angle (< 0: descent)", "θ_e", "deg", TL_DEG2RAD,
                -1, -89, 0, TL_P_KEY | TL_P_MAX_OPEN, NULL,
                "a non-negative angle means climbing out of the atmosphere"},
-    [P_H0] = {"h0", "entry altitude (atmosphere boundary)", "h_вх", "km", 1e3, 120, 0, 1000,
+    [P_H0] = {"h0", "entry altitude (atmosphere boundary)", "h_e", "km", 1e3, 120, 0, 1000,
               TL_P_MIN_OPEN, NULL},
     [P_HK] = {"hk", "end altitude h_k (5.106), below h0", "h_k", "km", 1e3, 9, 0, 1000, 0, NULL},
     [P_STEP] = {"step", "node spacing of the roll program", "h", "s", 1.0, 10, 1, 600, 0, NULL},
@@ -288,8 +288,8 @@ static const tl_output_def outputs[O_COUNT] = {
     [O_ROLL_BEST] = TL_OUT_DEG("roll_best", "best constant roll (scan 5°...90°)"),
     [O_LC_BEST] = TL_OUT_KM("Lc_best", "crossrange of the best constant roll"),
     [O_GAIN_BEST] = TL_OUT("gain_best", "gain over the best constant roll", "%", 1.0),
-    [O_J0] = TL_OUT_PURE("J0", "functional J = −L_бок/km of the initial program"),
-    [O_J] = TL_OUT_PURE("J", "functional J = −L_бок/km at the optimum"),
+    [O_J0] = TL_OUT_PURE("J0", "functional J = −L_c/km of the initial program"),
+    [O_J] = TL_OUT_PURE("J", "functional J = −L_c/km at the optimum"),
     [O_ITER] = TL_OUT_PURE("iterations", "iterations (improvements of γ(t))"),
     [O_CONV] = TL_OUT_BOOL("converged", "stopping rule (5.56) met"),
     [O_STALL] = TL_OUT_BOOL("stalled", "stopped: no decrease after the halvings (5.54)"),
@@ -537,7 +537,7 @@ static const tl_figure_def figures[] = {
      .title = "Crossrange against downrange: initial and optimal program",
      .kind = TL_FIG_LINE,
      .xlabel = "downrange L",
-     .ylabel = "crossrange L_бок",
+     .ylabel = "crossrange L_c",
      .ncurves = 2,
      .curves = {{"initial", "L", "Lc", "initial γ = γ⁽⁰⁾", 0},
                 {"flight", "L", "Lc", "optimal γ(t)", 0}},
@@ -552,7 +552,7 @@ static const tl_figure_def figures[] = {
                 {"flight", "t", "h", "optimal γ(t)", 0}},
      .nmarks = 0},
     {.id = "history",
-     .title = "Functional J = −L_бок/km against the iteration",
+     .title = "Functional J = −L_c/km against the iteration",
      .kind = TL_FIG_LINE,
      .xlabel = "iteration",
      .ylabel = "functional J",
@@ -590,21 +590,21 @@ const tl_problem tl_problem_crossrange = {
         "f1 = −D − g sin θ, f2 = (L cos γ − g cos θ)/V + V cos θ/r, "
         "f3 = −L sin γ/(V cos θ) − (V cos θ/r) cos ψ tg φ, f4 = V sin θ, "
         "f5 = V cos θ sin ψ/r, with D = σ_x g0 q, L = K D, q = ρV²/2. "
-        "Derivation of the lost (5.94)-(5.101): (5.94) x(0) = (V_вх, θ_вх, 0, R + h_вх, 0); "
+        "Derivation of the lost (5.94)-(5.101): (5.94) x(0) = (V_e, θ_e, 0, R + h_e, 0); "
         "the end (5.106) φ = r − (R + h_k) = 0; the functional (5.97) G = −x5(t_k) for a bank "
         "to the left (the book's sign: u2 = sin γ < 0 turns north). A positive γ banks right "
         "and turns south (the lab's convention), so here G = side·R·x5(t_k)/km with side = "
-        "sign γ⁽⁰⁾: J = −L_бок in km, L_бок the crossrange towards the bank (the mirror image "
+        "sign γ⁽⁰⁾: J = −L_c in km, L_c the crossrange towards the bank (the mirror image "
         "φ → −φ, ψ → −ψ, γ → −γ leaves (5.93) unchanged). F = 0, so (5.100) H = Σ λi fi, and "
         "(5.101) λ̇j = −∂H/∂xj = −Σ λi ∂fi/∂xj with every term kept, using ∂q/∂V = 2q/V, "
-        "∂ρ/∂r = −ρ/h_н and ∂g/∂r = −2g/r: "
+        "∂ρ/∂r = −ρ/h_s and ∂g/∂r = −2g/r: "
         "λ̇1 = λ1·2D/V − λ2(L cos γ/V² + g cos θ/V² + cos θ/r) + λ3(L sin γ/(V² cos θ) + cos θ "
         "cos ψ tg φ/r) − λ4 sin θ − λ5 cos θ sin ψ/r; "
         "λ̇2 = λ1 g cos θ − λ2(g/V − V/r) sin θ + λ3(L sin γ sin θ/(V cos² θ) − V sin θ cos ψ "
         "tg φ/r) − λ4 V cos θ + λ5 V sin θ sin ψ/r; "
         "λ̇3 = −λ3 V cos θ sin ψ tg φ/r − λ5 V cos θ cos ψ/r; "
-        "λ̇4 = −λ1(D/h_н + 2g sin θ/r) + λ2(L cos γ/(h_н V) − 2g cos θ/(rV) + V cos θ/r²) − "
-        "λ3(L sin γ/(h_н V cos θ) + V cos θ cos ψ tg φ/r²) + λ5 V cos θ sin ψ/r²; "
+        "λ̇4 = −λ1(D/h_s + 2g sin θ/r) + λ2(L cos γ/(h_s V) − 2g cos θ/(rV) + V cos θ/r²) − "
+        "λ3(L sin γ/(h_s V cos θ) + V cos θ cos ψ tg φ/r²) + λ5 V cos θ sin ψ/r²; "
         "λ̇5 = λ3 V cos θ cos ψ/(r cos² φ). The printed (5.101) is garbled, and the book's "
         "adjoint systems drop the ∂g/∂r terms (see (5.112)). Every term is kept here: at "
         "γ = 40° dropping the ∂g/∂r and 1/r² terms errs the adjoint gradient by 1 % (rms "
@@ -618,7 +618,7 @@ const tl_problem tl_problem_crossrange = {
         "(5.51) Δγ = α ∂H/∂γ at the nodes within |Δγ| ≤ Δu₀ (5.53) and 0 ≤ γ ≤ 180° (the "
         "side of the bank), halving (5.54), stop (5.56). The book's data are lost: here the "
         "vehicle of variant 20 of the entry lab (σ_x = 4·10⁻⁴ m²/N, K = 0.5), entering at "
-        "7800 m/s and −1° from 120 km, down to 9 km (r_н = 3 m for the flight's heating). "
+        "7800 m/s and −1° from 120 km, down to 9 km (r_n = 3 m for the flight's heating). "
         "The optimal program (series program: columns t [s], roll [deg]) flies again in `entry` (run entry "
         "--table FILE) with the same crossrange. The gain depends on the data, so it differs "
         "from the book's +8.6 %; the gain over the best constant roll of a scan is also "

@@ -46,9 +46,9 @@ static const tl_param_def params[NP] = {
     [P_DV] = {"dv", "braking impulse", "ΔV", "m/s", 1.0, 100, 0, 20000, TL_P_KEY, NULL},
     [P_CHI] = {"chi", "impulse angle from -V0 (> 0: towards the Earth)", "χ", "deg",
                TL_DEG2RAD, 0, -180, 180, TL_P_KEY, NULL},
-    [P_HATM] = {"h_atm", "altitude of the atmosphere boundary", "h_атм", "km", 1e3, 120, 0, 1000,
+    [P_HATM] = {"h_atm", "altitude of the atmosphere boundary", "h_atm", "km", 1e3, 120, 0, 1000,
                 TL_P_MIN_OPEN, NULL},
-    [P_THREQ] = {"theta_req", "required entry angle for the inverse task 4.2 (< 0)", "θ_вх",
+    [P_THREQ] = {"theta_req", "required entry angle for the inverse task 4.2 (< 0)", "θ_e",
                  "deg", TL_DEG2RAD, -2, -89, 0, TL_P_MAX_OPEN, NULL},
 };
 
@@ -102,24 +102,24 @@ static const tl_output_def outputs[NOUT] = {
     [O_P1] = {"p1", "focal parameter after the burn", "km", 1e3, TL_VAL_NUMBER},
     [O_E1] = {"e1", "eccentricity after the burn", "", 1.0, TL_VAL_NUMBER},
     [O_HP1] = {"hp1", "perigee altitude after the burn", "km", 1e3, TL_VAL_NUMBER},
-    [O_R_ATM] = {"r_atm", "radius of the boundary r_атм", "km", 1e3, TL_VAL_NUMBER},
-    [O_V_IN] = {"V_in", "entry speed V_вх (4.6)", "m/s", 1.0, TL_VAL_NUMBER},
-    [O_THETA_IN] = {"theta_in", "entry angle θ_вх (4.8)-(4.9), < 0 descending",
+    [O_R_ATM] = {"r_atm", "radius of the boundary r_atm", "km", 1e3, TL_VAL_NUMBER},
+    [O_V_IN] = {"V_in", "entry speed V_e (4.6)", "m/s", 1.0, TL_VAL_NUMBER},
+    [O_THETA_IN] = {"theta_in", "entry angle θ_e (4.8)-(4.9), < 0 descending",
                     "deg", TL_DEG2RAD, TL_VAL_NUMBER},
     [O_ARC] = {"arc", "central angle of the exo-atmospheric arc", "deg", TL_DEG2RAD, TL_VAL_NUMBER},
     [O_T_ARC] = {"t_arc", "flight time to the boundary", "s", 1.0, TL_VAL_NUMBER},
     [O_T_ARC_MIN] = {"t_arc_min", "flight time to the boundary", "min", 60.0, TL_VAL_NUMBER},
     [O_CHI_OPT] = {"chi_opt", "steepest entry at this η and ΔV: χ (4.11), task 4.1",
                    "deg", TL_DEG2RAD, TL_VAL_NUMBER},
-    [O_THETA_IN_OPT] = {"theta_in_opt", "its entry angle θ_вх", "deg", TL_DEG2RAD, TL_VAL_NUMBER},
+    [O_THETA_IN_OPT] = {"theta_in_opt", "its entry angle θ_e", "deg", TL_DEG2RAD, TL_VAL_NUMBER},
     [O_ETA_BEST] = {"eta_best", "steepest entry over η and χ at this ΔV: η (4.11)",
                     "deg", TL_DEG2RAD, TL_VAL_NUMBER},
     [O_CHI_BEST] = {"chi_best", "... and χ", "deg", TL_DEG2RAD, TL_VAL_NUMBER},
-    [O_THETA_IN_BEST] = {"theta_in_best", "... its entry angle θ_вх",
+    [O_THETA_IN_BEST] = {"theta_in_best", "... its entry angle θ_e",
                          "deg", TL_DEG2RAD, TL_VAL_NUMBER},
     [O_DV_RETRO] = {"dv_retro", "task 4.2: retro impulse (χ = 0) giving θ_req",
                     "m/s", 1.0, TL_VAL_NUMBER},
-    [O_V_IN_RETRO] = {"V_in_retro", "task 4.2: its entry speed V_вх", "m/s", 1.0, TL_VAL_NUMBER},
+    [O_V_IN_RETRO] = {"V_in_retro", "task 4.2: its entry speed V_e", "m/s", 1.0, TL_VAL_NUMBER},
     [O_DV_MIN] = {"dv_min", "smallest impulse over χ and η giving θ_req",
                   "m/s", 1.0, TL_VAL_NUMBER},
     [O_CHI_DV_MIN] = {"chi_dv_min", "... its χ", "deg", TL_DEG2RAD, TL_VAL_NUMBER},
@@ -133,10 +133,10 @@ static const tl_output_def outputs[NOUT] = {
 
 static const tl_column sweep_cols[] = {
     {"chi", "impulse angle χ", "deg", TL_DEG2RAD},
-    {"th_1", "θ_вх at ΔV", "deg", TL_DEG2RAD},
-    {"th_1_5", "θ_вх at 1.5 ΔV", "deg", TL_DEG2RAD},
-    {"th_2", "θ_вх at 2 ΔV", "deg", TL_DEG2RAD},
-    {"th_3", "θ_вх at 3 ΔV", "deg", TL_DEG2RAD},
+    {"th_1", "θ_e at ΔV", "deg", TL_DEG2RAD},
+    {"th_1_5", "θ_e at 1.5 ΔV", "deg", TL_DEG2RAD},
+    {"th_2", "θ_e at 2 ΔV", "deg", TL_DEG2RAD},
+    {"th_3", "θ_e at 3 ΔV", "deg", TL_DEG2RAD},
 };
 static const tl_column xy_cols[] = {
     {"x", "x", "km", 1e3},
@@ -147,7 +147,7 @@ static const tl_column xy_cols[] = {
 /* The declared series. */
 enum { S_SWEEP, S_ORBIT, S_DESCENT, S_BOUNDARY, NSERIES };
 static const tl_series_def series[NSERIES] = {
-    [S_SWEEP] = {"sweep", "Entry angle θ_вх against the impulse angle χ (4.9)", sweep_cols, 5},
+    [S_SWEEP] = {"sweep", "Entry angle θ_e against the impulse angle χ (4.9)", sweep_cols, 5},
     [S_ORBIT] = {"orbit", "initial orbit", xy_cols, 2},
     [S_DESCENT] = {"descent", "descent arc", xy_cols, 2},
     [S_BOUNDARY] = {"boundary", "atmosphere boundary", xy_cols, 2},
@@ -620,10 +620,10 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
 
 static const tl_figure_def figures[] = {
     {.id = "chi",
-     .title = "Entry angle θ_вх against the impulse angle χ (4.9)",
+     .title = "Entry angle θ_e against the impulse angle χ (4.9)",
      .kind = TL_FIG_LINE,
      .xlabel = "impulse angle χ",
-     .ylabel = "entry angle θ_вх",
+     .ylabel = "entry angle θ_e",
      .ncurves = 4,
      .curves = {{"sweep", "chi", "th_1", "ΔV", 0},
                 {"sweep", "chi", "th_1_5", "1.5 ΔV", 0},
@@ -654,17 +654,17 @@ static const tl_preset presets[] = {
     {.id = "4.1",
      .title = "The impulse angle of the steepest entry from a circular orbit",
      .statement = "A capsule on a circular orbit of radius r0 brakes with an impulse ΔV at the "
-                  "angle χ from the direction opposite to its velocity. For given ΔV and r_атм, "
-                  "find the angle χ that gives the steepest entry, the largest |θ_вх| (4.9), "
+                  "angle χ from the direction opposite to its velocity. For given ΔV and r_atm, "
+                  "find the angle χ that gives the steepest entry, the largest |θ_e| (4.9), "
                   "(4.11). Here: a 300 km orbit, ΔV = 500 m/s, the boundary at 120 km.",
      .values = "p=6671 e=0 eta=180 dv=500 chi=0 h_atm=120",
      .method = NULL},
     {.id = "4.2",
      .title = "The retro impulse for a required entry angle",
-     .statement = "From a circular orbit of radius r0, with r̃ = r0/r_атм known, find the "
+     .statement = "From a circular orbit of radius r0, with r̃ = r0/r_atm known, find the "
                   "braking impulse ΔV directed against the velocity (χ = 0) that gives a "
-                  "required entry angle θ_вх, and the entry speed V_вх. Here: a 300 km orbit, "
-                  "the boundary at 120 km (r̃ = 1.0277), θ_вх = -2°.",
+                  "required entry angle θ_e, and the entry speed V_e. Here: a 300 km orbit, "
+                  "the boundary at 120 km (r̃ = 1.0277), θ_e = -2°.",
      .values = "p=6671 e=0 eta=180 chi=0 h_atm=120 theta_req=-2",
      .method = NULL},
 };
@@ -678,7 +678,7 @@ const tl_problem tl_problem_deorbit = {
     .title_ru = "Расчет внеатмосферного участка траектории",
     .about = "From the initial orbit (p, e), the burn point η and the braking impulse ΔV at the "
              "angle χ from -V0: the state before the burn (4.10) and after it (4.4)-(4.5), "
-             "the entry speed and angle at the boundary h_атм (4.6)-(4.9), and the flight "
+             "the entry speed and angle at the boundary h_atm (4.6)-(4.9), and the flight "
              "time and central "
              "angle of the arc (two-body relations). The steepest entry (4.11) over χ (task "
              "4.1) and over η, and the inverse task 4.2 (the impulse for a required entry "

@@ -40,10 +40,10 @@ static const tl_figure_def figures[] = {
     TL_ENTRY_FIG_HEAT,
     TL_ENTRY_FIG_HV,
     {.id = "ground",
-     .title = "Ground projection: downrange L = λR, crossrange L_бок = φR",
+     .title = "Ground projection: downrange L = λR, crossrange L_c = φR",
      .kind = TL_FIG_LINE,
      .xlabel = "downrange L",
-     .ylabel = "crossrange L_бок",
+     .ylabel = "crossrange L_c",
      .ncurves = 1,
      .curves = {{"full", "L", "Lc", "ground track", 0}},
      .nmarks = 1,
@@ -70,7 +70,7 @@ const tl_problem tl_problem_entry = {
              "hk = 9 km: equations of motion (4.24)-(4.25) over a spherical non-rotating "
              "Earth, gravity (1.54), exponential atmosphere (1.64), load factors (4.2); at the "
              "stagnation point (nose radius 3 m) the heat flux (4.28), the heat Q (4.29), the "
-             "wall temperature (4.31)-(4.32) and, once the wall reaches T_р, the ablation "
+             "wall temperature (4.31)-(4.32) and, once the wall reaches T_abl, the ablation "
              "(4.33)-(4.35). Downrange L = λR and crossrange φR (entry along the equator, "
              "ψ = λ = φ = 0). Sign convention: θ < 0 is descent (section 4.2 alone counts "
              "descent positive); a positive entry angle would climb out and is refused. "

@@ -46,7 +46,7 @@ void tl_entry_case_from_params(const double *si, const tl_run_opts *opts, int pl
     X(TL_EO_TEQ_MAX, "Teq_max", "highest equilibrium temperature (4.31)", "K", 1.0,          \
       TL_VAL_NUMBER)                                                                         \
     X(TL_EO_TW_MAX, "Tw_max", "highest wall temperature T_w (4.32)", "K", 1.0, TL_VAL_NUMBER) \
-    X(TL_EO_ABLATION, "ablation", "the wall reaches T_р: ablation (4.32)", "", 1.0,          \
+    X(TL_EO_ABLATION, "ablation", "the wall reaches T_abl: ablation (4.32)", "", 1.0,          \
       TL_VAL_BOOL)                                                                           \
     X(TL_EO_T1, "t1", "ablation starts t1", "s", 1.0, TL_VAL_NUMBER)                         \
     X(TL_EO_T2, "t2", "ablation ends t2", "s", 1.0, TL_VAL_NUMBER)                           \
@@ -57,7 +57,7 @@ void tl_entry_case_from_params(const double *si, const tl_run_opts *opts, int pl
     X(TL_EO_THETA_F, "theta_f", "final flight-path angle θ", "deg", TL_DEG2RAD, TL_VAL_NUMBER) \
     X(TL_EO_H_F, "h_f", "final altitude", "km", 1e3, TL_VAL_NUMBER)                            \
     X(TL_EO_L, "L", "downrange L = λR", "km", 1e3, TL_VAL_NUMBER)                            \
-    X3(TL_EO_LC, "Lc", "crossrange L_бок = φR (north +)", "km", 1e3, TL_VAL_NUMBER)          \
+    X3(TL_EO_LC, "Lc", "crossrange L_c = φR (north +)", "km", 1e3, TL_VAL_NUMBER)          \
     X3(TL_EO_LAMBDA_F, "lambda_f", "final longitude λ", "deg", TL_DEG2RAD, TL_VAL_NUMBER)    \
     X3(TL_EO_PHI_F, "phi_f", "final latitude φ", "deg", TL_DEG2RAD, TL_VAL_NUMBER)           \
     X3(TL_EO_PSI_F, "psi_f", "final heading ψ", "deg", TL_DEG2RAD, TL_VAL_NUMBER)            \

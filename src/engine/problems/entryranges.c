@@ -25,9 +25,9 @@ enum { P_RIX, P_RIY, P_RIZ, P_RKX, P_RKY, P_RKZ, P_NX, P_NY, P_NZ, NP };
  * gives too (a task's data live in its preset; the defaults stay so that
  * a plain run is the book's case). */
 static const tl_param_def params[NP] = {
-    [P_RIX] = COORD("rin_x", "entry point r_вх, x", "x_вх", 1936),
-    [P_RIY] = COORD("rin_y", "entry point r_вх, y", "y_вх", 3090),
-    [P_RIZ] = COORD("rin_z", "entry point r_вх, z", "z_вх", 5349),
+    [P_RIX] = COORD("rin_x", "entry point r_e, x", "x_e", 1936),
+    [P_RIY] = COORD("rin_y", "entry point r_e, y", "y_e", 3090),
+    [P_RIZ] = COORD("rin_z", "entry point r_e, z", "z_e", 5349),
     [P_RKX] = COORD("rk_x", "end point r_k, x", "x_k", 0),
     [P_RKY] = COORD("rk_y", "end point r_k, y", "y_k", 3060),
     [P_RKZ] = COORD("rk_z", "end point r_k, z", "z_k", 5600),
@@ -41,15 +41,15 @@ enum { O_L, O_LC, O_DLAMBDA, O_DPSI, O_TOTAL, O_H_IN, O_H_K, O_OFF_IN, O_RBAR_X,
        O_RBAR_Z, NOUT };
 
 static const tl_output_def outputs[NOUT] = {
-    [O_L] = {"L", "downrange L = Δλ R_З", "km", 1e3, TL_VAL_NUMBER},
-    [O_LC] = {"Lc", "crossrange L_бок = Δψ R_З (+ to the side of n)", "km", 1e3, TL_VAL_NUMBER},
+    [O_L] = {"L", "downrange L = Δλ R_E", "km", 1e3, TL_VAL_NUMBER},
+    [O_LC] = {"Lc", "crossrange L_c = Δψ R_E (+ to the side of n)", "km", 1e3, TL_VAL_NUMBER},
     [O_DLAMBDA] = {"dlambda", "downrange angle Δλ", "deg", TL_DEG2RAD, TL_VAL_NUMBER},
     [O_DPSI] = {"dpsi", "crossrange angle Δψ", "deg", TL_DEG2RAD, TL_VAL_NUMBER},
-    [O_TOTAL] = {"total", "central angle between r_вх and r_k", "deg", TL_DEG2RAD,
+    [O_TOTAL] = {"total", "central angle between r_e and r_k", "deg", TL_DEG2RAD,
                  TL_VAL_NUMBER},
-    [O_H_IN] = {"h_in", "entry altitude |r_вх| - R_З", "km", 1e3, TL_VAL_NUMBER},
-    [O_H_K] = {"h_k", "end altitude |r_k| - R_З", "km", 1e3, TL_VAL_NUMBER},
-    [O_OFF_IN] = {"off_in", "angle of r_вх out of the plane", "deg", TL_DEG2RAD, TL_VAL_NUMBER},
+    [O_H_IN] = {"h_in", "entry altitude |r_e| - R_E", "km", 1e3, TL_VAL_NUMBER},
+    [O_H_K] = {"h_k", "end altitude |r_k| - R_E", "km", 1e3, TL_VAL_NUMBER},
+    [O_OFF_IN] = {"off_in", "angle of r_e out of the plane", "deg", TL_DEG2RAD, TL_VAL_NUMBER},
     [O_RBAR_X] = {"rbar_x", "projection r̄_k, x", "km", 1e3, TL_VAL_NUMBER},
     [O_RBAR_Y] = {"rbar_y", "projection r̄_k, y", "km", 1e3, TL_VAL_NUMBER},
     [O_RBAR_Z] = {"rbar_z", "projection r̄_k, z", "km", 1e3, TL_VAL_NUMBER},
@@ -175,7 +175,7 @@ static const tl_figure_def figures[] = {
 static const tl_preset presets[] = {
     {.id = "4.3",
      .title = "Downrange and crossrange of the atmospheric segment",
-     .statement = "In the geocentric frame the entry point r_вх = (1936, 3090, 5349) km, the end "
+     .statement = "In the geocentric frame the entry point r_e = (1936, 3090, 5349) km, the end "
                   "of the atmospheric segment r_k = (0, 3060, 5600) km and the normal to the "
                   "initial plane of motion n = (0, -√3/2, 1/2) are given. Find the downrange "
                   "and the crossrange of the segment (Fig. 4.4).",
@@ -191,10 +191,10 @@ const tl_problem tl_problem_entryranges = {
     .kind = "task",
     .title = "Downrange and crossrange of the atmospheric segment (task 4.3)",
     .title_ru = "Продольная и боковая дальность на атмосферном участке (задача 4.3)",
-    .about = "From the geocentric entry point r_вх, the end point r_k and the normal n to the "
-             "initial plane of motion (along r_вх × V_вх): the end point is projected on the "
-             "plane, the downrange is the surface arc L = Δλ R_З from the entry point to the "
-             "projection, and the crossrange the arc L_бок = Δψ R_З from the projection to the "
+    .about = "From the geocentric entry point r_e, the end point r_k and the normal n to the "
+             "initial plane of motion (along r_e × V_e): the end point is projected on the "
+             "plane, the downrange is the surface arc L = Δλ R_E from the entry point to the "
+             "projection, and the crossrange the arc L_c = Δψ R_E from the projection to the "
              "end point (Fig. 4.4), positive to the side of n. The defaults are the data of "
              "task 4.3.",
     .params = params,

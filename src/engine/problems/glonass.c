@@ -458,7 +458,7 @@ static const tl_figure_def figures[] = {
      .ylabel = "(90° − γ) cos A, north",
      .ncurves = 3,
      .curves = {{"sky_grid", "x", "y", "horizon, γ = 30°, 60°", 0, TL_CURVE_DASHED},
-                {"sky_mask", "x", "y", "elevation mask γ_кр", 0, TL_CURVE_LINE},
+                {"sky_mask", "x", "y", "elevation mask γ_min", 0, TL_CURVE_LINE},
                 {"sky", "x", "y", "satellite paths", 0, TL_CURVE_LINE}}},
 };
 
@@ -482,7 +482,7 @@ const tl_problem tl_problem_glonass = {
     .about = "The satellites of the full GLONASS constellation (section 3.8) or of its state on "
              "12 Feb 2007 (table 3.2) on circular orbits, u = u0 + n t, Earth-fixed by (2.52); "
              "the user on WGS-84 (1.20); the elevation (3.72) of each satellite at every step, "
-             "visible above the mask γ_кр, entry and exit times refined by bisection; the "
+             "visible above the mask γ_min, entry and exit times refined by bisection; the "
              "number visible n(t) (Fig. 3.7), the service probability P (3.71) for n ≥ n_min, "
              "the outages and the longest one; a sky plot of the paths.",
     .params = params,

@@ -28,13 +28,13 @@ enum {
 #define MAX_POINTS 100000
 
 static const tl_param_def params[NP] = {
-    [P_RN] = {"r_n", "radius of the initial circular orbit", "r_н", "km", 1e3, 6571,
+    [P_RN] = {"r_n", "radius of the initial circular orbit", "r_i", "km", 1e3, 6571,
               TL_R_EARTH / 1e3, 1e7, TL_P_KEY, NULL,
               "the orbit cannot be below the Earth's surface (6371 km)"},
-    [P_RBAR] = {"rbar", "final orbit r̄ = r_к/r_н (costs, times, the curve against r̄_a)",
+    [P_RBAR] = {"rbar", "final orbit r̄ = r_f/r_i (costs, times, the curve against r̄_a)",
                 "r̄", "", 1.0, 20, 1, 1e4, TL_P_KEY, NULL,
-                "(2.59) is written for raising the orbit, r_к >= r_н"},
-    [P_RBAR_A] = {"rbar_a", "bi-elliptic apocentre r̄_a = r_a/r_н (the curve against r̄)",
+                "(2.59) is written for raising the orbit, r_f >= r_i"},
+    [P_RBAR_A] = {"rbar_a", "bi-elliptic apocentre r̄_a = r_a/r_i (the curve against r̄)",
                   "r̄_a", "", 1.0, 40, 1, 1e6, TL_P_KEY, NULL,
                   "the apocentre of the transfer is beyond the initial orbit"},
     [P_SPAN] = {"rbar_span", "the curves against r̄: swept r̄ from..to", "r̄", "", 1.0, 1,
@@ -64,7 +64,7 @@ static const tl_param_def params[NP] = {
 };
 
 static const tl_column rbar_cols[] = {
-    {"rbar", "relative radius r̄ = r_к/r_н", "", 1.0},
+    {"rbar", "relative radius r̄ = r_f/r_i", "", 1.0},
     {"du_h", "Hohmann Δu_Σ (2.59)", "", 1.0},
     {"du_be", "bi-elliptic Δu_Σ (2.60), given r̄_a", "", 1.0},
     {"du_inf", "bi-elliptic, r̄_a → ∞", "", 1.0},
@@ -74,7 +74,7 @@ static const tl_column rbar_cols[] = {
 enum { K_RBAR, K_DU_H, K_DU_BE, K_DU_INF, K_T_H, K_T_BE, KNC };
 
 static const tl_column rbar_a_cols[] = {
-    {"rbar_a", "relative apocentre r̄_a = r_a/r_н", "", 1.0},
+    {"rbar_a", "relative apocentre r̄_a = r_a/r_i", "", 1.0},
     {"du_be", "bi-elliptic Δu_Σ (2.60)", "", 1.0},
     {"du_h", "Hohmann Δu_Σ (2.59) at the given r̄", "", 1.0},
     {"du_inf", "bi-elliptic, r̄_a → ∞", "", 1.0},
@@ -106,16 +106,16 @@ enum {
     O_R_CAP, O_H_CAP, O_DV_CAP, O_DV_CAP_RN, O_CAP_ABOVE, NO
 };
 static const tl_output_def outputs[NO] = {
-    [O_RK] = TL_OUT("r_k", "radius of the final orbit r_к = r̄ r_н", "km", 1e3),
+    [O_RK] = TL_OUT("r_k", "radius of the final orbit r_f = r̄ r_i", "km", 1e3),
     [O_DU_H] = TL_OUT("du_hohmann", "Hohmann Δu_Σ at r̄ (2.59)", "", 1.0),
     [O_DV1_H] = TL_OUT("dv1_hohmann", "Hohmann first impulse ΔV1 (2.55)", "m/s", 1.0),
     [O_DV2_H] = TL_OUT("dv2_hohmann", "Hohmann second impulse ΔV2 (2.56)", "m/s", 1.0),
     [O_DV_H] = TL_OUT("dv_hohmann", "Hohmann ΔV_Σ (2.57)", "m/s", 1.0),
     [O_T_H] = TL_OUT("t_hohmann", "Hohmann transfer time, half a period (2.47)", "h", TL_HOUR_S),
     [O_DU_BE] = TL_OUT("du_bielliptic", "bi-elliptic Δu_Σ at r̄, r̄_a (2.60)", "", 1.0),
-    [O_DV1_BE] = TL_OUT("dv1_bielliptic", "bi-elliptic first impulse, at r_н", "m/s", 1.0),
+    [O_DV1_BE] = TL_OUT("dv1_bielliptic", "bi-elliptic first impulse, at r_i", "m/s", 1.0),
     [O_DV2_BE] = TL_OUT("dv2_bielliptic", "bi-elliptic second impulse, at r_a", "m/s", 1.0),
-    [O_DV3_BE] = TL_OUT("dv3_bielliptic", "bi-elliptic third impulse, at r_к", "m/s", 1.0),
+    [O_DV3_BE] = TL_OUT("dv3_bielliptic", "bi-elliptic third impulse, at r_f", "m/s", 1.0),
     [O_DV_BE] = TL_OUT("dv_bielliptic", "bi-elliptic ΔV_Σ", "m/s", 1.0),
     [O_T_BE] = TL_OUT("t_bielliptic", "bi-elliptic transfer time, two half-periods (2.47)", "h",
                    TL_HOUR_S),
@@ -136,7 +136,7 @@ static const tl_output_def outputs[NO] = {
     [O_R_CAP] = TL_OUT("r_capture", "task 2.19: best capture radius r = 2μ/V∞²", "km", 1e3),
     [O_H_CAP] = TL_OUT("h_capture", "task 2.19: its altitude", "km", 1e3),
     [O_DV_CAP] = TL_OUT("dv_capture", "task 2.19: least capture impulse ΔV = V∞/√2", "m/s", 1.0),
-    [O_DV_CAP_RN] = TL_OUT("dv_capture_rn", "capture impulse onto the orbit r_н", "m/s", 1.0),
+    [O_DV_CAP_RN] = TL_OUT("dv_capture_rn", "capture impulse onto the orbit r_i", "m/s", 1.0),
     [O_CAP_ABOVE] = {"capture_above_surface", "task 2.19: the best orbit is above the surface",
                      "", 1.0, TL_VAL_BOOL},
 };
@@ -293,8 +293,8 @@ static const tl_figure_def figures[] = {
     {.id = "costs",
      .title = "Hohmann and bi-elliptic transfers: the cost Δu_Σ against r̄",
      .kind = TL_FIG_LINE,
-     .xlabel = "relative radius of the final orbit r̄ = r_к/r_н",
-     .ylabel = "normalised cost Δu_Σ = ΔV_Σ/V_кр(r_н)",
+     .xlabel = "relative radius of the final orbit r̄ = r_f/r_i",
+     .ylabel = "normalised cost Δu_Σ = ΔV_Σ/V_c(r_i)",
      .ncurves = 3,
      .curves = {{"costs", "rbar", "du_h", "Hohmann (2.59)", 0, TL_CURVE_AUTO, NOX},
                 {"costs", "rbar", "du_be", "bi-elliptic (2.60), given r̄_a", 0, TL_CURVE_AUTO,
@@ -310,8 +310,8 @@ static const tl_figure_def figures[] = {
     {.id = "bielliptic",
      .title = "Bi-elliptic transfer: the cost Δu_Σ (2.60) against r̄_a",
      .kind = TL_FIG_LINE,
-     .xlabel = "relative apocentre of the transfer r̄_a = r_a/r_н",
-     .ylabel = "normalised cost Δu_Σ = ΔV_Σ/V_кр(r_н)",
+     .xlabel = "relative apocentre of the transfer r̄_a = r_a/r_i",
+     .ylabel = "normalised cost Δu_Σ = ΔV_Σ/V_c(r_i)",
      .ncurves = 3,
      .curves = {{"bielliptic", "rbar_a", "du_be", "bi-elliptic (2.60)", 0, TL_CURVE_AUTO, NOX},
                 {"bielliptic", "rbar_a", "du_h", "Hohmann (2.59)", 0, TL_CURVE_AUTO, NOX},

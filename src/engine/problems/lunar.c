@@ -82,15 +82,15 @@ static const tl_param_def params[NP] = {
                -89, 0, 0, NULL, "the descent starts level or going down"},
     [P_M0] = {"m0", "mass at the start", "m(t0)", "kg", 1.0, 15000, 0, 1e6, TL_P_MIN_OPEN,
               NULL},
-    [P_ISP] = {"isp", "specific impulse", "I_уд", "m/s", 1.0, 3000, 0, 5e4, TL_P_MIN_OPEN,
+    [P_ISP] = {"isp", "specific impulse", "I_sp", "m/s", 1.0, 3000, 0, 5e4, TL_P_MIN_OPEN,
                NULL},
     [P_MDOT] = {"mdot_max", "largest mass flow (5.118)", "ṁ_max", "kg/s", 1.0, 20, 0, 1e4,
                 TL_P_MIN_OPEN, NULL},
     [P_W] = {"w", "penalty weight of (5.119)", "w", "kg·s²/m²", 1.0, 0.01, 0, 1e6,
              TL_P_MIN_OPEN, NULL},
-    [P_MU] = {"mu", "gravitational parameter of the Moon", "μ_Л", "km³/s²", 1e9, 4902.65, 0,
+    [P_MU] = {"mu", "gravitational parameter of the Moon", "μ_M", "km³/s²", 1e9, 4902.65, 0,
               1e6, TL_P_MIN_OPEN, NULL},
-    [P_RL] = {"r_moon", "radius of the Moon (as printed)", "R_Л", "km", 1e3, 1736.7, 0, 1e5,
+    [P_RL] = {"r_moon", "radius of the Moon (as printed)", "R_M", "km", 1e3, 1736.7, 0, 1e5,
               TL_P_MIN_OPEN, NULL},
     [P_ADJ] = {"adjoint", "adjoint system", "λ'", "", 1.0, ADJ_EXACT, 0, 1, 0, NULL, NULL,
                TL_PK_CHOICE, adjoint_options, 2},
@@ -107,11 +107,11 @@ static const tl_column traj_cols[] = {
     {"Vx", "V_x", "m/s", 1.0},
     {"y", "y", "km", 1e3},
     {"Vy", "V_y", "m/s", 1.0},
-    {"h", "altitude r - R_Л", "km", 1e3},
+    {"h", "altitude r - R_M", "km", 1e3},
     {"m", "mass m", "kg", 1.0},
     {"mdot", "mass flow ṁ", "kg/s", 1.0},
     {"u", "relative flow ū = ṁ/ṁ_max", "", 1.0},
-    {"tg", "tan ϑ_г (thrust to the local horizon)", "", 1.0},
+    {"tg", "tan ϑ_h (thrust to the local horizon)", "", 1.0},
     {"S", "switching function I Λ/m - λ5", "", 1.0},
     {"V", "speed V", "m/s", 1.0},
 };
@@ -132,7 +132,7 @@ static const tl_output_def outputs[NO] = {
     [O_VXK] = TL_OUT_MS("Vx_k", "touchdown V_x"),
     [O_VYK] = TL_OUT_MS("Vy_k", "touchdown V_y"),
     [O_HK] = TL_OUT("h_k", "altitude at t_k (0: on the surface)", "m", 1.0),
-    [O_RANGE] = TL_OUT_KM("range", "range along the surface R_Л β(t_k)"),
+    [O_RANGE] = TL_OUT_KM("range", "range along the surface R_M β(t_k)"),
     [O_ITER] = TL_OUT_PURE("iterations", "iterations"),
     [O_J] = TL_OUT("J", "functional J (5.119)", "kg", 1.0),
     [O_CONV] = TL_OUT_BOOL("converged", "converged"),
@@ -441,7 +441,7 @@ static tl_status coast_impact(const lunar *L, double *t_imp, tl_error *err)
     if (rep.stop_event != 0)
         return tl_error_set(err, TL_EINFEASIBLE,
                             "the descent orbit does not reach the surface: periapsis above "
-                            "R_Л (lower v0 or a steeper theta0)");
+                            "R_M (lower v0 or a steeper theta0)");
     *t_imp = rep.t_end;
     return TL_OK;
 }
@@ -1087,13 +1087,13 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
 
 static const tl_figure_def figures[] = {
     {.id = "program",
-     .title = "Thrust program ū(t) = ṁ/ṁ_max and tan ϑ_г(t) (Fig. 5.7)",
+     .title = "Thrust program ū(t) = ṁ/ṁ_max and tan ϑ_h(t) (Fig. 5.7)",
      .kind = TL_FIG_LINE,
      .xlabel = "time t",
-     .ylabel = "ū, tan ϑ_г",
+     .ylabel = "ū, tan ϑ_h",
      .ncurves = 2,
      .curves = {{.series = "landing", .x = "t", .y = "u", .label = "ū = ṁ/ṁ_max"},
-                {.series = "landing", .x = "t", .y = "tg", .label = "tan ϑ_г",
+                {.series = "landing", .x = "t", .y = "tg", .label = "tan ϑ_h",
                  .style = TL_CURVE_DASHED}},
      .nmarks = 1,
      .marks = {{"t_s", "engine on", NULL, NULL, NULL, 0}}},
@@ -1143,26 +1143,26 @@ const tl_problem tl_problem_lunar = {
     .title = "Minimum-fuel soft landing on the Moon",
     .title_ru = "Задача о выборе оптимальной программы управления при посадке на Луну",
     .about = "The landing of section 5.10 from a descent orbit (H0 = 100 km, V0 = 1600 m/s, θ0 = -5°, "
-             "m0 = 15 t) in the central field μ_Л = 4902.65 km³/s², R_Л = 1736.7 km as printed "
+             "m0 = 15 t) in the central field μ_M = 4902.65 km³/s², R_M = 1736.7 km as printed "
              "(today's mean radius is 1737.4 km). States x1 = x, x2 = V_x, x3 = y, x4 = V_y, x5 = m "
              "in the frame on the surface under the start; controls ϑ and ṁ, 0 ≤ ṁ ≤ ṁ_max "
-             "(5.115)-(5.118). End: r = R_Л with V_x = V_y = 0 at the free t_k (5.117). "
+             "(5.115)-(5.118). End: r = R_M with V_x = V_y = 0 at the free t_k (5.117). "
              "Maximum principle: H (5.122) is largest for the thrust along the primer (λ2, λ4) "
              "(-cos ϑ = λ2/Λ, sin ϑ = λ4/Λ) and for ṁ = ṁ_max where S = I Λ/m - λ5 > 0, ṁ = 0 "
              "where S < 0; λ' = -∂H/∂x (5.123) with the exact gravity gradient, λ5' = I ṁ Λ/m² "
              "[corr: m²]; λ5(t_k) = 1, (λ1, λ3) along the radius at t_k (the surface), H = 0 "
              "(free t_k). The book's (5.123) keeps the gradient of x1 = 0; the landing flies "
-             "about 1000 km (0.6 R_Л), where that is far off: adjoint = book shows what it does "
+             "about 1000 km (0.6 R_M), where that is far off: adjoint = book shows what it does "
              "(a soft landing with about 100 kg less, H ≠ 0 and S of the wrong sign: not "
              "optimal). Method exact: coast, then full thrust to touchdown; at the switch t_s "
              "S = 0 fixes λ5 and H = 0 gives λ1; with |p(t_s)| = 1 the unknowns t_s, the burn "
-             "time, the primer angle and λ3(t_s) meet V_x = V_y = 0, r = R_Л and the "
+             "time, the primer angle and λ3(t_s) meet V_x = V_y = 0, r = R_M and the "
              "transversality at t_k: Levenberg-Marquardt, then Newton (KINSOL); where no coast "
              "fits (the burn must start at once: a low start), the burn from t0 with λ5(t0) from "
              "H(t0) = 0 and λ1(t0) the unknown instead of t_s. The structure is "
              "checked along the answer: S < 0 on the coast, S > 0 on the burn, H(t_k) = 0. "
              "Method penalty (the book's): the gradient method (5.4) on J = -x5 + w(x2² + x4²) "
-             "(5.119) with the end φ = x1² + x3² + 2 x3 R_Л = 0 (5.120), μ (5.49), λ(t_k) "
+             "(5.119) with the end φ = x1² + x3² + 2 x3 R_M = 0 (5.120), μ (5.49), λ(t_k) "
              "(5.124) [corr: w in λ2, λ4], the gradients (5.125); the control (ϑ, ṁ) on a grid "
              "of h_u; the start: engine off, then full thrust at a constant angle, the best of a "
              "grid. w is taken as printed, in kg·s²/m² (the book's programs are in SI): then "
@@ -1173,7 +1173,7 @@ const tl_problem tl_problem_lunar = {
              "no optimum of (5.119) for any w: an early stop, or the book's adjoint (which "
              "alone gives 8268 kg). A large w (say 10) makes the velocity errors small but the "
              "gradient method very slow (the end's μ (5.49) grows as the vertical speed at "
-             "touchdown goes to 0). Figures: ū = ṁ/ṁ_max and tan ϑ_г, ϑ_г = ϑ - β the thrust "
+             "touchdown goes to 0). Figures: ū = ṁ/ṁ_max and tan ϑ_h, ϑ_h = ϑ - β the thrust "
              "angle to the local horizon (Fig. 5.7; on a coast, the primer's direction), the "
              "altitude, the switching function, J against the iteration.",
     .params = params,

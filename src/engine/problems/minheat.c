@@ -51,7 +51,7 @@ const tl_param_def tl_minheat_params[TL_MH_COUNT] = {
     [TL_MH_H0] = {"h0", "entry altitude", "h(t0)", "km", 1e3, 100, 0, 1000, TL_P_MIN_OPEN, NULL},
     [TL_MH_HK] = {"hk", "end altitude (below h0) (5.106)", "h_k", "km", 1e3, 10, 0, 1000, 0,
                   NULL},
-    [TL_MH_RN] = {"rn", "nose radius", "r_н", "m", 1.0, 3, 0, 100, TL_P_MIN_OPEN, NULL},
+    [TL_MH_RN] = {"rn", "nose radius", "r_n", "m", 1.0, 3, 0, 100, TL_P_MIN_OPEN, NULL},
     [TL_MH_NM] = {"nmax", "load-factor limit n_m (5.110)", "n_m", "", 1.0, 4, 0, 100,
                   TL_P_MIN_OPEN, NULL},
     [TL_MH_W] = {"w", "penalty weight w of (5.110) (heat flux per unit of n above n_m)", "w",
@@ -768,18 +768,18 @@ const tl_problem tl_problem_minheat = {
     .about = "The roll program γ(t) of the gliding capsule of 4.3 that minimises the total heat "
              "Q (4.29) at the stagnation point with the load factor limited, n ≤ n_m = 4 "
              "(section 5.9, Appendix B). Model (5.107) = (4.27), flown exactly as entry2d "
-             "flies it: x = (V, θ, r), u = γ, with ρ = ρ0 e^{-(r-R)/h_н}, q = ρV²/2, "
+             "flies it: x = (V, θ, r), u = γ, with ρ = ρ0 e^{-(r-R)/h_s}, q = ρV²/2, "
              "g = g0 (R/r)², D = σ_x q g0 (drag), L = K D. Functional (5.110): J = ∫ [f + "
              "w (n − n_m)|_{n>n_m}] dt, f = f_k (4.28) = (5.109) with the sign of D corrected "
-             "(D = 2.6·10⁻⁵ √(ρ0/r_н) e^{+R/(2h_н)}), n = √(1+K²) σ_x q; the end (5.106) "
+             "(D = 2.6·10⁻⁵ √(ρ0/r_n) e^{+R/(2h_s)}), n = √(1+K²) σ_x q; the end (5.106) "
              "φ = r − R − h_k = 0. "
              "Derivation. H = λ1 f1 + λ2 f2 + λ3 f3 − F (5.111). The adjoint λ' = −∂H/∂x "
              "(5.112), re-derived with the terms of ∂g/∂r = −2g/r that the book omits: "
              "λ1' = 2λ1 D/V − λ2 [(L cos γ + g cos θ)/V² + "
              "cos θ/r] − λ3 sin θ + 3.25 f/V + [n>n_m] 2wn/V; "
              "λ2' = λ1 g cos θ − λ2 (g sin θ/V − V sin θ/r) − λ3 V cos θ; "
-             "λ3' = −λ1 (D/h_н + 2g sin θ/r) − λ2 (−L cos γ/(V h_н) + 2g cos θ/(rV) − "
-             "V cos θ/r²) − f/(2h_н) − [n>n_m] wn/h_н. "
+             "λ3' = −λ1 (D/h_s + 2g sin θ/r) − λ2 (−L cos γ/(V h_s) + 2g cos θ/(rV) − "
+             "V cos θ/r²) − f/(2h_s) − [n>n_m] wn/h_s. "
              "The end: G = 0, so (5.49) gives μ = −F/ṙ and (5.48) λ1 = λ2 = 0, λ3 = F/ṙ at "
              "t_k; the book's (5.113) λ(t_k) = 0 assumes F(t_k) = 0, which is nearly but not "
              "quite so (f_k at 10 km is small). (5.114) ∂H/∂γ = −λ2 K D sin γ/V; the update "
@@ -792,9 +792,9 @@ const tl_problem tl_problem_minheat = {
              "coordinate descent (5.44) with the half-step shrunk 8, 2, 0.5°: no adjoint at "
              "all). The program is exported as the series program, columns t [s] and roll "
              "[deg]: trajlab run entry2d --table FILE flies it (with the same σ_x, K, entry "
-             "and r_н) and gives the same Q. "
+             "and r_n) and gives the same Q. "
              "Results with the book's data (K = 0.4, σ_x = 4·10⁻⁴ m²/N, 100 km, 7800 m/s, "
-             "−3°, to 10 km, r_н = 3 m, w = 1000 kW/m² per unit of n, from 45°): γ = 45° "
+             "−3°, to 10 km, r_n = 3 m, w = 1000 kW/m² per unit of n, from 45°): γ = 45° "
              "gives Q = 112.35 MJ/m², n_max = 3.91, t_k = 528 s. The gradient method: 99.83 "
              "MJ/m² after 18 iterations, 99.78 at its stop (5.56) after 23 (n_max = 4.004, "
              "t_k = 410 s); run on (ε = δ = 0) it creeps down: 99.67 after 100, 99.61 after "

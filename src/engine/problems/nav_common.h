@@ -32,7 +32,7 @@ extern const tl_choice tl_nav_constellation_options[4];
     {"h", "user's height over the WGS-84 ellipsoid", "H", "km", 1e3, 0.2, -25, 2000, 0,   \
      NULL, "from the 6371-km sphere (21 km under the ellipsoid at the poles) to a low orbit"}
 #define TL_NAV_MASK_PARAM                                                                \
-    {"mask", "elevation mask", "γ_кр", "deg", TL_DEG2RAD, 5, 0, 90, TL_P_KEY, NULL,       \
+    {"mask", "elevation mask", "γ_min", "deg", TL_DEG2RAD, 5, 0, 90, TL_P_KEY, NULL,       \
      "an elevation over the horizon (typically 5-10 deg, L2666)"}
 
 /* The sidereal angle at t = 0 from S0 in hours of sidereal time: 15 deg

@@ -56,7 +56,7 @@ static const tl_param_def params[NP] = {
     [P_VY0] = {"vy0", "initial vertical speed V_y(t0)", "V_y0", "m/s", 1.0, 1100, -2e4, 2e4, 0,
                NULL},
     [P_M0] = {"m0", "initial mass m(t0)", "m0", "kg", 1.0, 15000, 0, 1e7, TL_P_MIN_OPEN, NULL},
-    [P_ISP] = {"isp", "specific impulse (Appendix A prints 300: see the help)", "I_уд", "m/s",
+    [P_ISP] = {"isp", "specific impulse (Appendix A prints 300: see the help)", "I_sp", "m/s",
                1.0, 3000, 0, 5e4, TL_P_MIN_OPEN, NULL},
     [P_BMAX] = {"bmax", "largest mass flow β_max (5.65)", "β_max", "kg/s", 1.0, 100, 0, 1e5,
                 TL_P_MIN_OPEN, NULL},
@@ -717,7 +717,7 @@ const tl_problem tl_problem_optascent = {
              "Data of Appendix A: V_x0 = 2500 m/s, y0 = 80 km, V_y0 = 1100 m/s, m0 = 15000 kg, "
              "β_max = 100 kg/s, β_min = 0, g = 9.2 m/s², m_k = 1500 kg, h* = 400 km, the "
              "guess C2 = 0.008, C3 = 0.7 and λ4(t0) printed garbled as a negative constant: "
-             "here -1 (full thrust at the start). I_уд is printed as 300 m/s; here 3000: with "
+             "here -1 (full thrust at the start). I_sp is printed as 300 m/s; here 3000: with "
              "300 the thrust of 30 kN is below the weight (138 kN) and full thrust reaches "
              "only 150 km, while 3000 m/s (a liquid engine, 1.3) gives 204.5 km with the "
              "guess. [derived] R' = (I/m) λ' = -(I/m) C2 tg ϑ/λ with or without thrust, so R "

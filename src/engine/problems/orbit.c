@@ -81,7 +81,7 @@ static const tl_param_def params[NP] = {
     [P_RAAN] = ANG("raan", "from=elements: longitude of the ascending node", "Ω", 30, 0, 360),
     [P_ARGP] = ANG("argp", "from=elements: argument of perigee", "ω", 30, 0, 360),
     [P_ETA] = ANG("eta", "from=elements: true anomaly of K", "η", 0, -360, 360),
-    [P_HATM] = {"h_atm", "top of the atmosphere (ballistic below it)", "h_атм", "km", 1e3, 100,
+    [P_HATM] = {"h_atm", "top of the atmosphere (ballistic below it)", "h_atm", "km", 1e3, 100,
                 0, 1000, 0, NULL},
     [P_HQ] = {"h_query", "task 2.1: altitude where V and θ are asked", "h_K", "km", 1e3, 429,
               0, 1e7, 0, NULL},
@@ -110,9 +110,9 @@ enum {
 
 static const tl_output_def outputs[NO] = {
     [O_CLASS] = {"class", "class of the trajectory (section 2.2)", "", 1.0, TL_VAL_TEXT},
-    [O_BALLISTIC] = TL_OUT_BOOL("ballistic", "ballistic: r_π < R + h_атм, meets the atmosphere"),
+    [O_BALLISTIC] = TL_OUT_BOOL("ballistic", "ballistic: r_π < R + h_atm, meets the atmosphere"),
     [O_HITS] = TL_OUT_BOOL("hits_earth", "meets the Earth: r_π < R"),
-    [O_SATELLITE] = TL_OUT_BOOL("satellite", "a satellite orbit: closed, r_π >= R + h_атм (L1190)"),
+    [O_SATELLITE] = TL_OUT_BOOL("satellite", "a satellite orbit: closed, r_π >= R + h_atm (L1190)"),
     [O_P] = TL_OUT_KM("p", "focal parameter p (2.15)"),
     [O_E] = TL_OUT("e", "eccentricity e (2.15)", "", 1.0),
     [O_A] = TL_OUT_KM("a", "semi-major axis a (2.24), (2.32)"),
@@ -670,7 +670,7 @@ const tl_problem tl_problem_orbit = {
              "are read. The planar ways put the orbit in the equatorial plane, the perigee on "
              "x. Gives p, e (2.15)-(2.18), a (2.24), (2.32), r_π, r_a (2.20)-(2.21), T (2.47), "
              "V_π, V_a (2.40), h (2.2), C (2.4), the class of section 2.2 (ballistic when r_π < "
-             "R + h_атм, L1190), for a hyperbola V_∞ (2.29), the impact parameter d = b (2.34) "
+             "R + h_atm, L1190), for a hyperbola V_∞ (2.29), the impact parameter d = b (2.34) "
              "and the effective radius R sqrt(1 + 2μ/(R V_∞²)) (task 2.7), V and θ at the "
              "altitude h_K (task 2.1), the synodic period 1/|1/T - 1/T_e| with the sidereal "
              "day T_e (task 2.12, exact for a circular equatorial orbit), the arc above h_c "

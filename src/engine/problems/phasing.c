@@ -47,7 +47,7 @@ static const tl_param_def params[NP] = {
                 "each k = 1..N is a scheme; more revolutions cost less but take longer; from "
                 "k = 2 on a lower phasing orbit always exists",
                 TL_PK_WHOLE, NULL, 0},
-    [P_HATM] = {"h_atm", "top of the atmosphere (a lower perigee is infeasible)", "h_атм", "km",
+    [P_HATM] = {"h_atm", "top of the atmosphere (a lower perigee is infeasible)", "h_atm", "km",
                 1e3, 100, 0, 1000, 0, NULL},
 };
 
@@ -58,7 +58,7 @@ static const tl_column scheme_cols[] = {
     {"r_other", "radius of its other apsis", "km", 1e3},
     {"h_other", "altitude of its other apsis", "km", 1e3},
     {"V_ph", "speed at A on the phasing orbit", "m/s", 1.0},
-    {"dv", "total impulse ΔV_Σ = 2|V_ph - V_кр|", "m/s", 1.0},
+    {"dv", "total impulse ΔV_Σ = 2|V_ph - V_c|", "m/s", 1.0},
     {"time", "duration k T_ph", "h", 3600.0},
     {"feasible", "feasible (above the atmosphere)", "", 1.0},
 };
@@ -90,7 +90,7 @@ enum {
 
 static const tl_output_def outputs[NO] = {
     [O_RC] = TL_OUT("r", "radius of the circular orbit", "km", 1e3),
-    [O_VC] = TL_OUT("V_c", "circular speed V_кр (2.22)", "m/s", 1.0),
+    [O_VC] = TL_OUT("V_c", "circular speed V_c (2.22)", "m/s", 1.0),
     [O_TC] = TL_OUT("T", "period of the circular orbit (2.47)", "min", 60.0),
     [O_LAG] = TL_OUT("lag", "phase lost to the companion, mod 360°", "deg", TL_DEG2RAD),
     [O_BEST_K] = TL_OUT("best_k", "least ΔV_Σ: revolutions k", "", 1.0),
@@ -292,8 +292,8 @@ const tl_problem tl_problem_phasing = {
              "with k = 1..N revolutions on a phasing ellipse between them. A higher ellipse "
              "(A its perigee) loses phase: T_ph = T (1 + L/(2πk)); a lower one (A its apogee) "
              "gains it: T_ph = T (1 - (2π - L)/(2πk)), L = Δη behind, 2π - Δη ahead. a from "
-             "(2.47), the speed at A by vis-viva, ΔV_Σ = 2|V_ph - V_кр| with V_кр from (2.22), "
-             "the time k T_ph. A lower ellipse whose perigee is below h_атм is infeasible. "
+             "(2.47), the speed at A by vis-viva, ΔV_Σ = 2|V_ph - V_c| with V_c from (2.22), "
+             "the time k T_ph. A lower ellipse whose perigee is below h_atm is infeasible. "
              "Gives every scheme, the least ΔV_Σ and the quickest feasible one.",
     .params = params,
     .nparams = NP,

@@ -40,9 +40,9 @@ static const tl_choice di_from_options[] = {
 #define ANGLE_WHY "the angle between two planes is at most 180°"
 
 static const tl_param_def params[NP] = {
-    [P_RN] = {"r_n", "radius of the initial circular orbit", "r_н", "km", 1e3, 6971,
+    [P_RN] = {"r_n", "radius of the initial circular orbit", "r_i", "km", 1e3, 6971,
               TL_R_EARTH / 1e3, 1e7, TL_P_KEY, NULL, RADIUS_WHY},
-    [P_RK] = {"r_k", "radius of the final circular orbit", "r_к", "km", 1e3, 42164,
+    [P_RK] = {"r_k", "radius of the final circular orbit", "r_f", "km", 1e3, 42164,
               TL_R_EARTH / 1e3, 1e7, TL_P_KEY, NULL, RADIUS_WHY},
     [P_DI_FROM] = {"di_from", "the plane change Δi is", "", "", 1.0, DI_GIVEN, 0, 1, 0, NULL,
                    NULL, TL_PK_CHOICE, di_from_options, 2},
@@ -67,8 +67,8 @@ static const tl_param_def params[NP] = {
 static const tl_column split_cols[] = {
     {"di1", "plane change at the first impulse Δi1", "deg", TL_DEG2RAD},
     {"du", "normalised cost Δu_Σ (2.64)", "", 1.0},
-    {"du1", "first impulse ΔV1/V_кр(r_н)", "", 1.0},
-    {"du2", "second impulse ΔV2/V_кр(r_н)", "", 1.0},
+    {"du1", "first impulse ΔV1/V_c(r_i)", "", 1.0},
+    {"du2", "second impulse ΔV2/V_c(r_i)", "", 1.0},
     {"dv", "total impulse ΔV_Σ", "m/s", 1.0},
 };
 enum { K_DI1, K_DU, K_DU1, K_DU2, K_DV, KNC };
@@ -88,11 +88,11 @@ static const tl_output_def outputs[NO] = {
     [O_PLANE_ANGLE] = TL_OUT("plane_angle", "task 2.23: angle between the planes (Ω1, i1), (Ω2, i2)",
                           "deg", TL_DEG2RAD),
     [O_DI] = TL_OUT("di", "plane change Δi", "deg", TL_DEG2RAD),
-    [O_RBAR] = TL_OUT("rbar", "relative radius r̄ = r_к/r_н", "", 1.0),
+    [O_RBAR] = TL_OUT("rbar", "relative radius r̄ = r_f/r_i", "", 1.0),
     [O_DI1] = TL_OUT("di1", "given split: Δi1", "deg", TL_DEG2RAD),
     [O_DU] = TL_OUT("du", "given split: Δu_Σ (2.64)", "", 1.0),
-    [O_DU1] = TL_OUT("du1", "given split: ΔV1/V_кр(r_н)", "", 1.0),
-    [O_DU2] = TL_OUT("du2", "given split: ΔV2/V_кр(r_н)", "", 1.0),
+    [O_DU1] = TL_OUT("du1", "given split: ΔV1/V_c(r_i)", "", 1.0),
+    [O_DU2] = TL_OUT("du2", "given split: ΔV2/V_c(r_i)", "", 1.0),
     [O_DV1] = TL_OUT("dv1", "given split: first impulse ΔV1", "m/s", 1.0),
     [O_DV2] = TL_OUT("dv2", "given split: second impulse ΔV2", "m/s", 1.0),
     [O_DV] = TL_OUT("dv", "given split: ΔV_Σ", "m/s", 1.0),
@@ -112,9 +112,9 @@ static const tl_output_def outputs[NO] = {
     [O_DV_COPLANAR] = TL_OUT("dv_coplanar", "without the plane change, Hohmann (2.57)", "m/s", 1.0),
     [O_T] = TL_OUT("t_transfer", "two-impulse transfer time, half a period (2.47)", "h",
                 TL_HOUR_S),
-    [O_DV3_1] = TL_OUT("dv3_1", "three impulses (task 2.22): ΔV1 at r_н", "m/s", 1.0),
+    [O_DV3_1] = TL_OUT("dv3_1", "three impulses (task 2.22): ΔV1 at r_i", "m/s", 1.0),
     [O_DV3_2] = TL_OUT("dv3_2", "three impulses: ΔV2 at r_a with the plane change", "m/s", 1.0),
-    [O_DV3_3] = TL_OUT("dv3_3", "three impulses: ΔV3 at r_к", "m/s", 1.0),
+    [O_DV3_3] = TL_OUT("dv3_3", "three impulses: ΔV3 at r_f", "m/s", 1.0),
     [O_DV3] = TL_OUT("dv3", "three impulses: ΔV_Σ", "m/s", 1.0),
     [O_DU3] = TL_OUT("du3", "three impulses via r_a, Δu_Σ", "", 1.0),
     [O_T3] = TL_OUT("t3", "three impulses: transfer time, two half-periods (2.47)", "h",
@@ -235,7 +235,7 @@ static tl_status check(const double *si, tl_error *err)
     if (si[P_RA] < ra_min)
         return tl_error_set(err, TL_EINVAL,
                             "r_a = %g km: the apocentre of the three-impulse transfer must not be "
-                            "inside either orbit, r_a >= max(r_н, r_к) = %g km",
+                            "inside either orbit, r_a >= max(r_i, r_f) = %g km",
                             si[P_RA] / 1e3, ra_min / 1e3);
     return TL_OK;
 }
@@ -246,7 +246,7 @@ static const tl_figure_def figures[] = {
      .title = "Two-impulse spatial transfer: the cost Δu_Σ (2.64) against Δi1",
      .kind = TL_FIG_LINE,
      .xlabel = "plane change at the first impulse Δi1",
-     .ylabel = "normalised impulse ΔV/V_кр(r_н)",
+     .ylabel = "normalised impulse ΔV/V_c(r_i)",
      .ncurves = 3,
      .curves = {{"split", "di1", "du", "Δu_Σ (2.64)", 0, TL_CURVE_AUTO, NOX},
                 {"split", "di1", "du1", "first impulse", 0, TL_CURVE_AUTO, NOX},
@@ -267,7 +267,7 @@ static const tl_preset presets[] = {
      "Find the impulses that move a satellite from a parking orbit of inclination 51.7° to the "
      "geostationary orbit (radius 42164 km) by two impulses, the whole plane change made by "
      "the second one (Δi1 = 0). The book's \"radius 600 km\" is read as an altitude of 600 km, "
-     "r_н = 6971 km (a radius of 600 km is inside the Earth).",
+     "r_i = 6971 km (a radius of 600 km is inside the Earth).",
      ORBITS " di1=0", NULL},
     {"2.22", "Three impulses to the geostationary orbit via the apocentre",
      "The orbits of task 2.21; three impulses, the whole plane change at the second one, in "
@@ -298,14 +298,14 @@ const tl_problem tl_problem_planechange = {
     .kind = "task",
     .title = "Spatial manoeuvres: plane change between circular orbits (tasks 2.21-2.25)",
     .title_ru = "Пространственные маневры КА (задачи 2.21-2.25)",
-    .about = "Two impulses between circular orbits r_н, r_к on the line of nodes along the "
+    .about = "Two impulses between circular orbits r_i, r_f on the line of nodes along the "
              "Hohmann half-ellipse, the plane change Δi split as Δi1 at the first impulse and "
              "Δi - Δi1 at the second: the impulses and their normalised sum Δu_Σ (2.64); the "
              "best split from ∂Δu_Σ/∂Δi1 = 0 (2.65), solved numerically; all the change at "
              "the 1st or at the 2nd impulse; the transfer time, half a period (2.47), "
              "independent of Δi1; three impulses with the whole change at the apocentre r_a "
              "(task 2.22); the angle between two orbit planes, cos Δi = n1·n2 with (2.50) "
-             "(task 2.23), which may be taken as Δi. Lowering orbits (r_к < r_н) are allowed.",
+             "(task 2.23), which may be taken as Δi. Lowering orbits (r_f < r_i) are allowed.",
     .params = params,
     .nparams = NP,
     .variant_file = NULL,

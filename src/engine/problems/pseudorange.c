@@ -435,7 +435,7 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     visible(si, sats, nsat, &g);
     if (g.n < 4)
         return tl_result_fail(res, TL_EINFEASIBLE,
-                              "%zu satellites are visible above γ_кр = %g deg at t = %g h: X, Y, "
+                              "%zu satellites are visible above γ_min = %g deg at t = %g h: X, Y, "
                               "Z and δt (3.76) need at least 4",
                               g.n, si[P_MASK] * TL_RAD2DEG, si[P_T] / TL_HOUR_S);
     tl_series *ss[NS];
@@ -486,7 +486,7 @@ static const tl_figure_def figures[] = {
      .ylabel = "(90° − γ) cos A, north",
      .ncurves = 3,
      .curves = {{"sky_grid", "x", "y", "horizon, γ = 30°, 60°", 0, TL_CURVE_DASHED},
-                {"sky_mask", "x", "y", "elevation mask γ_кр", 0, TL_CURVE_LINE},
+                {"sky_mask", "x", "y", "elevation mask γ_min", 0, TL_CURVE_LINE},
                 {"sats", "x", "y", "visible satellites", 0, TL_CURVE_POINTS}}},
 };
 

@@ -74,7 +74,7 @@ static const tl_param_def params[NP] = {
               -5e4, 5e4, 0, NULL},
     [P_VY] = {"vy", "custom start: Ẏ", "Ẏ", "m/s", 1.0, 7770, -5e4, 5e4, 0, NULL},
     [P_VZ] = {"vz", "custom start: Ż", "Ż", "m/s", 1.0, 0, -5e4, 5e4, 0, NULL},
-    [P_DAYS] = {"days", "time of flight", "t_к", "d", TL_DAY_S, 30, 0, MAX_DAYS,
+    [P_DAYS] = {"days", "time of flight", "t_f", "d", TL_DAY_S, 30, 0, MAX_DAYS,
                 TL_P_MIN_OPEN | TL_P_KEY, NULL, "a flight of up to a year"},
     [P_STEP] = {"step", "step of the book's RK4", "Δt", "s", 1.0, 30, 0, 3600, TL_P_MIN_OPEN,
                 NULL, "a step of up to an hour"},

@@ -68,7 +68,7 @@ static const tl_param_def params[NP] = {
     [P_ETA1_HI] = {"eta1_hi", "true anomaly of A1: upper end of the swept interval", "η1",
                    "rad", 1.0, 0, -ANGLE_MAX, ANGLE_MAX, 0, NULL, ANGLE_WHY,
                    TL_PK_INTERVAL_END, NULL, 0},
-    [P_DV1] = {"dv1", "first impulse over the circular speed, ΔV1/V_кр(r1)", "Δv̄1", "", 1.0,
+    [P_DV1] = {"dv1", "first impulse over the circular speed, ΔV1/V_c(r1)", "Δv̄1", "", 1.0,
                0.15, 0, 1, TL_P_KEY, "dv1_norm",
                "a fraction of the circular speed at A1; the lab's impulses are below 0.4",
                TL_PK_INTERVAL, NULL, 0},
@@ -117,7 +117,7 @@ static const tl_output_def outputs[NO] = {
     [O_SKETCH_X] = TL_OUT("sketch_x", "the swept parameter at the sketch point", "", 1.0),
     [O_OMEGA] = TL_OUT_DEG("omega", "angle between the perigee lines ω"),
     [O_ETA1] = TL_OUT_DEG("eta1", "true anomaly of A1 η1"),
-    [O_DV1N] = TL_OUT("dv1", "first impulse Δv̄1 = ΔV1/V_кр(r1)", "", 1.0),
+    [O_DV1N] = TL_OUT("dv1", "first impulse Δv̄1 = ΔV1/V_c(r1)", "", 1.0),
     [O_CHI1] = TL_OUT_DEG("chi1", "direction of the first impulse χ1 (from V1)"),
     [O_RP1] = TL_OUT_KM("rp1", "perigee radius of the initial orbit r_π1 (2.20)"),
     [O_RA1] = TL_OUT_KM("ra1", "apogee radius of the initial orbit r_a1 (2.21)"),
@@ -125,7 +125,7 @@ static const tl_output_def outputs[NO] = {
     [O_R1] = TL_OUT_KM("r1", "A1: radius r1 (2.16)"),
     [O_V1] = TL_OUT_MS("V1", "A1: speed before the first impulse V1 (2.2)"),
     [O_THETA1] = TL_OUT_DEG("theta1", "A1: flight-path angle before the first impulse θ1 (2.48)"),
-    [O_VC1] = TL_OUT_MS("Vc1", "A1: circular speed V_кр(r1) (2.22)"),
+    [O_VC1] = TL_OUT_MS("Vc1", "A1: circular speed V_c(r1) (2.22)"),
     [O_DV1] = TL_OUT_MS("dV1", "first impulse ΔV1"),
     [O_V1P] = TL_OUT_MS("V1p", "A1: speed after the first impulse V1'"),
     [O_DTHETA1] = TL_OUT_DEG("dtheta1", "A1: turn of the velocity Δθ1"),
@@ -241,7 +241,7 @@ typedef struct study {
 static const study studies[4] = {
     {P_OMEGA, TL_N_("angle between the perigee lines ω, deg"), 1},
     {P_ETA1, TL_N_("true anomaly of the first impulse point η1, deg"), 1},
-    {P_DV1, TL_N_("first impulse Δv̄1 = ΔV1/V_кр(r1)"), 0},
+    {P_DV1, TL_N_("first impulse Δv̄1 = ΔV1/V_c(r1)"), 0},
     {P_CHI1, TL_N_("direction of the first impulse χ1, deg"), 1},
 };
 
@@ -564,7 +564,7 @@ const tl_problem tl_problem_transfer = {
     .title = "Trajectories of a two-impulse manoeuvre",
     .title_ru = "Исследование траекторий двухимпульсного маневра КА",
     .about = "A coplanar two-impulse transfer between elliptic orbits by the lab's steps: the "
-             "state at A1 (2.16), (2.2), (2.40), (2.48); the first impulse Δv̄1 = ΔV1/V_кр(r1) "
+             "state at A1 (2.16), (2.2), (2.40), (2.48); the first impulse Δv̄1 = ΔV1/V_c(r1) "
              "(2.22) at the angle χ1 from V1; the transfer orbit p̃, ẽ (2.2), (2.4), (2.15) "
              "and Δη = η1' - η1; its crossing A2 with the final orbit (2.61)-(2.63), with "
              "(2.62) corrected to F = (p̃ - p2)/sqrt((p̃ e2)^2 - 2 p2 p̃ ẽ e2 cos α + "

@@ -111,12 +111,12 @@ static const tl_output_def outputs[NO] = {
     [O_Y] = TL_OUT("Y", "spacecraft Y (the chosen root)", "km", 1e3),
     [O_Z] = TL_OUT("Z", "spacecraft Z (the chosen root)", "km", 1e3),
     [O_R] = TL_OUT("r", "its distance from the origin |U|", "km", 1e3),
-    [O_H] = TL_OUT("h", "its altitude above the sphere R_З = 6371 km", "km", 1e3),
+    [O_H] = TL_OUT("h", "its altitude above the sphere R_E = 6371 km", "km", 1e3),
     [O_X2] = TL_OUT("X2", "the other root (mirror image): X", "km", 1e3),
     [O_Y2] = TL_OUT("Y2", "the other root: Y", "km", 1e3),
     [O_Z2] = TL_OUT("Z2", "the other root: Z", "km", 1e3),
     [O_R2] = TL_OUT("r2", "the other root: |U|", "km", 1e3),
-    [O_H2] = TL_OUT("h2", "the other root: altitude above R_З", "km", 1e3),
+    [O_H2] = TL_OUT("h2", "the other root: altitude above R_E", "km", 1e3),
     [O_CHOICE] = {"choice", "why this root", "", 1.0, TL_VAL_TEXT},
     [O_OFF_PLANE] = TL_OUT("off_plane", "distance of the roots from the stations' plane", "km", 1e3),
     [O_ORIGIN_SIDE] = TL_OUT("origin_plane", "distance of the origin from the stations' plane",
@@ -137,7 +137,7 @@ static const tl_output_def outputs[NO] = {
     [O_SK_W2] = TL_OUT("sk_w2", "sketch: other root, off the plane", "km", 1e3),
     [O_SK_U0] = TL_OUT("sk_u0", "sketch: origin, along the plane", "km", 1e3),
     [O_SK_W0] = TL_OUT("sk_w0", "sketch: origin, off the plane", "km", 1e3),
-    [O_R_EARTH] = TL_OUT("R", "radius of the Earth R_З", "km", 1e3),
+    [O_R_EARTH] = TL_OUT("R", "radius of the Earth R_E", "km", 1e3),
 };
 
 static const tl_column station_cols[] = {

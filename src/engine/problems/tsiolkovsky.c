@@ -37,7 +37,7 @@ enum {
 #define MAX_POINTS 100000
 
 static const tl_param_def params[NP] = {
-    [P_ISP] = {"isp", "specific impulse (vacuum)", "I_уд", "m/s", 1.0, 3300, 0, 5e5,
+    [P_ISP] = {"isp", "specific impulse (vacuum)", "I_sp", "m/s", 1.0, 3300, 0, 5e5,
                TL_P_MIN_OPEN | TL_P_KEY, NULL},
     [P_MUK] = {"muk", "relative final mass m_k/m0", "μ_k", "", 1.0, 0.3, 0, 1,
                TL_P_MIN_OPEN | TL_P_MAX_OPEN | TL_P_KEY, NULL},
@@ -52,10 +52,10 @@ static const tl_param_def params[NP] = {
                  TL_DEG2RAD, 0, 0, 90, 0, NULL},
     [P_RBAR] = {"rbar", "engine altitude coefficient (1.16)", "r̄", "", 1.0, 0, 0, 1,
                 TL_P_MAX_OPEN, NULL},
-    [P_PBAR] = {"pbar", "mean relative pressure p_h/p0", "p̄_ср", "", 1.0, 0, 0, 1, 0, NULL},
-    [P_CXQ] = {"cxq", "mean drag coefficient times dynamic pressure", "(C_x q)_ср", "kPa", 1e3,
+    [P_PBAR] = {"pbar", "mean relative pressure p_h/p0", "p̄_avg", "", 1.0, 0, 0, 1, 0, NULL},
+    [P_CXQ] = {"cxq", "mean drag coefficient times dynamic pressure", "(C_x q)_avg", "kPa", 1e3,
                0, 0, 1e4, 0, NULL},
-    [P_PM] = {"pm", "midsection load p_м = g0 m0/S", "p_м", "kPa", 1e3, 300, 0, 1e6,
+    [P_PM] = {"pm", "midsection load p_m = g0 m0/S", "p_m", "kPa", 1e3, 300, 0, 1e6,
               TL_P_MIN_OPEN, NULL},
     [P_SPAN] = {"muk_span", "the curve ΔV(μ_k): swept μ_k from..to", "μ_k", "", 1.0, SPAN_LO,
                 0, 1, TL_P_MIN_OPEN | TL_P_MAX_OPEN, NULL, NULL, TL_PK_INTERVAL, NULL, 0},
@@ -93,11 +93,11 @@ static const tl_output_def outputs[NO] = {
     [O_GRAV] = TL_OUT("dv_grav", "gravity loss (g sin θ)_avg Δt (1.73)", "m/s", 1.0),
     [O_STEER] = TL_OUT("dv_steer", "steering loss (1 - cos α) ΔV_id (1.71)", "m/s", 1.0),
     [O_THRUST] = TL_OUT("dv_thrust", "thrust-altitude loss r̄ p̄ ΔV_id (1.72)", "m/s", 1.0),
-    [O_AERO] = TL_OUT("dv_aero", "drag loss (C_x q)/(n0 p_м) ΔV_id (1.74)", "m/s", 1.0),
+    [O_AERO] = TL_OUT("dv_aero", "drag loss (C_x q)/(n0 p_m) ΔV_id (1.74)", "m/s", 1.0),
     [O_DV] = TL_OUT("dv", "velocity gained ΔV (1.75)", "m/s", 1.0),
     [O_DV_VERT] = TL_OUT("dv_vertical", "vertical flight, gravity only (1.76)", "m/s", 1.0),
     [O_D_MUK] = TL_OUT("d_dv_d_muk", "sensitivity ∂ΔV/∂μ_k", "m/s", 1.0),
-    [O_D_ISP] = TL_OUT("d_dv_d_isp", "sensitivity ∂ΔV/∂I_уд", "", 1.0),
+    [O_D_ISP] = TL_OUT("d_dv_d_isp", "sensitivity ∂ΔV/∂I_sp", "", 1.0),
     [O_D_N0] = TL_OUT("d_dv_d_n0", "sensitivity ∂ΔV/∂n0", "m/s", 1.0),
     [O_DV_POSITIVE] = {"dv_positive", "the stage gains speed (ΔV > 0)", "", 1.0, TL_VAL_BOOL},
 };
@@ -205,7 +205,7 @@ static tl_status check(const double *si, tl_error *err)
     if (f_aero >= 1.0)
         return tl_error_set(err, TL_EINVAL,
                             "cxq = %g kPa with n0 = %g and pm = %g kPa: the mean drag is "
-                            "(C_x q)_avg/(n0 p_м) = %g of the thrust (1.74), all of it or more: "
+                            "(C_x q)_avg/(n0 p_m) = %g of the thrust (1.74), all of it or more: "
                             "the stage cannot accelerate; lower cxq or raise n0 or pm",
                             si[P_CXQ] / 1e3, si[P_N0], si[P_PM] / 1e3, f_aero);
     if (si[P_ISP] * log(1.0 / muk) > 1e6)
@@ -250,7 +250,7 @@ static const tl_preset presets[] = {
      TASK_STAGE " theta0=90 thetak=15 " ONLY_GRAVITY, NULL},
     {"1.6", "Sensitivity of the stage velocity to μ_k",
      "Find the velocity gained by a stage in vertical flight (1.76) and its derivative "
-     "∂ΔV/∂μ_k, for I_уд = 3300 m/s, μ_k = 0.3 and n0 = 1.5 (the rest of the statement is "
+     "∂ΔV/∂μ_k, for I_sp = 3300 m/s, μ_k = 0.3 and n0 = 1.5 (the rest of the statement is "
      "lost).",
      TASK_STAGE " theta0=90 thetak=90 " ONLY_GRAVITY, NULL},
 };
@@ -265,7 +265,7 @@ const tl_problem tl_problem_tsiolkovsky = {
     .about = "Ideal velocity I ln(1/μ_k) (1.70), burn time I (1 - μ_k)/(n0 g0), and the losses "
              "of (1.75) from averages: gravity (g sin θ)_avg Δt (1.73) with θ linear in time "
              "from θ0 to θ_k, steering (1 - cos α) ΔV_id (1.71), thrust-altitude r̄ p̄ ΔV_id "
-             "(1.72), drag (C_x q)_avg/(n0 p_м) ΔV_id (1.74); the second formula (1.76) for "
+             "(1.72), drag (C_x q)_avg/(n0 p_m) ΔV_id (1.74); the second formula (1.76) for "
              "vertical flight; the sensitivities ∂ΔV/∂μ_k, ∂ΔV/∂I, ∂ΔV/∂n0; ΔV against μ_k "
              "over the swept span muk_span (muk_points points).",
     .params = params,
