@@ -725,8 +725,9 @@ END_TEST
 START_TEST(text_ascii_fallbacks)
 {
     char buf[128];
+    /* Δ before a letter is the difference "d" (issue 14: Δt is dt) */
     ui_text_conv("Ω, η0, Δt ≤ 1·2 «Трасса»", 0, buf, sizeof buf);
-    ck_assert_str_eq(buf, "Omega, eta0, Deltat <= 1*2 \"Trassa\"");
+    ck_assert_str_eq(buf, "Omega, eta0, dt <= 1*2 \"Trassa\"");
     ui_text_conv("\xff bad", 0, buf, sizeof buf);
     ck_assert_str_eq(buf, "? bad");
     ui_text_conv("Ω", 1, buf, sizeof buf);
