@@ -528,7 +528,7 @@ START_TEST(figure_x_label_names_the_swept_parameter)
     double v[TL_MAX_PARAMS];
     static const char *want[] = {
         [1] = "direction of the first impulse χ1, deg",
-        [2] = "first impulse Δv̄1 = ΔV1/V_кр(r1)",
+        [2] = "first impulse Δv̄1 = ΔV1/V_c(r1)",
         [12] = "angle between the perigee lines ω, deg",
         [13] = "true anomaly of the first impulse point η1, deg",
     };
