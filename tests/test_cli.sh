@@ -56,7 +56,7 @@ expect 2 "hours / step = 1.44e+303 steps: at most" "coverage refuses a step of 1
     "$tl" run coverage --set step=1e-300
 expect 2 "step = 1e-300 T gives 3e+300 points of the track, more than" "groundtrack says a huge point count in %g" \
     "$tl" run groundtrack --set step=1e-300
-expect 2 "help: 'foo' is neither a command nor a problem; the commands are: list, variants, tasks, show, run, .*help; the problems are: ascent, " \
+expect 2 "help: 'foo' is neither a command nor a problem; the commands are: list, variants, tasks, show, run, .*help; the problems are: frames, sidereal, ascent, " \
     "help of an unknown command (or problem) is a usage error" "$tl" help foo
 run "$tl" help run
 [ "$st" -eq 0 ] && grep -q "^Usage: trajlab run ID" "$tmp/out" && t_ok "help run shows run's help" ||
@@ -91,7 +91,7 @@ expect 2 "theta0 = 1 is out of range: allowed -89 <= theta0 <= 0 deg (a positive
     "a positive entry angle is refused with the reason" "$tl" run entry --set theta0=1
 expect 2 "sigma_x = 0 is out of range" "sigma_x <= 0 is refused" "$tl" run entry --set sigma_x=0
 expect 2 "eps = 1.2 is out of range: allowed 0 < eps <= 1" "emissivity above 1 is refused" "$tl" run entry --set eps=1.2
-expect 2 "the end height must be below the entry height" "an end height above the entry height is refused" \
+expect 2 "the end altitude must be below the entry altitude" "an end height above the entry height is refused" \
     "$tl" run entry --set hk=130
 
 expect 2 '--lang "xx": allowed en, ru' "an unknown language is refused" "$tl" --lang xx list

@@ -79,6 +79,30 @@ static void emit(seen *s, const char *id, const char *what, const char *text)
     fputs("\");\n", stdout);
 }
 
+/* A text in a message context (gettext's msgctxt) as the edges ask for
+ * it: a figure's legend and mark texts (TL_LEGEND_CONTEXT) and the
+ * parameters' symbols (TL_SYMBOL_CONTEXT), so that a symbol ("h", "m") is
+ * never the msgid of the unit or word spelled alike ("h" hours, "m"
+ * metres). */
+static void emit_ctx(seen *s, const char *ctx, const char *id, const char *what,
+                     const char *text)
+{
+    char key[1024];
+    if (!text || !text[0])
+        return;
+    snprintf(key, sizeof key, "%s\004%s", ctx, text);
+    if (already(s, key))
+        return;
+    printf("/* TL: %s: %s */\n/* xgettext:no-c-format */\nNC_(\"%s\", \"", id, what, ctx);
+    put_escaped(text);
+    fputs("\");\n", stdout);
+}
+
+static void emit_legend(seen *s, const char *id, const char *what, const char *text)
+{
+    emit_ctx(s, TL_LEGEND_CONTEXT, id, what, text);
+}
+
 static void emit_columns(seen *s, const char *id, const char *what, const tl_column *cols,
                          size_t n)
 {
@@ -93,7 +117,7 @@ static void emit_params(seen *s, const tl_problem *p)
     for (size_t i = 0; i < p->nparams; i++) {
         const tl_param_def *d = &p->params[i];
         emit(s, p->id, "parameter label", d->label);
-        emit(s, p->id, "parameter symbol", d->symbol);
+        emit_ctx(s, TL_SYMBOL_CONTEXT, p->id, "parameter symbol", d->symbol);
         emit(s, p->id, "parameter unit", d->unit);
         emit(s, p->id, "parameter range note", d->why);
         for (size_t k = 0; d->options && k < d->noptions; k++)
@@ -109,9 +133,9 @@ static void emit_figure(seen *s, const tl_problem *p, const tl_figure_def *f)
     emit(s, p->id, "figure axis", f->y2label);
     emit(s, p->id, "figure body", f->body_label);
     for (size_t i = 0; i < f->ncurves && i < TL_FIG_MAX_CURVES; i++)
-        emit(s, p->id, "figure curve", f->curves[i].label);
+        emit_legend(s, p->id, "figure curve", f->curves[i].label);
     for (size_t i = 0; i < f->nmarks && i < TL_FIG_MAX_MARKS; i++)
-        emit(s, p->id, "figure mark", f->marks[i].label);
+        emit_legend(s, p->id, "figure mark", f->marks[i].label);
     for (size_t i = 0; i < TL_FIG_MAX_CATEGORIES; i++)
         emit(s, p->id, "figure category", f->categories[i]);
 }

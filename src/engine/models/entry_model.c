@@ -317,7 +317,7 @@ static const tl_event events[NEV] = {
 #define COL_T {"t", "time t", "s", 1.0}
 #define COL_V {"V", "speed V", "m/s", 1.0}
 #define COL_TH {"theta", "flight-path angle θ", "deg", TL_DEG2RAD}
-#define COL_H {"h", "height h", "km", 1e3}
+#define COL_H {"h", "altitude h", "km", 1e3}
 #define COL_L {"L", "downrange L = λR", "km", 1e3}
 #define COL_REST                                                  \
     {"q", "dynamic pressure q", "kPa", 1e3},                      \
@@ -340,7 +340,7 @@ const tl_column tl_entry_cols3[] = {
     {"lambda", "longitude λ", "deg", TL_DEG2RAD},
     {"phi", "latitude φ", "deg", TL_DEG2RAD},
     COL_L,
-    {"Lc", "crossrange L_бок = φR", "km", 1e3},
+    {"Lc", "crossrange L_c = φR", "km", 1e3},
     COL_REST,
 };
 const tl_column tl_entry_cols2[] = {COL_T, COL_V, COL_TH, COL_H, COL_L, COL_REST};

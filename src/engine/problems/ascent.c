@@ -81,7 +81,7 @@ static const tl_param_def params[NP] = {
                1.6, 0, 10, TL_P_MIN_OPEN | TL_P_KEY, "n01"},
     [P_M01] = {"m01", "stage 1 initial mass", "m01", "t", 1e3, 100, 0, 1e5,
                TL_P_MIN_OPEN | TL_P_KEY, "m01_t"},
-    [P_ISP1] = {"isp1", "stage 1 specific impulse", "I_уд1", "m/s", 1.0, 3500, 0, 5e5,
+    [P_ISP1] = {"isp1", "stage 1 specific impulse", "I_sp1", "m/s", 1.0, 3500, 0, 5e5,
                 TL_P_MIN_OPEN | TL_P_KEY, "isp1_m_s"},
     [P_MUK1] = {"muk1", "stage 1 relative final mass m_k1/m01", "μ_k1", "", 1.0, 0.3, 0, 1,
                 TL_P_MIN_OPEN | TL_P_MAX_OPEN | TL_P_KEY, "muk1"},
@@ -89,7 +89,7 @@ static const tl_param_def params[NP] = {
                   TL_P_MIN_OPEN | TL_P_MAX_OPEN | TL_P_KEY, "lambda"},
     [P_N02] = {"n02", "stage 2 initial thrust-to-weight ratio P02/(g0 m02)", "n02", "", 1.0,
                0.9, 0, 10, TL_P_MIN_OPEN | TL_P_KEY, "n02"},
-    [P_ISP2] = {"isp2", "stage 2 specific impulse", "I_уд2", "m/s", 1.0, 3500, 0, 5e5,
+    [P_ISP2] = {"isp2", "stage 2 specific impulse", "I_sp2", "m/s", 1.0, 3500, 0, 5e5,
                 TL_P_MIN_OPEN | TL_P_KEY, "isp2_m_s"},
     [P_H] = {"h", "altitude of the target circular orbit", "h*", "km", 1e3, 250, 0, 40000,
              TL_P_MIN_OPEN | TL_P_KEY, "h_km"},
@@ -156,7 +156,7 @@ static const tl_column loss_cols[] = {
     {"steering", "steering loss (1.71)", "m/s", 1.0},
     {"losses", "all losses", "m/s", 1.0},
     {"dv", "speed gained", "m/s", 1.0},
-    {"resid", "ideal - losses - gained", "m/s", 1.0},
+    {"resid", "ideal - losses - speed gained (1.69)", "m/s", 1.0},
 };
 enum { L_STAGE, L_IDEAL, L_GRAV, L_DRAG, L_PRESS, L_STEER, L_SUM, L_DV, L_RESID, LNC };
 
@@ -228,7 +228,7 @@ static const tl_output_def outputs[NO] = {
     [O_STEER2] = OUT_NUM("steer2", "stage 2 steering loss (1.71)", "m/s", 1.0),
     [O_IDEAL] = OUT_NUM("ideal", "ideal velocity, both stages", "m/s", 1.0),
     [O_LOSSES] = OUT_NUM("losses", "all losses, both stages", "m/s", 1.0),
-    [O_LOSS_RESID] = OUT_NUM("loss_resid", "ideal - losses - V reached (1.69)", "m/s", 1.0),
+    [O_LOSS_RESID] = OUT_NUM("loss_resid", "ideal - losses - speed gained, both stages (1.69)", "m/s", 1.0),
 };
 
 enum { SER_ASCENT, SER_LOSSES, SER_TARGETING, SER_HISTORY, NSER };
