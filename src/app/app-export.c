@@ -14,10 +14,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "app/app-report.h"
 #include "io/atomic.h"
+#include "io/cleanup.h"
 #include "io/csv.h"
 #include "io/file.h"
 #include "render/render.h"
@@ -215,17 +217,205 @@ static void params_text(const tl_problem *p, const tl_app_origin *o, const doubl
         tb_printf(b, "trajlab:table,%016llx,\n", (unsigned long long)table_digest(p, table));
 }
 
-static tl_status write_text(const char *path, const text_buf *b, tl_error *err)
+/* Writes b to the file at path; a failure names the file as the user
+ * knows it, shown (the final name of a staged file). */
+static tl_status write_text_as(const char *path, const char *shown, const text_buf *b,
+                               tl_error *err)
 {
     if (b->failed)
-        return tl_error_set(err, TL_ENOMEM, "%s: out of memory", path);
+        return tl_error_set(err, TL_ENOMEM, "%s: out of memory", shown);
     tl_atomic a;
     if (tl_atomic_open(&a, path) != 0)
-        return tl_error_set(err, TL_EINFEASIBLE, "%s: %s", path, strerror(errno));
+        return tl_error_set(err, TL_EINFEASIBLE, "%s: %s", shown, strerror(errno));
     if (b->len)
         fwrite(b->s, 1, b->len, a.fp);
     if (tl_atomic_commit(&a) != 0)
-        return tl_error_set(err, TL_EINFEASIBLE, "%s: %s", path, strerror(errno));
+        return tl_error_set(err, TL_EINFEASIBLE, "%s: %s", shown, strerror(errno));
+    return TL_OK;
+}
+
+static tl_status write_text(const char *path, const text_buf *b, tl_error *err)
+{
+    return write_text_as(path, path, b, err);
+}
+
+/* ---- a set written whole ------------------------------------------------- */
+
+/* The files of an export are written into a staging directory beside
+ * them (dir/.BASE.trajlab-XXXXXX.tmp) and move into dir only when every
+ * one of them was written: a failed figure leaves no CSV of its set, and
+ * no file of the set that was there before is replaced. The staging
+ * directory and its files are in the signal registry (io/cleanup.h). */
+typedef struct export_set {
+    const char *dir;
+    char stage[4096];
+    int stage_slot;
+    int made_dir;               /* dir did not exist before the export */
+    size_t n;                   /* files staged: out->paths[0 .. n-1] */
+    int pending;                /* out->paths[n] is being written */
+    int slots[TL_EXPORT_MAX];   /* the staged files in the registry */
+    tl_export_list *out;
+} export_set;
+
+static const char *last_part(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    return slash ? slash + 1 : path;
+}
+
+/* a, b and c into buf[len], cut when too long (a cut path then fails
+ * to open, by its name) */
+static void join3(char *buf, size_t len, const char *a, const char *b, const char *c)
+{
+    const char *parts[3] = {a, b, c};
+    size_t at = 0;
+    for (int k = 0; k < 3; k++) {
+        size_t n = strlen(parts[k]);
+        if (at + n >= len)
+            n = len - 1 - at;
+        memcpy(buf + at, parts[k], n);
+        at += n;
+    }
+    buf[at] = '\0';
+}
+
+static void staged_path(const export_set *s, const char *final, char *buf, size_t len)
+{
+    join3(buf, len, s->stage, "/", last_part(final));
+}
+
+static tl_status set_begin(export_set *s, const char *dir, const char *base,
+                           tl_export_list *out, tl_error *err)
+{
+    struct stat st;
+    s->dir = dir;
+    s->out = out;
+    s->n = 0;
+    s->pending = 0;
+    out->count = 0;
+    s->made_dir = stat(dir, &st) != 0;
+    if (tl_mkdir_p(dir) != 0)
+        return tl_error_set(err, TL_EINFEASIBLE, "%s: cannot create the directory: %s",
+                            dir, strerror(errno));
+    char where[4096];
+    snprintf(where, sizeof where, "%s/%s", dir, base);
+    for (int tries = 0; tries < 100; tries++) {
+        if (tl_tmp_name(where, s->stage, sizeof s->stage) != 0)
+            break;
+        if (mkdir(s->stage, 0700) == 0) {
+            s->stage_slot = tl_cleanup_add(s->stage, TL_CLEANUP_DIR);
+            return TL_OK;
+        }
+        if (errno != EEXIST)
+            break;
+    }
+    int e = errno;
+    if (s->made_dir)
+        rmdir(dir);
+    return tl_error_set(err, TL_EINFEASIBLE, "%s: cannot write there: %s", dir, strerror(e));
+}
+
+/* The next file of the set, called final in dir: its staging path into
+ * buf. The caller writes it there, then counts it with set_done. */
+static tl_status set_add(export_set *s, const char *final, char *buf, size_t len,
+                         tl_error *err)
+{
+    if (s->n == TL_EXPORT_MAX)
+        return tl_error_set(err, TL_EINFEASIBLE, "%s: more files than an export holds",
+                            final);
+    snprintf(s->out->paths[s->n], sizeof s->out->paths[0], "%s", final);
+    staged_path(s, final, buf, len);
+    s->slots[s->n] = tl_cleanup_add(buf, TL_CLEANUP_FILE);
+    s->pending = 1;
+    return TL_OK;
+}
+
+static void set_done(export_set *s)
+{
+    s->pending = 0;
+    s->out->count = ++s->n;
+}
+
+/* Removes what was staged, and dir when the export made it. */
+static void set_abort(export_set *s)
+{
+    char path[4096];
+    for (size_t i = 0; i < s->n + (size_t)s->pending; i++) {
+        staged_path(s, s->out->paths[i], path, sizeof path);
+        unlink(path);
+        tl_cleanup_drop(s->slots[i]);
+    }
+    rmdir(s->stage);
+    tl_cleanup_drop(s->stage_slot);
+    if (s->made_dir)
+        rmdir(s->dir);
+    s->out->count = 0;
+}
+
+/* The backup of the file the set's file i replaces: a hard link in the
+ * staging directory, put back if a later rename fails. */
+static void backup_path(const export_set *s, size_t i, char *buf, size_t len)
+{
+    char tail[32];
+    snprintf(tail, sizeof tail, "/.old-%zu", i);
+    join3(buf, len, s->stage, tail, "");
+}
+
+/* Moves every staged file into dir. Before any moves: a file of the set
+ * whose name is taken by a directory (or anything but a file) fails the
+ * set by that name. A rename that fails puts back the files it had
+ * replaced. */
+static tl_status set_commit(export_set *s, tl_error *err)
+{
+    char from[4096], old[4096];
+    int backed[TL_EXPORT_MAX] = {0}, bslot[TL_EXPORT_MAX];
+    for (size_t i = 0; i < s->n; i++) {
+        struct stat st;
+        if (lstat(s->out->paths[i], &st) == 0 && !S_ISREG(st.st_mode) && !S_ISLNK(st.st_mode)) {
+            tl_error_set(err, TL_EINFEASIBLE, "%s: %s", s->out->paths[i],
+                         strerror(S_ISDIR(st.st_mode) ? EISDIR : EEXIST));
+            set_abort(s);
+            return TL_EINFEASIBLE;
+        }
+    }
+    size_t moved = 0;
+    int e = 0;
+    for (; moved < s->n; moved++) {
+        const char *to = s->out->paths[moved];
+        backup_path(s, moved, old, sizeof old);
+        bslot[moved] = -1;
+        if (link(to, old) == 0) {
+            backed[moved] = 1;
+            bslot[moved] = tl_cleanup_add(old, TL_CLEANUP_FILE);
+        }
+        staged_path(s, to, from, sizeof from);
+        if (rename(from, to) != 0) {
+            e = errno;
+            break;
+        }
+    }
+    if (e) {
+        tl_error_set(err, TL_EINFEASIBLE, "%s: %s", s->out->paths[moved], strerror(e));
+        for (size_t j = 0; j < moved; j++) {
+            backup_path(s, j, old, sizeof old);
+            if (!backed[j] || rename(old, s->out->paths[j]) != 0)
+                unlink(s->out->paths[j]);
+        }
+    }
+    for (size_t j = 0; j <= moved && j < s->n; j++) {
+        backup_path(s, j, old, sizeof old);
+        if (backed[j])
+            unlink(old);
+        tl_cleanup_drop(bslot[j]);
+    }
+    if (e) {
+        set_abort(s);
+        return TL_EINFEASIBLE;
+    }
+    for (size_t i = 0; i < s->n; i++)
+        tl_cleanup_drop(s->slots[i]);
+    rmdir(s->stage);
+    tl_cleanup_drop(s->stage_slot);
     return TL_OK;
 }
 
@@ -335,11 +525,30 @@ static void overlay_figure_path(const char *dir, const char *base, const tl_figu
     snprintf(path, len, "%s/%s-%s%s.%s", dir, base, f->id, tag, ext);
 }
 
+/* A figure's error names the file as the user knows it: its final path
+ * in place of the staged one, or before the renderer's reason. */
+static void name_figure(export_set *s, const char *staged, const char *final, tl_error *err)
+{
+    char said[TL_MSG_MAX], named[TL_MSG_MAX];
+    tl_app_say_error(err, said, sizeof said);
+    char *at = strstr(said, staged);
+    if (at) {
+        *at = '\0';
+        join3(named, sizeof named, said, final, at + strlen(staged));
+    }
+    (void)s;
+    tl_status code = err->code;
+    if (at)
+        tl_error_set(err, code, "%s", named);
+    else
+        tl_error_set(err, code, "%s: %s", final, said);
+}
+
 static tl_status export_figures(const tl_problem *p, const tl_result *res,
                                 const tl_app_origin *o, const double *shown,
                                 const tl_table *table, const char *dir, const char *base,
                                 const char *format, const tl_export_opts *eo,
-                                tl_export_list *out, tl_error *err)
+                                export_set *set, tl_error *err)
 {
     tl_render_opts ro;
     tl_render_opts_default(&ro);
@@ -387,15 +596,15 @@ static tl_status export_figures(const tl_problem *p, const tl_result *res,
             have_coast = 1;
             ro.coast = &coast;
         }
-        if (out->count == TL_EXPORT_MAX) {
-            st = tl_error_set(err, TL_EINFEASIBLE, "%s: more files than an export holds", p->id);
+        char final[4096], path[4096];
+        overlay_figure_path(dir, base, &p->figures[f], tag, tl_format_ext(ro.format), final,
+                            sizeof final);
+        if ((st = set_add(set, final, path, sizeof path, err)) != TL_OK)
             break;
-        }
-        char *path = out->paths[out->count];
-        overlay_figure_path(dir, base, &p->figures[f], tag, tl_format_ext(ro.format), path,
-                            sizeof out->paths[0]);
         if ((st = tl_render_file(&p->figures[f], res, &ro, path, err)) == TL_OK)
-            out->count++;
+            set_done(set);
+        else
+            name_figure(set, path, final, err);
     }
     if (have_coast)
         tl_polylines_free(&coast);
@@ -437,23 +646,30 @@ tl_status tl_app_export_with(const tl_problem *p, const tl_result *res, const tl
     if (cst != TL_OK)
         return cst;
     export_plan pl;
-    out->count = 0;
-    if (tl_mkdir_p(dir) != 0)
-        return tl_error_set(err, TL_EINFEASIBLE, "%s: cannot create the directory: %s",
-                            dir, strerror(errno));
+    export_set set;
     char base[128];
     tl_app_basename(p, o, base, sizeof base);
+    tl_status st = set_begin(&set, dir, base, out, err);
+    if (st != TL_OK)
+        return st;
     plan_export(res, dir, base, &pl);
-    for (size_t i = 0; i < pl.nparts; i++) {
+    for (size_t i = 0; i < pl.nparts && st == TL_OK; i++) {
+        char path[4096];
+        if ((st = set_add(&set, pl.parts[i].path, path, sizeof path, err)) != TL_OK)
+            break;
         text_buf b = {0};
         part_text(p, res, o, shown, table, &pl.parts[i], eo->csv_ru, &b);
-        tl_status st = write_text(pl.parts[i].path, &b, err);
+        if ((st = write_text_as(path, pl.parts[i].path, &b, err)) == TL_OK)
+            set_done(&set);
         free(b.s);
-        if (st != TL_OK)
-            return st;
-        snprintf(out->paths[out->count++], sizeof out->paths[0], "%s", pl.parts[i].path);
     }
-    return export_figures(p, res, o, shown, table, dir, base, format, eo, out, err);
+    if (st == TL_OK)
+        st = export_figures(p, res, o, shown, table, dir, base, format, eo, &set, err);
+    if (st != TL_OK) {
+        set_abort(&set);
+        return st;
+    }
+    return set_commit(&set, err);
 }
 
 /* Whether the file at path holds exactly the text of b. */

@@ -50,6 +50,10 @@ int cli_fail(int status, const char *fmt, ...)
 /* cli_fail with err's message, said in the user's language. */
 int cli_fail_error(int status, const tl_error *err);
 
+/* Prints "trajlab: msg" to stderr with its control bytes and ill-formed
+ * UTF-8 escaped (tl_safe_text): the one printer of messages. */
+void cli_say(const char *msg);
+
 /* The problem called id, or NULL after printing the known ids. */
 const tl_problem *cli_problem(const char *id);
 

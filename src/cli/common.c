@@ -6,6 +6,7 @@
 #include "app/app.h"
 #include "cli/cli.h"
 #include "cli/json.h"
+#include "io/safetext.h"
 
 const tl_problem *cli_problem(const char *id)
 {
@@ -14,11 +15,20 @@ const tl_problem *cli_problem(const char *id)
         return p;
     size_t n;
     const tl_problem *const *all = tl_registry(&n);
-    fprintf(stderr, "trajlab: unknown problem '%s'; known:", id);
-    for (size_t i = 0; i < n; i++)
-        fprintf(stderr, " %s", all[i]->id);
-    fputc('\n', stderr);
+    char known[2048] = "";
+    for (size_t i = 0, at = 0; i < n && at < sizeof known; i++) {
+        int w = snprintf(known + at, sizeof known - at, " %s", all[i]->id);
+        at += w > 0 ? (size_t)w : 0;
+    }
+    cli_fail(0, "unknown problem '%s'; known:%s", id, known);
     return NULL;
+}
+
+void cli_say(const char *msg)
+{
+    /* a value quoted from the user must not reach the terminal raw */
+    char safe[4 * 1024 + 1];
+    fprintf(stderr, "trajlab: %s\n", tl_safe_text(msg, safe, sizeof safe, TL_SAFE_KEEP_NEWLINE));
 }
 
 int cli_variants(const tl_problem *p, tl_variants *v)

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "cli/cli.h"
+#include "io/cleanup.h"
 #include "render/render.h"
 #include "ui/ui.h"
 
@@ -53,14 +54,14 @@ int cli_fail(int status, const char *fmt, ...)
     tl_msg_vset(text, sizeof text, &parts, fmt, ap);
     va_end(ap);
     tl_msg_say(text, &parts, tl_app_tr, said, sizeof said);
-    fprintf(stderr, "trajlab: %s\n", said);
+    cli_say(said);
     return status;
 }
 
 int cli_fail_error(int status, const tl_error *err)
 {
     char said[TL_MSG_MAX];
-    fprintf(stderr, "trajlab: %s\n", tl_app_say_error(err, said, sizeof said));
+    cli_say(tl_app_say_error(err, said, sizeof said));
     return status;
 }
 
@@ -200,6 +201,8 @@ static int dispatch(int argc, char **argv)
         return EXIT_USAGE;
     if (argc < 2)
         return no_command();
+    /* a batch command removes its temporary files when it is stopped */
+    tl_cleanup_catch_signals();
     const char *a = argv[1];
     if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0)
         return cmd_help(0, NULL);

@@ -3,6 +3,7 @@
 #include <config.h>
 
 #include "ui/ui-impl.h"
+#include "io/safetext.h"
 
 #include <stdarg.h>
 #include <stdio.h>
@@ -131,9 +132,12 @@ void ui_draw_status(ui *u)
 {
     if (!u->msg[0])
         return;
+    /* a message may quote a value or a file name the user typed */
+    char safe[4 * sizeof u->msg + 1];
+    tl_safe_text(u->msg, safe, sizeof safe, 0);
     wmove(stdscr, LINES - 2, 0);
     wclrtoeol(stdscr);
-    ui_put(u, stdscr, LINES - 2, 0, COLS, u->msg, u->msg_error ? UI_R_ERROR : UI_R_OK);
+    ui_put(u, stdscr, LINES - 2, 0, COLS, safe, u->msg_error ? UI_R_ERROR : UI_R_OK);
 }
 
 const char *ui_problem_title(const tl_problem *p)

@@ -3,6 +3,7 @@
 
 #include "ui/ui.h"
 #include "ui/ui-impl.h"
+#include "io/safetext.h"
 #include "io/table.h"
 #include "render/render.h"
 
@@ -454,8 +455,11 @@ static void finish(ui *u, SCREEN *scr)
     curs_set(1);
     endwin();
     delscreen(scr);
-    if (u->msg[0])
-        fprintf(stderr, "trajlab: %s\n", u->msg);
+    if (u->msg[0]) {
+        char safe[4 * sizeof u->msg + 1];
+        fprintf(stderr, "trajlab: %s\n",
+                tl_safe_text(u->msg, safe, sizeof safe, TL_SAFE_KEEP_NEWLINE));
+    }
     ui_drop_result(u);
     ui_model_close(&u->m);
     if (u->rendered)
