@@ -102,6 +102,12 @@ run "$tl" run "x${esc}[2J"
 [ "$st" -eq 2 ] && ! grep -q "$esc" "$tmp/err" && grep -qF "unknown problem 'x\\x1b[2J'" "$tmp/err" \
     && t_ok "unknown problem with ESC: escaped" \
     || t_not_ok "unknown problem with ESC: escaped" "$(od -c "$tmp/err" | head -5)"
+# the files a run wrote, on stdout
+run "$tl" run groundtrack --variant 1 --out "$tmp/w${esc}[31m" --record "$tmp/r${esc}.rec"
+[ "$st" -eq 0 ] && ! grep -q "$esc" "$tmp/out" && grep -qF 'w\x1b[31m/groundtrack-v1.csv' "$tmp/out" \
+    && grep -qF 'record '"$tmp"'/r\x1b.rec' "$tmp/out" \
+    && t_ok "wrote FILE: a path with ESC escaped" \
+    || t_not_ok "wrote FILE: a path with ESC escaped" "$(od -c "$tmp/out" | tail -5)"
 # a table cell
 printf 't [s],roll [deg]\n0,1%s[31m\n' "$esc" >"$tmp/cell.csv"
 run "$tl" run entry2d --table "$tmp/cell.csv"

@@ -10,6 +10,7 @@
 #include "app/app-path.h"
 #include "cli/cli.h"
 #include "cli/json.h"
+#include "io/safetext.h"
 #include "cli/run_figures.h"
 #include "io/table.h"
 
@@ -240,8 +241,10 @@ static void print_text(const run_ctx *rc, const tl_result *res, const tl_export_
         print_value(stdout, it, 0);
         printf("%s%s\n", unit ? " " : "", unit ? _(it->unit) : "");
     }
+    /* a path is the user's: its control bytes are shown, not obeyed */
+    char safe[4 * sizeof files->paths[0] + 1];
     for (size_t i = 0; i < files->count; i++)
-        printf(_("wrote %s\n"), files->paths[i]);
+        printf(_("wrote %s\n"), tl_safe_text(files->paths[i], safe, sizeof safe, 0));
 }
 
 /* {"name": ..., "label": ..., "columns": [{"name", "unit"}], "rows": [[...]]}
@@ -517,8 +520,10 @@ int cmd_run(int argc, char **argv)
         print_json(&rc, &res, &files);
     else
         print_text(&rc, &res, &files);
-    if (rc.record && !a.json)
-        printf(_("wrote the record %s\n"), a.record);
+    if (rc.record && !a.json) {
+        char safe[4 * 4096 + 1];
+        printf(_("wrote the record %s\n"), tl_safe_text(a.record, safe, sizeof safe, 0));
+    }
     int preview_bad = a.preview && st == TL_OK && res.status == TL_OK &&
                       cli_run_preview(p, &res, a.eo.figures) != 0;
     if (st != TL_OK) {
