@@ -75,6 +75,16 @@ python3 -c 'import json,sys; d=json.load(sys.stdin); assert d["files"] == [], d[
     && t_ok "--json of a failed set lists no file" \
     || t_not_ok "--json of a failed set lists no file" "$(ls -A "$tmp/fresh")" "$(cat "$tmp/out" "$tmp/err")"
 
+# the answer key's table and its Markdown: both or neither
+mkdir -p "$tmp/key/groundtrack-key.md"
+run "$tl" key groundtrack --out "$tmp/key"
+[ "$st" -eq 1 ] && [ ! -e "$tmp/key/groundtrack-key.csv" ] \
+    && grep -q "key/groundtrack-key.md: Is a directory" "$tmp/err" \
+    && [ -z "$(ls -A "$tmp/key" | grep '^\.')" ] \
+    && t_ok "key: a failed Markdown file leaves no key CSV, and is named" \
+    || t_not_ok "key: a failed Markdown file leaves no key CSV, and is named" \
+        "status $st: $(cat "$tmp/err")" "$(ls -A "$tmp/key" | grep key)"
+
 # ---- --json is valid UTF-8 ------------------------------------------------
 bad=$(printf 'd\377\033x')
 run "$tl" run groundtrack --variant 1 --json --out "$tmp/$bad"

@@ -653,26 +653,6 @@ static void key_md(const tl_problem *p, const char *row_head, const char *const 
     }
 }
 
-static tl_status write_tbuf(const char *path, const tbuf *b, tl_error *err)
-{
-    if (b->failed)
-        return tl_error_set(err, TL_ENOMEM, "%s: out of memory", path);
-    tl_atomic a;
-    if (tl_atomic_open(&a, path) != 0)
-        return tl_error_set(err, TL_EINFEASIBLE, "%s: %s", path, strerror(errno));
-    if (b->len)
-        fwrite(b->s, 1, b->len, a.fp);
-    if (tl_atomic_commit(&a) != 0)
-        return tl_error_set(err, TL_EINFEASIBLE, "%s: %s", path, strerror(errno));
-    return TL_OK;
-}
-
-static void add_path(tl_export_list *out, const char *path)
-{
-    if (out && out->count < TL_EXPORT_MAX)
-        snprintf(out->paths[out->count++], sizeof out->paths[0], "%s", path);
-}
-
 tl_status tl_class_key_write(const tl_problem *p, const char *row_head,
                              const char *const *row_labels, const tl_result *const *res,
                              size_t nrows, const char *title, const char *dir,
@@ -680,23 +660,18 @@ tl_status tl_class_key_write(const tl_problem *p, const char *row_head,
 {
     size_t idx[TL_CLASS_MAX];
     size_t n = tl_class_key_items(p, res, nrows, idx, TL_CLASS_MAX);
-    char path[4096];
+    char csv_name[256], md_name[256];
     tbuf csv = {0}, md = {0};
     key_csv(p, row_head, row_labels, res, nrows, idx, n, &csv);
     key_md(p, row_head, row_labels, res, nrows, idx, n, title, &md);
-    tl_status st = TL_OK;
-    if (tl_mkdir_p(dir) != 0)
-        st = tl_error_set(err, TL_EINFEASIBLE, "%s: %s", dir, strerror(errno));
-    if (st == TL_OK) {
-        snprintf(path, sizeof path, "%s/%s.csv", dir, base);
-        if ((st = write_tbuf(path, &csv, err)) == TL_OK)
-            add_path(out, path);
-    }
-    if (st == TL_OK) {
-        snprintf(path, sizeof path, "%s/%s.md", dir, base);
-        if ((st = write_tbuf(path, &md, err)) == TL_OK)
-            add_path(out, path);
-    }
+    snprintf(csv_name, sizeof csv_name, "%s.csv", base);
+    snprintf(md_name, sizeof md_name, "%s.md", base);
+    /* the two files of the key: both or neither */
+    const char *names[2] = {csv_name, md_name};
+    const char *texts[2] = {csv.failed ? NULL : csv.s ? csv.s : "",
+                            md.failed ? NULL : md.s ? md.s : ""};
+    size_t lens[2] = {csv.len, md.len};
+    tl_status st = tl_app_write_set(dir, base, 2, names, texts, lens, out, err);
     free(csv.s);
     free(md.s);
     return st;

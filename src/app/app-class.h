@@ -121,8 +121,8 @@ size_t tl_class_key_items(const tl_problem *p, const tl_result *const *res, size
 /* Writes dir/<base>.csv (row_head, then "name [unit]" per item; values in
  * the shown unit, "%.10g" as run --json gives them, empty when not
  * computed) and dir/<base>.md (a table in the user's language, with the
- * items' labels and tolerances below it), each atomically; adds their
- * paths to out. A row whose run failed has its message in the Markdown
+ * items' labels and tolerances below it), both or neither
+ * (tl_app_write_set); adds their paths to out. A row whose run failed has its message in the Markdown
  * and empty cells. */
 tl_status tl_class_key_write(const tl_problem *p, const char *row_head,
                              const char *const *row_labels, const tl_result *const *res,

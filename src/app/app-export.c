@@ -219,19 +219,25 @@ static void params_text(const tl_problem *p, const tl_app_origin *o, const doubl
 
 /* Writes b to the file at path; a failure names the file as the user
  * knows it, shown (the final name of a staged file). */
-static tl_status write_text_as(const char *path, const char *shown, const text_buf *b,
-                               tl_error *err)
+static tl_status write_bytes_as(const char *path, const char *shown, const char *s,
+                                size_t len, tl_error *err)
 {
-    if (b->failed)
+    if (!s)
         return tl_error_set(err, TL_ENOMEM, "%s: out of memory", shown);
     tl_atomic a;
     if (tl_atomic_open(&a, path) != 0)
         return tl_error_set(err, TL_EINFEASIBLE, "%s: %s", shown, strerror(errno));
-    if (b->len)
-        fwrite(b->s, 1, b->len, a.fp);
+    if (len)
+        fwrite(s, 1, len, a.fp);
     if (tl_atomic_commit(&a) != 0)
         return tl_error_set(err, TL_EINFEASIBLE, "%s: %s", shown, strerror(errno));
     return TL_OK;
+}
+
+static tl_status write_text_as(const char *path, const char *shown, const text_buf *b,
+                               tl_error *err)
+{
+    return write_bytes_as(path, shown, b->failed ? NULL : b->s ? b->s : "", b->len, err);
 }
 
 static tl_status write_text(const char *path, const text_buf *b, tl_error *err)
@@ -417,6 +423,33 @@ static tl_status set_commit(export_set *s, tl_error *err)
     rmdir(s->stage);
     tl_cleanup_drop(s->stage_slot);
     return TL_OK;
+}
+
+tl_status tl_app_write_set(const char *dir, const char *base, size_t n,
+                           const char *const *names, const char *const *texts,
+                           const size_t *lens, tl_export_list *out, tl_error *err)
+{
+    tl_export_list *got = malloc(sizeof *got);
+    if (!got)
+        return tl_error_set(err, TL_ENOMEM, "%s: out of memory", dir);
+    export_set set;
+    tl_status st = set_begin(&set, dir, base, got, err);
+    for (size_t i = 0; i < n && st == TL_OK; i++) {
+        char final[4096], path[4096];
+        join3(final, sizeof final, dir, "/", names[i]);
+        if ((st = set_add(&set, final, path, sizeof path, err)) != TL_OK)
+            break;
+        if ((st = write_bytes_as(path, final, texts[i], lens[i], err)) == TL_OK)
+            set_done(&set);
+    }
+    if (st == TL_OK)
+        st = set_commit(&set, err);
+    else
+        set_abort(&set);
+    for (size_t i = 0; st == TL_OK && out && i < got->count && out->count < TL_EXPORT_MAX; i++)
+        memcpy(out->paths[out->count++], got->paths[i], sizeof got->paths[i]);
+    free(got);
+    return st;
 }
 
 tl_status tl_write_series_csv(const tl_series *s, const char *path, tl_error *err)

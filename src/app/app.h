@@ -116,6 +116,14 @@ tl_status tl_app_export_with(const tl_problem *p, const tl_result *res, const tl
                              const char *format, const tl_export_opts *eo,
                              tl_export_list *out, tl_error *err);
 
+/* Writes the n texts (texts[i]: lens[i] bytes; NULL: out of memory) to
+ * dir/names[i] as one set, as an export is: staged beside them and moved
+ * into dir together, or none of them (the message names the file that
+ * failed); base names the staging directory. Adds the paths to out. */
+tl_status tl_app_write_set(const char *dir, const char *base, size_t n,
+                           const char *const *names, const char *const *texts,
+                           const size_t *lens, tl_export_list *out, tl_error *err);
+
 /* Figures of an export (src/app/app-figures.c). PNG resolution and size
  * allowed by the export options: */
 #define TL_DPI_MIN 50
