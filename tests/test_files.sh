@@ -112,6 +112,17 @@ run "$tl" run "x${esc}[2J"
 [ "$st" -eq 2 ] && ! grep -q "$esc" "$tmp/err" && grep -qF "unknown problem 'x\\x1b[2J'" "$tmp/err" \
     && t_ok "unknown problem with ESC: escaped" \
     || t_not_ok "unknown problem with ESC: escaped" "$(od -c "$tmp/err" | head -5)"
+# getopt's own messages: said by trajlab, escaped, when a word holds ESC
+run "$tl" run groundtrack "--x${esc}[31m"
+[ "$st" -eq 2 ] && ! grep -q "$esc" "$tmp/err" \
+    && grep -qF "run: unrecognized option '--x\x1b[31m'" "$tmp/err" \
+    && t_ok "an unknown option with ESC: escaped" \
+    || t_not_ok "an unknown option with ESC: escaped" "$(od -c "$tmp/err" | head -5)"
+run "$tl" run groundtrack --out "d${esc}" --set
+[ "$st" -eq 2 ] && grep -qF "run: option '--set' requires an argument" "$tmp/err" \
+    && t_ok "a missing argument beside a word with ESC: said" \
+    || t_not_ok "a missing argument beside a word with ESC: said" "$(cat "$tmp/err")"
+
 # the files a run wrote, on stdout
 run "$tl" run groundtrack --variant 1 --out "$tmp/w${esc}[31m" --record "$tmp/r${esc}.rec"
 [ "$st" -eq 0 ] && ! grep -q "$esc" "$tmp/out" && grep -qF 'w\x1b[31m/groundtrack-v1.csv' "$tmp/out" \

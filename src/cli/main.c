@@ -11,6 +11,7 @@
 
 #include "cli/cli.h"
 #include "io/cleanup.h"
+#include "io/safetext.h"
 #include "render/render.h"
 #include "ui/ui.h"
 
@@ -45,8 +46,54 @@ static const cli_cmd commands[] = {
      cmd_help},
 };
 
+/* The command's arguments when one of them holds bytes that must not
+ * reach the terminal raw: getopt then keeps quiet (opterr = 0) and
+ * cli_usage_error says what it would have, escaped. */
+static char **quiet_argv;
+static int quiet_argc, messages; /* messages: printed so far */
+
+static int unsafe_word(const char *w)
+{
+    char buf[4 * 4096 + 1];
+    return strcmp(tl_safe_text(w, buf, sizeof buf, 0), w) != 0;
+}
+
+static void quiet_getopt(int argc, char **argv)
+{
+    for (int i = 0; i < argc; i++)
+        if (unsafe_word(argv[i])) {
+            opterr = 0;
+            quiet_argv = argv;
+            quiet_argc = argc;
+            return;
+        }
+}
+
+/* getopt's message for the option it has just refused: the word before
+ * optind for a long option (optopt 0: unknown; else its argument is
+ * missing, or given to one that takes none), optopt for a short one. */
+static void option_message(const char *cmd)
+{
+    const char *w = optind > 0 && optind <= quiet_argc ? quiet_argv[optind - 1] : "";
+    if (strncmp(w, "--", 2) == 0) {
+        char name[256];
+        size_t n = strcspn(w, "=");
+        snprintf(name, sizeof name, "%.*s", (int)(n < sizeof name ? n : sizeof name - 1), w);
+        if (!optopt)
+            cli_fail(0, "%s: unrecognized option '%s'", cmd, name);
+        else if (w[n])
+            cli_fail(0, "%s: option '%s' doesn't allow an argument", cmd, name);
+        else
+            cli_fail(0, "%s: option '%s' requires an argument", cmd, name);
+    } else {
+        char c[2] = {(char)optopt, '\0'};
+        cli_fail(0, "%s: invalid option, or its argument is missing -- '%s'", cmd, c);
+    }
+}
+
 int cli_fail(int status, const char *fmt, ...)
 {
+    messages++;
     char text[1024], said[1024];
     tl_msg_parts parts;
     va_list ap;
@@ -60,6 +107,7 @@ int cli_fail(int status, const char *fmt, ...)
 
 int cli_fail_error(int status, const tl_error *err)
 {
+    messages++;
     char said[TL_MSG_MAX];
     cli_say(tl_app_say_error(err, said, sizeof said));
     return status;
@@ -67,6 +115,8 @@ int cli_fail_error(int status, const tl_error *err)
 
 int cli_usage_error(const char *cmd)
 {
+    if (quiet_argv && !messages)
+        option_message(cmd);
     fprintf(stderr, _("Try 'trajlab %s --help' for more information.\n"), cmd);
     return EXIT_USAGE;
 }
@@ -209,8 +259,10 @@ static int dispatch(int argc, char **argv)
     if (strcmp(a, "--version") == 0 || strcmp(a, "-V") == 0)
         return version();
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-        if (strcmp(a, commands[i].name) == 0)
+        if (strcmp(a, commands[i].name) == 0) {
+            quiet_getopt(argc - 1, argv + 1);
             return commands[i].fn(argc - 1, argv + 1);
+        }
     if (a[0] == '-')
         cli_fail(EXIT_USAGE, "unrecognized option '%s'", a);
     else
