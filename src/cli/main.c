@@ -71,24 +71,29 @@ static void quiet_getopt(int argc, char **argv)
 
 /* getopt's message for the option it has just refused: the word before
  * optind for a long option (optopt 0: unknown; else its argument is
- * missing, or given to one that takes none), optopt for a short one. */
+ * missing, or given to one that takes none), optopt for a short one. The
+ * command's name stays as typed (as a string argument of cli_fail it
+ * would be translated). */
 static void option_message(const char *cmd)
 {
     const char *w = optind > 0 && optind <= quiet_argc ? quiet_argv[optind - 1] : "";
+    char msg[1024], name[256];
     if (strncmp(w, "--", 2) == 0) {
-        char name[256];
         size_t n = strcspn(w, "=");
         snprintf(name, sizeof name, "%.*s", (int)(n < sizeof name ? n : sizeof name - 1), w);
         if (!optopt)
-            cli_fail(0, "%s: unrecognized option '%s'", cmd, name);
+            snprintf(msg, sizeof msg, _("%s: unrecognized option '%s'"), cmd, name);
         else if (w[n])
-            cli_fail(0, "%s: option '%s' doesn't allow an argument", cmd, name);
+            snprintf(msg, sizeof msg, _("%s: option '%s' doesn't allow an argument"), cmd, name);
         else
-            cli_fail(0, "%s: option '%s' requires an argument", cmd, name);
+            snprintf(msg, sizeof msg, _("%s: option '%s' requires an argument"), cmd, name);
     } else {
-        char c[2] = {(char)optopt, '\0'};
-        cli_fail(0, "%s: invalid option, or its argument is missing -- '%s'", cmd, c);
+        name[0] = (char)optopt;
+        name[1] = '\0';
+        snprintf(msg, sizeof msg, _("%s: invalid option, or its argument is missing -- '%s'"),
+                 cmd, name);
     }
+    cli_fail(0, "%s", msg);
 }
 
 int cli_fail(int status, const char *fmt, ...)
