@@ -71,7 +71,7 @@ run "$tl" assign --students "$tmp/c45" --problem entry --seed 1
 cmp -s "$tmp/out" "$tmp/adef" && t_ok "assign: the default seed is 1" || t_not_ok "assign: the default seed is 1"
 run "$tl" assign --students "$tmp/c45" --problem entry --seed 7 --out "$tmp/sub.csv"
 if [ "$st" -eq 0 ] && [ ! -s "$tmp/out" ] && cmp -s "$tmp/sub.csv" "$tmp/a45" &&
-    [ -z "$(ls "$tmp" | grep '\.tmp')" ]; then t_ok "assign --out writes the same CSV to the file"
+    [ -z "$(ls -A "$tmp" | grep '\.tmp')" ]; then t_ok "assign --out writes the same CSV to the file"
 else t_not_ok "assign --out writes the same CSV to the file" "status $st"; fi
 
 # Cyrillic names with a BOM, CR LF, blank lines, spaces around, a comma

@@ -134,7 +134,7 @@ t_check "run --json reports status ok and the files" grep -q '"status": "ok".*"f
 t_check "the CSV has a header with units" grep -q '^t \[s\],E \[rad\],eta \[deg\],r \[km\],X \[km\],Y \[km\],Z \[km\],lat \[deg\],lon \[deg\],rev$' "$tmp/o/groundtrack-v7.csv"
 [ "$(wc -l <"$tmp/o/groundtrack-v7.csv")" -eq 302 ] && t_ok "3 periods at 0.01 T give 301 rows" || t_not_ok "3 periods at 0.01 T give 301 rows" "$(wc -l <"$tmp/o/groundtrack-v7.csv")"
 t_check "the PNG starts with the PNG signature" sh -c "head -c 8 '$tmp/o/groundtrack-v7-map.png' | od -An -tx1 | grep -q '89 50 4e 47 0d 0a 1a 0a'"
-ls "$tmp/o" | grep -q '\.tmp\|XXXXXX\|\.[A-Za-z0-9]\{6\}$' && t_not_ok "no temporary files are left" "$(ls "$tmp/o")" || t_ok "no temporary files are left"
+ls -A "$tmp/o" | grep -q '\.tmp\|XXXXXX\|\.[A-Za-z0-9]\{6\}$' && t_not_ok "no temporary files are left" "$(ls "$tmp/o")" || t_ok "no temporary files are left"
 run "$tl" run groundtrack --variant 7 --method book --json
 t_check "--method book is reported by id and label" grep -q '"method": "book", "method_label": "the book' "$tmp/out"
 run "$tl" run groundtrack --variant 7 --method book

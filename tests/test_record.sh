@@ -50,7 +50,7 @@ json=$("$tl" run entry --variant 2 --json | grep -o '"n_max": {"value": [^,]*' |
 rec=$(grep "^result${tab}n_max$tab" "$tmp/rec" | cut -f3)
 awk -v a="$json" -v b="$rec" 'BEGIN { d = a - b; exit !(d < 1e-9 * a && -d < 1e-9 * a) }' &&
     t_ok "n_max in the record is the run's ($rec)" || t_not_ok "n_max in the record is the run's" "json $json, record $rec"
-ls "$tmp" | grep -q '\.tmp' && t_not_ok "no temporary file is left" || t_ok "no temporary file is left"
+ls -A "$tmp" | grep -q '\.tmp' && t_not_ok "no temporary file is left" || t_ok "no temporary file is left"
 
 expect_st 0 "replay of the record passes" "$tl" replay "$tmp/rec"
 grep -q "^all [0-9]* items match$" "$tmp/out" && ! grep -q DIFFERS "$tmp/out" &&
