@@ -560,7 +560,7 @@ static void overlay_figure_path(const char *dir, const char *base, const tl_figu
 
 /* A figure's error names the file as the user knows it: its final path
  * in place of the staged one, or before the renderer's reason. */
-static void name_figure(export_set *s, const char *staged, const char *final, tl_error *err)
+static void name_figure(const char *staged, const char *final, tl_error *err)
 {
     char said[TL_MSG_MAX], named[TL_MSG_MAX];
     tl_app_say_error(err, said, sizeof said);
@@ -569,7 +569,6 @@ static void name_figure(export_set *s, const char *staged, const char *final, tl
         *at = '\0';
         join3(named, sizeof named, said, final, at + strlen(staged));
     }
-    (void)s;
     tl_status code = err->code;
     if (at)
         tl_error_set(err, code, "%s", named);
@@ -637,7 +636,7 @@ static tl_status export_figures(const tl_problem *p, const tl_result *res,
         if ((st = tl_render_file(&p->figures[f], res, &ro, path, err)) == TL_OK)
             set_done(set);
         else
-            name_figure(set, path, final, err);
+            name_figure(path, final, err);
     }
     if (have_coast)
         tl_polylines_free(&coast);

@@ -5,9 +5,10 @@
 #include <string.h>
 #include <unistd.h>
 
-/* An export stages at most TL_EXPORT_MAX (40) files, a report two more,
- * and an atomic write holds one temporary file at a time. */
-#define SLOTS 64
+/* An export stages at most TL_EXPORT_MAX (40) files and, while it moves
+ * them in, as many backups of the files they replace; an atomic write
+ * holds one temporary file at a time. */
+#define SLOTS 96
 #define SLOT_PATH 4096
 
 typedef struct tmp_slot {
