@@ -10,6 +10,8 @@
 #include <unistd.h>
 
 #include "cli/cli.h"
+#include "io/cleanup.h"
+#include "io/safetext.h"
 #include "render/render.h"
 #include "ui/ui.h"
 
@@ -44,8 +46,59 @@ static const cli_cmd commands[] = {
      cmd_help},
 };
 
+/* The command's arguments when one of them holds bytes that must not
+ * reach the terminal raw: getopt then keeps quiet (opterr = 0) and
+ * cli_usage_error says what it would have, escaped. */
+static char **quiet_argv;
+static int quiet_argc, messages; /* messages: printed so far */
+
+static int unsafe_word(const char *w)
+{
+    char buf[4 * 4096 + 1];
+    return strcmp(tl_safe_text(w, buf, sizeof buf, 0), w) != 0;
+}
+
+static void quiet_getopt(int argc, char **argv)
+{
+    for (int i = 0; i < argc; i++)
+        if (unsafe_word(argv[i])) {
+            opterr = 0;
+            quiet_argv = argv;
+            quiet_argc = argc;
+            return;
+        }
+}
+
+/* getopt's message for the option it has just refused: the word before
+ * optind for a long option (optopt 0: unknown; else its argument is
+ * missing, or given to one that takes none), optopt for a short one. The
+ * command's name stays as typed (as a string argument of cli_fail it
+ * would be translated). */
+static void option_message(const char *cmd)
+{
+    const char *w = optind > 0 && optind <= quiet_argc ? quiet_argv[optind - 1] : "";
+    char msg[1024], name[256];
+    if (strncmp(w, "--", 2) == 0) {
+        size_t n = strcspn(w, "=");
+        snprintf(name, sizeof name, "%.*s", (int)(n < sizeof name ? n : sizeof name - 1), w);
+        if (!optopt)
+            snprintf(msg, sizeof msg, _("%s: unrecognized option '%s'"), cmd, name);
+        else if (w[n])
+            snprintf(msg, sizeof msg, _("%s: option '%s' doesn't allow an argument"), cmd, name);
+        else
+            snprintf(msg, sizeof msg, _("%s: option '%s' requires an argument"), cmd, name);
+    } else {
+        name[0] = (char)optopt;
+        name[1] = '\0';
+        snprintf(msg, sizeof msg, _("%s: invalid option, or its argument is missing -- '%s'"),
+                 cmd, name);
+    }
+    cli_fail(0, "%s", msg);
+}
+
 int cli_fail(int status, const char *fmt, ...)
 {
+    messages++;
     char text[1024], said[1024];
     tl_msg_parts parts;
     va_list ap;
@@ -53,19 +106,22 @@ int cli_fail(int status, const char *fmt, ...)
     tl_msg_vset(text, sizeof text, &parts, fmt, ap);
     va_end(ap);
     tl_msg_say(text, &parts, tl_app_tr, said, sizeof said);
-    fprintf(stderr, "trajlab: %s\n", said);
+    cli_say(said);
     return status;
 }
 
 int cli_fail_error(int status, const tl_error *err)
 {
+    messages++;
     char said[TL_MSG_MAX];
-    fprintf(stderr, "trajlab: %s\n", tl_app_say_error(err, said, sizeof said));
+    cli_say(tl_app_say_error(err, said, sizeof said));
     return status;
 }
 
 int cli_usage_error(const char *cmd)
 {
+    if (quiet_argv && !messages)
+        option_message(cmd);
     fprintf(stderr, _("Try 'trajlab %s --help' for more information.\n"), cmd);
     return EXIT_USAGE;
 }
@@ -200,14 +256,18 @@ static int dispatch(int argc, char **argv)
         return EXIT_USAGE;
     if (argc < 2)
         return no_command();
+    /* a batch command removes its temporary files when it is stopped */
+    tl_cleanup_catch_signals();
     const char *a = argv[1];
     if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0)
         return cmd_help(0, NULL);
     if (strcmp(a, "--version") == 0 || strcmp(a, "-V") == 0)
         return version();
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-        if (strcmp(a, commands[i].name) == 0)
+        if (strcmp(a, commands[i].name) == 0) {
+            quiet_getopt(argc - 1, argv + 1);
             return commands[i].fn(argc - 1, argv + 1);
+        }
     if (a[0] == '-')
         cli_fail(EXIT_USAGE, "unrecognized option '%s'", a);
     else
