@@ -226,7 +226,7 @@ START_TEST(the_two_integrators_agree)
     tl_result a, b;
     run_ok("entry", shown, TL_METHOD_ACCURATE, &a);
     run_ok("entry", shown, TL_METHOD_BOOK, &b);
-    ck_assert_str_eq(a.method, "accurate: CVODE (Adams, rtol 1e-9), events by root finding");
+    ck_assert_str_eq(a.method, "accurate: CVODE (Adams, rtol 1e-12), events by root finding");
     ck_assert_str_eq(b.method, "book: classical RK4, fixed step dt (the lab: 1 s)");
     TL_ASSERT_NEAR(sv(&b, "n_max"), sv(&a, "n_max"), 0.005 * sv(&a, "n_max"));
     TL_ASSERT_NEAR(sv(&b, "Q"), sv(&a, "Q"), 0.01 * sv(&a, "Q"));

@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <stdio.h>
 #include <string.h>
+#include <time.h>
 
 #include "app/app.h"
 #include "app/app-record.h"
@@ -197,7 +198,32 @@ typedef struct run_ctx {
     int series;
     const char *note; /* the variant's provenance, "" if none */
     const char *record; /* the record written (--record), or NULL */
+    double compute_s;   /* CPU time of tl_problem_run, s (this thread) */
 } run_ctx;
+
+/* CPU time of the calling thread, s: the run's compute time, measured
+ * here at the edge (the engine has no clock). */
+static double thread_cpu_s(void)
+{
+    struct timespec ts;
+    if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0)
+        return NAN;
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* "stats": the compute time and the work the engine counted. */
+static void print_stats_json(const run_ctx *rc, const tl_result *res)
+{
+    const tl_run_stats *s = &res->stats;
+    printf(", \"stats\": {\"compute_s\": ");
+    json_num(stdout, rc->compute_s);
+    if (s->have)
+        printf(", \"steps\": %ld, \"rhs_evals\": %ld, \"event_evals\": %ld", s->steps,
+               s->rhs_evals, s->event_evals);
+    if (s->have && s->model_evals > 0)
+        printf(", \"model_evals\": %ld", s->model_evals);
+    printf("}");
+}
 
 static void print_text(const run_ctx *rc, const tl_result *res, const tl_export_list *files)
 {
@@ -348,6 +374,7 @@ static void print_json(const run_ctx *rc, const tl_result *res, const tl_export_
     json_str(stdout, m[o->method].id);
     printf(", \"method_label\": ");
     json_str(stdout, m[o->method].label);
+    print_stats_json(rc, res);
     if (rc->series)
         print_all_series_json(p, res);
     printf(", \"files\": [");
@@ -475,7 +502,7 @@ int cmd_run(int argc, char **argv)
     if (r)
         return r > 0 ? EXIT_OK : EXIT_USAGE;
     double shown[TL_MAX_PARAMS];
-    run_ctx rc = {cli_problem(a.id), {0}, shown, a.series, "", NULL};
+    run_ctx rc = {cli_problem(a.id), {0}, shown, a.series, "", NULL, 0.0};
     tl_table table = {0};
     if (!rc.p || prepare(&a, &rc, shown, &table) != 0)
         return EXIT_USAGE;
@@ -487,7 +514,9 @@ int cmd_run(int argc, char **argv)
     tl_result_init(&res);
     interrupted = 0;
     void (*old_int)(int) = signal(SIGINT, on_sigint);
+    double cpu0 = thread_cpu_s();
     tl_status st = tl_problem_run(p, shown, &opts, &res);
+    rc.compute_s = thread_cpu_s() - cpu0;
     signal(SIGINT, old_int == SIG_ERR ? SIG_DFL : old_int);
     tl_export_list files = {0};
     if (st == TL_OK && a.out && runf_run(p, &a.ov, &opts, &a.eo) != TL_OK) {

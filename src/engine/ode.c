@@ -4,10 +4,14 @@
  *
  *   TL_ODE_CVODE  SUNDIALS CVODE, variable-order variable-step Adams-Moulton
  *                 (orders 1..12) with a Newton corrector over a dense
- *                 linear solver (difference-quotient Jacobian), root finding
- *                 for the events, output by CVODE's own interpolation
- *                 (CV_NORMAL to each output time: the integrator is never
- *                 restarted). The default.
+ *                 linear solver (difference-quotient Jacobian) or, for
+ *                 non-stiff problems (opts.functional), a fixed-point
+ *                 corrector; root finding for the events; one step a call
+ *                 (CV_ONE_STEP), the outputs interpolated from each step
+ *                 (CVodeGetDky, as CV_NORMAL would), so that an output
+ *                 costs no stop and no root check; restarted only at the
+ *                 events that mark a kink of the rhs (opts.restart). The
+ *                 default.
  *   TL_ODE_RK4    the book's classical fixed-step fourth-order Runge-Kutta
  *                 (LAB 5, dt = 1 s), events found by a sign change of g over
  *                 a step and located on a shortened RK4 step from the start
@@ -40,6 +44,7 @@
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include "sundials_ctx.h"
 
@@ -68,6 +73,8 @@ void tl_ode_opts_default(tl_ode_opts *opts)
         .out_step = 0.0,
         .max_step = 0.0,
         .max_steps = 100000,
+        .functional = 0,
+        .restart = 0,
         .progress = NULL,
         .progress_ctx = NULL,
         .dense = NULL,
@@ -209,6 +216,7 @@ typedef struct ode_run {
     double t, y[TL_ODE_MAXN]; /* the current state */
     int stop_event;
     long nsteps, nrhs;
+    long nev;                /* points where the events were evaluated */
 } ode_run;
 
 /* Two times closer than this are the same sample (an event located to
@@ -485,6 +493,7 @@ typedef struct cv_solver {
     N_Vector y, atol;
     SUNMatrix A;
     SUNLinearSolver ls;
+    SUNNonlinearSolver nls; /* the fixed-point iteration (opts.functional) */
     int rhs_rc;          /* last nonzero return of the user's rhs */
     int rhs_nonfinite;   /* ... or 1 if it produced Inf/NaN */
     double rhs_t;
@@ -492,6 +501,9 @@ typedef struct cv_solver {
     double g_t;
     double dense_tn;     /* the last step end kept in the dense output */
     int dense_fail;      /* the dense output could not grow */
+    long steps_since;    /* steps since the last output or progress mark */
+    long nst_base;       /* steps before the last restart (ReInit resets) */
+    int outs_done;       /* the output at tmax is made */
 } cv_solver;
 
 static int cv_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
@@ -553,6 +565,7 @@ static int cv_roots(sunrealtype t, N_Vector y, sunrealtype *gout, void *ud)
     cv_dense_step(cv);
     if (cv->dense_fail)
         return -1;
+    cv->r->nev += p->nevents > 0;
     for (size_t i = 0; i < p->nevents; i++) {
         gout[i] = call_g(cv->r, i, t, yv);
         if (!isfinite(gout[i])) {
@@ -572,6 +585,8 @@ static void cv_free(cv_solver *cv)
         CVodeFree(&cv->mem);
     if (cv->ls)
         SUNLinSolFree(cv->ls);
+    if (cv->nls)
+        SUNNonlinSolFree(cv->nls);
     if (cv->A)
         SUNMatDestroy(cv->A);
     if (cv->atol)
@@ -653,7 +668,22 @@ static int cv_roots_init(cv_solver *cv)
     return rc;
 }
 
-/* Adams-Moulton with Newton iteration over a dense direct solver. */
+/* Adams-Moulton with fixed-point (functional) iteration: for a non-stiff
+ * problem it converges in one or two right-hand-side evaluations a step
+ * and needs no Jacobian (Newton's difference quotients cost n more). */
+static int cv_functional(cv_solver *cv)
+{
+    int rc;
+    cv->nls = SUNNonlinSol_FixedPoint(cv->y, 0, cv->sun.ctx);
+    if (!cv->nls)
+        return CV_MEM_FAIL;
+    if ((rc = CVodeSetNonlinearSolver(cv->mem, cv->nls)) != CV_SUCCESS)
+        return rc;
+    return cv_roots_init(cv);
+}
+
+/* Adams-Moulton with Newton iteration over a dense direct solver, or the
+ * fixed-point iteration (opts.functional). */
 static int cv_configure(cv_solver *cv)
 {
     ode_run *r = cv->r;
@@ -672,6 +702,8 @@ static int cv_configure(cv_solver *cv)
     if (r->o->max_step > 0.0 &&
         (rc = CVodeSetMaxStep(cv->mem, r->o->max_step)) != CV_SUCCESS)
         return rc;
+    if (r->o->functional)
+        return cv_functional(cv);
     cv->A = SUNDenseMatrix((sunindextype)r->n, (sunindextype)r->n,
                            cv->sun.ctx);
     cv->ls = cv->A ? SUNLinSol_Dense(cv->y, cv->A, cv->sun.ctx) : NULL;
@@ -703,18 +735,34 @@ nomem:
     return tl_error_set(r->err, TL_ENOMEM, "CVODE: out of memory");
 }
 
-/* The next stop of CVode: an output time or a progress mark. */
-static double cv_next_stop(const ode_run *r, double t_out)
-{
-    double t_prog = prog_time(r, r->j_prog);
-    return t_prog < t_out - coinc_tol(t_out) ? t_prog : t_out;
-}
-
 static double cv_tol(cv_solver *cv, double t)
 {
     sunrealtype h = 0.0;
     CVodeGetLastStep(cv->mem, &h);
     return coinc_tol(t) + 256.0 * DBL_EPSILON * fabs(h);
+}
+
+/* Has one of the events found a kink in the rhs (restart)? */
+static int cv_restart_due(const ode_run *r, const int *found)
+{
+    for (size_t i = 0; i < r->p->nevents; i++)
+        if (found[i] && (r->o->restart >> i & 1u))
+            return 1;
+    return 0;
+}
+
+/* Restarts CVODE at the event t, from the state there: its multistep
+ * history holds the rhs from before the kink, and stepping over the kink
+ * with it costs error and rejected steps (CVODE's guide, "reinit at a
+ * discontinuity"). The root functions stay; one exactly zero at the new
+ * start is inactive until it leaves zero. */
+static tl_status cv_restart(cv_solver *cv, double t)
+{
+    long nst = 0;
+    CVodeGetNumSteps(cv->mem, &nst);
+    cv->nst_base += nst;
+    int rc = CVodeReInit(cv->mem, t, cv->y);
+    return rc == CV_SUCCESS ? TL_OK : cv_fail(cv, rc, t);
 }
 
 static tl_status cv_root(cv_solver *cv, double t, double t_out)
@@ -729,39 +777,97 @@ static tl_status cv_root(cv_solver *cv, double t, double t_out)
         return TL_OK;
     if ((s = emit_event(r, t, r->y, ev, tol)) != TL_OK)
         return s;
-    if (fabs(t - t_out) <= tol)
+    if (fabs(t - t_out) <= tol) {
         r->k_out++; /* this sample stands for the output at t_out */
+        cv->outs_done = t_out >= r->s1;
+    }
     if (r->p->events[ev].terminal)
         r->stop_event = ev;
+    else if (cv_restart_due(r, found))
+        return cv_restart(cv, t);
     return TL_OK;
 }
 
-/* CVode to each stop in turn; *done set at tmax or a terminal event. */
+/* The steps taken, over the restarts. */
+static void cv_nsteps(cv_solver *cv)
+{
+    long nst = 0;
+    CVodeGetNumSteps(cv->mem, &nst);
+    cv->r->nsteps = cv->nst_base + nst;
+}
+
+/* The regular outputs up to t, where CVode has just returned: from its
+ * interpolant over the last step (CVodeGetDky: the numbers CV_NORMAL to
+ * each output time would give, without a stop and a root check there).
+ * At a root, the output within tol of t is left to the event's sample. */
+static tl_status cv_outputs(cv_solver *cv, double t, int at_root)
+{
+    ode_run *r = cv->r;
+    double tol = cv_tol(cv, t);
+    double yo[TL_ODE_MAXN];
+    N_Vector v = N_VMake_Serial((sunindextype)r->n, yo, cv->sun.ctx);
+    tl_status s = v ? TL_OK : tl_error_set(r->err, TL_ENOMEM, "CVODE: out of memory");
+    while (s == TL_OK && !cv->outs_done) {
+        double t_out = out_time(r, r->k_out);
+        if (t_out > t + tol || (at_root && fabs(t_out - t) <= tol))
+            break;
+        if (t_out >= t - tol)
+            s = emit_regular(r, t, r->y, tol); /* the state at t itself */
+        else if (CVodeGetDky(cv->mem, t_out, 0, v) == CV_SUCCESS)
+            s = emit_regular(r, t_out, yo, tol);
+        else
+            s = cv_fail(cv, CV_BAD_T, t_out);
+        r->k_out++;
+        cv->steps_since = 0;
+        cv->outs_done = t_out >= r->s1;
+    }
+    if (v)
+        N_VDestroy(v);
+    return s;
+}
+
+/* CVODE's mxstep, counted here: one-step mode takes one step a call, so
+ * max_steps bounds the steps between two outputs or progress marks. */
+static tl_status cv_count_step(cv_solver *cv, double t)
+{
+    ode_run *r = cv->r;
+    long j = r->j_prog;
+    tl_status s = progress_check(r, t);
+    if (r->j_prog != j)
+        cv->steps_since = 0;
+    if (s == TL_OK && ++cv->steps_since > r->o->max_steps) {
+        snprintf(cv->sun.msg, sizeof cv->sun.msg,
+                 "At t = %.9g, mxstep steps taken before reaching tout.", user_t(r, t));
+        return cv_fail(cv, CV_TOO_MUCH_WORK, t);
+    }
+    return s;
+}
+
+/* One CVODE step (CV_ONE_STEP), or up to the next root in it; the
+ * outputs it passed; *done set at tmax or a terminal event. */
 static tl_status cv_advance(cv_solver *cv, int *done)
 {
     ode_run *r = cv->r;
-    double t_out = out_time(r, r->k_out);
-    double tout = cv_next_stop(r, t_out);
     sunrealtype t = r->t;
-    int flag = CVode(cv->mem, tout, cv->y, &t, CV_NORMAL);
+    int flag = CVode(cv->mem, r->s1, cv->y, &t, CV_ONE_STEP);
     tl_status s;
-    CVodeGetNumSteps(cv->mem, &r->nsteps);
+    cv_nsteps(cv);
     if (flag < 0)
         return cv_fail(cv, flag, t);
     set_state(r, t, N_VGetArrayPointer(cv->y));
     if (flag == CV_ROOT_RETURN) {
-        s = cv_root(cv, t, t_out);
-        *done = r->stop_event >= 0 || t >= r->s1 - cv_tol(cv, t);
-        /* also moves the progress mark past t: the next stop is ahead */
-        return s != TL_OK || *done ? s : progress_check(r, t);
-    }
-    if (tout == t_out) {
-        if ((s = emit_regular(r, t, r->y, cv_tol(cv, t))) != TL_OK)
+        double t_out = out_time(r, r->k_out);
+        if ((s = cv_outputs(cv, t, 1)) != TL_OK || (s = cv_root(cv, t, t_out)) != TL_OK)
             return s;
-        r->k_out++;
+        *done = r->stop_event >= 0 || t >= r->s1 - cv_tol(cv, t);
+        return *done ? TL_OK : cv_count_step(cv, t);
     }
-    *done = t >= r->s1;
-    return progress_check(r, t);
+    if (flag == CV_TSTOP_RETURN || t >= r->s1)
+        set_state(r, r->s1, N_VGetArrayPointer(cv->y));
+    if ((s = cv_outputs(cv, r->t, 0)) != TL_OK)
+        return s;
+    *done = r->t >= r->s1;
+    return cv_count_step(cv, r->t);
 }
 
 static tl_status solve_cvode(ode_run *r)
@@ -772,7 +878,7 @@ static tl_status solve_cvode(ode_run *r)
     while (s == TL_OK && !done)
         s = cv_advance(&cv, &done);
     if (cv.mem)
-        CVodeGetNumSteps(cv.mem, &r->nsteps);
+        cv_nsteps(&cv);
     cv_free(&cv);
     return s;
 }
@@ -849,6 +955,7 @@ static tl_status event_g(ode_run *r, size_t i, double t, const double *y,
 static tl_status events_eval(ode_run *r, double t, const double *y, double *g)
 {
     tl_status s = TL_OK;
+    r->nev += r->p->nevents > 0;
     for (size_t i = 0; i < r->p->nevents && s == TL_OK; i++)
         s = event_g(r, i, t, y, &g[i]);
     return s;
@@ -900,6 +1007,7 @@ static tl_status rk4_locate(rk4_solver *k, size_t i, double g0, bracket *br)
         double m = locate_trial(br, br->b - br->a > 0.5 * w2);
         w2 = w1;
         w1 = br->b - br->a;
+        r->nev++;
         if ((s = rk4_advance(r, r->t, r->y, k->k1, m, ym)) != TL_OK ||
             (s = event_g(r, i, r->t + m, ym, &gm)) != TL_OK)
             return s;
@@ -1080,6 +1188,7 @@ static void fill_report(const ode_run *r, tl_ode_report *rep)
     rep->stop_event = r->stop_event;
     rep->nsteps = r->nsteps;
     rep->nrhs = r->nrhs;
+    rep->nevents = r->nev;
 }
 
 tl_status tl_ode_solve(const tl_ode_problem *prob, const tl_ode_opts *opts,

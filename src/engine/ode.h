@@ -23,9 +23,9 @@
  *  - progress() gets (ctx, (t - t0)/(tmax - t0), steps so far, NAN), the
  *    fraction never decreasing: at every 1% of [t0, tmax] and also after
  *    every 256 right-hand-side evaluations, so that a cancel (a nonzero
- *    return: TL_ECANCEL) is seen at once. CVODE stops (by interpolation,
- *    without a restart) at every output time and every 1%; max_steps
- *    counts CVODE steps between two such stops.
+ *    return: TL_ECANCEL) is seen at once. CVODE takes one step at a time
+ *    and interpolates the outputs inside each step (no stop, no restart
+ *    there); max_steps counts CVODE steps between two outputs or 1% marks.
  *  - Dense output (opts.dense): the solution at every step end (CVODE's
  *    internal steps, taken from its interpolant; RK4's steps), with
  *    dy/dt there; tl_ode_dense_eval interpolates between them by cubic
@@ -100,6 +100,13 @@ typedef struct tl_ode_opts {
     double out_step;  /* sampling interval; <= 0: sample only t0, events, end */
     double max_step;  /* CVODE maximum step; 0: no limit */
     long max_steps;   /* CVODE internal steps between outputs (default 100000) */
+    int functional;   /* CVODE: 1 = Adams with fixed-point (functional)
+                         iteration, no Jacobian (non-stiff problems);
+                         0 = Newton over a dense solver (default) */
+    unsigned restart; /* CVODE: bit i set = the rhs has a kink at event i (a
+                         switch inside the model): CVODE restarts there
+                         instead of stepping over it with the history of
+                         before (RK4 ends its step there anyway) */
     tl_progress_fn progress; /* optional; called with (t - t0)/(tmax - t0) */
     void *progress_ctx;
     tl_ode_dense *dense;     /* optional: filled with the solution */
@@ -126,6 +133,8 @@ typedef struct tl_ode_report {
     int stop_event;          /* index of the terminal event, -1 if tmax reached */
     long nsteps;             /* internal steps taken */
     long nrhs;               /* right-hand-side evaluations */
+    long nevents;            /* evaluations of the event functions (each
+                                one: all of them at one point) */
 } tl_ode_report;
 
 /* Integrates; TL_OK when tmax or a terminal event is reached. Solver

@@ -49,6 +49,17 @@ typedef struct tl_summary_item {
 
 #define TL_MAX_SERIES 8
 
+/* The work of a run's integrations, counted by the engine (no clock: the
+ * front end times the run). have = 0: the problem does not count. */
+typedef struct tl_run_stats {
+    int have;
+    long steps;       /* integration steps */
+    long rhs_evals;   /* right-hand-side evaluations */
+    long event_evals; /* points where the event functions were evaluated */
+    long model_evals; /* evaluations of the model (shared by the rhs, the
+                         events and the sample at one point); 0: not counted */
+} tl_run_stats;
+
 typedef struct tl_result {
     tl_status status;
     char message[TL_MSG_MAX];
@@ -64,6 +75,7 @@ typedef struct tl_result {
      * iteration interrupted_at (of interrupted_after made). */
     int interrupted;
     long interrupted_at, interrupted_after;
+    tl_run_stats stats; /* the integrations' work (entry, ascent) */
 } tl_result;
 
 void tl_result_init(tl_result *r);

@@ -25,6 +25,7 @@
 
 #include "ode.h"
 #include "progress.h"
+#include "result.h"
 #include "status.h"
 
 /* The gravity models (the values are the lab's gmodel numbers). */
@@ -114,6 +115,8 @@ typedef struct tl_asc_integ {
     tl_ode_method method; /* CVODE (rtol 1e-10) or the book's RK4 */
     double rk4_step;
     double out_step;      /* sampling interval; <= 0: the ends and events only */
+    double rtol;          /* CVODE's relative tolerance, 0: 1e-10; the absolute
+                             ones scale with it (a tighter one: a reference) */
     /* Progress: reported from the right-hand side, after every evaluation
      * with CVODE (so at least once a step) and every TL_ASC_RK4_REPORT
      * evaluations with RK4, with the fraction of the stage done mapped to
@@ -124,6 +127,7 @@ typedef struct tl_asc_integ {
     double frac_lo, frac_hi;
     long iteration;
     double functional;
+    tl_run_stats *stats; /* may be NULL: every integration adds its work */
 } tl_asc_integ;
 
 /* RK4 right-hand-side evaluations between two progress reports (4 a step:

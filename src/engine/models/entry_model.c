@@ -189,33 +189,67 @@ typedef struct sim_ctx {
     double h_low;     /* lowest height so far: the progress made */
     int cancelled;    /* 1: the progress callback asked to stop */
     tl_status st;     /* first append failure */
+    /* The last model evaluation, by (t, y): the three events that need
+     * the model (ablation, the two maxima), the rhs and the sample at one
+     * point share it (an RK4 step end, a CVODE root-function call). */
+    int have;
+    double mt, my[NY3];
+    ent_state ms, md;
+    ent_point mp;
+    int mrc;
+    long nmodel;      /* model evaluations made */
 } sim_ctx;
 
-/* (4.24)-(4.25) or (4.27): the derivatives of the state at t. */
+/* (4.24)-(4.25) or (4.27): the derivatives of the state s with its point
+ * quantities p. */
+static int derivs_at(const tl_entry_case *c, const ent_state *s, const ent_point *p,
+                     ent_state *d)
+{
+    double ct = cos(s->theta), st = sin(s->theta);
+    double drag = c->veh.sigma_x * c->model.g0 * p->q;  /* X/m = sigma_x g0 q, (4.3) */
+    double lift = c->veh.K * drag;                      /* Y/m = K sigma_x g0 q */
+    if (!(s->V > 0.0) || fabs(ct) < 1e-9 || (!c->planar && fabs(cos(s->phi)) < 1e-9))
+        return -1;
+    d->V = -drag - p->g * st;                                      /* (4.25) V' */
+    d->theta = (lift * cos(p->gamma) - p->g * ct) / s->V + s->V * ct / p->r; /* theta' */
+    d->h = s->V * st;                                              /* (4.24) r' */
+    if (c->planar) {
+        d->psi = d->phi = 0.0;
+        d->lambda = s->V * ct / p->r;                              /* (4.27) L'/R */
+    } else {
+        d->psi = -lift * sin(p->gamma) / (s->V * ct)
+                 - s->V * ct / p->r * cos(s->psi) * tan(s->phi);  /* (4.25) psi' */
+        d->lambda = s->V * ct * cos(s->psi) / (p->r * cos(s->phi)); /* (4.24) */
+        d->phi = s->V * ct * sin(s->psi) / p->r;                   /* (4.24) */
+    }
+    d->Q = p->fk;       /* (4.29) */
+    d->delta = p->ddot; /* (4.35) */
+    return 0;
+}
+
+/* (4.24)-(4.25) or (4.27) at t. */
 static int derivs(const tl_entry_case *c, double t, const ent_state *s, ent_state *d)
 {
     ent_point p;
     point_at(c, t, s, &p);
-    double ct = cos(s->theta), st = sin(s->theta);
-    double drag = c->veh.sigma_x * c->model.g0 * p.q;   /* X/m = sigma_x g0 q, (4.3) */
-    double lift = c->veh.K * drag;                      /* Y/m = K sigma_x g0 q */
-    if (!(s->V > 0.0) || fabs(ct) < 1e-9 || (!c->planar && fabs(cos(s->phi)) < 1e-9))
-        return -1;
-    d->V = -drag - p.g * st;                                       /* (4.25) V' */
-    d->theta = (lift * cos(p.gamma) - p.g * ct) / s->V + s->V * ct / p.r; /* theta' */
-    d->h = s->V * st;                                              /* (4.24) r' */
-    if (c->planar) {
-        d->psi = d->phi = 0.0;
-        d->lambda = s->V * ct / p.r;                               /* (4.27) L'/R */
-    } else {
-        d->psi = -lift * sin(p.gamma) / (s->V * ct)
-                 - s->V * ct / p.r * cos(s->psi) * tan(s->phi);   /* (4.25) psi' */
-        d->lambda = s->V * ct * cos(s->psi) / (p.r * cos(s->phi)); /* (4.24) */
-        d->phi = s->V * ct * sin(s->psi) / p.r;                    /* (4.24) */
-    }
-    d->Q = p.fk;        /* (4.29) */
-    d->delta = p.ddot;  /* (4.35) */
-    return 0;
+    return derivs_at(c, s, &p, d);
+}
+
+/* The model at (t, y): the state, its point quantities and derivatives
+ * (x->ms, x->mp, x->md; x->mrc nonzero where (4.25) is singular),
+ * evaluated once per point. */
+static void model_at(sim_ctx *x, double t, const double *y)
+{
+    size_t n = x->c->planar ? NY2 : NY3;
+    if (x->have && t == x->mt && memcmp(y, x->my, n * sizeof *y) == 0)
+        return;
+    x->have = 1;
+    x->mt = t;
+    memcpy(x->my, y, n * sizeof *y);
+    unpack(x->c->planar, y, &x->ms);
+    point_at(x->c, t, &x->ms, &x->mp);
+    x->mrc = derivs_at(x->c, &x->ms, &x->mp, &x->md);
+    x->nmodel++;
 }
 
 /* (4.24)-(4.25) or (4.27), with (4.29) and (4.35) */
@@ -232,15 +266,14 @@ int tl_entry_rates(const tl_entry_case *c, double t, const double *y, double *yd
 static int rhs(double t, const double *y, double *yd, void *u)
 {
     sim_ctx *x = u;
-    ent_state s, d;
-    unpack(x->c->planar, y, &s);
-    if (derivs(x->c, t, &s, &d) != 0) {
+    model_at(x, t, y);
+    if (x->mrc != 0) {
         /* recoverable: CVODE retries a smaller step; RK4 stops */
         x->singular = 1;
         x->t_sing = t;
         return 1;
     }
-    pack(x->c->planar, &d, yd);
+    pack(x->c->planar, &x->md, yd);
     return 0;
 }
 
@@ -273,23 +306,19 @@ static double ev_skip(double t, const double *y, void *u)
 /* (4.32) T_w = T_р: f_k = eps sigma T_р^4 */
 static double ev_abl(double t, const double *y, void *u)
 {
-    const sim_ctx *x = u;
-    ent_state s;
-    ent_point p;
-    unpack(x->c->planar, y, &s);
-    point_at(x->c, t, &s, &p);
-    return p.fk / x->thr - 1.0;
+    sim_ctx *x = u;
+    model_at(x, t, y);
+    return x->mp.fk / x->thr - 1.0;
 }
 
 /* d ln q/dt = rho'/rho + 2 V'/V with rho'/rho = -h'/h_н (1.64); with a
  * constant sigma_x and K the load factor (4.2) is proportional to q. */
-static double dlog(const sim_ctx *x, double t, const double *y, double kv, double krho)
+static double dlog(sim_ctx *x, double t, const double *y, double kv, double krho)
 {
-    ent_state s, d;
-    unpack(x->c->planar, y, &s);
-    if (derivs(x->c, t, &s, &d) != 0)
+    model_at(x, t, y);
+    if (x->mrc != 0)
         return 1.0; /* the rhs reports the failure */
-    return -krho * d.h / x->c->model.hn + kv * d.V / s.V;
+    return -krho * x->md.h / x->c->model.hn + kv * x->md.V / x->ms.V;
 }
 
 static double ev_qmax(double t, const double *y, void *u)
@@ -300,7 +329,7 @@ static double ev_qmax(double t, const double *y, void *u)
 /* (4.28): d ln f_k/dt = rho'/(2 rho) + 3.25 V'/V */
 static double ev_fkmax(double t, const double *y, void *u)
 {
-    const sim_ctx *x = u;
+    sim_ctx *x = u;
     return dlog(u, t, y, x->c->model.fk_exp, 0.5);
 }
 
@@ -444,11 +473,10 @@ static int report_progress(sim_ctx *x, double t, double h)
 static int sample(double t, const double *y, int ev, void *u)
 {
     sim_ctx *x = u;
-    ent_state s;
-    ent_point p;
     double row[32];
-    unpack(x->c->planar, y, &s);
-    point_at(x->c, t, &s, &p);
+    model_at(x, t, y);
+    ent_state s = x->ms;
+    ent_point p = x->mp;
     make_row(x, t, &s, &p, row);
     if (ev == EV_ABL)
         ablation_event(x, t);
@@ -493,21 +521,28 @@ static void out_final(const sim_ctx *x, const tl_ode_report *rep)
     o->Tw_max = o->Teq_max < x->c->veh.T_abl ? o->Teq_max : x->c->veh.T_abl;
     o->nsteps = rep->nsteps;
     o->nrhs = rep->nrhs;
+    o->nevents = rep->nevents;
+    o->nmodel = x->nmodel;
 }
 
 static void ode_setup(const tl_entry_case *c, tl_ode_opts *o, double *atol)
 {
     tl_ode_opts_default(o);
     o->method = c->method;
-    o->rtol = 1e-9;
+    o->rtol = c->rtol > 0.0 ? c->rtol : 1e-9;
+    double k = o->rtol / 1e-9; /* the absolute tolerances go with rtol */
     if (c->planar) {
         double a[NY2] = {1e-6, 1e-10, 1e-4, 1e-12, 1e-3, 1e-12};
-        memcpy(atol, a, sizeof a);
+        for (size_t i = 0; i < NY2; i++)
+            atol[i] = k * a[i];
     } else {
         double a[NY3] = {1e-6, 1e-10, 1e-10, 1e-4, 1e-12, 1e-12, 1e-3, 1e-12};
-        memcpy(atol, a, sizeof a);
+        for (size_t i = 0; i < NY3; i++)
+            atol[i] = k * a[i];
     }
     o->atol_v = atol;
+    o->functional = 1; /* non-stiff: Adams with fixed-point iteration */
+    o->restart = 1u << EV_ABL; /* the ablation rate (4.34) switches there: a kink */
     o->rk4_step = c->dt;
     o->out_step = c->dt;
     /* progress comes from the samples (every dt), as a fraction of the

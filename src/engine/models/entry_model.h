@@ -110,6 +110,9 @@ typedef struct tl_entry_case {
     double dt;                  /* RK4 step and step of the full series, s */
     double print_dt;            /* print interval, s (a multiple of dt) */
     tl_ode_method method;       /* TL_ODE_CVODE or TL_ODE_RK4 */
+    /* CVODE's relative tolerance, 0: the lab's (see ode_setup); the
+     * absolute ones scale with it. A tighter one makes a reference. */
+    double rtol;
     /* Progress: reported at every sample (every dt), as the fraction
      * (h0 - h_min)/(h0 - hk) of the height to lose, mapped onto
      * [progress_from, progress_to] (both 0: onto [0, 1]); a nonzero
@@ -147,6 +150,9 @@ typedef struct tl_entry_out {
     double V_exit;  /* skip-out: speed when leaving the atmosphere */
     int skip_out;   /* 1: left the atmosphere again (status TL_EINFEASIBLE) */
     long nsteps, nrhs;
+    long nevents;   /* points where the events were evaluated */
+    long nmodel;    /* evaluations of the model (one per point: the rhs, the
+                       events and the sample there share it) */
 } tl_entry_out;
 
 /* Columns of the series: 3-D (t V theta psi h lambda phi L Lc, then q g

@@ -765,6 +765,7 @@ static tl_status run(const double *si, const tl_run_opts *opts, tl_result *res)
     tl_progress pg = {opts->progress, opts->progress_ctx};
     tl_asc_integ in;
     integ_init(opts, si, &pg, &in);
+    in.stats = &res->stats;
     int targeting = si[P_TARGET] != 0;
     res->method = opts->method == TL_METHOD_BOOK
                       ? "book: RK4 with a fixed step, targeting by the own damped Newton"

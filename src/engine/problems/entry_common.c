@@ -90,6 +90,11 @@ void tl_entry_case_from_params(const double *si, const tl_run_opts *opts, int pl
     c->dt = si[TL_EP_DT];
     c->print_dt = si[TL_EP_PRINT];
     c->method = opts->method == TL_METHOD_BOOK ? TL_ODE_RK4 : TL_ODE_CVODE;
+    /* Measured over the 20 variants (bench_integrator, issue 15): at rtol
+     * 1e-9 CVODE is less accurate than the book's RK4 at dt = 1 s on some
+     * of n_max, Q, δ, t1, t_f; from 1e-12 it is more accurate on every
+     * reported quantity of every variant. */
+    c->rtol = TL_ENTRY_LAB_RTOL;
     c->progress = opts->progress;
     c->progress_ctx = opts->progress_ctx;
 }
@@ -102,9 +107,9 @@ static const char *method_text(const tl_entry_case *c)
         return c->table ? "book: classical RK4, fixed step dt (the lab: 1 s); roll program "
                           "from a table"
                         : "book: classical RK4, fixed step dt (the lab: 1 s)";
-    return c->table ? "accurate: CVODE (Adams, rtol 1e-9), events by root finding; roll "
+    return c->table ? "accurate: CVODE (Adams, rtol 1e-12), events by root finding; roll "
                       "program from a table"
-                    : "accurate: CVODE (Adams, rtol 1e-9), events by root finding";
+                    : "accurate: CVODE (Adams, rtol 1e-12), events by root finding";
 }
 
 /* ---- the declared outputs and series -------------------------------- */
@@ -219,6 +224,17 @@ static tl_series *new_series(const tl_entry_case *c, size_t k, tl_result *res)
     return tl_result_new_series(res, c->planar ? &tl_entry_series2[k] : &tl_entry_series3[k]);
 }
 
+/* The flight's work into the run's stats (both flights with compare). */
+static void add_stats(const tl_entry_out *o, tl_result *res)
+{
+    tl_run_stats *s = &res->stats;
+    s->have = 1;
+    s->steps += o->nsteps;
+    s->rhs_evals += o->nrhs;
+    s->event_evals += o->nevents;
+    s->model_evals += o->nmodel;
+}
+
 static tl_status run_other(const tl_entry_case *c, const tl_entry_out *a, tl_result *res)
 {
     tl_entry_case c2 = *c;
@@ -237,6 +253,7 @@ static tl_status run_other(const tl_entry_case *c, const tl_entry_out *a, tl_res
         return tl_result_fail(res, st, "the comparison run (%s) failed: %s",
                               method_text(&c2), err.msg);
     summary_compare(&c2, a, &b, res);
+    add_stats(&b, res);
     return TL_OK;
 }
 
@@ -255,6 +272,7 @@ tl_status tl_entry_run(const tl_entry_case *c, int compare, tl_result *res)
     tl_status st = tl_entry_simulate(&c1, print, full, &o, &err);
     /* a failed flight keeps what it computed up to the failure */
     summary_main(c, &o, res);
+    add_stats(&o, res);
     put_bool(c, res, TL_EO_SKIP_OUT, o.skip_out);
     if (st != TL_OK) {
         err.code = st;

@@ -28,6 +28,9 @@ extern const tl_param_def tl_entry_params[TL_EP_COUNT];
  * 1e6 steps. si[] in SI, schema order. */
 tl_status tl_entry_check(const double *si, tl_error *err);
 
+/* CVODE's relative tolerance for the labs entry and entry2d. */
+#define TL_ENTRY_LAB_RTOL 1e-12
+
 /* The case of a run from SI parameters (constant roll; no table). */
 void tl_entry_case_from_params(const double *si, const tl_run_opts *opts, int planar,
                                tl_entry_case *c);
