@@ -4,9 +4,10 @@
  *
  * Goals, both at once:
  *   - accuracy: on every reported quantity the accurate method's error is
- *     smaller than the book RK4's, against a reference computed by CVODE
- *     at rtol 1e-13 (itself checked against Richardson-extrapolated RK4 at
- *     dt/8 and dt/16: the "ref check" column);
+ *     not larger than the book RK4's, against a reference computed by
+ *     CVODE at rtol 1e-13, itself checked against Richardson-extrapolated
+ *     RK4 at dt/16 and dt/32 (the "ref check" column); an error below
+ *     that uncertainty is shown as the uncertainty (not told from zero);
  *   - cost: less CPU time in-process than the book's RK4, as the ratio
  *     t(accurate) / t(RK4) < 1, both measured in this run, paired.
  *
@@ -85,7 +86,8 @@ static int entry_fly(const tl_entry_case *c0, tl_ode_method m, double rtol, doub
     tl_entry_out o;
     tl_error err;
     c.method = m;
-    c.rtol = rtol;
+    if (rtol > 0.0) /* else the lab's own */
+        c.rtol = rtol;
     c.dt = dt;
     c.print_dt = dt;
     if (tl_entry_simulate(&c, NULL, NULL, &o, &err) != TL_OK) {
@@ -165,8 +167,8 @@ static int bench_entry(tally *t)
         tl_entry_out oa = last_out;
         bad |= entry_fly(&c, TL_ODE_RK4, 0.0, c.dt, book);
         tl_entry_out ob = last_out;
-        bad |= entry_fly(&c, TL_ODE_RK4, 0.0, c.dt / 8, r8);
-        bad |= entry_fly(&c, TL_ODE_RK4, 0.0, c.dt / 16, r16);
+        bad |= entry_fly(&c, TL_ODE_RK4, 0.0, c.dt / 16, r8);
+        bad |= entry_fly(&c, TL_ODE_RK4, 0.0, c.dt / 32, r16);
         entry_scales(ref, sc);
         for (size_t k = 0; k < ENTRY_NQ; k++) {
             double rich = (16.0 * r16[k] - r8[k]) / 15.0;
@@ -174,9 +176,10 @@ static int bench_entry(tally *t)
                 ea[k] = eb[k] = 0.0; /* not computed (no ablation): nothing to compare */
                 continue;
             }
-            worst_ref = fmax(worst_ref, rel_err(rich, ref[k], sc[k]));
-            ea[k] = rel_err(acc[k], ref[k], sc[k]);
-            eb[k] = rel_err(book[k], ref[k], sc[k]);
+            double unc = rel_err(rich, ref[k], sc[k]); /* below it: not told from 0 */
+            worst_ref = fmax(worst_ref, unc);
+            ea[k] = fmax(unc, rel_err(acc[k], ref[k], sc[k]));
+            eb[k] = fmax(unc, rel_err(book[k], ref[k], sc[k]));
         }
         double ta, tb;
         time_lab(p, shown, &ta, &tb, 20);
@@ -293,13 +296,14 @@ static int bench_ascent(tally *t)
         bad |= asc_fly(&veh, &pr, TL_ODE_CVODE, REF_RTOL, dt, ref);
         bad |= asc_fly(&veh, &pr, TL_ODE_CVODE, 0.0, dt, acc);
         bad |= asc_fly(&veh, &pr, TL_ODE_RK4, 0.0, dt, book);
-        bad |= asc_fly(&veh, &pr, TL_ODE_RK4, 0.0, dt / 8, r8);
-        bad |= asc_fly(&veh, &pr, TL_ODE_RK4, 0.0, dt / 16, r16);
+        bad |= asc_fly(&veh, &pr, TL_ODE_RK4, 0.0, dt / 16, r8);
+        bad |= asc_fly(&veh, &pr, TL_ODE_RK4, 0.0, dt / 32, r16);
         asc_scales(ref, sc);
         for (size_t k = 0; k < ASC_NQ; k++) {
-            worst_ref = fmax(worst_ref, rel_err((16.0 * r16[k] - r8[k]) / 15.0, ref[k], sc[k]));
-            ea[k] = rel_err(acc[k], ref[k], sc[k]);
-            eb[k] = rel_err(book[k], ref[k], sc[k]);
+            double unc = rel_err((16.0 * r16[k] - r8[k]) / 15.0, ref[k], sc[k]);
+            worst_ref = fmax(worst_ref, unc);
+            ea[k] = fmax(unc, rel_err(acc[k], ref[k], sc[k]));
+            eb[k] = fmax(unc, rel_err(book[k], ref[k], sc[k]));
         }
         double ta, tb;
         time_lab(p, shown, &ta, &tb, 5);

@@ -4,7 +4,7 @@
  * book's RK4 at its prescribed step dt = 1 s.
  *
  * The truth is a reference flight by CVODE at rtol 1e-13, itself checked
- * against a second method: RK4 at dt/8 and dt/16, Richardson-extrapolated
+ * against a second method: RK4 at dt/16 and dt/32, Richardson-extrapolated
  * ((16 y(h/2) - y(h))/15, order 5). An error below the reference's own
  * uncertainty (their difference) cannot be told from zero and counts as
  * that uncertainty. Timing is not tested here: bench/bench_integrator
@@ -83,8 +83,8 @@ static void accurate_beats_book(int row, int planar)
     tl_entry_case_from_params(si, &ro, planar, &c); /* the lab's accurate method */
     ck_assert_double_eq(c.dt, 1.0);                  /* the book's step, L3212 */
     fly(&c, TL_ODE_CVODE, 1e-13, c.dt, ref);
-    fly(&c, TL_ODE_RK4, 0.0, c.dt / 8, r8);
-    fly(&c, TL_ODE_RK4, 0.0, c.dt / 16, r16);
+    fly(&c, TL_ODE_RK4, 0.0, c.dt / 16, r8);
+    fly(&c, TL_ODE_RK4, 0.0, c.dt / 32, r16);
     fly(&c, TL_ODE_CVODE, 0.0, c.dt, acc);
     fly(&c, TL_ODE_RK4, 0.0, c.dt, bk);
     for (int k = 0; k < NQ; k++) {

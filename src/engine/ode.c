@@ -735,6 +735,14 @@ nomem:
     return tl_error_set(r->err, TL_ENOMEM, "CVODE: out of memory");
 }
 
+/* The next output time or progress mark: CVODE's first step (and the
+ * first after a restart) is chosen for it (cvHin: a tenth of the way). */
+static double cv_next_stop(const ode_run *r)
+{
+    double t_out = out_time(r, r->k_out), t_prog = prog_time(r, r->j_prog);
+    return t_prog < t_out - coinc_tol(t_out) ? t_prog : t_out;
+}
+
 static double cv_tol(cv_solver *cv, double t)
 {
     sunrealtype h = 0.0;
@@ -832,7 +840,14 @@ static tl_status cv_count_step(cv_solver *cv, double t)
 {
     ode_run *r = cv->r;
     long j = r->j_prog;
-    tl_status s = progress_check(r, t);
+    tl_status s = TL_OK;
+    /* a step may pass several marks: one report for each, at the mark (as
+     * when CVODE stopped there) */
+    while (s == TL_OK && r->j_prog < PROGRESS_MARKS &&
+           prog_time(r, r->j_prog + 1) <= t + coinc_tol(t))
+        s = progress_report(r, prog_time(r, r->j_prog++));
+    if (s == TL_OK)
+        s = progress_check(r, t);
     if (r->j_prog != j)
         cv->steps_since = 0;
     if (s == TL_OK && ++cv->steps_since > r->o->max_steps) {
@@ -841,6 +856,36 @@ static tl_status cv_count_step(cv_solver *cv, double t)
         return cv_fail(cv, CV_TOO_MUCH_WORK, t);
     }
     return s;
+}
+
+/* CVode to each stop in turn (CV_NORMAL); *done set at tmax or a
+ * terminal event. The problems that did not ask for the fixed-point
+ * iteration keep this path, and so their numbers of before. */
+static tl_status cv_advance_normal(cv_solver *cv, int *done)
+{
+    ode_run *r = cv->r;
+    double t_out = out_time(r, r->k_out);
+    double tout = cv_next_stop(r);
+    sunrealtype t = r->t;
+    int flag = CVode(cv->mem, tout, cv->y, &t, CV_NORMAL);
+    tl_status s;
+    cv_nsteps(cv);
+    if (flag < 0)
+        return cv_fail(cv, flag, t);
+    set_state(r, t, N_VGetArrayPointer(cv->y));
+    if (flag == CV_ROOT_RETURN) {
+        s = cv_root(cv, t, t_out);
+        *done = r->stop_event >= 0 || t >= r->s1 - cv_tol(cv, t);
+        /* also moves the progress mark past t: the next stop is ahead */
+        return s != TL_OK || *done ? s : progress_check(r, t);
+    }
+    if (tout == t_out) {
+        if ((s = emit_regular(r, t, r->y, cv_tol(cv, t))) != TL_OK)
+            return s;
+        r->k_out++;
+    }
+    *done = t >= r->s1;
+    return progress_check(r, t);
 }
 
 /* One CVODE step (CV_ONE_STEP), or up to the next root in it; the
@@ -860,7 +905,9 @@ static tl_status cv_advance(cv_solver *cv, int *done)
         if ((s = cv_outputs(cv, t, 1)) != TL_OK || (s = cv_root(cv, t, t_out)) != TL_OK)
             return s;
         *done = r->stop_event >= 0 || t >= r->s1 - cv_tol(cv, t);
-        return *done ? TL_OK : cv_count_step(cv, t);
+        /* the marks the step passed before the root: reported even at the
+         * end (CV_NORMAL used to stop at each) */
+        return cv_count_step(cv, t);
     }
     if (flag == CV_TSTOP_RETURN || t >= r->s1)
         set_state(r, r->s1, N_VGetArrayPointer(cv->y));
@@ -876,7 +923,7 @@ static tl_status solve_cvode(ode_run *r)
     tl_status s = cv_create(&cv);
     int done = 0;
     while (s == TL_OK && !done)
-        s = cv_advance(&cv, &done);
+        s = r->o->functional ? cv_advance(&cv, &done) : cv_advance_normal(&cv, &done);
     if (cv.mem)
         cv_nsteps(&cv);
     cv_free(&cv);
