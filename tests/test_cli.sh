@@ -196,12 +196,24 @@ expect 2 "No such file" "a missing table file is named" "$tl" run entry2d --tabl
 run "$tl" show groundtrack --variant 7 --json
 t_check "show --json names each parameter's kind" grep -q '"e": {"value": 0.05, "unit": "", "label": "eccentricity", "min": 0, "max": 1, "kind": "number"}' "$tmp/out"
 t_check "show --json says the variant and no task" grep -q '^{"problem": "groundtrack", "variant": 7, "task": null' "$tmp/out"
+# --json without the one number that differs between two runs: the CPU time
+no_cpu() { sed 's/"compute_s": [-0-9.e+]*/"compute_s": T/' "$1"; }
+# "stats" (issue 15): the book's RK4 evaluates the rhs 4 times a step; the
+# three events that need the model (ablation, the two maxima) share one
+# evaluation a point, where unshared they would cost 3 besides the rhs
+run "$tl" run entry --variant 3 --method book --json
+stats=$(grep -o '"stats": {"compute_s": [0-9.e-]*, "steps": [0-9]*, "rhs_evals": [0-9]*, "event_evals": [0-9]*, "model_evals": [0-9]*}' "$tmp/out")
+stat() { printf '%s' "$stats" | sed "s/.*\"$1\": \([0-9]*\).*/\1/"; }
+[ "$st" -eq 0 ] && [ -n "$stats" ] && [ "$(stat rhs_evals)" -ge $((4 * $(stat steps))) ] &&
+    [ "$(stat model_evals)" -lt $(($(stat rhs_evals) + 3 * $(stat event_evals))) ] &&
+    t_ok "run --json has the stats: rhs >= 4 RK4 steps, the events share the model" ||
+    t_not_ok "run --json has the stats: rhs >= 4 RK4 steps, the events share the model" "$stats"
 run "$tl" show ascent --json
 flat=$(grep -o '{"name": "flat", "label": "[^"]*", "value": [-0-9.e]*}' "$tmp/out" | sed 's/.*"value": //; s/}//')
 if [ -n "$flat" ]; then
-    run "$tl" run ascent --set gmodel=flat --json; cp "$tmp/out" "$tmp/by-name"
+    run "$tl" run ascent --set gmodel=flat --json; no_cpu "$tmp/out" >"$tmp/by-name"
     run "$tl" run ascent --set "gmodel=$flat" --json
-    [ "$st" -eq 0 ] && cmp -s "$tmp/by-name" "$tmp/out" && grep -q '"gmodel": {"value": "flat"' "$tmp/out" &&
+    [ "$st" -eq 0 ] && no_cpu "$tmp/out" | cmp -s "$tmp/by-name" - && grep -q '"gmodel": {"value": "flat"' "$tmp/out" &&
         t_ok "--set gmodel=flat and the old number $flat give the same run" ||
         t_not_ok "--set gmodel=flat and the old number $flat give the same run" "status $st"
     expect 2 'gmodel = "round" is not one of the options: ' "an unknown option names the options" \
@@ -360,9 +372,9 @@ nums "$tmp/en" >"$tmp/en.n"; nums "$tmp/ru" >"$tmp/ru.n"
 cmp -s "$tmp/en.n" "$tmp/ru.n" && t_ok "--lang ru: the summary has the same numbers as in English" ||
     t_not_ok "--lang ru: the summary has the same numbers as in English" "$(diff "$tmp/en.n" "$tmp/ru.n")"
 run "$tl" run entry --variant 3 --json
-cp "$tmp/out" "$tmp/en.json"
+no_cpu "$tmp/out" >"$tmp/en.json"
 run "$tl" --lang ru run entry --variant 3 --json
-cmp -s "$tmp/en.json" "$tmp/out" && t_ok "--lang ru: --json is the same as in English" ||
+no_cpu "$tmp/out" | cmp -s "$tmp/en.json" - && t_ok "--lang ru: --json is the same as in English" ||
     t_not_ok "--lang ru: --json is the same as in English"
 run "$tl" --lang ru show entry --variant 3
 [ "$st" -eq 0 ] && [ "$(sed 1,4d "$tmp/out" | no_cyr_lines)" -eq 0 ] &&
