@@ -144,12 +144,18 @@ static tl_ode_problem osc(double tmax, rec *r)
                             .sample_ctx = r};
 }
 
+/* 1: the CVODE checks run with the fixed-point iteration (opts.functional),
+ * the one-step path with outputs interpolated from each step (set by the
+ * test that runs them so; each test runs in its own process). */
+static int g_functional;
+
 static tl_ode_opts opts_for(tl_ode_method m, double rk4_step)
 {
     tl_ode_opts o;
     tl_ode_opts_default(&o);
     o.method = m;
     o.rk4_step = rk4_step;
+    o.functional = g_functional;
     return o;
 }
 
@@ -1078,12 +1084,90 @@ START_TEST(test_cancel_at_once)
 }
 END_TEST
 
+/* The CVODE contract again, with the fixed-point iteration: the same
+ * analytic solutions, events, samples, progress and failures. */
+START_TEST(test_cvode_functional)
+{
+    g_functional = 1;
+    /* the oscillator over 10 periods at rtol 1e-10: 5e-7 of energy lost
+     * (Newton: below 1e-7); the labs choose it by their own reference */
+    check_osc(TL_ODE_CVODE, 1.0, 1e-6, 1e-6);
+    check_half_event(TL_ODE_CVODE, 1.0);
+    check_cos_zero(TL_ODE_CVODE, 1.0);
+    check_nonterminal(TL_ODE_CVODE, 1.0, 0);
+    check_nonterminal(TL_ODE_CVODE, 1.0, +1);
+    check_nonterminal(TL_ODE_CVODE, 1.0, -1);
+    check_no_event_at_t0(TL_ODE_CVODE, 1.0);
+    check_sampling(TL_ODE_CVODE, 1.0, 2.7);
+    check_sampling(TL_ODE_CVODE, 1.0, 2.75);
+    check_coincident(TL_ODE_CVODE, 1.0, 0);
+    check_coincident(TL_ODE_CVODE, 1.0, 1);
+    check_simultaneous(TL_ODE_CVODE, 1.0);
+    check_progress(TL_ODE_CVODE, 1.0);
+    check_progress_cancel(TL_ODE_CVODE);
+    check_rhs_fails(TL_ODE_CVODE, rhs_fail);
+    check_rhs_fails(TL_ODE_CVODE, rhs_nan);
+    check_backward_decay(TL_ODE_CVODE, 1e-7); /* Newton: 1e-8 */
+    check_backward_event(TL_ODE_CVODE);
+}
+END_TEST
+
+/* y' = max(0, t - 1): a kink at t = 1, y(t) = (t - 1)^2/2 after it; y1 = 0. */
+static int rhs_kink(double t, const double *y, double *yd, void *u)
+{
+    (void)y, (void)u;
+    yd[0] = t > 1.0 ? t - 1.0 : 0.0;
+    yd[1] = 0.0; /* a second component: the recorder keeps two */
+    return 0;
+}
+
+static double g_t1(double t, const double *y, void *u)
+{
+    (void)y, (void)u;
+    return t - 1.0;
+}
+
+/* An event marked as a kink (opts.restart) restarts CVODE there: the run
+ * goes on through the samples after it, the event reported once, and the
+ * solution is the exact (t - 1)^2/2 to the tolerance. */
+START_TEST(test_cvode_restart_at_kink)
+{
+    static const double y0[2] = {0.0, 0.0};
+    const tl_event ev = {.name = "kink", .g = g_t1, .direction = 0, .terminal = 0};
+    tl_ode_problem p = {.n = 2, .t0 = 0.0, .tmax = 5.0, .y0 = y0, .rhs = rhs_kink,
+                        .events = &ev, .nevents = 1, .sample = rec_sample};
+    tl_ode_opts o = opts_for(TL_ODE_CVODE, 1.0);
+    tl_ode_report rep;
+    int nev = 0;
+    reset();
+    p.sample_ctx = &R;
+    o.functional = 1;
+    o.restart = 1u;
+    o.out_step = 0.5;
+    o.rtol = 1e-10;
+    o.atol = 1e-12;
+    ck_assert_int_eq(tl_ode_solve(&p, &o, &rep, NULL), TL_OK);
+    check_time_order(&R);
+    for (int k = 0; k < R.n; k++) {
+        double t = R.t[k], want = t > 1.0 ? 0.5 * (t - 1.0) * (t - 1.0) : 0.0;
+        nev += R.ev[k] == 0;
+        TL_ASSERT_NEAR(R.y0[k], want, 1e-8);
+    }
+    ck_assert_int_eq(nev, 1);
+    ck_assert_int_eq(R.n, 11); /* 0, 0.5, ..., 5 with the event at t = 1 merged */
+    TL_ASSERT_NEAR(rep.t_end, 5.0, 0.0);
+    TL_ASSERT_NEAR(rep.y_end[0], 8.0, 1e-8);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("ode");
     TCase *c = tcase_create("core");
     tcase_set_timeout(c, 60);
     tcase_add_test(c, test_defaults);
+    tcase_add_test(c, test_cvode_functional);
+    tcase_add_test(c, test_cvode_restart_at_kink);
     tcase_add_test(c, test_cvode_decay);
     tcase_add_test(c, test_cvode_atol_vector);
     tcase_add_test(c, test_rk4_decay_is_rk4);
