@@ -504,7 +504,8 @@ static int report_all(const run_all_ctx *c)
     int status = EXIT_OK;
     for (size_t i = 0; i < c->n; i++) {
         tl_batch_job *j = &c->jobs[i];
-        run_ctx rc = {c->p, j->origin, j->shown, 0, c->notes[i], NULL};
+        /* compute_s only goes to --json, which a batch refuses */
+        run_ctx rc = {c->p, j->origin, j->shown, 0, c->notes[i], NULL, 0.0};
         tl_status st = j->run_st;
         if (st == TL_OK && j->export_st != TL_OK)
             st = tl_result_fail_error(&j->res, &j->err);
