@@ -10,6 +10,7 @@
 
 #include "app/app-path.h"
 
+#include <form.h>
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -30,6 +31,8 @@ typedef struct export_priv {
     const tl_problem *figs_of;  /* the problem whose figures off[] are */
     unsigned char off[MAX_FIGS]; /* figure i of the result's problem: not written */
     int in_list;                 /* the keys go to the list, not the directory */
+    int editing;                 /* the directory is being typed: keys are text */
+    char before[UI_STATE_PATH_MAX]; /* the directory when the edit began */
     size_t cur;                  /* the highlighted figure */
     char figures[1024];          /* the checked ones, for tl_export_opts */
     char shown[TL_EXPORT_MAX][PATH_MAX];
@@ -117,17 +120,29 @@ tl_status ui_export(ui *u, const char *dir, const char *format, tl_export_list *
     return st;
 }
 
+tl_status ui_export_dir(const char *typed, char *dir, size_t len, tl_error *err)
+{
+    /* "~/out" as a shell reads it, not a directory named "~" */
+    if (tl_app_expand_home(typed[0] ? typed : ".", dir, len, err) != TL_OK)
+        return TL_EINVAL;
+    size_t n = strlen(dir);
+    while (n > 1 && dir[n - 1] == '/') /* "./trajlab-out/" -> "./trajlab-out" */
+        dir[--n] = '\0';
+    return TL_OK;
+}
+
 void ui_report(ui *u)
 {
     if (!u->has_res) {
         ui_error(u, "%s", _("nothing to export: run the problem first"));
         return;
     }
-    char dir[UI_STATE_PATH_MAX];
-    snprintf(dir, sizeof dir, "%s", u->st.export_dir);
-    size_t n = strlen(dir);
-    while (n > 1 && dir[n - 1] == '/')
-        dir[--n] = '\0';
+    char dir[UI_STATE_PATH_MAX], why[TL_MSG_MAX];
+    tl_error derr;
+    if (ui_export_dir(u->st.export_dir, dir, sizeof dir, &derr) != TL_OK) {
+        ui_error(u, "%s", tl_app_say_error(&derr, why, sizeof why));
+        return;
+    }
     tl_export_list *list = malloc(sizeof *list);
     if (!list) {
         ui_error(u, "%s", _("Export failed"));
@@ -230,16 +245,12 @@ static void write_files(ui *u, export_priv *e)
     tl_error err;
     char why[TL_MSG_MAX];
     take_dir(u, e);
-    /* "~/out" as a shell reads it, not a directory named "~" */
-    if (tl_app_expand_home(e->dir, dir, sizeof dir, &err) != TL_OK) {
-        ui_error(u, "%s", tl_app_say_error(&err, why, sizeof why));
+    if (!e->dir[0]) {
+        ui_error(u, "%s", _("Enter a directory to write into."));
         return;
     }
-    size_t n = strlen(dir);
-    while (n > 1 && dir[n - 1] == '/') /* "./trajlab-out/" -> "./trajlab-out" */
-        dir[--n] = '\0';
-    if (!dir[0]) {
-        ui_error(u, "%s", _("Enter a directory to write into."));
+    if (ui_export_dir(e->dir, dir, sizeof dir, &err) != TL_OK) {
+        ui_error(u, "%s", tl_app_say_error(&err, why, sizeof why));
         return;
     }
     if (!replace_ok(u, dir))
@@ -320,6 +331,11 @@ static void export_draw(ui *u)
              base, ui_problem_title(u->res_p));
     ui_put(u, stdscr, 1, 1, COLS - 2, line, UI_R_TITLE);
     ui_put(u, stdscr, 3, 1, LABEL_W, _("Directory"), UI_R_NORMAL);
+    ui_put(u, stdscr, 4, LABEL_W + 2, COLS - LABEL_W - 3,
+           e->editing ? _("(editing: every key is text; Enter or Tab takes it, Esc undoes it)")
+           : e->in_list ? ""
+                        : _("(type to change it; ? and q are keys until you do)"),
+           e->editing ? UI_R_EDITED : UI_R_DIM);
     ui_put(u, stdscr, 5, 1, LABEL_W, _("Format"), UI_R_NORMAL);
     int x = LABEL_W + 2;
     for (size_t i = 0; i < NFORMATS; i++) {
@@ -345,10 +361,14 @@ static void export_draw(ui *u)
 static void export_refresh(ui *u)
 {
     export_priv *e = priv(u);
-    if (e)
-        ui_line_field_show(u, &e->lf);
-    if (e && e->in_list)
-        u->cursor = 0; /* the keys go to the list */
+    if (!e)
+        return;
+    /* the field looks typed-into only while it is */
+    if (e->lf.fields[0])
+        set_field_back(e->lf.fields[0], ui_attr(u, e->editing ? UI_R_FIELD_CUR : UI_R_FIELD));
+    ui_line_field_show(u, &e->lf);
+    if (!e->editing)
+        u->cursor = 0; /* the keys are commands */
 }
 
 /* The keys of the list of figures (Tab, Up, Down, Space). */
@@ -372,13 +392,54 @@ static int list_key(ui *u, export_priv *e, ui_action a)
 }
 
 
+int ui_export_idle(const ui *u)
+{
+    const export_priv *e = u->priv[UI_I_EXPORT];
+    return !e || !e->editing;
+}
+
+static void start_editing(export_priv *e)
+{
+    ui_line_field_text(&e->lf, e->dir, sizeof e->dir);
+    snprintf(e->before, sizeof e->before, "%s", e->dir);
+    e->editing = 1;
+}
+
+/* The keys while the directory is typed: every character is text (?, q
+ * and Space too); Enter, Tab and Esc end the edit (Esc puts the old text
+ * back); F1, F10 and the Ctrl keys keep their meaning. */
+static int edit_key(ui *u, export_priv *e, ui_action a, const ui_key *k)
+{
+    if (!k->is_key && k->code >= ' ' && k->code != 127 && iswprint(k->code))
+        return ui_line_field_key(&e->lf, ACT_NONE, k);
+    switch (a) {
+    case ACT_OPEN: case ACT_NEXT: case ACT_DOWN:
+        e->editing = 0;
+        take_dir(u, e);
+        return UI_HANDLED;
+    case ACT_BACK:
+        ui_line_field_close(&e->lf); /* the text typed is dropped */
+        snprintf(e->dir, sizeof e->dir, "%s", e->before);
+        e->editing = 0;
+        ui_relayout(u);
+        return UI_HANDLED;
+    case ACT_UP: return UI_HANDLED;
+    case ACT_FORMAT: e->format = (e->format + 1) % NFORMATS; take_dir(u, e); return UI_HANDLED;
+    case ACT_QUIT: case ACT_HELP: take_dir(u, e); return 0;
+    case ACT_CLEAR: case ACT_NONE: return ui_line_field_key(&e->lf, a, k);
+    default: return 0;
+    }
+}
+
 static int export_key(ui *u, ui_action a, const ui_key *k)
 {
     export_priv *e = priv(u);
     if (!e || !e->lf.form)
         return 0;
+    if (e->editing)
+        return edit_key(u, e, a, k);
     if (e->in_list && a != ACT_OPEN && a != ACT_FORMAT && a != ACT_BACK && a != ACT_QUIT &&
-        a != ACT_HELP && a != ACT_CLEAR && a != ACT_NONE)
+        a != ACT_HELP && a != ACT_CLEAR && a != ACT_NONE && a != ACT_REDRAW)
         return list_key(u, e, a);
     switch (a) {
     case ACT_NEXT:
@@ -389,12 +450,20 @@ static int export_key(ui *u, ui_action a, const ui_key *k)
         }
         break;
     case ACT_UP: break;
-    case ACT_TOGGLE: return ui_line_field_key(&e->lf, ACT_NONE, k); /* a space in the path */
     case ACT_OPEN: write_files(u, e); break;
     case ACT_FORMAT: e->format = (e->format + 1) % NFORMATS; take_dir(u, e); break;
     case ACT_BACK: case ACT_QUIT: case ACT_HELP: take_dir(u, e); return 0;
-    case ACT_CLEAR: case ACT_NONE:
-        return e->in_list ? UI_HANDLED : ui_line_field_key(&e->lf, a, k);
+    case ACT_TOGGLE: case ACT_CLEAR: case ACT_NONE:
+        if (e->in_list)
+            return UI_HANDLED;
+        /* a character, Backspace, an arrow or ^U: the edit begins with it
+           (the first character replaces the text, as in the form) */
+        start_editing(e);
+        if (!ui_line_field_key(&e->lf, a == ACT_TOGGLE ? ACT_NONE : a, k)) {
+            e->editing = 0; /* not an editing key after all */
+            return 0;
+        }
+        return UI_HANDLED;
     default: return 0;
     }
     return UI_HANDLED;

@@ -75,6 +75,7 @@ typedef enum ui_action {
     ACT_TOGGLE, /* export: check or uncheck the highlighted figure */
     ACT_CHECK,
     ACT_REPORT,
+    ACT_NEXT_LAB, ACT_PREV_LAB, /* the main menu: the next / previous lab work */
     UI_NACTIONS
 } ui_action;
 
@@ -146,6 +147,7 @@ typedef struct ui {
     char res_table[128];       /* "table: roll.csv, 3 rows", or "" */
     tl_table res_tab;          /* a copy of that table (data NULL: none), for the export */
     size_t preview_fig; /* the figure the preview opens with */
+    char res_said[TL_MSG_MAX]; /* what the run said at its end ("Done in 0.05 s"), kept */
 
     const ui_screen *stack[UI_DEPTH];
     int depth;
@@ -202,6 +204,14 @@ tl_app_origin ui_result_origin(const ui *u);
  * (tl_app_report) and says which files it wrote (ui-export.c). */
 void ui_report(ui *u);
 
+/* ui-term.c: the terminal. 1 if the interface can run on it (or curses
+ * will say why not), 0 with the reason in why (TERM=dumb: no cursor
+ * addressing). */
+int ui_term_check(char *why, size_t len);
+/* Teaches curses the F1-F4, Home and End of PuTTY and the Linux console
+ * where the terminfo entry lacks them (after keypad()). */
+void ui_term_keys(void);
+
 /* ui-keys.c: the one key table. */
 const ui_binding *ui_key_find(unsigned screen, const ui_key *k);
 void ui_draw_keyline(ui *u, unsigned screen);
@@ -212,6 +222,9 @@ int ui_can_run(const ui *u);
 int ui_has_results(const ui *u);
 int ui_takes_table(const ui *u); /* 1, or -1: the open problem takes none */
 int ui_has_methods(const ui *u); /* 1, or -1: the open problem has one method */
+/* The export screen: 1 when its directory is not being edited, 0 while it
+ * is (Enter then takes the text instead of writing). */
+int ui_export_idle(const ui *u);
 
 /* ui-draw.c: attributes and text. */
 void ui_colors_init(ui *u);
@@ -281,6 +294,9 @@ int ui_line_field_key(ui_line_field *lf, ui_action a, const ui_key *k);
  * ...); lists the paths in out. */
 tl_status ui_export(ui *u, const char *dir, const char *format, tl_export_list *out,
                     tl_error *err);
+/* The export directory typed (the session's, "" for ".") as the files go
+ * into it: "~" expanded as a shell does, trailing slashes dropped. */
+tl_status ui_export_dir(const char *typed, char *dir, size_t len, tl_error *err);
 /* The files an export of the last result into dir would replace that were
  * made from other values (tl_app_export_conflicts). */
 tl_status ui_export_conflicts(ui *u, const char *dir, tl_export_list *out, tl_error *err);

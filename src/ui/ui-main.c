@@ -225,6 +225,7 @@ void ui_drop_result(ui *u)
         tl_result_free(&u->res);
     tl_table_free(&u->res_tab);
     u->has_res = 0;
+    u->res_said[0] = '\0';
 }
 
 void ui_set_result(ui *u, tl_result *res)
@@ -435,6 +436,7 @@ static SCREEN *start_curses(ui *u)
     nonl();
     intrflush(stdscr, FALSE);
     keypad(stdscr, TRUE);
+    ui_term_keys();
     set_escdelay(25);
     u->utf8 = strcmp(nl_langinfo(CODESET), "UTF-8") == 0;
     ui_colors_init(u);
@@ -471,6 +473,13 @@ int tl_ui_main(void)
     }
     u->shown_cursor = -1;
     ui_lang_init();
+    char why[TL_MSG_MAX];
+    if (!ui_term_check(why, sizeof why)) {
+        /* 2 as for any other way of calling trajlab that cannot work */
+        fprintf(stderr, "trajlab: %s\n", why);
+        free(u);
+        return 2;
+    }
     catch_signals();
     load_state(u);
     SCREEN *scr = start_curses(u);
@@ -480,7 +489,7 @@ int tl_ui_main(void)
                         "the batch commands work: trajlab --help\n", t ? t : "");
         ui_model_close(&u->m);
         free(u);
-        return 1;
+        return 2;
     }
     ui_push(u, &ui_screen_menu);
     loop(u);

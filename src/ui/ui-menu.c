@@ -311,14 +311,44 @@ static void move_by(menu_priv *m, long delta)
         set_cursor(m, i);
 }
 
+static int is_lab(const menu_row *r)
+{
+    return r->kind == ROW_PROBLEM && strcmp(r->p->kind, "lab") == 0;
+}
+
+/* The chapter's first lab work (what a student opens it for: the
+ * computer tasks before it are a step away), else its first problem. */
 static void jump_chapter(ui *u, menu_priv *m, int n)
 {
-    for (size_t i = 0; i < m->nrows; i++)
-        if (m->rows[i].kind == ROW_PROBLEM && m->rows[i].ch->num == n) {
+    size_t first = (size_t)-1;
+    for (size_t i = 0; i < m->nrows; i++) {
+        const menu_row *r = &m->rows[i];
+        if (r->kind != ROW_PROBLEM || r->ch->num != n)
+            continue;
+        if (is_lab(r)) {
             set_cursor(m, i);
             return;
         }
-    ui_msg(u, _("Chapter %d has no problems yet."), n);
+        first = first == (size_t)-1 ? i : first;
+    }
+    if (first != (size_t)-1)
+        set_cursor(m, first);
+    else
+        ui_msg(u, _("Chapter %d has no problems yet."), n);
+}
+
+/* The next (dir 1) or previous (-1) lab work from the cursor, around the
+ * ends of the menu. */
+static void next_lab(menu_priv *m, int dir)
+{
+    size_t n = m->nrows;
+    for (size_t step = 1; step <= n; step++) {
+        size_t i = (m->cur + (dir > 0 ? step : n - step)) % n;
+        if (is_lab(&m->rows[i])) {
+            set_cursor(m, i);
+            return;
+        }
+    }
 }
 
 static void open_row(ui *u, const menu_row *r)
@@ -346,6 +376,8 @@ static int menu_key(ui *u, ui_action a, const ui_key *k)
     case ACT_HOME: move_by(m, -(long)m->nrows); break;
     case ACT_END: move_by(m, (long)m->nrows); break;
     case ACT_OPEN: open_row(u, &m->rows[m->cur]); break;
+    case ACT_NEXT_LAB: next_lab(m, 1); break;
+    case ACT_PREV_LAB: next_lab(m, -1); break;
     case ACT_NONE:
         if (k->is_key || k->code < '1' || k->code > '5')
             return 0;
@@ -363,7 +395,8 @@ const ui_screen ui_screen_menu = {
     .help = N_("The chapters of the book with their sections; under each section its lab "
                "works and computer tasks, and under a problem the book's tasks it solves, "
                "by their numbers. Move with the arrows, open a problem or a task with Enter "
-               "(a task opens the form with its data). "
+               "(a task opens the form with its data); 1 to 5 go to the first lab of a "
+               "chapter, n and N to the next and the previous lab. "
                "The first line, when there is one, continues your last session."),
     .enter = menu_enter,
     .leave = menu_leave,

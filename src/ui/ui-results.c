@@ -21,6 +21,7 @@ static const size_t strides[] = {1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 10000
 typedef struct results_priv {
     int pane;
     size_t sum_top, row_top, col_left, stride, series, fig;
+    size_t col_cur; /* the highlighted column (Left/Right), named in full */
     int body_h[NPANES]; /* rows of each pane at the last draw */
 } results_priv;
 
@@ -106,18 +107,52 @@ static void draw_summary(ui *u, results_priv *r, int y, int h)
 
 /* ---- the table ------------------------------------------------------------ */
 
-static void col_head(const tl_column *c, char *buf, size_t len)
+static void col_unit(const tl_column *c, char *buf, size_t len)
 {
     if (c->unit && c->unit[0])
-        snprintf(buf, len, "%s [%s]", c->name, _(c->unit));
+        snprintf(buf, len, "[%s]", _(c->unit));
     else
-        snprintf(buf, len, "%s", c->name);
+        buf[0] = '\0';
+}
+
+/* The line above the table: the highlighted column in full, since a
+ * column is 12 cells and its name and unit may be longer ("gravity [m/s²]"). */
+static void draw_column_name(ui *u, const tl_series *s, size_t c, int y)
+{
+    const tl_column *col = &s->cols[c];
+    char unit[64], line[512];
+    col_unit(col, unit, sizeof unit);
+    snprintf(line, sizeof line, _("column %zu of %zu: %s%s%s%s%s"), c + 1, s->ncols, col->name,
+             col->label && col->label[0] ? ", " : "", col->label ? _(col->label) : "",
+             unit[0] ? " " : "", unit);
+    ui_put(u, stdscr, y, 1, COLS - 2, line, UI_R_DIM);
 }
 
 static void put_right(ui *u, int y, int x, int w, const char *s, ui_role role)
 {
     int pad = w - ui_text_width(s, u->utf8);
     ui_put(u, stdscr, y, x + (pad > 0 ? pad : 0), w, s, role);
+}
+
+/* How many columns after column 0 fit the width. */
+static size_t cols_fit(void)
+{
+    int n = (COLS - 2) / COL_W - 1;
+    return n > 1 ? (size_t)n : 1;
+}
+
+/* The highlighted column in range, and the columns scrolled to show it. */
+static void clamp_cols(results_priv *r, const tl_series *s)
+{
+    size_t fit = cols_fit();
+    if (r->col_cur >= s->ncols)
+        r->col_cur = s->ncols - 1;
+    if (r->col_cur > 0 && r->col_cur < r->col_left + 1)
+        r->col_left = r->col_cur - 1;
+    if (r->col_cur > r->col_left + fit)
+        r->col_left = r->col_cur - fit;
+    if (r->col_left + 1 >= s->ncols)
+        r->col_left = s->ncols > 1 ? s->ncols - 2 : 0;
 }
 
 /* Columns drawn: 0, then col_left+1 ... as many as fit; returns how many. */
@@ -140,23 +175,30 @@ static void draw_table(ui *u, results_priv *r, int y, int h)
         ui_put(u, stdscr, y, 2, COLS - 4, _("This problem gives no table."), UI_R_DIM);
         return;
     }
-    if (r->col_left + 1 >= s->ncols)
-        r->col_left = s->ncols > 1 ? s->ncols - 2 : 0;
+    clamp_cols(r, s);
     size_t nc = visible_cols(s, r->col_left, cols, sizeof cols / sizeof cols[0]);
-    size_t total = shown_rows(s, stride), body = h > 1 ? (size_t)h - 1 : 1;
+    /* the full name, then the header in two rows: the name, the unit */
+    int head_h = h > 4 ? 3 : 1;
+    size_t total = shown_rows(s, stride), body = h > head_h ? (size_t)(h - head_h) : 1;
     if (r->row_top + body > total)
         r->row_top = total > body ? total - body : 0;
+    if (head_h == 3)
+        draw_column_name(u, s, r->col_cur, y);
     for (size_t c = 0; c < nc; c++) {
-        char head[64];
-        col_head(&s->cols[cols[c]], head, sizeof head);
-        put_right(u, y, 1 + (int)c * COL_W, COL_W - 1, head, UI_R_TITLE);
+        char unit[64];
+        const tl_column *col = &s->cols[cols[c]];
+        ui_role role = cols[c] == r->col_cur ? UI_R_SELECT : UI_R_TITLE;
+        col_unit(col, unit, sizeof unit);
+        put_right(u, head_h == 3 ? y + 1 : y, 1 + (int)c * COL_W, COL_W - 1, col->name, role);
+        if (head_h == 3)
+            put_right(u, y + 2, 1 + (int)c * COL_W, COL_W - 1, unit, role);
     }
     for (size_t k = 0; k < body && r->row_top + k < total; k++) {
         size_t row = (r->row_top + k) * stride;
         for (size_t c = 0; c < nc; c++) {
             char v[64];
             snprintf(v, sizeof v, "%.6g", tl_series_shown(s, row, cols[c]));
-            put_right(u, y + 1 + (int)k, 1 + (int)c * COL_W, COL_W - 1, v,
+            put_right(u, y + head_h + (int)k, 1 + (int)c * COL_W, COL_W - 1, v,
                       c == 0 ? UI_R_DIM : UI_R_NORMAL);
         }
     }
@@ -168,8 +210,8 @@ static void table_status(ui *u, results_priv *r)
     size_t stride = strides[r->stride];
     if (!s)
         return;
-    size_t total = shown_rows(s, stride), body = r->body_h[PANE_TABLE] > 1
-                                                    ? (size_t)r->body_h[PANE_TABLE] - 1
+    size_t total = shown_rows(s, stride), body = r->body_h[PANE_TABLE] > 4
+                                                    ? (size_t)r->body_h[PANE_TABLE] - 3
                                                     : 1;
     size_t last = r->row_top + body < total ? r->row_top + body : total;
     char every[64];
@@ -286,6 +328,8 @@ static void results_draw(ui *u)
     }
     if (!u->msg[0] && r->pane == PANE_TABLE)
         table_status(u, r);
+    else if (!u->msg[0] && r->pane == PANE_SUMMARY)
+        ui_put(u, stdscr, LINES - 2, 0, COLS, u->res_said, UI_R_OK); /* "Done in 0.05 s" */
     else if (!u->msg[0] && r->pane == PANE_FIGURES)
         ui_put(u, stdscr, LINES - 2, 0, COLS, _("Enter or p: preview; e: export the files; r: the report."),
                UI_R_DIM);
@@ -331,9 +375,13 @@ static void set_stride(results_priv *r, int d)
 static void save_record(ui *u)
 {
     tl_app_origin o = ui_result_origin(u);
-    char base[128], path[4352], said[TL_MSG_MAX];
+    char base[128], path[4352], said[TL_MSG_MAX], dir[UI_STATE_PATH_MAX];
     tl_error err;
-    const char *dir = u->st.export_dir[0] ? u->st.export_dir : ".";
+    /* "~/out" as the export reads it (not a directory named "~") */
+    if (ui_export_dir(u->st.export_dir, dir, sizeof dir, &err) != TL_OK) {
+        ui_error(u, "%s", tl_app_say_error(&err, said, sizeof said));
+        return;
+    }
     tl_app_basename(u->res_p, &o, base, sizeof base);
     size_t n = strlen(dir);
     snprintf(path, sizeof path, "%s%s%s.record", dir, n && dir[n - 1] == '/' ? "" : "/", base);
@@ -367,11 +415,14 @@ static int results_key(ui *u, ui_action a, const ui_key *k)
     case ACT_PGDN: scroll_pane(r, page); clamp_fig(u, r); break;
     case ACT_HOME: scroll_pane(r, -(long)1e9); break;
     case ACT_END: scroll_pane(r, (long)1e9); clamp_fig(u, r); break;
-    case ACT_LEFT: if (r->col_left > 0) r->col_left--; break;
-    case ACT_RIGHT: r->col_left++; break;
+    case ACT_LEFT: if (r->col_cur > 0) r->col_cur--; break;
+    case ACT_RIGHT: r->col_cur++; break; /* the draw clamps it */
     case ACT_MORE: set_stride(r, 1); break;
     case ACT_LESS: set_stride(r, -1); break;
-    case ACT_SERIES: r->series = nseries(u) ? (r->series + 1) % nseries(u) : 0; r->row_top = 0; r->col_left = 0; break;
+    case ACT_SERIES:
+        r->series = nseries(u) ? (r->series + 1) % nseries(u) : 0;
+        r->row_top = r->col_left = r->col_cur = 0;
+        break;
     case ACT_OPEN:
         if (r->pane != PANE_FIGURES) {
             r->pane = PANE_FIGURES;

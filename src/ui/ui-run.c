@@ -176,7 +176,8 @@ static void run_draw(ui *u)
         ui_putf(u, stdscr, 9, 4, COLS - 8, UI_R_NORMAL, "%s %s   %s %s", _("violation"),
                 v[0] ? v : "-", _("step"), st[0] ? st : "-");
     }
-    ui_putf(u, stdscr, 10, 4, COLS - 8, UI_R_DIM, "%s %.1f s", _("time"),
+    /* the wall clock since F5, not the problem's own time t */
+    ui_putf(u, stdscr, 10, 4, COLS - 8, UI_R_DIM, "%s %.1f s", _("elapsed time"),
             (ui_now_ms() - r->t0) / 1e3);
     ui_put(u, stdscr, 11, 4, COLS - 8,
            r->cancel ? _("Cancelling...")
@@ -200,6 +201,11 @@ static void poll_keys(ui *u, run_priv *r)
         if (b && b->action == ACT_CANCEL && !r->cancel) {
             r->cancel = 1;
             r->drawn = 0; /* show "Cancelling..." at once */
+        } else if (!b && !r->cancel) {
+            /* F1, q, F10...: not now, and said so (not silently dropped) */
+            ui_error(u, "%s", _("The computation is running: Esc cancels it (help and quit "
+                                "work again after it)."));
+            r->drawn = 0;
         }
     }
 }
@@ -254,11 +260,12 @@ void ui_run(ui *u)
     if (res.status == TL_OK) {
         ui_set_result(u, &res);
         ui_push(u, &ui_screen_results);
-        if (u->res.interrupted) {
-            char said[TL_MSG_MAX];
-            ui_msg(u, "%s", tl_app_say_interrupted(&u->res, said, sizeof said));
-        } else
-            ui_msg(u, _("Done in %.2f s (%s)."), secs, res.method ? _(res.method) : "");
+        if (u->res.interrupted)
+            tl_app_say_interrupted(&u->res, u->res_said, sizeof u->res_said);
+        else
+            snprintf(u->res_said, sizeof u->res_said, _("Done in %.2f s (%s)."), secs,
+                     res.method ? _(res.method) : "");
+        ui_msg(u, "%s", u->res_said); /* and kept on the summary after it is gone */
         return;
     }
     if (res.status == TL_ECANCEL)
