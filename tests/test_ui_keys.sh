@@ -63,7 +63,8 @@ case "$first$second" in
 *) t_not_ok "n steps from lab to lab" "'$first' then '$second'" "$(ui_dump)" ;;
 esac
 ui_type N
-if [ "$(highlighted)" = "$first" ]; then t_ok "N goes back to the previous lab"
+sleep 0.3
+if [ "$(highlighted)" = "$first" ] && [ "$first" != "$second" ]; then t_ok "N goes back to the previous lab"
 else t_not_ok "N goes back to the previous lab" "$(ui_dump)"; fi
 case "$(keyline)" in
 *"n Next lab"*) t_ok "the menu's key line shows n Next lab" ;;
@@ -75,9 +76,12 @@ ui_quit
 ui_start TERM=xterm
 ui_wait "Chapter 1\." 10 >/dev/null
 ui_raw $END_
-ui_expect "PuTTY's End (ESC [4~) goes to the last line of the menu" "^> .*\[lunar\]" 3
+end_ok=0
+ui_wait "^> .*\[lunar\]" 3 && end_ok=1
+if [ $end_ok = 1 ]; then t_ok "PuTTY's End (ESC [4~) goes to the last line of the menu"
+else t_not_ok "PuTTY's End (ESC [4~) goes to the last line of the menu" "$(ui_dump)"; fi
 ui_raw $HOME_
-if ui_wait "^> .*\[fram" 3; then t_ok "PuTTY's Home (ESC [1~) goes to the top"
+if [ $end_ok = 1 ] && ui_wait "^> .*\[fram" 3; then t_ok "PuTTY's Home (ESC [1~) goes to the top"
 else t_not_ok "PuTTY's Home (ESC [1~) goes to the top" "$(ui_dump)"; fi
 ui_raw $F1
 ui_expect "PuTTY's F1 (ESC [11~) opens the help" "help  >  Main menu" 3
@@ -247,6 +251,12 @@ ui_type "~/x?q"
 ui_expect "while editing, ? and q are text" "Directory  *~/x?q" 3
 ui_keys BSpace
 ui_keys BSpace
+ui_keys F1
+ui_expect "F1 still opens the help while editing" "help  >  Export" 3
+ui_keys Escape
+ui_wait "Directory" >/dev/null
+ui_type "/"
+ui_expect "back from the help the edit goes on (the text is not replaced)" "Directory  *~/x/ " 3
 ui_keys Enter
 ui_expect "Enter ends the edit (nothing written yet)" "(type to change it;" 3
 if [ ! -e "$ui_tmp/home/x" ]; then t_ok "ending the edit writes nothing"

@@ -75,10 +75,20 @@ while read -r id section kind title; do
     rm -rf "$ui_state"
     ui_start
     ui_wait "Chapter 1" 10 >/dev/null
-    ui_type "${section%%.*}"
+    ch=${section%%.*}
+    ui_type "$ch"
     case $kind in lab) k=Lab ;; *) k=Task ;; esac
     short=$(printf '%s' "$title" | cut -c1-30)
-    if ! ui_select "  $k  *$short"; then
+    # the chapter key lands on the chapter's first lab: a task listed
+    # before it is reached from the chapter before (or the top)
+    found=0
+    ui_select "  $k  *$short" && found=1
+    if [ $found = 0 ]; then
+        if [ "$ch" -gt 1 ]; then ui_type $((ch - 1)); else ui_keys Home; fi
+        sleep 0.3
+        ui_select "  $k  *$short" && found=1
+    fi
+    if [ $found = 0 ]; then
         t_not_ok "$id: the cursor reaches it" "$(ui_dump)"
         continue
     fi

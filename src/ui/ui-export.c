@@ -202,9 +202,9 @@ static void export_leave(ui *u)
 static void export_layout(ui *u)
 {
     export_priv *e = priv(u);
-    if (e)
-        ui_line_field_open(u, &e->lf, 3, LABEL_W + 2, COLS - LABEL_W - 3, e->dir,
-                           (int)sizeof e->dir - 1);
+    if (e && ui_line_field_open(u, &e->lf, 3, LABEL_W + 2, COLS - LABEL_W - 3, e->dir,
+                                (int)sizeof e->dir - 1) == 0 && e->editing)
+        e->lf.fresh = 0; /* an edit under way (a resize, the help): typing goes on */
 }
 
 /* The field's text, trimmed, into e->dir and the session state. */
