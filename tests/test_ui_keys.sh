@@ -246,7 +246,7 @@ ui_expect "? opens the help on the export screen" "help  >  Export" 3
 ui_keys Escape
 ui_wait "Directory" >/dev/null
 ui_keys C-u
-ui_expect "^U starts the edit and says so" "(editing: every key is text" 3
+ui_expect "^U starts the edit and says so" "(editing: keys are text" 3
 ui_type "~/x?q"
 ui_expect "while editing, ? and q are text" "Directory  *~/x?q" 3
 ui_keys BSpace
@@ -256,7 +256,7 @@ ui_expect "F1 still opens the help while editing" "help  >  Export" 3
 ui_keys Escape
 ui_wait "Directory" >/dev/null
 ui_type "/"
-ui_expect "back from the help the edit goes on (the text is not replaced)" "Directory  *~/x/ " 3
+ui_expect "back from the help the edit goes on (the text is not replaced)" "Directory  *~/x/$" 3
 ui_keys Enter
 ui_expect "Enter ends the edit (nothing written yet)" "(type to change it;" 3
 if [ ! -e "$ui_tmp/home/x" ]; then t_ok "ending the edit writes nothing"

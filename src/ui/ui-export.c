@@ -332,7 +332,7 @@ static void export_draw(ui *u)
     ui_put(u, stdscr, 1, 1, COLS - 2, line, UI_R_TITLE);
     ui_put(u, stdscr, 3, 1, LABEL_W, _("Directory"), UI_R_NORMAL);
     ui_put(u, stdscr, 4, LABEL_W + 2, COLS - LABEL_W - 3,
-           e->editing ? _("(editing: every key is text; Enter or Tab takes it, Esc undoes it)")
+           e->editing ? _("(editing: keys are text; Enter or Tab takes it, Esc undoes it)")
            : e->in_list ? ""
                         : _("(type to change it; ? and q are keys until you do)"),
            e->editing ? UI_R_EDITED : UI_R_DIM);
