@@ -35,7 +35,7 @@ if ui_wait_layout 40 "variant 7 of 20"; then t_ok "a resize to 120 x 40 redraws 
 else t_not_ok "a resize to 120 x 40 redraws the form for the new size" "$(ui_dump)"; fi
 tm resize-window -t ui -x 60 -y 20
 ui_expect "below 80 x 24 the screen asks to enlarge the window" "enlarge the window"
-if [ "$(wc -l <"$ui_tmp/screen")" -eq 20 ] && ! grep -q "F1 Help" "$ui_tmp/screen"; then
+if [ "$(wc -l <"$ui_tmp/screen")" -eq 20 ] && ! grep -q "^F1[ /]" "$ui_tmp/screen"; then
     t_ok "the small window shows only the message"; else t_not_ok "the small window shows only the message" "$(ui_dump)"; fi
 tm resize-window -t ui -x 80 -y 24
 ui_gone "enlarge the window" >/dev/null
@@ -56,7 +56,7 @@ ui_wait "^\* p .*26000" >/dev/null
 kill -HUP "$(ui_pid)"
 if ui_wait_exit 10 && [ "$ui_status" = 129 ]; then t_ok "SIGHUP ends trajlab (status 128 + 1)"
 else t_not_ok "SIGHUP ends trajlab (status 128 + 1)" "status '$ui_status'"; fi
-if ui_gone "F1 Help" 2; then t_ok "the terminal is restored after SIGHUP"; else t_not_ok "the terminal is restored after SIGHUP" "$(ui_dump)"; fi
+if ui_gone "^F1[ /]" 2; then t_ok "the terminal is restored after SIGHUP"; else t_not_ok "the terminal is restored after SIGHUP" "$(ui_dump)"; fi
 sf="$ui_state/trajlab/session"
 if grep -q "^problem groundtrack$" "$sf" && grep -q "^variant 7$" "$sf" && grep -q "^set p 26000$" "$sf"; then
     t_ok "the session state has the problem, the variant and the edit"

@@ -166,7 +166,7 @@ ui_screen_ok() {
     ui_grab
     [ "$(wc -l <"$ui_tmp/screen")" -eq "$1" ] &&
         head -n 1 "$ui_tmp/screen" | grep -q "^ trajlab " &&
-        tail -n 1 "$ui_tmp/screen" | grep -q "^F1 Help"
+        tail -n 1 "$ui_tmp/screen" | grep -q "^F1[ /].*Help"
 }
 
 # ui_wait_layout N PATTERN: 0 once the pane shows PATTERN laid out whole
@@ -239,7 +239,7 @@ ui_walk() {
     ui_keys F10
     if ui_wait_exit 10 && [ "$ui_status" = 0 ]; then t_ok "$w: F10 quits at once after an export"
     else t_not_ok "$w: F10 quits at once after an export" "status '$ui_status'" "$(ui_dump)"; fi
-    if ui_gone "F1 Help" 2; then t_ok "$w: the terminal is restored after quitting"
+    if ui_gone "^F1[ /]" 2; then t_ok "$w: the terminal is restored after quitting"
     else t_not_ok "$w: the terminal is restored after quitting" "$(ui_dump)"; fi
 }
 

@@ -78,7 +78,7 @@ esac
 if head -n 1 "$ui_tmp/screen" | grep -q "table:"; then t_not_ok "no table is named before one is loaded" "$(ui_dump)"
 else t_ok "no table is named before one is loaded"; fi
 ui_keys F1
-ui_expect "the form's help lists F4" "F4  *load the problem's table input from a CSV file"
+ui_expect "the form's help lists F4" "F4, ^T  *load the problem's table input from a CSV file"
 ui_keys Escape
 ui_wait "variant 1 of 20" >/dev/null
 
