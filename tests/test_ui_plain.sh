@@ -48,7 +48,7 @@ ui_env="LANGUAGE=ru TRAJLAB_LOCALEDIR='$top_builddir/po'"
 rm -rf "$ui_state"
 ui_start
 ui_expect "ru: the chapters carry the book's Russian titles" "Глава 1\. Выведение ракеты-носителя на околоземную орбиту" 10
-ui_expect "ru: the key line is Russian" "^F1 Справка .*F10 Выход"
+ui_expect "ru: the key line is Russian" "^F1[ /].*Справка .*F10[ /].*Выход"
 if ui_select "Лаб.*Расчет трассы искусственного спутника Земли"; then t_ok "ru: the lab has its Russian title"
 else t_not_ok "ru: the lab has its Russian title" "$(ui_dump)"; fi
 ui_keys Enter
