@@ -129,6 +129,15 @@ run "$tl" run groundtrack --variant 1 --out "$tmp/w${esc}[31m" --record "$tmp/r$
     && grep -qF 'record '"$tmp"'/r\x1b.rec' "$tmp/out" \
     && t_ok "wrote FILE: a path with ESC escaped" \
     || t_not_ok "wrote FILE: a path with ESC escaped" "$(od -c "$tmp/out" | tail -5)"
+# the same for the answer key and the report, which print their files too
+run "$tl" key transfer --out "$tmp/k${esc}[31m"
+[ "$st" -eq 0 ] && ! grep -q "$esc" "$tmp/out" && grep -qF 'k\x1b[31m/transfer-key.csv' "$tmp/out" \
+    && t_ok "key: wrote FILE with ESC escaped" \
+    || t_not_ok "key: wrote FILE with ESC escaped" "$(od -c "$tmp/out" | tail -5)"
+run "$tl" report transfer --variant 1 --out "$tmp/p${esc}[31m"
+[ "$st" -eq 0 ] && ! grep -q "$esc" "$tmp/out" && grep -qF 'p\x1b[31m/' "$tmp/out" \
+    && t_ok "report: wrote FILE with ESC escaped" \
+    || t_not_ok "report: wrote FILE with ESC escaped" "$(od -c "$tmp/out" | tail -5)"
 # a table cell
 printf 't [s],roll [deg]\n0,1%s[31m\n' "$esc" >"$tmp/cell.csv"
 run "$tl" run entry2d --table "$tmp/cell.csv"

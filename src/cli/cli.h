@@ -53,6 +53,8 @@ int cli_fail_error(int status, const tl_error *err);
 /* Prints "trajlab: msg" to stderr with its control bytes and ill-formed
  * UTF-8 escaped (tl_safe_text): the one printer of messages. */
 void cli_say(const char *msg);
+/* "wrote PATH" on stdout, the path's control bytes shown, not obeyed. */
+void cli_say_wrote(const char *path);
 
 /* The problem called id, or NULL after printing the known ids. */
 const tl_problem *cli_problem(const char *id);

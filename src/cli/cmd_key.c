@@ -132,7 +132,7 @@ static int row_outcome(const tl_problem *p, key_row *r)
         return -2;
     }
     for (size_t i = 0; i < j->files->count; i++)
-        printf(_("wrote %s\n"), j->files->paths[i]);
+        cli_say_wrote(j->files->paths[i]);
     return 0;
 }
 
@@ -195,7 +195,7 @@ static int write_key(const tl_problem *p, const key_args *a, key_row *rows, size
                               &err) != TL_OK)
         st = cli_fail_error(EXIT_COMPUTE, &err);
     for (size_t i = 0; i < files.count; i++)
-        printf(_("wrote %s\n"), files.paths[i]);
+        cli_say_wrote(files.paths[i]);
     free(labels);
     free((void *)res);
     return st;

@@ -109,7 +109,7 @@ int cmd_report(int argc, char **argv)
             tl_result_fail_error(&res, &err);
     }
     for (size_t i = 0; i < files.count; i++)
-        printf(_("wrote %s\n"), files.paths[i]);
+        cli_say_wrote(files.paths[i]);
     if (st != TL_OK) {
         char said[TL_MSG_MAX];
         cli_fail(0, "%s", tl_app_say_result(&res, said, sizeof said));

@@ -269,10 +269,8 @@ static void print_text(const run_ctx *rc, const tl_result *res, const tl_export_
         print_value(stdout, it, 0);
         printf("%s%s\n", unit ? " " : "", unit ? _(it->unit) : "");
     }
-    /* a path is the user's: its control bytes are shown, not obeyed */
-    char safe[4 * sizeof files->paths[0] + 1];
     for (size_t i = 0; i < files->count; i++)
-        printf(_("wrote %s\n"), tl_safe_text(files->paths[i], safe, sizeof safe, 0));
+        cli_say_wrote(files->paths[i]);
 }
 
 /* {"name": ..., "label": ..., "columns": [{"name", "unit"}], "rows": [[...]]}
@@ -543,7 +541,7 @@ static int write_all_table(const run_args *a, const run_all_ctx *c)
                                                &err) != TL_OK)
         st = cli_fail_error(EXIT_COMPUTE, &err);
     for (size_t i = 0; files && i < files->count; i++)
-        printf(_("wrote %s\n"), files->paths[i]);
+        cli_say_wrote(files->paths[i]);
     free(labels);
     free((void *)res);
     free(files);

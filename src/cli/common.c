@@ -25,6 +25,12 @@ const tl_problem *cli_problem(const char *id)
     return NULL;
 }
 
+void cli_say_wrote(const char *path)
+{
+    char safe[4 * sizeof ((tl_export_list *)0)->paths[0] + 1];
+    printf(_("wrote %s\n"), tl_safe_text(path, safe, sizeof safe, 0));
+}
+
 void cli_say(const char *msg)
 {
     /* a value quoted from the user must not reach the terminal raw */
