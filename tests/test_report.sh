@@ -173,4 +173,13 @@ grep -q '^\.SH THE REPORT' "$top_srcdir/man/trajlab.1" || missing="$missing (the
 [ -z "$missing" ] && t_ok "the man page has report and every option of report --help" ||
     t_not_ok "the man page has report and every option of report --help" "missing:$missing"
 
+# the input table spells a symbol as the form does: the book's Cyrillic
+# subscript in Russian, the Latin one in English (doc/glossary.md)
+"$tl" --lang ru report ascent --variant 3 --out "$tmp/sym-ru" >/dev/null 2>&1
+"$tl" report ascent --variant 3 --out "$tmp/sym-en" >/dev/null 2>&1
+grep -q 'I_уд1' "$tmp"/sym-ru/*.md && ! grep -q 'I_sp1' "$tmp"/sym-ru/*.md &&
+    grep -q 'I_sp1' "$tmp"/sym-en/*.md && ! grep -q 'I_уд' "$tmp"/sym-en/*.md &&
+    t_ok "report: I_уд1 in Russian, I_sp1 in English" ||
+    t_not_ok "report: I_уд1 in Russian, I_sp1 in English" "$(grep -ho 'I_[^ |]*' "$tmp"/sym-*/*.md)"
+
 t_done

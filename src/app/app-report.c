@@ -93,7 +93,8 @@ void tl_app_caption(const tl_problem *p, const tl_app_origin *o, const double *s
                 continue;
             char v[128];
             const char *unit = tl_param_kind_of(d) == TL_PK_CHOICE ? "" : _(d->unit);
-            add_text(buf, len, ", %s = %s%s%s", d->symbol && d->symbol[0] ? d->symbol : d->name,
+            add_text(buf, len, ", %s = %s%s%s",
+                     d->symbol && d->symbol[0] ? tl_app_symbol(d->symbol) : d->name,
                      tl_app_value_text(p, shown, k, v, sizeof v), unit[0] ? " " : "", unit);
         }
     if (o->with_table)
@@ -290,7 +291,7 @@ static void inputs(doc *d, const report_in *in)
             continue;
         char v[128];
         cell_set(d, t, r, 0, str_printf("%s", _(def->label)));
-        cell_set(d, t, r, 1, str_printf("%s", def->symbol ? def->symbol : def->name));
+        cell_set(d, t, r, 1, str_printf("%s", def->symbol ? tl_app_symbol(def->symbol) : def->name));
         cell_set(d, t, r, 2, str_printf("%s", tl_app_value_text(p, in->shown, k, v, sizeof v)));
         cell_set(d, t, r, 3, str_printf("%s", def->unit[0] ? _(def->unit) : "—"));
         r++;
