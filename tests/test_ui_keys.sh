@@ -75,6 +75,12 @@ ui_quit
 # ---- PuTTY's keys under TERM=xterm ---------------------------------------------
 ui_start TERM=xterm
 ui_wait "Chapter 1\." 10 >/dev/null
+# PuTTY in UTF-8 mode ignores the VT100 line-drawing switch: lines must be
+# Unicode box characters, never the "qqqq" of an ignored switch
+ui_grab
+if grep -q '────' "$ui_tmp/screen" && ! grep -q 'qqqqqqqq' "$ui_tmp/screen"; then
+    t_ok "under TERM=xterm (UTF-8) the lines are drawn as ─, not qqqq"
+else t_not_ok "under TERM=xterm (UTF-8) the lines are drawn as ─, not qqqq" "$(ui_dump)"; fi
 ui_raw $END_
 end_ok=0
 ui_wait "^> .*\[lunar\]" 3 && end_ok=1

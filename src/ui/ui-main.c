@@ -433,6 +433,12 @@ static void loop(ui *u)
 
 static SCREEN *start_curses(ui *u)
 {
+    /* PuTTY (by default), the Linux console and tmux under TERM=xterm
+     * ignore the VT100 line-drawing switch in UTF-8 mode and show "qqqq":
+     * in a UTF-8 locale lines are drawn with Unicode's box characters
+     * instead. A user's own setting of the variable wins. */
+    if (strcmp(nl_langinfo(CODESET), "UTF-8") == 0)
+        setenv("NCURSES_NO_UTF8_ACS", "1", 0);
     SCREEN *scr = newterm(NULL, stdout, stdin);
     if (!scr)
         return NULL;
