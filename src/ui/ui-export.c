@@ -173,8 +173,11 @@ void ui_report(ui *u)
         /* the report's two files come last; the figures and CSV before them */
         const char *md = list->count >= 2 ? list->paths[list->count - 2] : "";
         const char *slash = strrchr(md, '/');
-        ui_msg(u, _("Report written: %s/%s and .pdf, with %zu figure and CSV files."), dir,
-               slash ? slash + 1 : md, list->count >= 2 ? list->count - 2 : 0);
+        size_t nf = list->count >= 2 ? list->count - 2 : 0;
+        ui_msg(u,
+               P_("Report written: %s/%s and .pdf, with %zu figure or CSV file.",
+                  "Report written: %s/%s and .pdf, with %zu figure and CSV files.", nf),
+               dir, slash ? slash + 1 : md, nf);
         if (ui_result_current(u))
             u->m.dirty = 0;
     }
@@ -241,7 +244,9 @@ static int replace_ok(ui *u, const char *dir)
     if (ui_export_conflicts(u, dir, c, &err) == TL_OK && c->count > 0) {
         const char *slash = strrchr(c->paths[0], '/');
         snprintf(q, sizeof q,
-                 _("%zu files in %s were made from other values (%s%s). Replace them?"),
+                 P_("%zu file in %s was made from other values (%s%s). Replace it?",
+                    "%zu files in %s were made from other values (%s%s). Replace them?",
+                    c->count),
                  c->count, dir, slash ? slash + 1 : c->paths[0], c->count > 1 ? ", ..." : "");
         ok = ui_confirm(u, q);
         if (!ok)
@@ -274,7 +279,7 @@ static void write_files(ui *u, export_priv *e)
     for (size_t i = 0; i < e->list.count && i < TL_EXPORT_MAX; i++)
         if (!realpath(e->list.paths[i], e->shown[i]))
             snprintf(e->shown[i], sizeof e->shown[i], "%s", e->list.paths[i]);
-    ui_msg(u, _("%zu files written."), e->list.count);
+    ui_msg(u, P_("%zu file written.", "%zu files written.", e->list.count), e->list.count);
 }
 
 /* The files written, in rows y.. (at most rows of them; the last row says
@@ -360,7 +365,8 @@ static void export_draw(ui *u)
     ui_put(u, stdscr, 5, x + 1, COLS - x - 2, _("(F2 switches)"), UI_R_DIM);
     int y = draw_figures(u, e, LIST_Y) + 1;
     if (e->list.count) {
-        ui_putf(u, stdscr, y, 1, COLS - 2, UI_R_OK, _("Written (%zu files):"), e->list.count);
+        ui_putf(u, stdscr, y, 1, COLS - 2, UI_R_OK, P_("Written (%zu file):", "Written (%zu files):", e->list.count),
+                e->list.count);
         draw_written(u, e, y + 1, LINES - 2 - (y + 1));
     } else if (!u->msg[0]) {
         ui_put(u, stdscr, LINES - 2, 0, COLS,
