@@ -2,8 +2,10 @@
  *
  * One line a parameter: a mark ('*' edited, '!' invalid), the book's
  * symbol, the label, the value field, the unit and, to the right, the
- * allowed range, or the reason an entry was refused. The status line
- * repeats the current field's label and range (or its error in full). A
+ * allowed range, or the reason an entry was refused. The current field
+ * has the terminal's cursor and a '>' before it. The status line repeats
+ * its label and range; the line above the status line says its error in
+ * full (or why the run is off), so both are seen together. A
  * value is taken when the cursor leaves the field (Enter, Tab, arrows) or
  * on F5; invalid text stays in the field, marked, and F5 is refused until
  * it is corrected. The first character typed into a field replaces its
@@ -15,7 +17,10 @@
  * previous/next one. A switch shows "[x] on" or "[ ] off" and Space (or
  * Left/Right) toggles it. An interval is one text field "lo..hi" over its
  * two values (its end has no row of its own). F7 takes the problem's next
- * method; the line above the fields names the current one.
+ * method; the line above the fields names the current one and the number
+ * of edits (never cut: the title gives way, a long method label is cut
+ * before its id). Text typed into a field and not yet taken survives a
+ * relayout (a resize): it is put back, with the cursor where it was.
  */
 #include "ui/ui-impl.h"
 
@@ -39,6 +44,12 @@ typedef struct form_priv {
     FIELD *fields[TL_MAX_PARAMS + 1];
     WINDOW *win;
     int per_page, label_w, field_x, info_x, info_w;
+    /* the text being typed when the form was taken down (a resize), put
+       back by the next layout if the model's text is still the same */
+    int pend_on, pend_col;
+    size_t pend_param;
+    char pend[UI_TEXT_MAX * 4]; /* the field buffer: multibyte */
+    char pend_model[UI_TEXT_MAX];
 } form_priv;
 
 static form_priv *priv(ui *u)
@@ -97,9 +108,53 @@ static void form_leave(ui *u)
     u->priv[UI_I_FORM] = NULL;
 }
 
+static void trim_copy(const char *buf, char *out, size_t len)
+{
+    while (buf && *buf == ' ')
+        buf++;
+    snprintf(out, len, "%s", buf ? buf : "");
+    size_t n = strlen(out);
+    while (n > 0 && out[n - 1] == ' ')
+        out[--n] = '\0';
+}
+
+/* Keeps what is being typed into the current field (not yet taken): the
+ * form is about to be freed by a relayout. */
+static void keep_typing(ui *u, form_priv *f)
+{
+    f->pend_on = 0;
+    if (!f->form || f->fresh || f->cur >= f->nrows || is_picked(u, cur_param(f)))
+        return;
+    form_driver(f->form, REQ_VALIDATION); /* the edit in progress into the buffer */
+    trim_copy(field_buffer(f->fields[f->cur], 0), f->pend, sizeof f->pend);
+    size_t i = cur_param(f);
+    if (strcmp(f->pend, u->m.text[i]) == 0)
+        return; /* nothing new: the model's text comes back anyway */
+    f->pend_on = 1;
+    f->pend_param = i;
+    f->pend_col = f->form->curcol;
+    snprintf(f->pend_model, sizeof f->pend_model, "%s", u->m.text[i]);
+}
+
+/* Puts the kept text back into the current field, cursor and all. */
+static void restore_typing(ui *u, form_priv *f)
+{
+    int on = f->pend_on;
+    f->pend_on = 0;
+    if (!on || f->cur >= f->nrows || cur_param(f) != f->pend_param ||
+        strcmp(u->m.text[f->pend_param], f->pend_model) != 0)
+        return;
+    set_field_buffer(f->fields[f->cur], 0, f->pend);
+    form_driver(f->form, REQ_BEG_FIELD);
+    for (int k = 0; k < f->pend_col; k++)
+        form_driver(f->form, REQ_NEXT_CHAR);
+    f->fresh = 0; /* the next character goes on with the text */
+}
+
 static void form_unlayout(ui *u)
 {
     form_priv *f = priv(u);
+    keep_typing(u, f);
     if (f->form) {
         unpost_form(f->form);
         free_form(f->form);
@@ -129,7 +184,7 @@ static void geometry(ui *u, form_priv *f)
     f->field_x = 2 + SYM_W + 1 + f->label_w + 1;
     f->info_x = f->field_x + FIELD_W + 1 + UNIT_W + 1;
     f->info_w = COLS - f->info_x - 1;
-    f->per_page = LINES - 2 - TOP;
+    f->per_page = LINES - 3 - TOP; /* the error line, the status, the keys */
 }
 
 static FIELD *make_field(const ui *u, size_t i, int row)
@@ -176,6 +231,7 @@ static void form_layout(ui *u)
     post_form(f->form);
     form_driver(f->form, REQ_END_FIELD);
     f->fresh = 1;
+    restore_typing(u, f);
 }
 
 /* The text in the current field, into the model. */
@@ -267,6 +323,10 @@ static void draw_row(ui *u, form_priv *f, size_t r, int y)
     size_t i = f->row_param[r];
     const tl_param_def *d = &u->m.p->params[i];
     int bad = u->m.err[i][0] != '\0', edited = ui_model_edited(&u->m, i);
+    /* the row being edited, seen without colour too (reverse video alone
+       is lost on some terminals and in a screen dump) */
+    if (r == f->cur)
+        ui_put(u, stdscr, y, f->field_x - 1, 1, u->utf8 ? "\u25b6" : ">", UI_R_TITLE);
     ui_put(u, stdscr, y, 0, 1, bad ? "!" : edited ? "*" : " ", bad ? UI_R_ERROR : UI_R_EDITED);
     ui_put(u, stdscr, y, 2, SYM_W, d->symbol[0] ? d->symbol : d->name, UI_R_TITLE);
     ui_put(u, stdscr, y, 2 + SYM_W + 1, f->label_w, _(d->label),
@@ -293,24 +353,28 @@ static void picked_status(const tl_param_def *d, char *line, size_t len)
              _("Enter or Space: the list, Left/Right: the next option"));
 }
 
+/* The line above the status line: the current field's error in full, or
+ * why the run is off; empty when all is well. */
+static void draw_error_line(ui *u, form_priv *f)
+{
+    char line[TL_MSG_MAX + 128];
+    const char *block = ui_model_block(&u->m);
+    if (u->m.err[cur_param(f)][0]) {
+        ui_put(u, stdscr, LINES - 3, 0, COLS, u->m.err[cur_param(f)], UI_R_ERROR);
+    } else if (block && !u->m.cross[0]) {
+        snprintf(line, sizeof line, _("Run is off until this is corrected: %s"), block);
+        ui_put(u, stdscr, LINES - 3, 0, COLS, line, UI_R_ERROR);
+    } else if (u->m.cross[0]) {
+        ui_put(u, stdscr, LINES - 3, 0, COLS, u->m.cross, UI_R_ERROR);
+    }
+}
+
+/* The status line: what the current field is and takes, always (its
+ * error is on the line above). */
 static void draw_status(ui *u, form_priv *f)
 {
     const tl_param_def *d = &u->m.p->params[cur_param(f)];
     char line[TL_MSG_MAX + 512], range[128];
-    const char *block = ui_model_block(&u->m);
-    if (u->m.err[cur_param(f)][0]) {
-        ui_put(u, stdscr, LINES - 2, 0, COLS, u->m.err[cur_param(f)], UI_R_ERROR);
-        return;
-    }
-    if (block && !u->m.cross[0]) {
-        snprintf(line, sizeof line, _("Run is off until this is corrected: %s"), block);
-        ui_put(u, stdscr, LINES - 2, 0, COLS, line, UI_R_ERROR);
-        return;
-    }
-    if (u->m.cross[0]) {
-        ui_put(u, stdscr, LINES - 2, 0, COLS, u->m.cross, UI_R_ERROR);
-        return;
-    }
     if (is_picked(u, cur_param(f))) {
         picked_status(d, line, sizeof line);
     } else {
@@ -320,10 +384,31 @@ static void draw_status(ui *u, form_priv *f)
     ui_put(u, stdscr, LINES - 2, 0, COLS, line, UI_R_NORMAL);
 }
 
+/* The method as it fits in width cells: its label, or as much of it as
+ * fits and then its id, so that two methods whose labels begin alike
+ * still differ ("penalty (5.5) by coordinate… [book]"). */
+static void method_text(const ui *u, int width, char *buf, size_t len)
+{
+    const char *label = _(ui_model_method_label(&u->m));
+    char id[64];
+    snprintf(id, sizeof id, " [%s]", ui_model_method_id(&u->m));
+    int room = width - ui_text_width(id, u->utf8);
+    if (ui_text_width(label, u->utf8) <= width || room < 8) {
+        snprintf(buf, len, "%s", label);
+        return;
+    }
+    ui_text_fit(label, u->utf8, room, 0, buf, len);
+    size_t used = strlen(buf);
+    snprintf(buf + used, len > used ? len - used : 0, "%s", id);
+}
+
+/* The line above the fields: the variant, the number of edits and the
+ * method always show, in this order; the title goes in front only where
+ * they leave it room. */
 static void draw_info(ui *u)
 {
     const tl_problem *p = u->m.p;
-    char var[128], line[512], right[512];
+    char var[128], fixed[256], meth[512];
     size_t ne = ui_model_nedited(&u->m);
     if (u->m.task)
         snprintf(var, sizeof var, _("task %s"), u->m.task->id);
@@ -331,18 +416,18 @@ static void draw_info(ui *u)
         snprintf(var, sizeof var, _("variant %zu of %zu"), u->m.variant, u->m.vars.count);
     else
         snprintf(var, sizeof var, "%s", _("default values"));
-    /* the variant, the edits and the method always show; the title takes
-       the room that is left */
-    snprintf(right, sizeof right, "%s  |  %zu %s  |  %s", var, ne, _("edited"),
-             _(ui_model_method_label(&u->m)));
-    snprintf(line, sizeof line, "%s", ui_problem_title(p));
-    int rw = ui_text_width(right, u->utf8), lw = COLS - 2 - rw - 5;
-    int x = 1;
-    if (lw >= 12)
-        x += ui_put(u, stdscr, 1, 1, lw, line, UI_R_TITLE);
-    if (x > 1)
+    snprintf(fixed, sizeof fixed, "%s  |  %zu %s  |  ", var, ne, _("edited"));
+    int fw = ui_text_width(fixed, u->utf8), width = COLS - 2;
+    const char *label = _(ui_model_method_label(&u->m));
+    int mw = ui_text_width(label, u->utf8);
+    int lw = width - fw - mw - 5, x = 1;
+    if (lw >= 12) {
+        x += ui_put(u, stdscr, 1, 1, lw, ui_problem_title(p), UI_R_TITLE);
         x += ui_put(u, stdscr, 1, x, 5, "  |  ", UI_R_TITLE);
-    ui_put(u, stdscr, 1, x, COLS - 1 - x, right, UI_R_TITLE);
+    }
+    x += ui_put(u, stdscr, 1, x, COLS - 1 - x, fixed, UI_R_TITLE);
+    method_text(u, COLS - 1 - x, meth, sizeof meth);
+    ui_put(u, stdscr, 1, x, COLS - 1 - x, meth, UI_R_TITLE);
 }
 
 static void form_draw(ui *u)
@@ -369,6 +454,7 @@ static void form_draw(ui *u)
     if (n > (size_t)f->per_page)
         ui_putf(u, stdscr, 2, COLS - 12, 11, UI_R_DIM, _("page %zu/%zu"), page + 1,
                 (n + (size_t)f->per_page - 1) / (size_t)f->per_page);
+    draw_error_line(u, f);
     if (!u->msg[0])
         draw_status(u, f);
 }
@@ -378,6 +464,8 @@ static void form_refresh(ui *u)
     form_priv *f = priv(u);
     if (!f || !f->form)
         return;
+    if (f->fresh) /* set_field_back redrew the field: the cursor to its end again */
+        form_driver(f->form, REQ_END_FIELD);
     pos_form_cursor(f->form);
     touchwin(f->win); /* stdscr was drawn over it */
     wnoutrefresh(f->win);

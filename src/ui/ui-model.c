@@ -344,16 +344,20 @@ void ui_model_save(const ui_model *m, ui_state *s)
     s->variant = m->variant;
     if (m->task)
         snprintf(s->task, sizeof s->task, "%s", m->task->id);
-    if (m->method > 0)
-        snprintf(s->method, sizeof s->method, "%s", ui_model_method_id(m));
+    /* the default method too: a task that names another would take that
+       one back at the restore */
+    snprintf(s->method, sizeof s->method, "%s", ui_model_method_id(m));
     if (m->table.data)
         snprintf(s->table, sizeof s->table, "%s", m->table_path);
     for (size_t i = 0; i < m->p->nparams; i++) {
-        if (!ui_model_is_field(m, i) || !values_differ(m, m->val, m->base, i))
+        if (!ui_model_is_field(m, i) || !ui_model_edited(m, i))
             continue;
         ui_state_set *e = &s->set[s->nset++];
         snprintf(e->name, sizeof e->name, "%s", m->p->params[i].name);
-        ui_model_value_text(m, m->val, i, 17, e->value, sizeof e->value);
+        if (m->err[i][0]) /* invalid: kept as typed, to come back invalid */
+            snprintf(e->value, sizeof e->value, "%s", m->text[i]);
+        else
+            ui_model_value_text(m, m->val, i, 17, e->value, sizeof e->value);
     }
 }
 
@@ -400,15 +404,29 @@ size_t ui_model_restore(ui_model *m, const ui_state *s)
         int i = tl_param_find(m->p->params, m->p->nparams, s->set[k].name);
         double v[TL_MAX_PARAMS];
         memcpy(v, m->val, sizeof v);
-        if (i < 0 || !ui_model_is_field(m, (size_t)i) ||
-            tl_app_parse_param(m->p, (size_t)i, s->set[k].value, v, &err) != TL_OK) {
+        if (i < 0 || !ui_model_is_field(m, (size_t)i)) {
             note_dropped(m, s->set[k].name, s->set[k].value);
             continue;
         }
-        set_field(m, (size_t)i, v);
+        if (tl_app_parse_param(m->p, (size_t)i, s->set[k].value, v, &err) == TL_OK) {
+            set_field(m, (size_t)i, v);
+        } else if (kind_of(m, (size_t)i) == TL_PK_CHOICE ||
+                   kind_of(m, (size_t)i) == TL_PK_SWITCH) {
+            /* nothing types into these: the field could not show the text */
+            note_dropped(m, s->set[k].name, s->set[k].value);
+            continue;
+        } else {
+            /* an invalid edit (or a value the range no longer allows)
+             * comes back as it was left: marked, with its reason */
+            snprintf(m->text[i], sizeof m->text[i], "%s", s->set[k].value);
+            tl_app_say_error(&err, m->err[i], sizeof m->err[i]);
+        }
         applied++;
     }
     check_all(m);
+    /* not exported in this session: quitting or opening another problem
+       asks before they go, as for edits made now */
+    m->dirty = ui_model_nedited(m) > 0;
     return applied;
 }
 

@@ -7,8 +7,9 @@
  * ("lo..hi") over two values. A choice and a switch are changed by
  * ui_model_cycle (the form's pick list and toggle) or by their text. Values are in the schema's shown units. A
  * field is "edited" when its value differs from the variant's or its text
- * is invalid. `dirty` tells whether edits were made since the last export
- * (quitting asks only then). A problem that takes a table input
+ * is invalid. `dirty` tells whether there are edits not exported in this
+ * session, made now or restored from the last one (quitting asks only
+ * then). A problem that takes a table input
  * (p->table_cols) may have one loaded: it is the model's, so it goes with
  * the problem (freed when another is opened and at close).
  */
@@ -115,11 +116,13 @@ const char *ui_model_table_name(const ui_model *m);
  * values by name and kind, the table's path). */
 void ui_model_save(const ui_model *m, ui_state *s);
 /* Applies the state's variant (or task), method and values to an open
- * model of the same problem; entries that do not fit the schema (an
- * unknown name, a text its kind does not read, a value out of range) are
- * skipped and listed in m->dropped ("e=5, g2=1"; a variant or task that
- * the problem no longer has as "variant=99"). Returns the number of values
- * applied. */
+ * model of the same problem. A text the field does not take (an invalid
+ * edit saved as typed, a value out of range) comes back invalid: in the
+ * field, with err[i] saying why. Entries that cannot be shown (an unknown
+ * name, a choice or switch its kind does not read) are skipped and listed
+ * in m->dropped ("g2=1"; a variant or task that the problem no longer has
+ * as "variant=99"). Restored edits make the model dirty. Returns the number
+ * of values applied (the invalid ones too). */
 size_t ui_model_restore(ui_model *m, const ui_state *s);
 /* Loads the state's table into an open model of the same problem: TL_OK
  * when it has none; on error nothing is in use and err says why. */

@@ -55,16 +55,40 @@ static int parse_count(const char *v, size_t *out)
     return 0;
 }
 
-/* A value's text: printable ASCII without spaces ("0.3", "flat", "on",
- * "0..1"); what it means is the parameter kind's business. */
+/* The length of the UTF-8 character at v (2-4 bytes, no overlong form, no
+ * surrogate, no C1 control), or 0. */
+static size_t utf8_char(const unsigned char *v)
+{
+    unsigned c = v[0];
+    size_t n = c >= 0xf0 && c <= 0xf4 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 && c < 0xe0 ? 2 : 0;
+    if (n == 0 || c > 0xf4)
+        return 0;
+    for (size_t k = 1; k < n; k++)
+        if ((v[k] & 0xc0) != 0x80)
+            return 0;
+    if ((c == 0xe0 && v[1] < 0xa0) || (c == 0xed && v[1] >= 0xa0) || (c == 0xf0 && v[1] < 0x90) ||
+        (c == 0xf4 && v[1] >= 0x90) || (c == 0xc2 && v[1] < 0xa0))
+        return 0;
+    return n;
+}
+
+/* A value's text: "0.3", "flat", "on", "0..1", or the text of an invalid
+ * edit as it was typed ("1.5", "0,3", "1 5"): printable, UTF-8, spaces only
+ * inside (the line's end is the value's end); what it means is the
+ * parameter kind's business. No control byte: the text goes back onto the
+ * terminal. */
 static int is_value(const char *v)
 {
     size_t n = strlen(v);
-    if (n == 0 || n >= UI_STATE_VALUE_MAX)
+    if (n == 0 || n >= UI_STATE_VALUE_MAX || v[0] == ' ' || v[n - 1] == ' ')
         return 0;
-    for (size_t i = 0; i < n; i++)
-        if (v[i] <= ' ' || v[i] > '~')
+    for (size_t i = 0; i < n;) {
+        const unsigned char *c = (const unsigned char *)v + i;
+        size_t k = *c >= ' ' && *c < 0x7f ? 1 : utf8_char(c);
+        if (k == 0)
             return 0;
+        i += k;
+    }
     return 1;
 }
 

@@ -31,7 +31,10 @@
  * parameter's kind when the session is restored (tl_app_parse_param): a
  * number ("%.17g", exact), a choice's option name, "on"/"off", an interval
  * "lo..hi"; a number written by an older trajlab for a choice or a switch
- * still reads (an option's value, 0/1). The table is the problem's
+ * still reads (an option's value, 0/1). An invalid edit is kept as it was
+ * typed ("set e 1.5": printable UTF-8, inner spaces allowed) and comes
+ * back invalid, marked, with its reason. "method" is written whenever a
+ * problem is open, the default too (a task may name another). The table is the problem's
  * table input (tl_problem.table_cols) as an absolute path (the rest of the
  * line: spaces are kept); whether it still loads is checked by the
  * interface when it restores the session, not here. "export-skip ID
