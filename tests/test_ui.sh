@@ -70,10 +70,13 @@ ui_keys Enter
 ui_expect "Enter goes straight to the form with the edit restored" "^\* p .*26000 "
 ui_expect "the variant is restored" "variant 7 of 20"
 
-# quitting asks only when there are edits that were not exported
+# quitting asks when there are edits not exported in this session: the
+# restored ones too (issue 14), and y quits
 ui_keys F10
-if ui_wait_exit 5 && [ "$ui_status" = 0 ]; then t_ok "restored edits do not make quit ask"
-else t_not_ok "restored edits do not make quit ask" "$(ui_dump)"; fi
+ui_expect "restored edits make quit ask" "not exported in this session: 2"
+ui_keys y
+if ui_wait_exit 5 && [ "$ui_status" = 0 ]; then t_ok "y quits"
+else t_not_ok "y quits" "$(ui_dump)"; fi
 ui_start
 ui_wait "Continue" 10 >/dev/null
 ui_keys Enter

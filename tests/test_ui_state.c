@@ -89,8 +89,9 @@ START_TEST(state_parser_skips_damage)
                     "set e\n"                  /* no value */
                     "set e 0,25\n"             /* decimal comma */
                     "set e; rm -rf 1\n"        /* bad name */
-                    "set p 1 2\n"              /* a space in the value */
-                    "set i \xd0\x96\n"          /* not ASCII */
+                    "set p 1 2\n"              /* an invalid edit as typed: kept */
+                    "set i \xd0\n"              /* not UTF-8 */
+                    "set n 1\x1b[31m\n"         /* a control byte */
                     "method ../x\n"            /* bad id */
                     "task 1 2\n"               /* bad id */
                     "format gif\n"             /* unknown format */
@@ -104,8 +105,9 @@ START_TEST(state_parser_skips_damage)
     ck_assert_int_eq(ui_state_parse(t, strlen(t), &s), 12);
     ck_assert_str_eq(s.problem, "groundtrack");
     ck_assert_uint_eq(s.variant, 7);
-    ck_assert_uint_eq(s.nset, 1);
+    ck_assert_uint_eq(s.nset, 2);
     ck_assert_str_eq(s.set[0].value, "0,25"); /* read by the kind at the restore */
+    ck_assert_str_eq(s.set[1].value, "1 2");
     ck_assert_str_eq(s.method, "");
     ck_assert_str_eq(s.task, "");
     ck_assert_str_eq(s.format, "png");
@@ -328,14 +330,18 @@ START_TEST(model_saves_and_restores_edits)
     ui_model_open(&m, gt(), getenv("TRAJLAB_DATA"));
     ui_model_variant(&m, 7, &err);
     ui_model_set_text(&m, 3, "26000");
-    ui_model_set_text(&m, 4, "1.5"); /* invalid: not saved */
+    ui_model_set_text(&m, 4, "1.5"); /* invalid: saved as typed (issue 14) */
     ui_state_init(&s);
     ui_model_save(&m, &s);
     ck_assert_str_eq(s.problem, "groundtrack");
     ck_assert_uint_eq(s.variant, 7);
-    ck_assert_uint_eq(s.nset, 1);
+    ck_assert_uint_eq(s.nset, 2);
+    ck_assert_str_eq(s.set[1].name, "e");
+    ck_assert_str_eq(s.set[1].value, "1.5");
+    ck_assert_str_eq(s.method, "accurate"); /* the default method too */
     ck_assert_str_eq(s.set[0].name, "p");
-    /* restore into a fresh model; entries that do not fit are skipped */
+    /* restore into a fresh model: a name it does not have is skipped, a
+       text its field does not take comes back invalid, with the reason */
     ck_assert_str_eq(s.set[0].value, "26000");
     snprintf(s.set[1].name, sizeof s.set[1].name, "nosuch");
     snprintf(s.set[1].value, sizeof s.set[1].value, "1");
@@ -345,12 +351,17 @@ START_TEST(model_saves_and_restores_edits)
     snprintf(s.set[3].value, sizeof s.set[3].value, "nan"); /* not a number */
     s.nset = 4;
     ui_model_open(&r, gt(), getenv("TRAJLAB_DATA"));
-    ck_assert_uint_eq(ui_model_restore(&r, &s), 1);
+    ck_assert_uint_eq(ui_model_restore(&r, &s), 3);
+    ck_assert_str_eq(r.dropped, "nosuch=1");
     ck_assert_uint_eq(r.variant, 7);
     ck_assert(r.val[3] == 26000 && r.val[4] == 0.05);
     ck_assert_str_eq(r.text[3], "26000");
-    ck_assert_int_eq(r.dirty, 0);
-    ck_assert_uint_eq(ui_model_nedited(&r), 1);
+    ck_assert_str_eq(r.text[4], "7");
+    ck_assert_str_eq(r.err[4], "e = 7 is out of range: allowed 0 <= e < 1");
+    ck_assert(r.err[1][0] != '\0'); /* i = nan */
+    ck_assert_ptr_nonnull(ui_model_block(&r)); /* no run until corrected */
+    ck_assert_int_eq(r.dirty, 1); /* not exported in this session: quit asks */
+    ck_assert_uint_eq(ui_model_nedited(&r), 3);
     /* another problem's state, or a variant out of range: nothing applies */
     s.variant = 99;
     ck_assert_uint_eq(ui_model_restore(&r, &s), 0);
@@ -535,6 +546,15 @@ START_TEST(model_task_preset_is_the_base)
     ck_assert_int_eq(ui_model_variant(&m, 0, &err), TL_OK);
     ck_assert_ptr_null(m.task);
     ck_assert(m.val[FX_A] == 1);
+    /* F7 back to the default method over a task that names another: kept */
+    ck_assert_int_eq(ui_model_task(&m, &fx_presets[0], &err), TL_OK);
+    ui_model_next_method(&m);
+    ck_assert_uint_eq(m.method, TL_METHOD_ACCURATE);
+    ui_state_init(&s);
+    ui_model_save(&m, &s);
+    ck_assert_uint_eq(ui_model_restore(&r, &s), 0);
+    ck_assert_ptr_eq(r.task, &fx_presets[0]);
+    ck_assert_uint_eq(r.method, TL_METHOD_ACCURATE);
     /* a task the problem does not have: nothing applies */
     snprintf(s.task, sizeof s.task, "9.99");
     ck_assert_uint_eq(ui_model_restore(&r, &s), 0);
@@ -902,8 +922,12 @@ START_TEST(model_restore_lists_invalid_edits)
     ck_assert_int_eq(ui_state_parse(t, strlen(t), &s), 0);
     ui_model_open(&m, gt(), getenv("TRAJLAB_DATA"));
     size_t applied = ui_model_restore(&m, &s);
-    ck_assert_str_eq(m.dropped, "e=5, nosuch=1"); /* e < 1: out of range */
-    ck_assert_uint_eq(applied, 1);
+    ck_assert_str_eq(m.dropped, "nosuch=1");
+    ck_assert_uint_eq(applied, 2);
+    /* e < 1: out of range, back in its field as it was, marked invalid */
+    ck_assert_str_eq(m.text[4], "5");
+    ck_assert_str_eq(m.err[4], "e = 5 is out of range: allowed 0 <= e < 1");
+    ck_assert_int_eq(ui_model_edited(&m, 4), 1);
     /* a variant the table no longer has: it and its edits */
     const char *gone = "trajlab-session 1\nproblem groundtrack\nvariant 99\nset e 0.5\n";
     ui_state_init(&s);

@@ -271,6 +271,9 @@ static void sync_top(ui *u)
         s->sync(u);
 }
 
+/* Asks when there are edits not exported in this session: made now, or
+ * restored from the last one (ui_model_restore makes the model dirty:
+ * the student may not have exported them then either). */
 void ui_request_quit(ui *u)
 {
     sync_top(u);
@@ -278,8 +281,8 @@ void ui_request_quit(ui *u)
     if (n > 0 && u->m.dirty) {
         char q[TL_MSG_MAX];
         snprintf(q, sizeof q,
-                 _("%zu edited values were not exported (they are kept for your next "
-                   "session). Quit trajlab?"),
+                 _("Edited values not exported in this session: %zu (they are kept for your "
+                   "next session). Quit trajlab?"),
                  n);
         if (!ui_confirm(u, q))
             return;
