@@ -262,6 +262,8 @@ typedef struct ui_line_field {
     struct fieldnode *fields[2];
     WINDOW *win;
     int fresh; /* the next character replaces the text (ui_field_edit_key) */
+    int typed; /* not fresh when last closed: a relayout (close, open)
+                  keeps the typing going on; 0 in a new screen's state */
 } ui_line_field;
 /* Posts the field at (y, x), w columns wide, holding text (at most max
  * bytes), the cursor at its end, fresh: 0, or -1 with nothing left

@@ -1,6 +1,8 @@
 /* trajlab ui: a one-line editable text field (a path), the piece the export
  * and the table-input screens share: posted in a window of its own, its
- * text read back trimmed, and taken down again on every relayout. */
+ * text read back trimmed, and taken down again on every relayout. Once the
+ * user has typed into it, a reopen (a resize) keeps typing going on: the
+ * cursor at the end, the next character appended, not replacing the text. */
 #include "ui/ui-impl.h"
 
 #include <form.h>
@@ -10,7 +12,9 @@
 int ui_line_field_open(ui *u, ui_line_field *lf, int y, int x, int w, const char *text,
                        int max)
 {
+    int typed = lf->typed;
     memset(lf, 0, sizeof *lf);
+    lf->typed = typed;
     FIELD *f = new_field(1, w, 0, 0, 0, 0);
     lf->fields[0] = f;
     lf->win = newwin(1, w, y, x);
@@ -30,12 +34,14 @@ int ui_line_field_open(ui *u, ui_line_field *lf, int y, int x, int w, const char
     set_form_sub(lf->form, lf->win);
     post_form(lf->form);
     form_driver(lf->form, REQ_END_FIELD);
-    lf->fresh = 1;
+    lf->fresh = !typed;
     return 0;
 }
 
 void ui_line_field_close(ui_line_field *lf)
 {
+    /* the state of the typing, for the reopen */
+    int typed = lf->form ? !lf->fresh : lf->typed;
     if (lf->form) {
         unpost_form(lf->form);
         free_form(lf->form);
@@ -45,6 +51,7 @@ void ui_line_field_close(ui_line_field *lf)
     if (lf->win)
         delwin(lf->win);
     memset(lf, 0, sizeof *lf);
+    lf->typed = typed;
 }
 
 int ui_line_field_text(ui_line_field *lf, char *buf, size_t len)
