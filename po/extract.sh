@@ -6,7 +6,8 @@
 #
 # xgettext over every C file under SRCDIR/src and DESCRIPTORS.c (written
 # by tools/descriptor-strings: the problems' static words as N_() lines).
-# The keywords: the interface's _ and N_, TL_N_ (string arguments the
+# The keywords: the interface's _ and N_ (NC_: with a msgctxt, the choice
+# options' names), TL_N_ (string arguments the
 # edges translate), the engine's error formats (tl_error_set, tl_error_add,
 # tl_result_fail), the command line's (cli_fail) and the text outputs
 # (tl_result_set_text). XGETTEXT may name the program (configure's).
@@ -23,7 +24,7 @@ basename "$descr" >>"$tmp/files"
 "$XGETTEXT" --from-code=UTF-8 --language=C --no-wrap --sort-output --add-location=file \
     --add-comments=TL: --package-name=trajlab --copyright-holder='the trajlab authors' \
     --msgid-bugs-address='the trajlab authors' \
-    --keyword=_ --keyword=N_ --keyword=TL_N_ --keyword=tl_error_set:3 --keyword=tl_error_add:2 \
+    --keyword=_ --keyword=N_ --keyword=NC_:1c,2 --keyword=TL_N_ --keyword=tl_error_set:3 --keyword=tl_error_add:2 \
     --keyword=tl_result_fail:3 --keyword=tl_result_note:2 --keyword=cli_fail:2 --keyword=tl_result_set_text:3 \
     --directory="$srcdir" --directory="$(dirname "$descr")" \
     -f "$tmp/files" -o "$tmp/out.pot"

@@ -11,7 +11,9 @@
 #     the typing goes on where it was; the table path's field too;
 #   - the session keeps the F7 method and the invalid edit: the restart
 #     shows them (the edit marked '!', with its reason);
-#   - quitting asks about the edits restored from the last session.
+#   - quitting asks about the edits restored from the last session;
+#   - a choice shows its option's name in the interface's language (ru),
+#     and its pick list too; the session keeps the English name.
 . "$top_srcdir/tests/tap.sh"
 . "$top_srcdir/tests/test_ui_lib.sh"
 
@@ -153,5 +155,32 @@ if ui_wait "/tmp/abcd"; then t_ok "the table path's field: the typing goes on af
 else t_not_ok "the table path's field: the typing goes on after a resize" "$(ui_dump)"; fi
 ui_keys F10
 ui_wait_exit 10 >/dev/null
+
+# ---- a choice in Russian: its option's name translated, a pick list ----------
+rm -f "$sf"
+ui_start LANGUAGE=ru
+ui_wait "Глава 1" 10 >/dev/null
+ui_select "[[]ascent]" >/dev/null
+ui_keys Enter
+ui_wait "  >  варианты" >/dev/null
+ui_keys Enter
+ui_wait "  >  параметры" >/dev/null
+if ui_field gmodel; then t_ok "ru: Tab reaches the gravity model"
+else t_not_ok "ru: Tab reaches the gravity model" "$(ui_dump)"; fi
+ui_expect "ru: the choice shows its option's Russian name" "^  g .*▶центральное .*центральное поле"
+ui_expect "ru: the status line lists the options by their Russian names" \
+    "^gmodel: .*(центральное, плоское, выкл\.)"
+ui_keys Right
+ui_expect "ru: Right takes the next option, by name, marked edited" "^\* g .*▶плоское "
+ui_keys Enter
+ui_expect "ru: Enter opens the pick list, its names in Russian" "> плоское  *плоскопараллельное поле"
+ui_keys Down Enter
+ui_expect "ru: the list takes the option chosen" "^\* g .*▶выкл\. "
+ui_keys F10
+ui_wait "y: " >/dev/null
+ui_keys y
+ui_wait_exit 10 >/dev/null
+if grep -q "^set gmodel off$" "$sf"; then t_ok "ru: the session keeps the option's English name"
+else t_not_ok "ru: the session keeps the option's English name" "$(cat "$sf")"; fi
 
 t_done

@@ -79,6 +79,22 @@ static void emit(seen *s, const char *id, const char *what, const char *text)
     fputs("\");\n", stdout);
 }
 
+/* A choice option's name as the form shows it, in the context "choice
+ * name" (NC_: msgctxt): a short word ("flat", "off") means something else
+ * elsewhere. The CLI, JSON and the session keep the English name. */
+static void emit_choice_name(seen *s, const char *id, const char *name)
+{
+    char key[160];
+    snprintf(key, sizeof key, "choice name\004%s", name ? name : "");
+    if (!name || !name[0] || already(s, key))
+        return;
+    printf("/* TL: %s: choice option name, shown in a form field of 14 cells */\n"
+           "/* xgettext:no-c-format */\nNC_(\"choice name\", \"",
+           id);
+    put_escaped(name);
+    fputs("\");\n", stdout);
+}
+
 static void emit_columns(seen *s, const char *id, const char *what, const tl_column *cols,
                          size_t n)
 {
@@ -96,8 +112,10 @@ static void emit_params(seen *s, const tl_problem *p)
         emit(s, p->id, "parameter symbol", d->symbol);
         emit(s, p->id, "parameter unit", d->unit);
         emit(s, p->id, "parameter range note", d->why);
-        for (size_t k = 0; d->options && k < d->noptions; k++)
+        for (size_t k = 0; d->options && k < d->noptions; k++) {
             emit(s, p->id, "choice option", d->options[k].label);
+            emit_choice_name(s, p->id, d->options[k].name);
+        }
     }
 }
 

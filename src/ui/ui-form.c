@@ -83,6 +83,31 @@ static void make_rows(ui *u, form_priv *f)
             f->row_param[f->nrows++] = i;
 }
 
+/* A choice option's name as the form shows it: in the interface's
+ * language (msgctxt "choice name": a short word means other things
+ * elsewhere); the CLI, JSON and the session keep the English name. */
+static const char *option_name(const tl_choice *c)
+{
+    char key[160];
+    snprintf(key, sizeof key, "choice name\004%s", c->name);
+    const char *t = ui_tr(key);
+    return t == key || strcmp(t, key) == 0 ? c->name : t;
+}
+
+/* The names of d's options, "central, flat, off", as the form shows them. */
+static void option_names(const tl_param_def *d, char *buf, size_t len)
+{
+    size_t at = 0;
+    if (len)
+        buf[0] = '\0';
+    for (size_t k = 0; k < d->noptions && at < len; k++) {
+        int n = snprintf(buf + at, len - at, "%s%s", k ? ", " : "", option_name(&d->options[k]));
+        if (n < 0)
+            break;
+        at += (size_t)n;
+    }
+}
+
 /* What field i shows: its text, a choice's option name, a switch's box. */
 static const char *field_text(const ui *u, size_t i, char *buf, size_t len)
 {
@@ -91,7 +116,7 @@ static const char *field_text(const ui *u, size_t i, char *buf, size_t len)
     if (kind_at(u, i) == TL_PK_SWITCH)
         snprintf(buf, len, "%s", u->m.val[i] != 0 ? _("[x] on") : _("[ ] off"));
     else if (kind_at(u, i) == TL_PK_CHOICE && (c = tl_param_option_of(d, u->m.val[i])))
-        snprintf(buf, len, "%s", c->name);
+        snprintf(buf, len, "%s", option_name(c));
     else
         snprintf(buf, len, "%s", u->m.text[i]);
     return buf;
@@ -348,7 +373,7 @@ static void picked_status(const tl_param_def *d, char *line, size_t len)
         snprintf(line, len, "%s: %s; %s", d->name, _(d->label), _("Space switches it on or off"));
         return;
     }
-    tl_param_options_text(d, opts, sizeof opts);
+    option_names(d, opts, sizeof opts);
     snprintf(line, len, "%s: %s (%s); %s", d->name, _(d->label), opts,
              _("Enter or Space: the list, Left/Right: the next option"));
 }
@@ -494,7 +519,11 @@ static void pick_option(ui *u, form_priv *f)
     char text[UI_PICK_MAX][160], title[256];
     size_t n = d->noptions < UI_PICK_MAX ? d->noptions : UI_PICK_MAX;
     for (size_t k = 0; k < n; k++) {
-        snprintf(text[k], sizeof text[k], "%-10s %s", d->options[k].name, _(d->options[k].label));
+        /* the name padded by cells, not bytes: it may be Cyrillic */
+        const char *name = option_name(&d->options[k]);
+        int pad = 14 - ui_text_width(name, u->utf8);
+        snprintf(text[k], sizeof text[k], "%s%*s %s", name, pad > 0 ? pad : 0, "",
+                 _(d->options[k].label));
         labels[k] = text[k];
     }
     snprintf(title, sizeof title, "%s: %s", d->name, _(d->label));
