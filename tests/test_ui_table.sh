@@ -68,7 +68,7 @@ ui_keys Enter
 ui_expect "Enter opens task 4.4" "Task, section 4\.4: Planar entry with a roll program"
 ui_keys Enter
 ui_expect "Enter opens the form with variant 1" "variant 1 of 20"
-ui_expect "the form has the variant's roll of 30 deg" "^  γ  *roll angle.* 30  *deg"
+ui_expect "the form has the variant's roll of 30 deg" "^  γ  *roll angle.*\( \|▶\)30  *deg"
 ui_grab
 keyline=$(tail -n 1 "$ui_tmp/screen")
 case "$keyline" in
@@ -99,7 +99,7 @@ else t_not_ok "the roll changes n_max ($n30 against $n45)"; fi
 back_to_form
 ui_field roll >/dev/null
 ui_keys F2
-ui_expect "F2 sets roll back to the variant's 30" "^  γ  *roll angle.* 30  *deg"
+ui_expect "F2 sets roll back to the variant's 30" "^  γ  *roll angle.*\( \|▶\)30  *deg"
 
 # ---- the table screen: a missing file is refused inline ----------------------
 open_table
@@ -119,7 +119,7 @@ ui_type roll45.csv
 ui_keys Enter
 ui_expect "Enter loads the table and says so" "Table loaded: roll45\.csv (2 rows)"
 ui_expect "(c) the form's header names the table" "^ trajlab .*parameters  |  table: roll45\.csv, 2 rows"
-ui_expect "the form's roll is still 30" "^  γ  *roll angle.* 30  *deg"
+ui_expect "the form's roll is still 30" "^  γ  *roll angle.*\( \|▶\)30  *deg"
 run_nmax "constant table 45, roll = 30"
 if same "$got" "$n45"; then t_ok "(a) the constant table gives the n_max of roll = 45 ($got)"
 else t_not_ok "(a) the constant table gives the n_max of roll = 45" "table: '$got', roll 45: '$n45', roll 30: '$n30'"; fi
