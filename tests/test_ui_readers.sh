@@ -47,14 +47,19 @@ printf 'trajlab-session 1\nproblem groundtrack\nvariant 7\nset p 2000000\nexport
 ui_start
 ui_expect "cut session: the interface starts with the session to continue" "Continue: .*variant 7" 10
 tm resize-window -t ui -x 200 2>/dev/null
-ui_expect "cut session: the status line lists the cut-off line and the invalid edit" \
-    'Not restored from the last session: "set e 0\." (cut off), p=2000000'
+ui_expect "cut session: the status line lists the cut-off line" \
+    'Not restored from the last session: "set e 0\." (cut off)'
 tm resize-window -t ui -x 80 2>/dev/null
 ui_wait_layout 24 "Continue:" >/dev/null
 ui_keys Enter
 ui_expect "cut session: Enter opens the form of variant 7" "variant 7 of 20"
 ui_expect "cut session: e is the variant's 0.05, not 0" "eccentricity  *0\.05 "
-ui_expect "cut session: p is the variant's 25000 km" "focal parameter  *25000  *km"
+# an edit out of range comes back as it was left: marked, with its reason
+ui_expect "cut session: p = 2000000 is back, invalid, with its reason" \
+    "^! p .*2000000 .*allowed 0 < p <= 1"
+ui_field p >/dev/null
+ui_keys F2
+ui_expect "cut session: F2 sets p back to the variant's 25000 km" "focal parameter  *\( \|▶\)25000  *km"
 
 # ---- (c) "~/out" as the export directory ------------------------------------
 ui_keys F5
