@@ -70,10 +70,16 @@ else t_not_ok "only one row is marked" "$(ui_dump)"; fi
 ui_field e >/dev/null
 ui_type 1.5
 ui_keys Enter
-ui_expect "e = 1.5 is refused with its reason in full" "^e = 1\.5 is out of range: allowed 0 <= e < 1"
-if grep -q "^e: eccentricity; allowed 0 <= e < 1" "$ui_tmp/screen"; then
-    t_ok "the field's description stays beside the error"
-else t_not_ok "the field's description stays beside the error" "$(ui_dump)"; fi
+ui_expect "e = 1.5 is refused with its reason in full, after the field's description" \
+    "^e: eccentricity  |  e = 1\.5 is out of range: allowed 0 <= e < 1$"
+# a long label gives way to the reason, not the reverse
+ui_field S0 >/dev/null 2>&1 || ui_field s0 >/dev/null
+ui_type 25
+ui_keys Enter
+ui_expect "a long label is cut before the reason, which stays whole" \
+    "^s0: initial Greenwich.*…  |  s0 = 25 is out of range: allowed 0 <= s0 <= 24 h$"
+ui_keys F2
+ui_wait "^  S0 .*18 " >/dev/null
 
 # ---- typing through a resize ---------------------------------------------------
 ui_field p >/dev/null

@@ -4,8 +4,8 @@
  * symbol, the label, the value field, the unit and, to the right, the
  * allowed range, or the reason an entry was refused. The current field
  * has the terminal's cursor and a '>' before it. The status line repeats
- * its label and range; the line above the status line says its error in
- * full (or why the run is off), so both are seen together. A
+ * its name, label and range; when it is invalid (or the run is off) the
+ * name and label come first, then the reason, so both are seen together. A
  * value is taken when the cursor leaves the field (Enter, Tab, arrows) or
  * on F5; invalid text stays in the field, marked, and F5 is refused until
  * it is corrected. The first character typed into a field replaces its
@@ -209,7 +209,7 @@ static void geometry(ui *u, form_priv *f)
     f->field_x = 2 + SYM_W + 1 + f->label_w + 1;
     f->info_x = f->field_x + FIELD_W + 1 + UNIT_W + 1;
     f->info_w = COLS - f->info_x - 1;
-    f->per_page = LINES - 3 - TOP; /* the error line, the status, the keys */
+    f->per_page = LINES - 2 - TOP;
 }
 
 static FIELD *make_field(const ui *u, size_t i, int row)
@@ -378,28 +378,38 @@ static void picked_status(const tl_param_def *d, char *line, size_t len)
              _("Enter or Space: the list, Left/Right: the next option"));
 }
 
-/* The line above the status line: the current field's error in full, or
- * why the run is off; empty when all is well. */
-static void draw_error_line(ui *u, form_priv *f)
+/* The status line of an invalid field (or of a run that is off): the
+ * field's name and label, cut to leave the reason its room, then the
+ * reason. */
+static void status_with_error(ui *u, const tl_param_def *d, const char *why)
 {
-    char line[TL_MSG_MAX + 128];
-    const char *block = ui_model_block(&u->m);
-    if (u->m.err[cur_param(f)][0]) {
-        ui_put(u, stdscr, LINES - 3, 0, COLS, u->m.err[cur_param(f)], UI_R_ERROR);
-    } else if (block && !u->m.cross[0]) {
-        snprintf(line, sizeof line, _("Run is off until this is corrected: %s"), block);
-        ui_put(u, stdscr, LINES - 3, 0, COLS, line, UI_R_ERROR);
-    } else if (u->m.cross[0]) {
-        ui_put(u, stdscr, LINES - 3, 0, COLS, u->m.cross, UI_R_ERROR);
-    }
+    char desc[512], cut[512], line[TL_MSG_MAX + 600];
+    snprintf(desc, sizeof desc, "%s: %s", d->name, _(d->label));
+    int dw = ui_text_width(desc, u->utf8), room = COLS - ui_text_width(why, u->utf8) - 5;
+    room = room < 16 ? 16 : room;
+    ui_text_fit(desc, u->utf8, dw < room ? dw : room, 0, cut, sizeof cut);
+    int x = ui_put(u, stdscr, LINES - 2, 0, COLS, cut, UI_R_NORMAL);
+    snprintf(line, sizeof line, "  |  %s", why);
+    ui_put(u, stdscr, LINES - 2, x, COLS - x, line, UI_R_ERROR);
 }
 
-/* The status line: what the current field is and takes, always (its
- * error is on the line above). */
+/* The status line: what the current field is and takes, and its error
+ * or why the run is off. */
 static void draw_status(ui *u, form_priv *f)
 {
     const tl_param_def *d = &u->m.p->params[cur_param(f)];
     char line[TL_MSG_MAX + 512], range[128];
+    const char *block = ui_model_block(&u->m);
+    if (u->m.err[cur_param(f)][0]) {
+        status_with_error(u, d, u->m.err[cur_param(f)]);
+        return;
+    }
+    if (block) {
+        if (!u->m.cross[0])
+            snprintf(line, sizeof line, _("Run is off until this is corrected: %s"), block);
+        status_with_error(u, d, u->m.cross[0] ? u->m.cross : line);
+        return;
+    }
     if (is_picked(u, cur_param(f))) {
         picked_status(d, line, sizeof line);
     } else {
@@ -479,7 +489,6 @@ static void form_draw(ui *u)
     if (n > (size_t)f->per_page)
         ui_putf(u, stdscr, 2, COLS - 12, 11, UI_R_DIM, _("page %zu/%zu"), page + 1,
                 (n + (size_t)f->per_page - 1) / (size_t)f->per_page);
-    draw_error_line(u, f);
     if (!u->msg[0])
         draw_status(u, f);
 }
