@@ -7,7 +7,8 @@
 # xgettext over every C file under SRCDIR/src and DESCRIPTORS.c (written
 # by tools/descriptor-strings: the problems' static words as N_() lines).
 # The keywords: the interface's _ and N_, NC_ (a context: the figures'
-# legend texts, TL_LEGEND_CONTEXT), P_ (the interface's plurals), TL_N_ (string arguments the
+# legend texts, TL_LEGEND_CONTEXT; the parameters' symbols; the choice
+# options' names), P_ (the interface's plurals), TL_N_ (string arguments the
 # edges translate), the engine's error formats (tl_error_set, tl_error_add,
 # tl_result_fail), the command line's (cli_fail) and the text outputs
 # (tl_result_set_text). XGETTEXT may name the program (configure's).

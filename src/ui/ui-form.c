@@ -2,8 +2,10 @@
  *
  * One line a parameter: a mark ('*' edited, '!' invalid), the book's
  * symbol, the label, the value field, the unit and, to the right, the
- * allowed range, or the reason an entry was refused. The status line
- * repeats the current field's label and range (or its error in full). A
+ * allowed range, or the reason an entry was refused. The current field
+ * has the terminal's cursor and a '>' before it. The status line repeats
+ * its name, label and range; when it is invalid (or the run is off) the
+ * name and label come first, then the reason, so both are seen together. A
  * value is taken when the cursor leaves the field (Enter, Tab, arrows) or
  * on F5; invalid text stays in the field, marked, and F5 is refused until
  * it is corrected. The first character typed into a field replaces its
@@ -15,7 +17,10 @@
  * previous/next one. A switch shows "[x] on" or "[ ] off" and Space (or
  * Left/Right) toggles it. An interval is one text field "lo..hi" over its
  * two values (its end has no row of its own). F7 takes the problem's next
- * method; the line above the fields names the current one.
+ * method; the line above the fields names the current one and the number
+ * of edits (never cut: the title gives way, a long method label is cut
+ * before its id). Text typed into a field and not yet taken survives a
+ * relayout (a resize): it is put back, with the cursor where it was.
  */
 #include "ui/ui-impl.h"
 
@@ -39,6 +44,12 @@ typedef struct form_priv {
     FIELD *fields[TL_MAX_PARAMS + 1];
     WINDOW *win;
     int per_page, sym_w, label_w, field_x, info_x, info_w;
+    /* the text being typed when the form was taken down (a resize), put
+       back by the next layout if the model's text is still the same */
+    int pend_on, pend_col;
+    size_t pend_param;
+    char pend[UI_TEXT_MAX * 4]; /* the field buffer: multibyte */
+    char pend_model[UI_TEXT_MAX];
 } form_priv;
 
 static form_priv *priv(ui *u)
@@ -72,6 +83,31 @@ static void make_rows(ui *u, form_priv *f)
             f->row_param[f->nrows++] = i;
 }
 
+/* A choice option's name as the form shows it: in the interface's
+ * language (msgctxt "choice name": a short word means other things
+ * elsewhere); the CLI, JSON and the session keep the English name. */
+static const char *option_name(const tl_choice *c)
+{
+    char key[160];
+    snprintf(key, sizeof key, "choice name\004%s", c->name);
+    const char *t = ui_tr(key);
+    return t == key || strcmp(t, key) == 0 ? c->name : t;
+}
+
+/* The names of d's options, "central, flat, off", as the form shows them. */
+static void option_names(const tl_param_def *d, char *buf, size_t len)
+{
+    size_t at = 0;
+    if (len)
+        buf[0] = '\0';
+    for (size_t k = 0; k < d->noptions && at < len; k++) {
+        int n = snprintf(buf + at, len - at, "%s%s", k ? ", " : "", option_name(&d->options[k]));
+        if (n < 0)
+            break;
+        at += (size_t)n;
+    }
+}
+
 /* What field i shows: its text, a choice's option name, a switch's box. */
 static const char *field_text(const ui *u, size_t i, char *buf, size_t len)
 {
@@ -80,7 +116,7 @@ static const char *field_text(const ui *u, size_t i, char *buf, size_t len)
     if (kind_at(u, i) == TL_PK_SWITCH)
         snprintf(buf, len, "%s", u->m.val[i] != 0 ? _("[x] on") : _("[ ] off"));
     else if (kind_at(u, i) == TL_PK_CHOICE && (c = tl_param_option_of(d, u->m.val[i])))
-        snprintf(buf, len, "%s", c->name);
+        snprintf(buf, len, "%s", option_name(c));
     else
         snprintf(buf, len, "%s", u->m.text[i]);
     return buf;
@@ -97,9 +133,53 @@ static void form_leave(ui *u)
     u->priv[UI_I_FORM] = NULL;
 }
 
+static void trim_copy(const char *buf, char *out, size_t len)
+{
+    while (buf && *buf == ' ')
+        buf++;
+    snprintf(out, len, "%s", buf ? buf : "");
+    size_t n = strlen(out);
+    while (n > 0 && out[n - 1] == ' ')
+        out[--n] = '\0';
+}
+
+/* Keeps what is being typed into the current field (not yet taken): the
+ * form is about to be freed by a relayout. */
+static void keep_typing(ui *u, form_priv *f)
+{
+    f->pend_on = 0;
+    if (!f->form || f->fresh || f->cur >= f->nrows || is_picked(u, cur_param(f)))
+        return;
+    form_driver(f->form, REQ_VALIDATION); /* the edit in progress into the buffer */
+    trim_copy(field_buffer(f->fields[f->cur], 0), f->pend, sizeof f->pend);
+    size_t i = cur_param(f);
+    if (strcmp(f->pend, u->m.text[i]) == 0)
+        return; /* nothing new: the model's text comes back anyway */
+    f->pend_on = 1;
+    f->pend_param = i;
+    f->pend_col = f->form->curcol;
+    snprintf(f->pend_model, sizeof f->pend_model, "%s", u->m.text[i]);
+}
+
+/* Puts the kept text back into the current field, cursor and all. */
+static void restore_typing(ui *u, form_priv *f)
+{
+    int on = f->pend_on;
+    f->pend_on = 0;
+    if (!on || f->cur >= f->nrows || cur_param(f) != f->pend_param ||
+        strcmp(u->m.text[f->pend_param], f->pend_model) != 0)
+        return;
+    set_field_buffer(f->fields[f->cur], 0, f->pend);
+    form_driver(f->form, REQ_BEG_FIELD);
+    for (int k = 0; k < f->pend_col; k++)
+        form_driver(f->form, REQ_NEXT_CHAR);
+    f->fresh = 0; /* the next character goes on with the text */
+}
+
 static void form_unlayout(ui *u)
 {
     form_priv *f = priv(u);
+    keep_typing(u, f);
     if (f->form) {
         unpost_form(f->form);
         free_form(f->form);
@@ -180,6 +260,7 @@ static void form_layout(ui *u)
     post_form(f->form);
     form_driver(f->form, REQ_END_FIELD);
     f->fresh = 1;
+    restore_typing(u, f);
 }
 
 /* The text in the current field, into the model. */
@@ -271,6 +352,10 @@ static void draw_row(ui *u, form_priv *f, size_t r, int y)
     size_t i = f->row_param[r];
     const tl_param_def *d = &u->m.p->params[i];
     int bad = u->m.err[i][0] != '\0', edited = ui_model_edited(&u->m, i);
+    /* the row being edited, seen without colour too (reverse video alone
+       is lost on some terminals and in a screen dump) */
+    if (r == f->cur)
+        ui_put(u, stdscr, y, f->field_x - 1, 1, u->utf8 ? "\u25b6" : ">", UI_R_TITLE);
     ui_put(u, stdscr, y, 0, 1, bad ? "!" : edited ? "*" : " ", bad ? UI_R_ERROR : UI_R_EDITED);
     ui_put(u, stdscr, y, 2, f->sym_w, d->symbol[0] ? tl_app_symbol(d->symbol) : d->name,
            UI_R_TITLE);
@@ -293,27 +378,41 @@ static void picked_status(const tl_param_def *d, char *line, size_t len)
         snprintf(line, len, "%s: %s; %s", d->name, _(d->label), _("Space switches it on or off"));
         return;
     }
-    tl_param_options_text(d, opts, sizeof opts);
+    option_names(d, opts, sizeof opts);
     snprintf(line, len, "%s: %s (%s); %s", d->name, _(d->label), opts,
              _("Enter or Space: the list, Left/Right: the next option"));
 }
 
+/* The status line of an invalid field (or of a run that is off): the
+ * field's name and label, cut to leave the reason its room, then the
+ * reason. */
+static void status_with_error(ui *u, const tl_param_def *d, const char *why)
+{
+    char desc[512], cut[512], line[TL_MSG_MAX + 600];
+    snprintf(desc, sizeof desc, "%s: %s", d->name, _(d->label));
+    int dw = ui_text_width(desc, u->utf8), room = COLS - ui_text_width(why, u->utf8) - 5;
+    room = room < 16 ? 16 : room;
+    ui_text_fit(desc, u->utf8, dw < room ? dw : room, 0, cut, sizeof cut);
+    int x = ui_put(u, stdscr, LINES - 2, 0, COLS, cut, UI_R_NORMAL);
+    snprintf(line, sizeof line, "  |  %s", why);
+    ui_put(u, stdscr, LINES - 2, x, COLS - x, line, UI_R_ERROR);
+}
+
+/* The status line: what the current field is and takes, and its error
+ * or why the run is off. */
 static void draw_status(ui *u, form_priv *f)
 {
     const tl_param_def *d = &u->m.p->params[cur_param(f)];
     char line[TL_MSG_MAX + 512], range[128];
     const char *block = ui_model_block(&u->m);
     if (u->m.err[cur_param(f)][0]) {
-        ui_put(u, stdscr, LINES - 2, 0, COLS, u->m.err[cur_param(f)], UI_R_ERROR);
+        status_with_error(u, d, u->m.err[cur_param(f)]);
         return;
     }
-    if (block && !u->m.cross[0]) {
-        snprintf(line, sizeof line, _("Run is off until this is corrected: %s"), block);
-        ui_put(u, stdscr, LINES - 2, 0, COLS, line, UI_R_ERROR);
-        return;
-    }
-    if (u->m.cross[0]) {
-        ui_put(u, stdscr, LINES - 2, 0, COLS, u->m.cross, UI_R_ERROR);
+    if (block) {
+        if (!u->m.cross[0])
+            snprintf(line, sizeof line, _("Run is off until this is corrected: %s"), block);
+        status_with_error(u, d, u->m.cross[0] ? u->m.cross : line);
         return;
     }
     if (is_picked(u, cur_param(f))) {
@@ -325,10 +424,31 @@ static void draw_status(ui *u, form_priv *f)
     ui_put(u, stdscr, LINES - 2, 0, COLS, line, UI_R_NORMAL);
 }
 
+/* The method as it fits in width cells: its label, or as much of it as
+ * fits and then its id, so that two methods whose labels begin alike
+ * still differ ("penalty (5.5) by coordinate… [book]"). */
+static void method_text(const ui *u, int width, char *buf, size_t len)
+{
+    const char *label = _(ui_model_method_label(&u->m));
+    char id[64];
+    snprintf(id, sizeof id, " [%s]", ui_model_method_id(&u->m));
+    int room = width - ui_text_width(id, u->utf8);
+    if (ui_text_width(label, u->utf8) <= width || room < 8) {
+        snprintf(buf, len, "%s", label);
+        return;
+    }
+    ui_text_fit(label, u->utf8, room, 0, buf, len);
+    size_t used = strlen(buf);
+    snprintf(buf + used, len > used ? len - used : 0, "%s", id);
+}
+
+/* The line above the fields: the variant, the number of edits and the
+ * method always show, in this order; the title goes in front only where
+ * they leave it room. */
 static void draw_info(ui *u)
 {
     const tl_problem *p = u->m.p;
-    char var[128], line[512], right[512];
+    char var[128], fixed[256], meth[512];
     size_t ne = ui_model_nedited(&u->m);
     if (u->m.task)
         snprintf(var, sizeof var, _("task %s"), u->m.task->id);
@@ -336,18 +456,18 @@ static void draw_info(ui *u)
         snprintf(var, sizeof var, _("variant %zu of %zu"), u->m.variant, u->m.vars.count);
     else
         snprintf(var, sizeof var, "%s", _("default values"));
-    /* the variant, the edits and the method always show; the title takes
-       the room that is left */
-    snprintf(right, sizeof right, "%s  |  %zu %s  |  %s", var, ne, _("edited"),
-             _(ui_model_method_label(&u->m)));
-    snprintf(line, sizeof line, "%s", ui_problem_title(p));
-    int rw = ui_text_width(right, u->utf8), lw = COLS - 2 - rw - 5;
-    int x = 1;
-    if (lw >= 12)
-        x += ui_put(u, stdscr, 1, 1, lw, line, UI_R_TITLE);
-    if (x > 1)
+    snprintf(fixed, sizeof fixed, "%s  |  %zu %s  |  ", var, ne, _("edited"));
+    int fw = ui_text_width(fixed, u->utf8), width = COLS - 2;
+    const char *label = _(ui_model_method_label(&u->m));
+    int mw = ui_text_width(label, u->utf8);
+    int lw = width - fw - mw - 5, x = 1;
+    if (lw >= 12) {
+        x += ui_put(u, stdscr, 1, 1, lw, ui_problem_title(p), UI_R_TITLE);
         x += ui_put(u, stdscr, 1, x, 5, "  |  ", UI_R_TITLE);
-    ui_put(u, stdscr, 1, x, COLS - 1 - x, right, UI_R_TITLE);
+    }
+    x += ui_put(u, stdscr, 1, x, COLS - 1 - x, fixed, UI_R_TITLE);
+    method_text(u, COLS - 1 - x, meth, sizeof meth);
+    ui_put(u, stdscr, 1, x, COLS - 1 - x, meth, UI_R_TITLE);
 }
 
 static void form_draw(ui *u)
@@ -383,6 +503,8 @@ static void form_refresh(ui *u)
     form_priv *f = priv(u);
     if (!f || !f->form)
         return;
+    if (f->fresh) /* set_field_back redrew the field: the cursor to its end again */
+        form_driver(f->form, REQ_END_FIELD);
     pos_form_cursor(f->form);
     touchwin(f->win); /* stdscr was drawn over it */
     wnoutrefresh(f->win);
@@ -411,7 +533,11 @@ static void pick_option(ui *u, form_priv *f)
     char text[UI_PICK_MAX][160], title[256];
     size_t n = d->noptions < UI_PICK_MAX ? d->noptions : UI_PICK_MAX;
     for (size_t k = 0; k < n; k++) {
-        snprintf(text[k], sizeof text[k], "%-10s %s", d->options[k].name, _(d->options[k].label));
+        /* the name padded by cells, not bytes: it may be Cyrillic */
+        const char *name = option_name(&d->options[k]);
+        int pad = 14 - ui_text_width(name, u->utf8);
+        snprintf(text[k], sizeof text[k], "%s%*s %s", name, pad > 0 ? pad : 0, "",
+                 _(d->options[k].label));
         labels[k] = text[k];
     }
     snprintf(title, sizeof title, "%s: %s", d->name, _(d->label));
