@@ -100,7 +100,9 @@ expect_st 2 "--tolerance must be a number from 0 to 1" "$tl" replay --tolerance 
 head -n 12 "$tmp/rec" >"$tmp/trunc"
 expect_st 2 "a truncated record exits 2" "$tl" replay "$tmp/trunc"
 grep -q "line 13: .*truncated" "$tmp/err" && t_ok "naming where it ends" || t_not_ok "naming where it ends" "$(cat "$tmp/err")"
-head -c 300 "$tmp/rec" >"$tmp/cut"
+# five whole lines and the start of the sixth, without its newline (a cut
+# at a fixed byte count may fall on a line end)
+{ head -n 5 "$tmp/rec"; sed -n 6p "$tmp/rec" | head -c 5; } >"$tmp/cut"
 expect_st 2 "a record cut in a line exits 2" "$tl" replay "$tmp/cut"
 grep -q "line [0-9]*: the line is cut off" "$tmp/err" && t_ok "naming the line" || t_not_ok "naming the line" "$(cat "$tmp/err")"
 sed '5s/.*/garbage here/' "$tmp/rec" >"$tmp/garbled"

@@ -104,7 +104,7 @@ ui_keys Enter
 ui_expect "roll = 45 is taken" "^\* γ  *roll angle.* 45  *deg"
 ui_field roll >/dev/null
 ui_raw $F2
-ui_expect "PuTTY's F2 (ESC [12~) undoes the field" "^  γ  *roll angle.* 30  *deg" 3
+ui_expect "PuTTY's F2 (ESC [12~) undoes the field" "^  γ  *roll angle.*[ ▶]30  *deg" 3
 ui_field roll >/dev/null
 ui_type 45
 ui_keys Enter
@@ -122,7 +122,7 @@ ui_keys Enter
 ui_wait "^\* γ  *roll angle.* 45" >/dev/null
 ui_field roll >/dev/null
 ui_keys C-o
-ui_expect "^O undoes the field (F2's twin)" "^  γ  *roll angle.* 30  *deg" 3
+ui_expect "^O undoes the field (F2's twin)" "^  γ  *roll angle.*[ ▶]30  *deg" 3
 ui_field roll >/dev/null
 ui_type 45
 ui_keys Enter
