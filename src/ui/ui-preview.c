@@ -40,16 +40,26 @@ static void preview_leave(ui *u)
 }
 
 /* Cells for the plot: the window less the header, the figure's title and
- * x-axis lines, the status and key lines; the y gutter takes up to 8. */
+ * x-axis lines, a legend line per curve, the status and key lines; the y
+ * gutter takes up to 8. The texts in the user's language and the curves
+ * in line styles, as `run --preview` draws them. */
 static void preview_layout(ui *u)
 {
     preview_priv *v = u->priv[UI_I_PREVIEW];
     tl_error err;
     if (!v || !u->has_res || v->fig >= u->res_p->nfigures)
         return;
-    int cols = COLS - 10, rows = LINES - 5;
+    const tl_figure_def *f = &u->res_p->figures[v->fig];
+    int cols = COLS - 10, rows = LINES - 5 - (int)f->ncurves;
+    if (rows < 4)
+        rows = 4;
+    tl_render_opts ro;
+    tl_render_opts_default(&ro);
+    ro.translate = tl_app_tr;
+    if (tl_app_lang_ru())
+        ro.lang = "ru";
     v->err[0] = '\0';
-    v->text = tl_render_preview(&u->res_p->figures[v->fig], &u->res, cols, rows, u->utf8, &err);
+    v->text = tl_render_preview_styled(f, &u->res, &ro, cols, rows, u->utf8, &err);
     if (!v->text)
         tl_app_say_error(&err, v->err, sizeof v->err);
 }
