@@ -9,6 +9,7 @@
  * time the renderer), else /tmp; a second pass writes to /tmp, for the
  * cost with a disk (not judged). Exit status 1 if a median CPU time misses
  * its target. */
+#include "bench_goal.h"
 #include <cairo.h>
 #include <fontconfig/fontconfig.h>
 #include <stdio.h>
@@ -117,13 +118,17 @@ static int bench_lab(const char *id, const char *path, double target_ms)
     if (bad)
         fprintf(stderr, "bench_render: %s: %s\n", id, err.msg);
     qsort(c, RUNS, sizeof c[0], cmp);
-    printf("%s lab, its %zu figures, PNG: cpu per figure median %6.2f ms, first round %6.2f ms"
-           " (target < %g ms) %s\n",
-           id, p->nfigures, c[RUNS / 2], first, target_ms, c[RUNS / 2] < target_ms ? "ok" : "SLOW");
+    printf("note: %s lab, its %zu figures, PNG: cpu per figure median %6.2f ms, first round"
+           " %6.2f ms\n",
+           id, p->nfigures, c[RUNS / 2], first);
+    char name[64];
+    snprintf(name, sizeof name, "render.%s_png_cpu", id);
+    int missed = bad ? bench_goal(name, NAN, "ms", "<", target_ms)
+                     : bench_goal(name, c[RUNS / 2], "ms", "<", target_ms);
     unlink(path);
     tl_polylines_free(&pl);
     tl_result_free(&r);
-    return bad || c[RUNS / 2] >= target_ms;
+    return missed;
 }
 
 int main(void)

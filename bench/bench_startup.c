@@ -21,6 +21,7 @@
  * Exit status 1 if a goal is missed. Environment: BENCH_ROUNDS (default 41).
  */
 #define _GNU_SOURCE
+#include "bench_goal.h"
 #include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -136,10 +137,11 @@ int main(int argc, char **argv)
         static const double main_cost[3] = {0, 4.9, 5.8}; /* x /bin/true */
         double was = base ? med[i + 2] - med[0] : main_cost[i] * med[0];
         double ratio = cost / was;
-        printf("  start-up cost of %-26s %6.3f ms, %s %6.3f ms: %.2f (goal <= 0.5) %s\n",
-               P[i].name + 8, cost, base ? "baseline" : "main before", was, ratio,
-               ratio <= 0.5 ? "ok" : "MISSED");
-        bad |= ratio > 0.5;
+        printf("note: start-up cost of %-26s %6.3f ms, %s %6.3f ms\n", P[i].name + 8, cost,
+               base ? "baseline" : "main before", was);
+        /* "no more than half of today's time": the cost beyond /bin/true */
+        bad |= bench_goal(i == 1 ? "startup.version_cost_share" : "startup.run_cost_share",
+                          ratio, "x", "<", 0.5 + 1e-9);
     }
     return bad;
 }
