@@ -2,7 +2,8 @@
 # issue 14: one name per quantity (doc/glossary.md). The truth is the
 # glossary's table: for each quantity, the names it must not take ("not")
 # in English (every msgid of the extraction: messages and the problems'
-# descriptor strings) and in Russian (every msgstr of po/ru.po), except in
+# descriptor strings, and the English theory pages) and in Russian (every
+# msgstr of po/ru.po, and the Russian theory pages), except in
 # texts about another quantity spelled alike ("but"). The failure lists
 # every text that names a quantity the other way.
 . "$top_srcdir/tests/tap.sh"
@@ -17,6 +18,9 @@ trap 'rm -rf "$tmp"' EXIT
 # one text a line: the msgids of the extraction, the msgstrs of ru.po
 msgattrib --no-wrap --no-obsolete "$tmp/trajlab.pot" | sed -n 's/^msgid "\(.*\)"$/\1/p' >"$tmp/en"
 msgattrib --no-wrap --no-obsolete "$top_srcdir/po/ru.po" | sed -n 's/^msgstr\(\[[0-9]\]\)\{0,1\} "\(.*\)"$/\2/p' >"$tmp/ru"
+# and the theory pages (share/help), a line a text
+cat "$top_srcdir"/share/help/*.en.txt >>"$tmp/en"
+cat "$top_srcdir"/share/help/*.ru.txt >>"$tmp/ru"
 [ "$(wc -l <"$tmp/en")" -gt 1000 ] && [ "$(wc -l <"$tmp/ru")" -gt 1000 ] &&
     t_ok "the texts of both languages are read" || t_not_ok "the texts of both languages are read"
 

@@ -294,7 +294,7 @@ static double ev_end(double t, const double *y, void *u)
     return state_h(x, y) - x->c->hk;
 }
 
-/* "back above the entry height": a skip-out, 1 m above h0 so that the
+/* "back above the entry altitude": a skip-out, 1 m above h0 so that the
  * start (g = 0 there) is not an event */
 static double ev_skip(double t, const double *y, void *u)
 {
@@ -335,7 +335,7 @@ static double ev_fkmax(double t, const double *y, void *u)
 
 static const tl_event events[NEV] = {
     [EV_END] = {"altitude reaches h_k", ev_end, -1, 1},
-    [EV_SKIP] = {"skip-out: back above the entry height", ev_skip, +1, 1},
+    [EV_SKIP] = {"skip-out: back above the entry altitude", ev_skip, +1, 1},
     [EV_ABL] = {"wall reaches the destruction temperature", ev_abl, 0, 0},
     [EV_QMAX] = {"load factor maximum", ev_qmax, -1, 0},
     [EV_FKMAX] = {"heat flux maximum", ev_fkmax, -1, 0},
