@@ -249,6 +249,11 @@ ui_type e
 ui_expect "the export opens with its directory, not editing" "(type to change it; ? and q are keys until you do)"
 ui_type "?"
 ui_expect "? opens the help on the export screen" "help  >  Export" 3
+# the screen's help says how the directory is edited (the words may wrap)
+ui_grab
+if tr '\n' ' ' <"$ui_tmp/screen" | tr -s ' ' | grep -q "edited in a mode of its own"; then
+    t_ok "the export's help describes the directory's edit mode"
+else t_not_ok "the export's help describes the directory's edit mode" "$(ui_dump)"; fi
 ui_keys Escape
 ui_wait "Directory" >/dev/null
 ui_keys C-u

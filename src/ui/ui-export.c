@@ -505,7 +505,11 @@ const ui_screen ui_screen_export = {
                "relative path starts in the directory you started trajlab from). The file "
                "names say what made them (variant, task, method, edits), and files made "
                "from other values are replaced only after you say yes. The paths written "
-               "are listed. The directory and format are remembered."),
+               "are listed. The directory and format are remembered. The directory is edited "
+               "in a mode of its own: a character, Backspace, an arrow or ^U starts it, and "
+               "then every key is text; Enter or Tab takes the text, Esc undoes the edit. "
+               "Outside it ?, q, F1 and Enter (write) work as everywhere. A leading ~ is your "
+               "home directory."),
     .enter = export_enter,
     .leave = export_leave,
     .layout = export_layout,
