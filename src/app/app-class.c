@@ -6,6 +6,7 @@
 #include <config.h>
 
 #include "app/app-class.h"
+#include "app/app-text.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -495,46 +496,18 @@ size_t tl_class_key_items(const tl_problem *p, const tl_result *const *res, size
     return n;
 }
 
-/* A growing text; a failed allocation makes it stick as failed. */
-typedef struct tbuf {
-    char *s;
-    size_t len, cap;
-    int failed;
-} tbuf;
-
-static void tb_add(tbuf *b, const char *s)
-{
-    size_t n = strlen(s);
-    if (b->failed)
-        return;
-    if (b->len + n + 1 > b->cap) {
-        size_t cap = b->cap ? b->cap : 4096;
-        while (cap < b->len + n + 1)
-            cap *= 2;
-        char *g = realloc(b->s, cap);
-        if (!g) {
-            b->failed = 1;
-            return;
-        }
-        b->s = g;
-        b->cap = cap;
-    }
-    memcpy(b->s + b->len, s, n + 1);
-    b->len += n;
-}
-
-static void tb_csv(tbuf *b, const char *s, int ru)
+static void tb_csv(tl_text *b, const char *s, int ru)
 {
     if (!tl_csv_needs_quotes(s, ru)) {
-        tb_add(b, s);
+        tl_text_add(b, s);
         return;
     }
-    tb_add(b, "\"");
+    tl_text_add(b, "\"");
     for (; *s; s++) {
         char c[3] = {*s, *s == '"' ? '"' : '\0', '\0'};
-        tb_add(b, c);
+        tl_text_add(b, c);
     }
-    tb_add(b, "\"");
+    tl_text_add(b, "\"");
 }
 
 /* A cell of the key: "%.10g" (the digits of run --json), 1/0 or yes/no,
@@ -560,76 +533,76 @@ static void key_cell(const tl_result *res, size_t out, int md, int ru, char *buf
 /* The key's CSV in the style ru (--csv ru: ';' and decimal commas). */
 static void key_csv(const tl_problem *p, const char *row_head, const char *const *labels,
                     const tl_result *const *res, size_t nrows, const size_t *idx, size_t n,
-                    int ru, tbuf *b)
+                    int ru, tl_text *b)
 {
     char cell[256];
     const char sep[2] = {tl_csv_sep(ru), '\0'};
-    tb_add(b, row_head);
+    tl_text_add(b, row_head);
     for (size_t i = 0; i < n; i++) {
         const tl_output_def *d = &p->outputs[idx[i]];
-        tb_add(b, sep);
+        tl_text_add(b, sep);
         if (d->kind == TL_VAL_NUMBER && d->unit && d->unit[0])
             snprintf(cell, sizeof cell, "%s [%s]", d->name, d->unit);
         else
             snprintf(cell, sizeof cell, "%s", d->name);
         tb_csv(b, cell, ru);
     }
-    tb_add(b, "\n");
+    tl_text_add(b, "\n");
     for (size_t r = 0; r < nrows; r++) {
         tb_csv(b, labels[r], ru);
         for (size_t i = 0; i < n; i++) {
             key_cell(res[r], idx[i], 0, ru, cell, sizeof cell);
-            tb_add(b, sep);
+            tl_text_add(b, sep);
             tb_csv(b, cell, ru);
         }
-        tb_add(b, "\n");
+        tl_text_add(b, "\n");
     }
 }
 
 /* A Markdown cell: a "|" would end it. */
-static void tb_md(tbuf *b, const char *s)
+static void tb_md(tl_text *b, const char *s)
 {
     for (; *s; s++) {
         char c[3] = {*s, '\0', '\0'};
         if (*s == '|')
             c[0] = '\\', c[1] = '|';
-        tb_add(b, c);
+        tl_text_add(b, c);
     }
 }
 
 static void key_md(const tl_problem *p, const char *row_head, const char *const *labels,
                    const tl_result *const *res, size_t nrows, const size_t *idx, size_t n,
-                   const char *title, tbuf *b)
+                   const char *title, tl_text *b)
 {
     char cell[512], tol[96];
-    tb_add(b, "# ");
+    tl_text_add(b, "# ");
     tb_md(b, title);
-    tb_add(b, "\n\n| ");
+    tl_text_add(b, "\n\n| ");
     tb_md(b, tl_app_tr(row_head));
     for (size_t i = 0; i < n; i++) {
         const tl_output_def *d = &p->outputs[idx[i]];
-        tb_add(b, " | ");
+        tl_text_add(b, " | ");
         tb_md(b, d->name);
         if (d->kind == TL_VAL_NUMBER && d->unit && d->unit[0]) {
-            tb_add(b, ", ");
+            tl_text_add(b, ", ");
             tb_md(b, tl_app_tr(d->unit));
         }
     }
-    tb_add(b, " |\n|---");
+    tl_text_add(b, " |\n|---");
     for (size_t i = 0; i < n; i++)
-        tb_add(b, "|---:");
-    tb_add(b, "|\n");
+        tl_text_add(b, "|---:");
+    tl_text_add(b, "|\n");
     for (size_t r = 0; r < nrows; r++) {
-        tb_add(b, "| ");
+        tl_text_add(b, "| ");
         tb_md(b, labels[r]);
         for (size_t i = 0; i < n; i++) {
             key_cell(res[r], idx[i], 1, 0, cell, sizeof cell);
-            tb_add(b, " | ");
+            tl_text_add(b, " | ");
             tb_md(b, cell);
         }
-        tb_add(b, " |\n");
+        tl_text_add(b, " |\n");
     }
-    tb_add(b, "\n");
+    tl_text_add(b, "\n");
     for (size_t r = 0; r < nrows; r++)
         if (res[r] && res[r]->status != TL_OK) {
             char said[TL_MSG_MAX];
@@ -637,14 +610,14 @@ static void key_md(const tl_problem *p, const char *row_head, const char *const 
                      tl_app_tr(row_head), labels[r]);
             tb_md(b, cell);
             tb_md(b, tl_app_say_result(res[r], said, sizeof said));
-            tb_add(b, "\n\n");
+            tl_text_add(b, "\n\n");
         }
     for (size_t i = 0; i < n; i++) {
         const tl_output_def *d = &p->outputs[idx[i]];
         tl_tolerance t = tl_class_tolerance(p, idx[i]);
-        tb_add(b, "- ");
+        tl_text_add(b, "- ");
         tb_md(b, d->name);
-        tb_add(b, ": ");
+        tl_text_add(b, ": ");
         tb_md(b, tl_app_tr(d->label));
         if (d->kind == TL_VAL_BOOL) {
             tb_md(b, tl_app_tr(N_(" (checked: yes or no)")));
@@ -653,7 +626,7 @@ static void key_md(const tl_problem *p, const char *row_head, const char *const 
             snprintf(cell, sizeof cell, tl_app_tr(N_(" (checked to %s)")), tol);
             tb_md(b, cell);
         }
-        tb_add(b, "\n");
+        tl_text_add(b, "\n");
     }
 }
 
@@ -675,7 +648,7 @@ tl_status tl_class_key_write_as(const tl_problem *p, const char *row_head,
     size_t idx[TL_CLASS_MAX];
     size_t n = tl_class_key_items(p, res, nrows, idx, TL_CLASS_MAX);
     char csv_name[256], md_name[256];
-    tbuf csv = {0}, md = {0};
+    tl_text csv = {0}, md = {0};
     key_csv(p, row_head, row_labels, res, nrows, idx, n, csv_ru, &csv);
     key_md(p, row_head, row_labels, res, nrows, idx, n, title, &md);
     snprintf(csv_name, sizeof csv_name, "%s.csv", base);

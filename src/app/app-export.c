@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include "app/app-report.h"
+#include "app/app-text.h"
 #include "io/atomic.h"
 #include "io/cleanup.h"
 #include "io/csv.h"
@@ -66,74 +67,31 @@ static void plan_export(const tl_result *res, const char *dir, const char *base,
 
 /* ---- CSV text ------------------------------------------------------------ */
 
-/* A growing text; a failed allocation makes it stick as failed. */
-typedef struct text_buf {
-    char *s;
-    size_t len, cap;
-    int failed;
-} text_buf;
-
-static void tb_printf(text_buf *b, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
-
-static void tb_printf(text_buf *b, const char *fmt, ...)
-{
-    if (b->failed)
-        return;
-    for (;;) {
-        va_list ap;
-        va_start(ap, fmt);
-        int n = vsnprintf(b->s ? b->s + b->len : NULL, b->s ? b->cap - b->len : 0, fmt, ap);
-        va_end(ap);
-        if (n < 0) {
-            b->failed = 1;
-            return;
-        }
-        if (b->s && b->len + (size_t)n < b->cap) {
-            b->len += (size_t)n;
-            return;
-        }
-        size_t cap = b->cap ? b->cap : 1024;
-        while (cap <= b->len + (size_t)n)
-            cap *= 2;
-        char *g = realloc(b->s, cap);
-        if (!g) {
-            b->failed = 1;
-            return;
-        }
-        b->s = g;
-        b->cap = cap;
-    }
-}
-
 /* One CSV field of the style ru (tl_csv_sep): quoted (with doubled
  * quotes) when it holds the separator, a quote or a line break, as
  * spreadsheets read it. */
-static void tb_field_as(text_buf *b, const char *s, int first, int ru)
+static void tb_field_as(tl_text *b, const char *s, int first, int ru)
 {
     if (!first)
-        tb_printf(b, "%c", tl_csv_sep(ru));
+        tl_text_printf(b, "%c", tl_csv_sep(ru));
     if (!s)
         return;
     if (!tl_csv_needs_quotes(s, ru)) {
-        tb_printf(b, "%s", s);
+        tl_text_printf(b, "%s", s);
         return;
     }
-    tb_printf(b, "\"");
+    tl_text_printf(b, "\"");
     for (const char *c = s; *c; c++)
-        tb_printf(b, *c == '"' ? "\"\"" : "%c", *c);
-    tb_printf(b, "\"");
+        tl_text_printf(b, *c == '"' ? "\"\"" : "%c", *c);
+    tl_text_printf(b, "\"");
 }
 
-static void tb_field(text_buf *b, const char *s, int first)
+static void tb_field(tl_text *b, const char *s, int first)
 {
     tb_field_as(b, s, first, 0);
 }
 
-static void series_text(const tl_series *s, text_buf *b, int ru)
+static void series_text(const tl_series *s, tl_text *b, int ru)
 {
     for (size_t c = 0; c < s->ncols; c++) {
         const tl_column *col = &s->cols[c];
@@ -142,22 +100,22 @@ static void series_text(const tl_series *s, text_buf *b, int ru)
                  col->unit ? col->unit : "", col->unit && col->unit[0] ? "]" : "");
         tb_field_as(b, head, c == 0, ru);
     }
-    tb_printf(b, "\n");
+    tl_text_printf(b, "\n");
     for (size_t r = 0; r < s->nrows; r++) {
         for (size_t c = 0; c < s->ncols; c++) {
             char v[40];
-            tb_printf(b, "%s%s", c ? (ru ? ";" : ",") : "",
+            tl_text_printf(b, "%s%s", c ? (ru ? ";" : ",") : "",
                       tl_csv_number(tl_series_shown(s, r, c), ru, v, sizeof v));
         }
-        tb_printf(b, "\n");
+        tl_text_printf(b, "\n");
     }
 }
 
 /* name,label,value,unit: the value in the shown unit, a yes/no as 1/0, a
  * text as itself; empty for an output the run did not compute. */
-static void summary_text(const tl_result *res, text_buf *b, int ru)
+static void summary_text(const tl_result *res, tl_text *b, int ru)
 {
-    tb_printf(b, ru ? "name;label;value;unit\n" : "name,label,value,unit\n");
+    tl_text_printf(b, ru ? "name;label;value;unit\n" : "name,label,value,unit\n");
     for (size_t i = 0; i < res->nsummary; i++) {
         const tl_summary_item *it = &res->summary[i];
         char value[64] = "";
@@ -173,7 +131,7 @@ static void summary_text(const tl_result *res, text_buf *b, int ru)
         tb_field_as(b, it->label, 0, ru);
         tb_field_as(b, v, 0, ru);
         tb_field_as(b, it->kind == TL_VAL_NUMBER ? it->unit : "", 0, ru);
-        tb_printf(b, "\n");
+        tl_text_printf(b, "\n");
     }
 }
 
@@ -197,11 +155,11 @@ static uint64_t table_digest(const tl_problem *p, const tl_table *t)
  * method, the task and the table's digest under "trajlab:" names that no
  * parameter can have. */
 static void params_text(const tl_problem *p, const tl_app_origin *o, const double *shown,
-                        const tl_table *table, text_buf *b)
+                        const tl_table *table, tl_text *b)
 {
     size_t nm;
     const tl_method_def *m = tl_problem_methods(p, &nm);
-    tb_printf(b, "name,value,unit\n");
+    tl_text_printf(b, "name,value,unit\n");
     for (size_t k = 0; k < p->nparams; k++) {
         char v[128];
         if (p->params[k].kind == TL_PK_INTERVAL_END)
@@ -209,12 +167,12 @@ static void params_text(const tl_problem *p, const tl_app_origin *o, const doubl
         tb_field(b, p->params[k].name, 1);
         tb_field(b, tl_app_value_text(p, shown, k, v, sizeof v), 0);
         tb_field(b, p->params[k].unit, 0);
-        tb_printf(b, "\n");
+        tl_text_printf(b, "\n");
     }
-    tb_printf(b, "trajlab:method,%s,\n", o->method < nm ? m[o->method].id : "");
-    tb_printf(b, "trajlab:task,%s,\n", o->task ? o->task->id : "");
+    tl_text_printf(b, "trajlab:method,%s,\n", o->method < nm ? m[o->method].id : "");
+    tl_text_printf(b, "trajlab:task,%s,\n", o->task ? o->task->id : "");
     if (table && p->table_cols)
-        tb_printf(b, "trajlab:table,%016llx,\n", (unsigned long long)table_digest(p, table));
+        tl_text_printf(b, "trajlab:table,%016llx,\n", (unsigned long long)table_digest(p, table));
 }
 
 /* Writes b to the file at path; a failure names the file as the user
@@ -234,13 +192,13 @@ static tl_status write_bytes_as(const char *path, const char *shown, const char 
     return TL_OK;
 }
 
-static tl_status write_text_as(const char *path, const char *shown, const text_buf *b,
+static tl_status write_text_as(const char *path, const char *shown, const tl_text *b,
                                tl_error *err)
 {
     return write_bytes_as(path, shown, b->failed ? NULL : b->s ? b->s : "", b->len, err);
 }
 
-static tl_status write_text(const char *path, const text_buf *b, tl_error *err)
+static tl_status write_text(const char *path, const tl_text *b, tl_error *err)
 {
     return write_text_as(path, path, b, err);
 }
@@ -460,7 +418,7 @@ tl_status tl_write_series_csv(const tl_series *s, const char *path, tl_error *er
 tl_status tl_write_series_csv_as(const tl_series *s, const char *path, int csv_ru,
                                  tl_error *err)
 {
-    text_buf b = {0};
+    tl_text b = {0};
     series_text(s, &b, csv_ru);
     tl_status st = write_text(path, &b, err);
     free(b.s);
@@ -649,7 +607,7 @@ static tl_status export_figures(const tl_problem *p, const tl_result *res,
  * (tl_app_export_conflicts), a spreadsheet has no use for it. */
 static void part_text(const tl_problem *p, const tl_result *res, const tl_app_origin *o,
                       const double *shown, const tl_table *table, const export_part *e,
-                      int ru, text_buf *b)
+                      int ru, tl_text *b)
 {
     switch (e->kind) {
     case PART_SERIES:
@@ -689,7 +647,7 @@ tl_status tl_app_export_with(const tl_problem *p, const tl_result *res, const tl
         char path[4096];
         if ((st = set_add(&set, pl.parts[i].path, path, sizeof path, err)) != TL_OK)
             break;
-        text_buf b = {0};
+        tl_text b = {0};
         part_text(p, res, o, shown, table, &pl.parts[i], eo->csv_ru, &b);
         if ((st = write_text_as(path, pl.parts[i].path, &b, err)) == TL_OK)
             set_done(&set);
@@ -705,7 +663,7 @@ tl_status tl_app_export_with(const tl_problem *p, const tl_result *res, const tl
 }
 
 /* Whether the file at path holds exactly the text of b. */
-static int same_content(const char *path, const text_buf *b)
+static int same_content(const char *path, const tl_text *b)
 {
     /* a FIFO or a device of that name must not block the export; a file
      * longer than b is not b */
@@ -741,7 +699,7 @@ tl_status tl_app_export_conflicts(const tl_problem *p, const tl_result *res,
     char base[128];
     tl_app_basename(p, o, base, sizeof base);
     plan_export(res, dir, base, &pl);
-    text_buf b = {0};
+    tl_text b = {0};
     params_text(p, o, shown, table, &b);
     if (b.failed) {
         free(b.s);

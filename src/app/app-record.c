@@ -7,6 +7,7 @@
 #include <config.h>
 
 #include "app/app-record.h"
+#include "app/app-text.h"
 
 #include <errno.h>
 #include <stdarg.h>
@@ -19,53 +20,11 @@
 
 /* ---- writing ------------------------------------------------------------ */
 
-typedef struct rec_buf {
-    char *s;
-    size_t len, cap;
-    int failed;
-} rec_buf;
-
-static void rb_printf(rec_buf *b, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
-
-static void rb_printf(rec_buf *b, const char *fmt, ...)
-{
-    if (b->failed)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    int n = vsnprintf(NULL, 0, fmt, ap);
-    va_end(ap);
-    if (n < 0) {
-        b->failed = 1;
-        return;
-    }
-    if (b->len + (size_t)n + 1 > b->cap) {
-        size_t cap = b->cap ? b->cap : 4096;
-        while (cap < b->len + (size_t)n + 1)
-            cap *= 2;
-        char *g = realloc(b->s, cap);
-        if (!g) {
-            b->failed = 1;
-            return;
-        }
-        b->s = g;
-        b->cap = cap;
-    }
-    va_start(ap, fmt);
-    vsnprintf(b->s + b->len, b->cap - b->len, fmt, ap);
-    va_end(ap);
-    b->len += (size_t)n;
-}
-
 /* A text as one field: tabs and line breaks would split the line. */
-static void field(rec_buf *b, const char *s)
+static void field(tl_text *b, const char *s)
 {
     for (const char *c = s ? s : ""; *c; c++)
-        rb_printf(b, "%c", *c == '\t' || *c == '\n' || *c == '\r' ? ' ' : *c);
+        tl_text_printf(b, "%c", *c == '\t' || *c == '\n' || *c == '\r' ? ' ' : *c);
 }
 
 const char *tl_record_value_text(const tl_summary_item *it, char *buf, size_t len)
@@ -93,50 +52,50 @@ static void param_text(const tl_problem *p, const double *shown, size_t k, char 
     }
 }
 
-static void write_origin(rec_buf *b, const tl_record_in *in)
+static void write_origin(tl_text *b, const tl_record_in *in)
 {
     const tl_problem *p = in->p;
     size_t nm;
     const tl_method_def *m = tl_problem_methods(p, &nm);
-    rb_printf(b, "trajlab-record\t%d\nversion\t%s\nproblem\t%s\n", TL_RECORD_VERSION,
+    tl_text_printf(b, "trajlab-record\t%d\nversion\t%s\nproblem\t%s\n", TL_RECORD_VERSION,
               PACKAGE_VERSION, p->id);
     if (in->o->task)
-        rb_printf(b, "task\t%s\n", in->o->task->id);
+        tl_text_printf(b, "task\t%s\n", in->o->task->id);
     else if (in->o->variant)
-        rb_printf(b, "variant\t%zu\n", in->o->variant);
+        tl_text_printf(b, "variant\t%zu\n", in->o->variant);
     else
-        rb_printf(b, "custom\n");
-    rb_printf(b, "edited\t%s\nmethod\t%s\nmethod-text\t", in->o->edited ? "yes" : "no",
+        tl_text_printf(b, "custom\n");
+    tl_text_printf(b, "edited\t%s\nmethod\t%s\nmethod-text\t", in->o->edited ? "yes" : "no",
               in->o->method < nm ? m[in->o->method].id : "");
     field(b, in->res->method ? in->res->method : m[in->o->method].label);
-    rb_printf(b, "\n");
+    tl_text_printf(b, "\n");
 }
 
-static void write_params(rec_buf *b, const tl_record_in *in)
+static void write_params(tl_text *b, const tl_record_in *in)
 {
     for (size_t k = 0; k < in->p->nparams; k++) {
         char v[160];
         if (in->p->params[k].kind == TL_PK_INTERVAL_END)
             continue;
         param_text(in->p, in->shown, k, v, sizeof v);
-        rb_printf(b, "param\t%s\t", in->p->params[k].name);
+        tl_text_printf(b, "param\t%s\t", in->p->params[k].name);
         field(b, v);
-        rb_printf(b, "\t");
+        tl_text_printf(b, "\t");
         field(b, in->p->params[k].unit);
-        rb_printf(b, "\n");
+        tl_text_printf(b, "\n");
     }
 }
 
-static tl_status write_table(rec_buf *b, const char *path, tl_error *err)
+static tl_status write_table(tl_text *b, const char *path, tl_error *err)
 {
     char hex[65], *abs = realpath(path, NULL);
     if (!abs || tl_sha256_file(abs, hex) != 0) {
         free(abs);
         return tl_error_set(err, TL_EINFEASIBLE, "%s: %s", path, strerror(errno));
     }
-    rb_printf(b, "table\t");
+    tl_text_printf(b, "table\t");
     field(b, abs);
-    rb_printf(b, "\t%s\n", hex);
+    tl_text_printf(b, "\t%s\n", hex);
     free(abs);
     return TL_OK;
 }
@@ -148,27 +107,27 @@ static const char *figure_lang(void)
     return (language && strncmp(language, "ru", 2) == 0) || tl_app_lang_ru() ? "ru" : "en";
 }
 
-static void write_export(rec_buf *b, const tl_record_in *in)
+static void write_export(tl_text *b, const tl_record_in *in)
 {
     static const tl_export_opts none;
     const tl_export_opts *eo = in->eo ? in->eo : &none;
-    rb_printf(b, "export\t%s\t%s\tlang=%s", in->format, eo->csv_ru ? "ru" : "portable",
+    tl_text_printf(b, "export\t%s\t%s\tlang=%s", in->format, eo->csv_ru ? "ru" : "portable",
               in->lang ? in->lang : figure_lang());
     const char *sp = " ";
     if (eo->figures && eo->figures[0]) { /* after lang=, as every option: a space */
-        rb_printf(b, "%sfigures=", sp);
+        tl_text_printf(b, "%sfigures=", sp);
         field(b, eo->figures);
         sp = " ";
     }
     if (eo->caption)
-        rb_printf(b, "%scaption", sp), sp = " ";
+        tl_text_printf(b, "%scaption", sp), sp = " ";
     if (eo->mono)
-        rb_printf(b, "%smono", sp), sp = " ";
+        tl_text_printf(b, "%smono", sp), sp = " ";
     if (eo->dpi > 0)
-        rb_printf(b, "%sdpi=%.17g", sp, eo->dpi), sp = " ";
+        tl_text_printf(b, "%sdpi=%.17g", sp, eo->dpi), sp = " ";
     if (eo->width_px > 0 || eo->height_px > 0)
-        rb_printf(b, "%ssize=%dx%d", sp, eo->width_px, eo->height_px);
-    rb_printf(b, "\n");
+        tl_text_printf(b, "%ssize=%dx%d", sp, eo->width_px, eo->height_px);
+    tl_text_printf(b, "\n");
 }
 
 /* Splits line at sep in place (trajlab's series CSV quotes no number). */
@@ -223,7 +182,7 @@ int tl_record_untimed_sha(const char *path, char hex[65])
     return any;
 }
 
-static tl_status write_files(rec_buf *b, const tl_export_list *files, tl_error *err)
+static tl_status write_files(tl_text *b, const tl_export_list *files, tl_error *err)
 {
     for (size_t i = 0; files && i < files->count; i++) {
         char hex[65];
@@ -231,32 +190,32 @@ static tl_status write_files(rec_buf *b, const tl_export_list *files, tl_error *
             return tl_error_set(err, TL_EINFEASIBLE, "%s: %s", files->paths[i],
                                 strerror(errno));
         const char *slash = strrchr(files->paths[i], '/');
-        rb_printf(b, "file\t");
+        tl_text_printf(b, "file\t");
         field(b, slash ? slash + 1 : files->paths[i]);
-        rb_printf(b, "\t%s", hex);
+        tl_text_printf(b, "\t%s", hex);
         size_t n = strlen(files->paths[i]);
         if (n > 4 && strcmp(files->paths[i] + n - 4, ".csv") == 0 &&
             tl_record_untimed_sha(files->paths[i], hex) == 1)
-            rb_printf(b, "\tuntimed=%s", hex);
-        rb_printf(b, "\n");
+            tl_text_printf(b, "\tuntimed=%s", hex);
+        tl_text_printf(b, "\n");
     }
     return TL_OK;
 }
 
-static void write_results(rec_buf *b, const tl_record_in *in)
+static void write_results(tl_text *b, const tl_record_in *in)
 {
     for (size_t i = 0; i < in->res->nsummary; i++) {
         const tl_summary_item *it = &in->res->summary[i];
         char v[600];
-        rb_printf(b, "result\t%s\t", it->name);
+        tl_text_printf(b, "result\t%s\t", it->name);
         field(b, tl_record_value_text(it, v, sizeof v));
-        rb_printf(b, "\t");
+        tl_text_printf(b, "\t");
         field(b, it->kind == TL_VAL_NUMBER ? it->unit : "");
-        rb_printf(b, "\n");
+        tl_text_printf(b, "\n");
     }
 }
 
-static tl_status record_text(const tl_record_in *in, rec_buf *b, tl_error *err)
+static tl_status record_text(const tl_record_in *in, tl_text *b, tl_error *err)
 {
     write_origin(b, in);
     write_params(b, in);
@@ -264,7 +223,7 @@ static tl_status record_text(const tl_record_in *in, rec_buf *b, tl_error *err)
         return TL_EINFEASIBLE;
     if (in->format)
         write_export(b, in);
-    rb_printf(b, "tolerance\t%g\n", TL_RECORD_TOL);
+    tl_text_printf(b, "tolerance\t%g\n", TL_RECORD_TOL);
     write_results(b, in);
     if (write_files(b, in->files, err) != TL_OK)
         return TL_EINFEASIBLE;
@@ -272,13 +231,13 @@ static tl_status record_text(const tl_record_in *in, rec_buf *b, tl_error *err)
         return tl_error_set(err, TL_ENOMEM, "record: out of memory");
     char hex[65];
     tl_sha256_hex(b->s, b->len, hex);
-    rb_printf(b, "record-sha256\t%s\n", hex);
+    tl_text_printf(b, "record-sha256\t%s\n", hex);
     return b->failed ? tl_error_set(err, TL_ENOMEM, "record: out of memory") : TL_OK;
 }
 
 tl_status tl_record_write(const char *path, const tl_record_in *in, tl_error *err)
 {
-    rec_buf b = {0};
+    tl_text b = {0};
     tl_status st = record_text(in, &b, err);
     if (st == TL_OK) {
         tl_atomic a;
@@ -300,7 +259,7 @@ tl_status tl_record_write(const char *path, const tl_record_in *in, tl_error *er
  * run and what came out (the origin, every parameter, every result). */
 static int result_key(const tl_record_in *in, char hex[65])
 {
-    rec_buf b = {0};
+    tl_text b = {0};
     write_origin(&b, in);
     write_params(&b, in);
     write_results(&b, in);
